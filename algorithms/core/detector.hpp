@@ -1,0 +1,43 @@
+// Motion-intensity / rest detectors (spec-detection §2): a continuous score per sample,
+// active = score > threshold (1 = activity / intense motion, 0 = rest / smooth).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "algorithms/core/types.hpp"
+
+namespace imubench {
+
+struct DetectorOutput {
+  std::vector<double> score;
+  std::vector<std::uint8_t> active;
+};
+
+/// Confusion counts against a reference marker (positive = active).
+struct Confusion {
+  std::uint32_t tp = 0, tn = 0, fp = 0, fn = 0;
+};
+
+class MotionDetector {
+ public:
+  virtual ~MotionDetector() = default;
+  /// One score per input sample (SI input, detector units inside).
+  virtual std::vector<double> score(const ImuSeries& series) const = 0;
+  /// The configured decision threshold (in the units of the score).
+  virtual double threshold() const = 0;
+  /// True when the score itself depends on the threshold (fsd/ltsd with gated noise update).
+  virtual bool threshold_dependent() const { return false; }
+  /// Score and marker at the configured threshold.
+  virtual DetectorOutput run(const ImuSeries& series) const;
+  /// Confusion counts per threshold; default: one score() and a sorted sweep.
+  virtual std::vector<Confusion> sweep(const ImuSeries& series, const std::vector<std::uint8_t>& reference,
+                                       const std::vector<double>& thresholds) const;
+};
+
+/// Confusion counts of (score > threshold) against the reference for each threshold:
+/// one sort, then a binary search per threshold over cumulative label counts.
+std::vector<Confusion> sorted_sweep(const std::vector<double>& score, const std::vector<std::uint8_t>& reference,
+                                    const std::vector<double>& thresholds);
+
+}  // namespace imubench

@@ -1,0 +1,47 @@
+// Orientation filters (spec-orientation §2): causal, sample by sample.
+//   prepare(series)  optional, records whole-record statistics for the non-causal forms the thesis used
+//   reset(fs_hz, initial)  derived coefficients; initial == nullptr: initialise from the first sample
+//   update(gyr_b, acc_b, mag_b or nullptr, dt)   SI inputs
+//   q_eb()           ENU, body -> earth;  angle() for the 1-D limb-angle filters (rad)
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "algorithms/core/types.hpp"
+
+namespace imubench {
+
+/// Observable internal values (Fusion-style flags and gains), name -> value.
+using Diagnostics = std::vector<std::pair<std::string, double>>;
+
+struct FilterOutput {
+  std::vector<Quat> q_eb;         ///< one per input sample
+  std::vector<double> angle_rad;  ///< 1-D limb angle per sample (every filter: projection of its gravity axis)
+};
+
+/// The 1-D angle convention of every filter: the accelerometer projection atan2(-v_x, v_z) applied to
+/// the filter's gravity direction in body axes v = R(q_eb)^T e_z (spec-orientation §2).
+double limb_angle_of(const Quat& q_eb);
+
+class OrientationFilter {
+ public:
+  virtual ~OrientationFilter() = default;
+  virtual void prepare(const ImuSeries& /*series*/) {}
+  virtual void reset(double fs_hz, const Quat* initial) = 0;
+  virtual void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) = 0;
+  virtual Quat q_eb() const = 0;
+  /// 1-D limb angle (rad). Default: limb_angle_of(q_eb()); the 1-D filters return their own state.
+  virtual double angle() const { return limb_angle_of(q_eb()); }
+  /// True for the 1-D limb-angle filters (kf, lms, ...), which estimate only the pitch angle.
+  virtual bool is_limb_angle() const { return false; }
+  /// True when update() uses the magnetometer (9D mode) — the caller passes mag_b only then.
+  virtual bool uses_mag() const { return false; }
+  virtual Diagnostics diagnostics() const { return {}; }
+
+  /// Batch form: prepare, reset(fs, nullptr), update over every sample (mag when uses_mag()).
+  virtual FilterOutput run(const ImuSeries& series);
+};
+
+}  // namespace imubench

@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(bench_sources)
+  add_executable(imubench_bench ${bench_sources})
+  target_link_libraries(imubench_bench PRIVATE imubench_algorithms imubench_synth imubench_datasets benchmark::benchmark)
+endif()

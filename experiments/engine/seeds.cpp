@@ -1,0 +1,1 @@
+#include "experiments/engine/seeds.hpp"
