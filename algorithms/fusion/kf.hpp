@@ -1,0 +1,88 @@
+// kf — 1-D limb-angle Kalman filter (spec-orientation §3.3), after Olivares et al., "Using frequency
+// analysis to improve the precision of human body posture algorithms", INMED 2014 (scaled form) and
+// the MST 2011 driver (absolute form). State [θ, b] (deg, deg/s), measurement θa = accelerometer
+// projection angle. Both parameterisations are built:
+//   form = "scaled" (default): R = α var(z), Q = β diag(var(ω), var(z)) with record variances;
+//   form = "absolute": R = sz, Q = diag(var_angle, var_bias).
+// Unit exception: computes in deg and deg/s (its parameters were defined so); inputs/outputs SI.
+#pragma once
+
+#include <string>
+
+#include "algorithms/core/params.hpp"
+#include "algorithms/fusion/angle_kalman.hpp"
+#include "algorithms/fusion/limb_common.hpp"
+
+namespace imubench {
+
+/// Options shared by every kf-family filter.
+struct KfCommonParams {
+  /// "scaled" (R = α var(z), Q = β diag(var ω, var z); INMED 2014 / 2013 code) or "absolute" (MST 2011).
+  std::string form = "scaled";
+  /// Scaled form: measurement-noise scale α (dimensionless), default 50; thesis: tuned, β = 1.
+  double alpha = 50.0;
+  /// Scaled form: process-noise scale β (dimensionless), default 1 (the thesis's one-parameter KF).
+  double beta = 1.0;
+  /// Absolute form: measurement variance σ_z² (deg²), default 0.3 (MST 2011 grid 0.3:0.5:2).
+  double sz = 0.3;
+  /// Absolute form: angle process variance q_θ (deg²), default 0.1 (MST grid 0.1:0.1:0.4).
+  double var_angle = 0.1;
+  /// Absolute form: bias process variance q_b ((deg/s)²), default 0.005 (MST grid 0.005:0.005:0.02).
+  double var_bias = 0.005;
+  /// "first": θ0 = z(1), b0 = 0 (default); "zero": x0 = 0 (the 2015 code). P0 = I either way.
+  std::string init = "first";
+  /// Joseph-form covariance update (numerically safer); default false (the spec's P⁻ − K S Kᵀ).
+  bool joseph = false;
+  /// "record": population variances over the whole input record (prepare; as the authors did);
+  /// "causal": the first causal_s seconds, online (prepare is then a no-op).
+  std::string variance = "record";
+  /// Causal variance window (s), default 2.
+  double causal_s = 2.0;
+  /// Angle convention: "pitch" (thesis projection, default) or "rig" (Wagyromag, 90° − pitch).
+  std::string convention = "pitch";
+};
+
+/// The ParamTable fields of KfCommonParams, for a Params struct P deriving from it.
+#define IMUBENCH_KF_COMMON_FIELDS(P)                                                                             \
+  choice<P>("form", &P::form, {"scaled", "absolute"}, "noise parameterisation (spec §3.3)"),                     \
+      real<P>("alpha", &P::alpha, 1e-12, 1e15, "", "scaled form: R = alpha var(z); default 50"),                 \
+      real<P>("beta", &P::beta, 1e-12, 1e15, "", "scaled form: Q = beta diag(var w, var z); default 1"),         \
+      real<P>("sz", &P::sz, 1e-12, 1e12, "deg^2", "absolute form: measurement variance; default 0.3"),           \
+      real<P>("var_angle", &P::var_angle, 0.0, 1e12, "deg^2", "absolute form: angle process variance; 0.1"),     \
+      real<P>("var_bias", &P::var_bias, 0.0, 1e12, "dps^2", "absolute form: bias process variance; 0.005"),      \
+      choice<P>("init", &P::init, {"first", "zero"}, "first: theta0 = z(1); zero: x0 = 0 (2015 code)"),           \
+      boolean<P>("joseph", &P::joseph, "Joseph-form covariance update"),                                         \
+      choice<P>("variance", &P::variance, {"record", "causal"}, "record (whole record, non-causal) or causal"),   \
+      real<P>("causal_s", &P::causal_s, 0.0, 1e6, "s", "causal variance window; default 2"),                     \
+      choice<P>("convention", &P::convention, limb_convention_choices(), "angle convention: pitch or rig")
+
+/// Noise terms of one parameter set of the kf family.
+struct KfNoise {
+  double q_th, q_b, r;
+};
+KfNoise kf_noise(const KfCommonParams& p, double alpha, double beta, const LimbVariances& v);
+
+class Kf : public LimbFilter {
+ public:
+  struct Params : KfCommonParams {};
+  static const ParamTable<Params>& param_table();
+  explicit Kf(const Params& p);
+
+  void prepare(const ImuSeries& series) override;
+  void reset(double fs_hz, const Quat* initial) override;
+  void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
+  Diagnostics diagnostics() const override;
+
+ protected:
+  /// The measured angle z (deg); kf_quest overrides it with the QUEST angle.
+  virtual double measure(const Vec3& acc_b, const Vec3* /*mag_b*/) { return limb_projection_deg(acc_b, conv_); }
+
+  KfCommonParams common_;
+  LimbVarianceSource var_;
+  AngleKalman kf_;
+  bool started_ = false;
+  bool have_initial_ = false;
+  double initial_deg_ = 0.0;
+};
+
+}  // namespace imubench

@@ -1,0 +1,52 @@
+#include "algorithms/fusion/limb_common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "algorithms/core/conventions.hpp"
+
+namespace imubench {
+
+LimbConvention parse_limb_convention(const std::string& s) {
+  if (s == "pitch") return LimbConvention::pitch;
+  if (s == "rig") return LimbConvention::rig;
+  throw std::invalid_argument("unknown limb-angle convention '" + s + "' (pitch, rig)");
+}
+
+double limb_projection_deg(const Vec3& u, LimbConvention c) {
+  const double h = std::sqrt(u.y() * u.y() + u.z() * u.z());
+  return rad2deg(c == LimbConvention::rig ? std::atan2(h, -u.x()) : std::atan2(-u.x(), h));
+}
+
+double limb_angle_of_quat_deg(const Quat& q_eb, LimbConvention c) {
+  return limb_projection_deg(q_eb.normalized().conjugate() * Vec3::UnitZ(), c);
+}
+
+Quat limb_quat(double angle_deg, LimbConvention c) {
+  const double pitch_deg = c == LimbConvention::rig ? 90.0 - angle_deg : angle_deg;
+  return Quat(Eigen::AngleAxisd(deg2rad(pitch_deg), Vec3::UnitY()));
+}
+
+LimbVariances limb_record_variances(const ImuSeries& s, LimbConvention c) {
+  RunningVariance z, w;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    z.add(limb_projection_deg(s.acc_b[k], c));
+    w.add(limb_rate_dps(s.gyr_b[k], c));
+  }
+  return {z.variance(), w.variance()};
+}
+
+LimbVariances LimbVarianceSource::update(double z, double w, double dt) {
+  // A noise-free record has zero variances; a tiny floor keeps R and Q positive (no 0/0 gain).
+  constexpr double kFloor = 1e-12;
+  if (have_record_) return {std::max(record_.var_z, kFloor), std::max(record_.var_w, kFloor)};
+  if (t_ < causal_s_ || z_.n < 2) {
+    z_.add(z);
+    w_.add(w);
+    t_ += dt;
+  }
+  return {std::max(z_.variance(), kFloor), std::max(w_.variance(), kFloor)};
+}
+
+}  // namespace imubench

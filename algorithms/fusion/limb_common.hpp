@@ -1,0 +1,93 @@
+// Shared pieces of the 1-D limb-angle filters (spec-orientation §2): the accelerometer projection
+// angle, the rate about the segment axis, record/causal variances, and the quaternion a 1-D
+// estimate stands for. Not an algorithm itself (no registry line).
+//
+// Unit exception (declared in every 1-D filter's Params doc): the 1-D filters compute in deg and
+// deg/s because the thesis defined their variance-scaled parameters and step sizes in degrees;
+// their inputs (ImuSeries, update()) and outputs (angle() in rad, q_eb()) stay SI.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "algorithms/core/conventions.hpp"
+#include "algorithms/core/filter.hpp"
+#include "algorithms/core/types.hpp"
+
+namespace imubench {
+
+/// "pitch": thesis projection θ = atan2(−u_x, √(u_y² + u_z²)), rate = gyro y (rotation about body y).
+/// "rig": Wagyromag convention θ_rig = atan2(√(u_y² + u_z²), −u_x) = 90° − θ (spec §3.1, §6.1); the
+///        rig preprocessing makes gyro y equal dθ_ref/dt, so the rate is gyro y there too.
+enum class LimbConvention { pitch, rig };
+LimbConvention parse_limb_convention(const std::string& s);
+inline const std::vector<std::string>& limb_convention_choices() {
+  static const std::vector<std::string> c{"pitch", "rig"};
+  return c;
+}
+
+/// Projection angle (deg) of a body-frame "up" vector (the accelerometer at rest, or R(q)ᵀe_z).
+double limb_projection_deg(const Vec3& up_b, LimbConvention c);
+/// Rate about the segment axis (deg/s).
+inline double limb_rate_dps(const Vec3& gyr_b, LimbConvention /*c*/) { return gyr_b.y() * 57.29577951308232; }
+/// The 1-D angle of a 3-D attitude in a convention (spec §2: project its gravity axis), deg.
+double limb_angle_of_quat_deg(const Quat& q_eb, LimbConvention c);
+/// A zero-heading attitude whose limb angle (in convention c) is angle_deg.
+Quat limb_quat(double angle_deg, LimbConvention c);
+
+/// Population mean and variance accumulator (Welford).
+struct RunningVariance {
+  std::size_t n = 0;
+  double mean = 0.0, m2 = 0.0;
+  void add(double x) {
+    ++n;
+    const double d = x - mean;
+    mean += d / static_cast<double>(n);
+    m2 += d * (x - mean);
+  }
+  double variance() const { return n > 0 ? m2 / static_cast<double>(n) : 0.0; }
+};
+
+/// Record variances of the two 1-D inputs over a whole series: θa (deg²) and ω (deg²/s²).
+struct LimbVariances {
+  double var_z = 0.0, var_w = 0.0;
+};
+LimbVariances limb_record_variances(const ImuSeries& s, LimbConvention c);
+
+/// Variance source of the variance-scaled filters: "record" (whole record, non-causal, set by
+/// prepare) or "causal" (the first causal_s seconds, accumulated online, then frozen).
+class LimbVarianceSource {
+ public:
+  void configure(bool causal, double causal_s) { causal_ = causal, causal_s_ = causal_s; }
+  /// From prepare(): the record values (ignored in causal mode).
+  void set_record(const LimbVariances& v) {
+    if (!causal_) record_ = v, have_record_ = true;
+  }
+  void reset() { t_ = 0.0, z_ = {}, w_ = {}; }
+  /// Feeds one sample (causal mode and record mode without prepare) and returns the variances to use.
+  LimbVariances update(double z, double w, double dt);
+
+ private:
+  bool causal_ = false, have_record_ = false;
+  double causal_s_ = 2.0, t_ = 0.0;
+  LimbVariances record_;
+  RunningVariance z_, w_;
+};
+
+/// Base of the 1-D filters: the state is one angle (deg) in the filter's convention; q_eb() is the
+/// zero-heading attitude with that angle, so the 3-D metrics still apply (inclination only).
+class LimbFilter : public OrientationFilter {
+ public:
+  explicit LimbFilter(LimbConvention c) : conv_(c) {}
+  Quat q_eb() const override { return limb_quat(angle_deg_, conv_); }
+  double angle() const override { return deg2rad(angle_deg_); }
+  bool is_limb_angle() const override { return true; }
+  double angle_deg() const { return angle_deg_; }
+
+ protected:
+  LimbConvention conv_;
+  double angle_deg_ = 0.0;
+};
+
+}  // namespace imubench

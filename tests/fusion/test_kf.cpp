@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "algorithms/registry.hpp"
+#include "fusion/fusion_test_signals.hpp"
+
+using namespace imubench;
+using namespace imubench::test;
+
+namespace {
+double rmse_deg_after(const FilterOutput& out, const ImuSeries& s, std::size_t n0) {
+  double acc = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = n0; k < s.size(); ++k, ++n) {
+    const double e = rad2deg(out.angle_rad[k] - s.truth->angle_rad[k]);
+    acc += e * e;
+  }
+  return std::sqrt(acc / static_cast<double>(n));
+}
+}  // namespace
+
+TEST(Kf, StaticAngleWithBiasConvergesWithin0p5Deg) {
+  SignalOptions o;
+  o.fs_hz = 40.0;
+  o.acc_noise_m_s2 = 0.05;
+  o.gyr_noise_rad_s = deg2rad(0.5);
+  o.gyr_bias_rad_s = Vec3(0, deg2rad(0.5), 0);
+  const ImuSeries s = make_static_series(0.0, deg2rad(30.0), 0.0, o);
+  for (const char* form : {"scaled", "absolute"}) {
+    auto f = make_filter("kf", {{"form", std::string(form)}});
+    ASSERT_TRUE(f->is_limb_angle());
+    const FilterOutput out = f->run(s);
+    EXPECT_LT(rmse_deg_after(out, s, 800), 0.5) << form;
+    const auto d = f->diagnostics();
+    EXPECT_NEAR(d[1].second, 0.5, 0.2) << form << ": bias estimate (deg/s)";
+  }
+}
+
+TEST(Kf, TracksSlowPitchBetterThanAccelerometerAloneWithin1Deg) {
+  SignalOptions o;
+  o.fs_hz = 40.0;
+  o.acc_noise_m_s2 = 0.3;
+  o.gyr_noise_rad_s = deg2rad(0.3);
+  const ImuSeries s = make_pitch_series(deg2rad(40.0), 0.2, deg2rad(10.0), o);
+  auto f = make_filter("kf", {{"alpha", 10.0}});
+  const FilterOutput out = f->run(s);
+  auto p = make_filter("kf", {{"alpha", 1e-9}});  // R → 0: the output follows the accelerometer
+  const FilterOutput acc_only = p->run(s);
+  const double r = rmse_deg_after(out, s, 300);
+  EXPECT_LT(r, 1.0);
+  EXPECT_LT(r, rmse_deg_after(acc_only, s, 300));
+}
+
+TEST(Kf, RigConventionIsNinetyMinusPitchTo1e9) {
+  SignalOptions o;
+  o.fs_hz = 40.0;
+  o.duration_s = 5.0;
+  const ImuSeries s = make_static_series(0.0, deg2rad(25.0), 0.0, o);
+  auto f = make_filter("kf", {{"convention", std::string("rig")}});
+  const FilterOutput out = f->run(s);
+  EXPECT_NEAR(rad2deg(out.angle_rad.back()), 65.0, 1e-9);
+}
