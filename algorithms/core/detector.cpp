@@ -20,6 +20,27 @@ std::vector<Confusion> MotionDetector::sweep(const ImuSeries& series, const std:
   return sorted_sweep(score(series), reference, thresholds);
 }
 
+namespace {
+
+class StoredScore final : public ScoreCache {
+ public:
+  explicit StoredScore(std::vector<double> s) : score_(std::move(s)) {}
+  std::vector<double> score_at(double) const override { return score_; }
+  std::vector<Confusion> sweep(const std::vector<std::uint8_t>& reference,
+                               const std::vector<double>& thresholds) const override {
+    return sorted_sweep(score_, reference, thresholds);
+  }
+
+ private:
+  std::vector<double> score_;
+};
+
+}  // namespace
+
+std::unique_ptr<ScoreCache> MotionDetector::prepare(const ImuSeries& series) const {
+  return std::make_unique<StoredScore>(score(series));
+}
+
 std::vector<Confusion> sorted_sweep(const std::vector<double>& score, const std::vector<std::uint8_t>& reference,
                                     const std::vector<double>& thresholds) {
   if (score.size() != reference.size()) throw std::invalid_argument("sorted_sweep: score and reference lengths differ");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "algorithms/core/types.hpp"
@@ -19,6 +20,20 @@ struct Confusion {
   std::uint32_t tp = 0, tn = 0, fp = 0, fn = 0;
 };
 
+/// A detector's per-signal cache for threshold sweeps: everything that does not depend on the
+/// threshold is computed once (spectra for fsd/ltsd); score_at() runs only what does (the gated
+/// noise recursion). For threshold-independent detectors it holds the score.
+class ScoreCache {
+ public:
+  virtual ~ScoreCache() = default;
+  /// The per-sample score when deciding at `threshold` (the same for all thresholds unless
+  /// threshold_dependent()).
+  virtual std::vector<double> score_at(double threshold) const = 0;
+  /// Confusion counts of (score_at(t) > t) against the reference, one per threshold.
+  virtual std::vector<Confusion> sweep(const std::vector<std::uint8_t>& reference,
+                                       const std::vector<double>& thresholds) const = 0;
+};
+
 class MotionDetector {
  public:
   virtual ~MotionDetector() = default;
@@ -33,6 +48,9 @@ class MotionDetector {
   /// Confusion counts per threshold; default: one score() and a sorted sweep.
   virtual std::vector<Confusion> sweep(const ImuSeries& series, const std::vector<std::uint8_t>& reference,
                                        const std::vector<double>& thresholds) const;
+  /// Per-signal cache for repeated sweeps (e.g. the coarse-then-refined fsd/ltsd thresholds).
+  /// Default: holds score(series), sweeps with sorted_sweep.
+  virtual std::unique_ptr<ScoreCache> prepare(const ImuSeries& series) const;
 };
 
 /// Confusion counts of (score > threshold) against the reference for each threshold:

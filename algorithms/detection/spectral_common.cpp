@@ -1,0 +1,196 @@
+#include "algorithms/detection/spectral_common.hpp"
+
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "algorithms/core/conventions.hpp"
+
+namespace imubench::detection {
+
+namespace {
+
+// FFTW planning is not thread-safe: plans are created once per size under this mutex and then
+// executed with the new-array interface on per-call buffers, which is thread-safe.
+struct Plan {
+  fftw_plan plan = nullptr;
+};
+
+fftw_plan r2c_plan(std::size_t n) {
+  static std::mutex mutex;
+  static std::map<std::size_t, Plan> plans;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = plans.find(n);
+  if (it != plans.end()) return it->second.plan;
+  double* in = fftw_alloc_real(n);
+  fftw_complex* out = fftw_alloc_complex(n / 2 + 1);
+  fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_MEASURE | FFTW_UNALIGNED);
+  fftw_free(in);
+  fftw_free(out);
+  if (p == nullptr) throw std::runtime_error("fftw: cannot plan a real FFT of size " + std::to_string(n));
+  plans[n].plan = p;
+  return p;
+}
+
+struct FftBuffers {
+  explicit FftBuffers(std::size_t n) : in(fftw_alloc_real(n)), out(fftw_alloc_complex(n / 2 + 1)) {}
+  ~FftBuffers() {
+    fftw_free(in);
+    fftw_free(out);
+  }
+  FftBuffers(const FftBuffers&) = delete;
+  FftBuffers& operator=(const FftBuffers&) = delete;
+  double* in;
+  fftw_complex* out;
+};
+
+}  // namespace
+
+SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfig& c) : c_(c), len_(x.size()) {
+  if (c.window < 2) throw std::invalid_argument("spectral detector: window must be >= 2");
+  if (c.hop < 1 || c.hop > c.window) throw std::invalid_argument("spectral detector: hop must be in [1, window]");
+  if (c.nfft < c.window || c.nfft % 2 != 0) throw std::invalid_argument("spectral detector: nfft must be even and >= window");
+  if (c.align != "centre" && c.align != "authors")
+    throw std::invalid_argument("spectral detector: align must be centre or authors");
+  if (len_ == 0) return;
+  w_ = std::min(c.window, len_);
+  frames_ = (len_ - w_) / c.hop + 1;
+  bins_ = c.nfft / 2;
+  // Symmetric Hamming window.
+  std::vector<double> h(w_);
+  for (std::size_t n = 0; n < w_; ++n)
+    h[n] = w_ > 1 ? 0.54 - 0.46 * std::cos(2.0 * kPi * static_cast<double>(n) / static_cast<double>(w_ - 1)) : 1.0;
+  const fftw_plan plan = r2c_plan(c.nfft);
+  FftBuffers buf(c.nfft);
+  std::fill(buf.in, buf.in + c.nfft, 0.0);
+  x_.resize(frames_ * bins_);
+  for (std::size_t f = 0; f < frames_; ++f) {
+    const std::size_t s0 = f * c.hop;
+    for (std::size_t n = 0; n < w_; ++n) buf.in[n] = h[n] * x[s0 + n];
+    std::fill(buf.in + w_, buf.in + c.nfft, 0.0);
+    fftw_execute_dft_r2c(plan, buf.in, buf.out);
+    float* row = &x_[f * bins_];
+    for (std::size_t l = 0; l < bins_; ++l) row[l] = static_cast<float>(std::hypot(buf.out[l][0], buf.out[l][1]));
+  }
+  if (c.order == 0) {
+    env_ = x_;
+  } else {
+    env_.resize(x_.size());
+    for (std::size_t f = 0; f < frames_; ++f) {
+      const std::size_t j0 = f >= c.order ? f - c.order : 0;
+      const std::size_t j1 = c.symmetric ? std::min(frames_ - 1, f + c.order) : f;
+      float* e = &env_[f * bins_];
+      std::copy(&x_[j0 * bins_], &x_[j0 * bins_] + bins_, e);
+      for (std::size_t j = j0 + 1; j <= j1; ++j) {
+        const float* r = &x_[j * bins_];
+        for (std::size_t l = 0; l < bins_; ++l) e[l] = std::max(e[l], r[l]);
+      }
+    }
+  }
+  // Frame of each sample.
+  sample_frame_.assign(len_, -1);
+  if (c.align == "centre") {
+    // nearest frame centre f H + (W-1)/2, ties to the earlier frame
+    const double hh = static_cast<double>(c.hop), half = 0.5 * static_cast<double>(w_ - 1);
+    for (std::size_t n = 0; n < len_; ++n) {
+      const double u = (static_cast<double>(n) - half) / hh;
+      double f = std::ceil(u - 0.5);  // round half down
+      f = std::clamp(f, 0.0, static_cast<double>(frames_ - 1));
+      sample_frame_[n] = static_cast<std::int64_t>(f);
+    }
+  } else {
+    for (std::size_t f = 0; f < frames_; ++f)
+      for (std::size_t n = f * c.hop; n < f * c.hop + w_; ++n) sample_frame_[n] = static_cast<std::int64_t>(f);
+  }
+}
+
+std::vector<double> SpectralFrames::frame_scores(double threshold) const {
+  std::vector<double> v(frames_, 0.0);
+  if (frames_ == 0) return v;
+  const std::size_t fi = std::min(c_.init_frames, frames_);
+  std::vector<float> noise(bins_, 0.0f), floored(bins_);
+  for (std::size_t f = 0; f < fi; ++f)
+    for (std::size_t l = 0; l < bins_; ++l) noise[l] += x_[f * bins_ + l];
+  for (std::size_t l = 0; l < bins_; ++l) noise[l] /= static_cast<float>(std::max<std::size_t>(fi, 1));
+  const float a = static_cast<float>(c_.alpha), b = 1.0f - a;
+  bool dirty = true;
+  float nmax = 0.0f;
+  for (std::size_t f = fi; f < frames_; ++f) {
+    if (dirty) {
+      nmax = *std::max_element(noise.begin(), noise.end());
+      const float floor = 1e-12f * nmax + 1e-30f;
+      for (std::size_t l = 0; l < bins_; ++l) floored[l] = 1.0f / std::max(noise[l], floor);
+      dirty = false;
+    }
+    const float* e = &env_[f * bins_];
+    float acc = 0.0f;
+    for (std::size_t l = 0; l < bins_; ++l) {
+      const float r = e[l] * floored[l];
+      acc += r * r;
+    }
+    const double mean_ratio = std::max(static_cast<double>(acc) / static_cast<double>(bins_), 1e-30);
+    v[f] = 10.0 * std::log10(mean_ratio);
+    if (c_.gated && !(v[f] > threshold)) {
+      const float* xr = &x_[f * bins_];
+      for (std::size_t l = 0; l < bins_; ++l) noise[l] = a * noise[l] + b * xr[l];
+      dirty = true;
+    }
+  }
+  return v;
+}
+
+std::vector<double> SpectralFrames::to_samples(const std::vector<double>& v) const {
+  std::vector<double> out(len_, 0.0);
+  for (std::size_t n = 0; n < len_; ++n)
+    if (sample_frame_[n] >= 0) out[n] = v[static_cast<std::size_t>(sample_frame_[n])];
+  return out;
+}
+
+std::vector<Confusion> SpectralCache::sweep(const std::vector<std::uint8_t>& reference,
+                                            const std::vector<double>& thresholds) const {
+  const auto& sf = f_.sample_frame();
+  if (reference.size() != sf.size()) throw std::invalid_argument("spectral sweep: reference length differs from the signal");
+  // Per-frame counts of covered samples and positives; uncovered samples score 0 (inactive).
+  std::vector<std::uint32_t> n_in(f_.frames(), 0), pos_in(f_.frames(), 0);
+  std::uint32_t pos_out = 0, n_out = 0;
+  for (std::size_t n = 0; n < sf.size(); ++n) {
+    if (sf[n] < 0) {
+      ++n_out;
+      pos_out += reference[n] ? 1u : 0u;
+    } else {
+      ++n_in[static_cast<std::size_t>(sf[n])];
+      pos_in[static_cast<std::size_t>(sf[n])] += reference[n] ? 1u : 0u;
+    }
+  }
+  std::vector<Confusion> out;
+  out.reserve(thresholds.size());
+  for (double t : thresholds) {
+    const auto v = f_.frame_scores(t);
+    Confusion c;
+    const bool out_active = 0.0 > t;
+    if (out_active) {
+      c.tp += pos_out;
+      c.fp += n_out - pos_out;
+    } else {
+      c.fn += pos_out;
+      c.tn += n_out - pos_out;
+    }
+    for (std::size_t f = 0; f < v.size(); ++f) {
+      if (v[f] > t) {
+        c.tp += pos_in[f];
+        c.fp += n_in[f] - pos_in[f];
+      } else {
+        c.fn += pos_in[f];
+        c.tn += n_in[f] - pos_in[f];
+      }
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace imubench::detection

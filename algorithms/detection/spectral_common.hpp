@@ -1,0 +1,63 @@
+// Common engine of the spectral proposals fsd and ltsd (thesis of A. Olivares, after Ramírez et
+// al.'s long-term spectral divergence VAD, Speech Communication 42, 2004), spec-detection §2.4:
+// Hamming-windowed frames, NFFT-point magnitude spectra (FFTW3), a noise spectrum initialised on
+// the first frames and, with `gated` update, adapted on every inactive frame, so the score depends
+// on the threshold: the spectra (and the ltsd envelope) are cached once per signal and only the
+// O(F NFFT/2) recursion runs per threshold.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "algorithms/core/detector.hpp"
+
+namespace imubench::detection {
+
+struct SpectralConfig {
+  std::size_t window = 20;      ///< frame length W (samples)
+  std::size_t hop = 19;         ///< frame advance H (the thesis's "Overlap")
+  std::size_t nfft = 512;       ///< FFT size (zero padding)
+  std::size_t init_frames = 1;  ///< frames averaged into the initial noise spectrum
+  std::size_t order = 0;        ///< ltsd envelope order (0 = fsd)
+  bool symmetric = false;       ///< ltsd envelope over [f-order, f+order] instead of [f-order, f]
+  bool gated = true;            ///< noise update on inactive frames (else frozen)
+  double alpha = 0.98;          ///< noise update factor
+  std::string align = "centre"; ///< frame -> sample: "centre" or "authors"
+};
+
+/// Magnitude spectra (NFFT/2 bins per frame) of the frames of x, and the envelope used by V(f).
+class SpectralFrames {
+ public:
+  SpectralFrames(const std::vector<double>& x, const SpectralConfig& c);
+  std::size_t frames() const { return frames_; }
+  std::size_t bins() const { return bins_; }
+  /// V(f) in dB for every frame when deciding at `threshold` (0 dB for the init frames).
+  std::vector<double> frame_scores(double threshold) const;
+  /// Per-sample score from the frame scores (alignment of the config; uncovered samples 0).
+  std::vector<double> to_samples(const std::vector<double>& v) const;
+  /// Frame index of each sample, or -1 when no frame covers it (authors' tail).
+  const std::vector<std::int64_t>& sample_frame() const { return sample_frame_; }
+
+ private:
+  SpectralConfig c_;
+  std::size_t len_ = 0, w_ = 0, frames_ = 0, bins_ = 0;
+  std::vector<float> x_;    // X(l, f), frame-major
+  std::vector<float> env_;  // E(l, f) (== X for order 0)
+  std::vector<std::int64_t> sample_frame_;
+};
+
+/// ScoreCache over SpectralFrames: one recursion per threshold, confusion counts per frame.
+class SpectralCache final : public ScoreCache {
+ public:
+  SpectralCache(const std::vector<double>& x, const SpectralConfig& c) : f_(x, c) {}
+  std::vector<double> score_at(double threshold) const override { return f_.to_samples(f_.frame_scores(threshold)); }
+  std::vector<Confusion> sweep(const std::vector<std::uint8_t>& reference,
+                               const std::vector<double>& thresholds) const override;
+
+ private:
+  SpectralFrames f_;
+};
+
+}  // namespace imubench::detection
