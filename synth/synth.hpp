@@ -7,10 +7,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <toml++/toml.hpp>
+#include <toml++/toml.h>
 
 #include "algorithms/core/types.hpp"
 
@@ -53,7 +54,12 @@ class Scenario {
   /// (used by model_scope = "cell").
   SynthResult generate(std::uint64_t trial_seed, std::uint64_t cell_seed) const;
 
+  /// generate() with an explicit chunk size (samples per chunk; 0 = one shot): the bytes are the
+  /// same for every chunk size (the determinism tests check 1, 7 and 65536).
+  SynthResult generate_chunked(std::uint64_t trial_seed, std::uint64_t cell_seed, std::size_t chunk) const;
+
   const std::string& name() const;  ///< the scenario name after alias resolution
+  const std::string& preset() const;  ///< the device preset
   double fs_hz() const;
   /// The resolved configuration, every key with its value (written to config.resolved.toml).
   toml::table resolved() const;

@@ -1,0 +1,32 @@
+#include "algorithms/detection/mbcd.hpp"
+
+#include "algorithms/detection/detection_input.hpp"
+#include "algorithms/detection/memory_common.hpp"
+
+namespace imubench {
+
+const ParamTable<Mbcd::Params>& Mbcd::param_table() {
+  static const ParamTable<Params> t{
+      integer("window", &Params::window, 2, 1e5, "samples", "buffer length N (default 13)"),
+      real("lambda", &Params::lambda, 1e-12, 1e12, "input units", "Gaussian kernel bandwidth (default 30)"),
+      real("threshold", &Params::threshold, -1e30, 1e30, "nats", "decision threshold (default 3.5e-6, thesis MBCD-ACC)"),
+      choice("form", &Params::form, {"published", "olivares2015"}, "published CUSUM or the authors' 2015 variant"),
+      choice("input", &Params::input, {"acc", "sum", "prod", "gyr"}, "scalar input |a|, |a|+|w|, |a||w|, |w|"),
+      choice("align", &Params::align, {"centre", "authors"}, "buffer-to-sample mapping (spec-detection §2.5)"),
+      choice("units", &Params::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")};
+  return t;
+}
+
+Mbcd::Mbcd(const Params& p) : p_(p) {}
+
+std::vector<double> Mbcd::score(const ImuSeries& series) const {
+  const auto s = detection::to_detector_units(series, p_.units, "mbcd");
+  const auto x = detection::scalar_input(s, p_.input);
+  const std::size_t n = static_cast<std::size_t>(p_.window);
+  if (p_.form == "olivares2015")
+    return detection::map_buffers(detection::mbcd_olivares2015(x, n, p_.lambda), n, x.size(), "start", 0.0, true);
+  const auto v = detection::mbcd_published(x, n, p_.lambda);
+  return detection::map_buffers(v, n, x.size(), p_.align == "centre" ? "centre" : "start", 0.0, true);
+}
+
+}  // namespace imubench

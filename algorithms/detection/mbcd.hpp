@@ -1,0 +1,45 @@
+// MBCD: memory-based CUSUM detector with a Gaussian kernel (thesis proposal of A. Olivares, after
+// Nikovski & Jain, IEEE INDIN 2007), spec-detection §2.5. Built: the published form
+// T = max_{i<j} sum_{l=j}^N log(mean_{k in after} w_lk / mean_{k in before} w_lk) (the slide's exponent
+// sign typo fixed, no clipping), and `form = "olivares2015"`, the authors' 2015 variant (per-point
+// before/after windows, max(0, .), buffer-start alignment).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "algorithms/core/detector.hpp"
+#include "algorithms/core/params.hpp"
+
+namespace imubench {
+
+class Mbcd final : public MotionDetector {
+ public:
+  struct Params {
+    /// Buffer length N = W (samples, >= 2). Default 13 (thesis real optimum 12.62).
+    int window = 13;
+    /// Kernel bandwidth lambda (input units). Default 30 (|a| in g: nearly flat kernel).
+    double lambda = 30.0;
+    /// Decision threshold (nats). Default 3.5e-6 (thesis MBCD-ACC 3.468e-6).
+    double threshold = 3.5e-6;
+    /// "published" (default) or "olivares2015".
+    std::string form = "published";
+    /// Scalar input: "acc", "sum", "prod", "gyr" (detector units). Default acc.
+    std::string input = "acc";
+    /// "centre" (default) or "authors" (buffer start, tail = last valid value). olivares2015
+    /// always uses the authors' mapping.
+    std::string align = "centre";
+    /// "g_dps" (default) or "si".
+    std::string units = "g_dps";
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Mbcd(const Params& p);
+
+  std::vector<double> score(const ImuSeries& series) const override;
+  double threshold() const override { return p_.threshold; }
+
+ private:
+  Params p_;
+};
+
+}  // namespace imubench

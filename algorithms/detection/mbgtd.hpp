@@ -1,0 +1,45 @@
+// MBGTD: memory-based graph-theoretic detector (thesis proposal of A. Olivares, after Nikovski &
+// Jain, "Memory-based algorithms for abrupt change detection in sensor data streams", IEEE INDIN
+// 2007), spec-detection §2.5. Built: `norm = "sum"` (default, the unnormalised sum the thesis
+// thresholds and the authors' code belong to) T = max_j sum_{p<j} sum_{q>=j} d_pq, O(N) per sample;
+// `norm = "mean"` (the slide's normalised C_ij) and `norm = "pyshoe"` (utiasSTARS/pyshoe's MBGTD).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "algorithms/core/detector.hpp"
+#include "algorithms/core/params.hpp"
+
+namespace imubench {
+
+class Mbgtd final : public MotionDetector {
+ public:
+  struct Params {
+    /// Buffer length N = W (samples, >= 2). Default 13 (thesis real optimum 13.18).
+    int window = 13;
+    /// Decision threshold (input units x samples^2 for sum). Default 1.55 (thesis MBGTD-ACC, |a| in g).
+    double threshold = 1.55;
+    /// "sum" (default), "mean" (normalised C_ij) or "pyshoe".
+    std::string norm = "sum";
+    /// "scalar" (|x_p - x_q| on `input`, default) or "vec3" (|a_p - a_q| on the acceleration vector).
+    std::string space = "scalar";
+    /// Scalar input: "acc", "sum", "prod", "gyr" (detector units). Default acc.
+    std::string input = "acc";
+    /// "centre" (default) or "authors" (buffer end, first N-1 samples 0; pyshoe norm: buffer
+    /// start, last N-1 samples 1.0).
+    std::string align = "centre";
+    /// "g_dps" (default) or "si".
+    std::string units = "g_dps";
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Mbgtd(const Params& p);
+
+  std::vector<double> score(const ImuSeries& series) const override;
+  double threshold() const override { return p_.threshold; }
+
+ private:
+  Params p_;
+};
+
+}  // namespace imubench

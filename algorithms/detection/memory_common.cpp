@@ -1,0 +1,292 @@
+#include "algorithms/detection/memory_common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "algorithms/detection/detection_input.hpp"
+
+namespace imubench::detection {
+
+namespace {
+
+constexpr std::size_t kRestart = 4096;
+
+inline double dist(double a, double b) { return std::abs(a - b); }
+inline double dist(const Vec3& a, const Vec3& b) { return (a - b).norm(); }
+
+template <class P>
+std::vector<double> mbgtd_sum_impl(const std::vector<P>& x, std::size_t n_req) {
+  const std::size_t len = x.size();
+  if (len == 0) return {};
+  if (n_req < 2) throw std::invalid_argument("mbgtd: window must be >= 2");
+  const std::size_t n = effective_window(n_req, len);
+  const std::size_t m = len - n + 1;
+  std::vector<double> v(m);
+  // S[J]: split before absolute index J (before = [s, J-1], after = [J, s+N-1]), J in (s, s+N-1].
+  std::vector<double> split(len + 1, 0.0);
+  auto recompute = [&](std::size_t s) {
+    const std::size_t e = s + n - 1;
+    double acc = 0.0;
+    for (std::size_t q = s + 1; q <= e; ++q) acc += dist(x[s], x[q]);
+    split[s + 1] = acc;
+    for (std::size_t j = s + 1; j < e; ++j) {
+      double left = 0.0, right = 0.0;
+      for (std::size_t p = s; p < j; ++p) left += dist(x[p], x[j]);
+      for (std::size_t q = j + 1; q <= e; ++q) right += dist(x[j], x[q]);
+      split[j + 1] = split[j] - left + right;
+    }
+  };
+  for (std::size_t s = 0; s < m; ++s) {
+    if (s == 0 || s % kRestart == 0) {
+      recompute(s);
+    } else {
+      // Slide [s-1, s+N-2] -> [s, s+N-1]: drop `old`, add `nw`; each kept split keeps its index.
+      const std::size_t old = s - 1, nw = s + n - 1;
+      double suf = 0.0;  // sum_{q in [J, nw-1]} d(old, q)
+      for (std::size_t j = nw - 1; j >= s + 1; --j) {
+        suf += dist(x[old], x[j]);
+        split[j] -= suf;
+      }
+      double pre = 0.0;  // sum_{p in [s, J-1]} d(p, nw)
+      for (std::size_t j = s + 1; j <= nw; ++j) {
+        pre += dist(x[j - 1], x[nw]);
+        if (j < nw) split[j] += pre;
+      }
+      split[nw] = pre;
+    }
+    double best = 0.0;
+    for (std::size_t j = s + 1; j <= s + n - 1; ++j) best = std::max(best, split[j]);
+    v[s] = best;
+  }
+  return v;
+}
+
+template <class P>
+std::vector<double> mbgtd_norm_impl(const std::vector<P>& x, std::size_t n_req, const std::string& norm) {
+  const std::size_t len = x.size();
+  if (len == 0) return {};
+  if (n_req < 2) throw std::invalid_argument("mbgtd: window must be >= 2");
+  if (norm != "mean" && norm != "pyshoe") throw std::invalid_argument("mbgtd: norm must be sum, mean or pyshoe");
+  const std::size_t n = effective_window(n_req, len);
+  const std::size_t m = len - n + 1;
+  std::vector<double> v(m);
+  std::vector<double> d(n * n), suf((n + 1) * n);  // suf[p*(n+1)+j] = sum_{q>=j} d(p,q) (0-based)
+  const double nd = static_cast<double>(n);
+  for (std::size_t s = 0; s < m; ++s) {
+    for (std::size_t p = 0; p < n; ++p) {
+      d[p * n + p] = 0.0;
+      for (std::size_t q = p + 1; q < n; ++q) d[p * n + q] = d[q * n + p] = dist(x[s + p], x[s + q]);
+    }
+    for (std::size_t p = 0; p < n; ++p) {
+      suf[p * (n + 1) + n] = 0.0;
+      for (std::size_t j = n; j-- > 0;) suf[p * (n + 1) + j] = suf[p * (n + 1) + j + 1] + d[p * n + j];
+    }
+    double best = 0.0;
+    if (norm == "mean") {
+      // 0-based: before [i, j-1], after [j, n-1]; sizes (j-i), (n-j).
+      for (std::size_t j = 1; j < n; ++j) {
+        double cum = 0.0;
+        for (std::size_t i = j; i-- > 0;) {
+          cum += suf[i * (n + 1) + j];
+          best = std::max(best, cum / (static_cast<double>(j - i) * static_cast<double>(n - j)));
+        }
+      }
+    } else {
+      // pyshoe (0-based): before [0, S], after [t, n-1], S < t, divided by (t-S)(n-t+1).
+      for (std::size_t t = 1; t < n; ++t) {
+        double cum = 0.0;
+        for (std::size_t sp = 0; sp < t; ++sp) {
+          cum += suf[sp * (n + 1) + t];
+          best = std::max(best, cum / (static_cast<double>(t - sp) * (nd - static_cast<double>(t) + 1.0)));
+        }
+      }
+    }
+    v[s] = best;
+  }
+  return v;
+}
+
+// Product of positive factors kept as mantissa * 2^exponent, so that long products neither
+// underflow nor overflow; log() at the end.
+struct LogProduct {
+  double mant = 1.0;
+  long exp2 = 0;
+  void mul(double f) {
+    mant *= f;
+    if (mant < 1e-150 || mant > 1e150) {
+      int e = 0;
+      mant = std::frexp(mant, &e);
+      exp2 += e;
+    }
+  }
+  double log() const { return std::log(mant) + static_cast<double>(exp2) * std::numbers::ln2; }
+};
+
+// Kernel ring: w(p, q) for absolute indices p, q in the current buffer, stored at [p mod N][q mod N].
+class KernelRing {
+ public:
+  KernelRing(const std::vector<double>& x, std::size_t n, double lambda)
+      : x_(x), n_(n), inv2l2_(0.5 / (lambda * lambda)), w_(n * n), e_(n * n) {}
+  void fill(std::size_t s) {
+    for (std::size_t p = s; p < s + n_; ++p)
+      for (std::size_t q = p; q < s + n_; ++q) set(p, q);
+  }
+  void add(std::size_t nw, std::size_t s) {
+    for (std::size_t p = s; p <= nw; ++p) set(p, nw);
+  }
+  double w(std::size_t p, std::size_t q) const { return w_[(p % n_) * n_ + q % n_]; }
+  /// exponent d^2 / (2 lambda^2) (for log-sum-exp when the kernel underflows)
+  double e(std::size_t p, std::size_t q) const { return e_[(p % n_) * n_ + q % n_]; }
+
+ private:
+  void set(std::size_t p, std::size_t q) {
+    const double dd = x_[p] - x_[q];
+    const double ex = dd * dd * inv2l2_;
+    const double val = std::exp(-ex);
+    w_[(p % n_) * n_ + q % n_] = w_[(q % n_) * n_ + p % n_] = val;
+    e_[(p % n_) * n_ + q % n_] = e_[(q % n_) * n_ + p % n_] = ex;
+  }
+  const std::vector<double>& x_;
+  std::size_t n_;
+  double inv2l2_;
+  std::vector<double> w_, e_;
+};
+
+// log of the kernel mean over k in [k0, k1] of row l, by log-sum-exp (used where the mean underflows).
+double log_mean_lse(const KernelRing& kr, std::size_t l, std::size_t k0, std::size_t k1) {
+  double mn = std::numeric_limits<double>::infinity();
+  for (std::size_t k = k0; k <= k1; ++k) mn = std::min(mn, kr.e(l, k));
+  double sum = 0.0;
+  for (std::size_t k = k0; k <= k1; ++k) sum += std::exp(-(kr.e(l, k) - mn));
+  return -mn + std::log(sum) - std::log(static_cast<double>(k1 - k0 + 1));
+}
+
+void check_mbcd(std::size_t n, double lambda) {
+  if (n < 2) throw std::invalid_argument("mbcd: window must be >= 2");
+  if (!(lambda > 0.0)) throw std::invalid_argument("mbcd: lambda must be > 0");
+}
+
+}  // namespace
+
+std::vector<double> mbgtd_sum(const std::vector<double>& x, std::size_t n) { return mbgtd_sum_impl(x, n); }
+std::vector<double> mbgtd_sum(const std::vector<Vec3>& x, std::size_t n) { return mbgtd_sum_impl(x, n); }
+std::vector<double> mbgtd_normalised(const std::vector<double>& x, std::size_t n, const std::string& norm) {
+  return mbgtd_norm_impl(x, n, norm);
+}
+std::vector<double> mbgtd_normalised(const std::vector<Vec3>& x, std::size_t n, const std::string& norm) {
+  return mbgtd_norm_impl(x, n, norm);
+}
+
+// Kernel sums are accumulated by additions only (never as differences of prefix sums), because with
+// a small bandwidth a difference of two sums near 1 would lose the tiny kernel values.
+std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_req, double lambda) {
+  const std::size_t len = x.size();
+  if (len == 0) return {};
+  check_mbcd(n_req, lambda);
+  const std::size_t n = effective_window(n_req, len);
+  const std::size_t m = len - n + 1;
+  std::vector<double> v(m);
+  KernelRing kr(x, n, lambda);
+  std::vector<double> after(n), before(n);
+  for (std::size_t s = 0; s < m; ++s) {
+    if (s == 0) kr.fill(0);
+    else kr.add(s + n - 1, s);
+    double best = -std::numeric_limits<double>::infinity();
+    // 0-based: after [j, n-1], before [i, j-1], 0 <= i < j <= n-1.
+    std::fill(after.begin(), after.end(), 0.0);
+    for (std::size_t j = n - 1; j >= 1; --j) {
+      // after[l] = sum_{k in [j, n-1]} w(l, k) for l >= j: extend every row by column j, add row j.
+      for (std::size_t l = j + 1; l < n; ++l) after[l] += kr.w(s + l, s + j);
+      after[j] = 0.0;
+      for (std::size_t k = j; k < n; ++k) after[j] += kr.w(s + j, s + k);
+      const double na = static_cast<double>(n - j);
+      LogProduct num;
+      double num_extra = 0.0;
+      for (std::size_t l = j; l < n; ++l) {
+        const double a = after[l] / na;
+        if (a > 0.0) num.mul(a);
+        else num_extra += log_mean_lse(kr, s + l, s + j, s + n - 1);
+      }
+      const double log_num = num.log() + num_extra;
+      std::fill(before.begin() + static_cast<std::ptrdiff_t>(j), before.end(), 0.0);
+      for (std::size_t i = j; i-- > 0;) {
+        const double nb = static_cast<double>(j - i);
+        LogProduct den;
+        double den_extra = 0.0;
+        for (std::size_t l = j; l < n; ++l) {
+          before[l] += kr.w(s + l, s + i);
+          const double b = before[l] / nb;
+          if (b > 0.0) den.mul(b);
+          else den_extra += log_mean_lse(kr, s + l, s + i, s + j - 1);
+        }
+        best = std::max(best, log_num - den.log() - den_extra);
+      }
+    }
+    v[s] = best;
+  }
+  return v;
+}
+
+std::vector<double> mbcd_olivares2015(const std::vector<double>& x, std::size_t n_req, double lambda) {
+  const std::size_t len = x.size();
+  if (len == 0) return {};
+  check_mbcd(n_req, lambda);
+  const std::size_t n = effective_window(n_req, len);
+  const std::size_t m = len - n + 1;
+  std::vector<double> v(m);
+  KernelRing kr(x, n, lambda);
+  std::vector<double> term(n * n);  // term[i*n + mm] = log mu_mm - log nu_mm(i), i < mm
+  for (std::size_t s = 0; s < m; ++s) {
+    if (s == 0) kr.fill(0);
+    else kr.add(s + n - 1, s);
+    for (std::size_t mm = 1; mm < n; ++mm) {
+      double after = 0.0;
+      for (std::size_t k = mm; k < n; ++k) after += kr.w(s + mm, s + k);
+      const double mu = after / static_cast<double>(n - mm);
+      const double log_mu = mu > 0.0 ? std::log(mu) : log_mean_lse(kr, s + mm, s + mm, s + n - 1);
+      double before = 0.0;
+      for (std::size_t i = mm; i-- > 0;) {
+        before += kr.w(s + mm, s + i);
+        const double nu = before / static_cast<double>(mm - i);
+        const double log_nu = nu > 0.0 ? std::log(nu) : log_mean_lse(kr, s + mm, s + i, s + mm - 1);
+        term[i * n + mm] = log_mu - log_nu;
+      }
+    }
+    double best = 0.0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      // s_i(j) = sum_{m >= j} term(i, m), j > i
+      double suffix = 0.0;
+      for (std::size_t mm = n; mm-- > i + 1;) {
+        suffix += term[i * n + mm];
+        best = std::max(best, suffix);
+      }
+    }
+    v[s] = best;
+  }
+  return v;
+}
+
+std::vector<double> map_buffers(const std::vector<double>& v, std::size_t n_req, std::size_t len, const std::string& mode,
+                                double fill, bool tail_last) {
+  std::vector<double> out(len, fill);
+  if (len == 0) return out;
+  const std::size_t n = effective_window(n_req, len);
+  const std::size_t last = len - n;
+  if (mode == "centre") {
+    for (std::size_t k = 0; k < len; ++k) out[k] = v[centre_start(k, n, len)];
+  } else if (mode == "end") {
+    for (std::size_t k = n - 1; k < len; ++k) out[k] = v[k - (n - 1)];
+  } else if (mode == "start") {
+    for (std::size_t k = 0; k <= last; ++k) out[k] = v[k];
+    if (tail_last)
+      for (std::size_t k = last + 1; k < len; ++k) out[k] = v[last];
+  } else {
+    throw std::invalid_argument("memory detector: unknown buffer mapping '" + mode + "'");
+  }
+  return out;
+}
+
+}  // namespace imubench::detection
