@@ -199,7 +199,10 @@ LoadedRecording read_generic_csv(const std::filesystem::path& path, const Record
   }
   std::string ignored;
   for (const auto& h : t.header())
-    if (used.count(h) == 0) ignored += (ignored.empty() ? "" : ", ") + h;
+    if (used.count(h) == 0) {
+      if (!ignored.empty()) ignored += ", ";
+      ignored += h;
+    }
   if (!ignored.empty()) out.warnings.push_back(fmt::format("{}:{}: ignored columns: {}", file, t.header_line(), ignored));
   finish(out, o, file);
   return out;
@@ -223,7 +226,10 @@ LoadedRecording read_generic_mat(const std::filesystem::path& path, const Record
   };
   auto names_hint = [&]() {
     std::string known;
-    for (const auto& n : mf.variables()) known += (known.empty() ? "" : ", ") + n;
+    for (const auto& n : mf.variables()) {
+      if (!known.empty()) known += ", ";
+      known += n;
+    }
     return known;
   };
   auto load_triad = [&](const std::string& role, const std::string& spec, double f) {

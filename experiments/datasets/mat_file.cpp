@@ -153,7 +153,10 @@ bool MatFile::has(const std::string& name) const {
 MatMatrix MatFile::matrix(const std::string& name) const {
   if (!has(name)) {
     std::string known;
-    for (const auto& n : variables()) known += (known.empty() ? "" : ", ") + n;
+    for (const auto& n : variables()) {
+      if (!known.empty()) known += ", ";
+      known += n;
+    }
     throw std::runtime_error(fmt::format("{}: variable \"{}\" not found (the file has: {})", path_, name, known));
   }
   VarPtr v = impl_->read(path_, name);

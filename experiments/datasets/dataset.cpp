@@ -1,0 +1,43 @@
+#include "experiments/datasets/dataset.hpp"
+
+#include <functional>
+#include <stdexcept>
+#include <utility>
+
+#include "experiments/datasets/broad.hpp"
+#include "experiments/datasets/wagyromag_rig.hpp"
+
+namespace imubench::datasets {
+namespace {
+
+using Factory = std::function<std::unique_ptr<Dataset>()>;
+
+const std::vector<std::pair<std::string, Factory>>& factories() {
+  static const std::vector<std::pair<std::string, Factory>> f = {
+      {"wagyromag_rig", [] { return make_wagyromag_rig_dataset(false); }},
+      {"wagyromag_rig_raw", [] { return make_wagyromag_rig_dataset(true); }},
+      {"broad", [] { return make_broad_dataset(); }},
+  };
+  return f;
+}
+
+}  // namespace
+
+std::unique_ptr<Dataset> make_dataset(const std::string& name) {
+  for (const auto& [n, f] : factories())
+    if (n == name) return f();
+  std::string known;
+  for (const auto& n : dataset_names()) {
+    if (!known.empty()) known += ", ";
+    known += n;
+  }
+  throw std::invalid_argument("unknown dataset \"" + name + "\" (known: " + known + ")");
+}
+
+std::vector<std::string> dataset_names() {
+  std::vector<std::string> out;
+  for (const auto& [n, f] : factories()) out.push_back(n);
+  return out;
+}
+
+}  // namespace imubench::datasets
