@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "experiments/datasets/broad.hpp"
+#include "experiments/datasets/pyshoe_vicon.hpp"
 #include "experiments/datasets/wagyromag_rig.hpp"
 
 namespace imubench::datasets {
@@ -17,6 +18,7 @@ const std::vector<std::pair<std::string, Factory>>& factories() {
       {"wagyromag_rig", [] { return make_wagyromag_rig_dataset(false); }},
       {"wagyromag_rig_raw", [] { return make_wagyromag_rig_dataset(true); }},
       {"broad", [] { return make_broad_dataset(); }},
+      {"pyshoe_vicon", [] { return make_pyshoe_vicon_dataset(); }},
   };
   return f;
 }
