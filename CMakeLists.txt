@@ -86,7 +86,7 @@ add_library(imubench_synth STATIC ${IMUBENCH_SYNTH_SOURCES})
 target_include_directories(imubench_synth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Same seed, same bytes: no fused multiply-add contraction in the generator.
 target_compile_options(imubench_synth PRIVATE -ffp-contract=off)
-target_link_libraries(imubench_synth PUBLIC imubench_core Eigen3::Eigen tomlplusplus::tomlplusplus PRIVATE fmt::fmt)
+target_link_libraries(imubench_synth PUBLIC imubench_core Eigen3::Eigen tomlplusplus::tomlplusplus PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 
 # ---- datasets: loaders for real recordings
 file(GLOB IMUBENCH_DATASET_SOURCES CONFIGURE_DEPENDS experiments/datasets/*.cpp)
@@ -107,7 +107,8 @@ target_link_libraries(imubench_engine PUBLIC imubench_algorithms imubench_synth 
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX fmt::fmt
   PRIVATE NLopt::nlopt Ceres::ceres)
 
-add_executable(imubench experiments/cli/main.cpp)
+file(GLOB IMUBENCH_CLI_SOURCES CONFIGURE_DEPENDS experiments/cli/*.cpp)
+add_executable(imubench ${IMUBENCH_CLI_SOURCES})
 target_link_libraries(imubench PRIVATE imubench_engine fmt::fmt)
 if(TARGET CLI11::CLI11)
   target_link_libraries(imubench PRIVATE CLI11::CLI11)

@@ -48,8 +48,12 @@ constexpr PhiloxCounter philox4x32_10(PhiloxCounter c, PhiloxKey k) {
   return c;
 }
 
-/// u = ((x64 >> 11) + 0.5) 2^-53, strictly inside (0, 1).
-constexpr double uniform_from_bits(std::uint64_t x) { return (double(x >> 11) + 0.5) * 0x1p-53; }
+/// u = ((x64 >> 11) + 0.5) 2^-53, strictly inside (0, 1). The top value (x >> 11 = 2^53 - 1) rounds
+/// to 1.0 in double, which would give an infinite normal: it maps to 1 - 2^-53 instead.
+constexpr double uniform_from_bits(std::uint64_t x) {
+  const double u = (double(x >> 11) + 0.5) * 0x1p-53;
+  return u < 1.0 ? u : 1.0 - 0x1p-53;
+}
 
 /// Wichura AS241 PPND16: the standard normal quantile of p in (0, 1), ~1e-16 relative.
 double normal_quantile(double p);
