@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "experiments/datasets/broad.hpp"
+#include "experiments/datasets/calibration_sessions.hpp"
 #include "experiments/datasets/pyshoe_vicon.hpp"
 #include "experiments/datasets/wagyromag_rig.hpp"
 
@@ -19,6 +20,10 @@ const std::vector<std::pair<std::string, Factory>>& factories() {
       {"wagyromag_rig_raw", [] { return make_wagyromag_rig_dataset(true); }},
       {"broad", [] { return make_broad_dataset(); }},
       {"pyshoe_vicon", [] { return make_pyshoe_vicon_dataset(); }},
+      {"imucal_ferraris", [] { return make_imucal_ferraris_dataset(); }},
+      {"imu_tk_xsens", [] { return make_imu_tk_xsens_dataset(); }},
+      {"sunsided_sphere", [] { return make_sunsided_sphere_dataset(); }},
+      {"ck_tumble", [] { return make_ck_tumble_dataset(); }},
   };
   return f;
 }
