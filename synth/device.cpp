@@ -63,7 +63,7 @@ TriadDevice draw_device(const TriadParams& p, std::uint64_t model_key, bool nomi
     d.c1[i] = mag * sign;
   }
   d.c2 = p.temp_coeff2;
-  d.sigma = p.noise_density ? X(*p.noise_density) * std::sqrt(fs_hz) : p.noise_sd ? X(*p.noise_sd) : 0.0;
+  d.sigma.setConstant(p.noise_density ? X(*p.noise_density) * std::sqrt(fs_hz) : p.noise_sd ? X(*p.noise_sd) : 0.0);
   d.K_rw = X(p.bias_rw);
   d.sigma_gm = X(p.bias_inst);
   d.tau_gm = p.bias_tau_s;

@@ -12,7 +12,8 @@ struct TriadDevice {
   Mat3 STM = Mat3::Identity(), W = Mat3::Identity(), G = Mat3::Zero();
   Vec3 h = Vec3::Zero(), b0 = Vec3::Zero(), c1 = Vec3::Zero();
   double c2 = 0.0;
-  double sigma = 0.0, K_rw = 0.0, sigma_gm = 0.0, tau_gm = 100.0;
+  Vec3 sigma = Vec3::Zero();  ///< white sd per axis (SI); per axis so snr_db can set each
+  double K_rw = 0.0, sigma_gm = 0.0, tau_gm = 100.0;
   double range = 0.0;
   Vec3 gain = Vec3::Ones(), zero = Vec3::Zero(), lsb = Vec3::Zero();
   double cmin = -1e300, cmax = 1e300;

@@ -177,8 +177,36 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
   const double jmax = 0.45 / fs;
   const double drop_q = P.timing.drop_burst_mean > 1.0 ? 1.0 / P.timing.drop_burst_mean : 1.0;
 
-  if (chunk == 0) chunk = N > 0 ? N : 1;
   MotionSample ms;
+  if (P.daily.snr_db && P.scenario == "daily_activity") {
+    // snr_db: per-axis white sd so that 20 log10(rms_active(ideal - rest mean) / sigma) = snr_db
+    // (acc and gyr; a pre-pass over the ideal signal, so only SNR runs pay for it).
+    Vec3 sum[2] = {Vec3::Zero(), Vec3::Zero()}, ss[2] = {Vec3::Zero(), Vec3::Zero()};
+    std::vector<Vec3> ideal[2] = {std::vector<Vec3>(N), std::vector<Vec3>(N)};
+    std::vector<std::uint8_t> on(N);
+    std::size_t n_rest = 0, n_act = 0;
+    for (std::size_t k = 0; k < N; ++k) {
+      motion->eval(double(k) * dt, ms);
+      ideal[0][k] = ms.q.conjugate() * (ms.a_e - g_e);
+      ideal[1][k] = ms.w;
+      on[k] = ms.active;
+      if (!ms.active) {
+        ++n_rest;
+        for (int j = 0; j < 2; ++j) sum[j] += ideal[j][k];
+      }
+    }
+    for (int j = 0; j < 2; ++j) {
+      const Vec3 mean = n_rest ? Vec3(sum[j] / double(n_rest)) : Vec3::Zero();
+      n_act = 0;
+      for (std::size_t k = 0; k < N; ++k)
+        if (on[k]) {
+          ++n_act;
+          ss[j] += (ideal[j][k] - mean).cwiseAbs2();
+        }
+      if (n_act) dev[j].sigma = (ss[j] / double(n_act)).cwiseSqrt() / std::pow(10.0, *P.daily.snr_db / 20.0);
+    }
+  }
+  if (chunk == 0) chunk = N > 0 ? N : 1;
   for (std::size_t c0 = 0; c0 < N; c0 += chunk) {
     const std::size_t c1 = std::min(N, c0 + chunk);
     for (std::size_t k = c0; k < c1; ++k) {
@@ -228,8 +256,8 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
         if (d.c2 != 0.0) beta.array() += d.c2 * dT * dT;
         Vec3 yp = d.STM * (d.W * u[j] + d.h) + d.b0 + beta;
         if (j == 1 && d.G(0, 0) != 0.0) yp += d.G * f_b;
-        if (d.sigma > 0.0)
-          for (int i = 0; i < 3; ++i) yp[i] += d.sigma * noise[3 * j + i].normal(k, 0);
+        for (int i = 0; i < 3; ++i)
+          if (d.sigma[i] > 0.0) yp[i] += d.sigma[i] * noise[3 * j + i].normal(k, 0);
         sat = d.output(yp, y[j]) || sat;
         const Vec3 bt = d.out_bias(d.b0 + beta + (j == 2 ? Vec3(d.STM * d.h) : Vec3::Zero()));
         (j == 0 ? T.bias_acc : j == 1 ? T.bias_gyr : T.bias_mag)[k] = bt;

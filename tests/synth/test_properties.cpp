@@ -527,3 +527,29 @@ TEST(SynthScenario, QuantizedCountsAreIntegersInRangeAndSaturationIsExact) {
 
 }  // namespace
 }  // namespace imubench::synth
+
+namespace imubench::synth {
+namespace {
+
+TEST(SynthNoise, SnrDbSetsWhiteSdPerAxisTo5Percent) {
+  const Scenario s = test::scenario_from(
+      "[source]\nscenario = \"daily_activity\"\npreset = \"ideal\"\nduration_s = 600.0\n[synth.daily_activity]\nsnr_db = 10.0\nn_bouts_max = 40\n");
+  const ImuSeries x = s.generate(31, 1).series;
+  const Truth& T = *x.truth;
+  for (int i = 0; i < 3; ++i) {
+    double rest_mean = 0, n_rest = 0;
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (!T.active[k]) rest_mean += T.omega_b[k][i], ++n_rest;
+    rest_mean /= n_rest;
+    double sig2 = 0, noise2 = 0, n_act = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      noise2 += std::pow(x.gyr_b[k][i] - T.omega_b[k][i], 2);
+      if (T.active[k]) sig2 += std::pow(T.omega_b[k][i] - rest_mean, 2), ++n_act;
+    }
+    const double snr = 20.0 * std::log10(std::sqrt(sig2 / n_act) / std::sqrt(noise2 / double(x.size())));
+    EXPECT_NEAR(snr, 10.0, 20.0 * std::log10(1.05)) << "gyr axis " << i;
+  }
+}
+
+}  // namespace
+}  // namespace imubench::synth
