@@ -91,14 +91,7 @@ Recording load_broad_file(const std::filesystem::path& mat_path, const std::file
     moving += truth.active[k];
   }
   s.truth = std::move(truth);
-  if (f.has("opt_pos")) {
-    const auto pos = f.matrix_cols("opt_pos", 3, false);
-    if (pos.rows == n) {
-      r.channels["opt_pos_x"] = pos.column(0);
-      r.channels["opt_pos_y"] = pos.column(1);
-      r.channels["opt_pos_z"] = pos.column(2);
-    }
-  }
+  // opt_pos is not loaded: no study uses it and it costs a fifth of the inflate time.
   r.scalars["sampling_rate"] = fs;
   r.scalars["quat_nan_samples"] = static_cast<double>(lost);
   r.scalars["moving_fraction"] = n == 0 ? 0.0 : static_cast<double>(moving) / static_cast<double>(n);

@@ -2,6 +2,7 @@
 // trials, v5-compressed .mat: imu_gyr rad/s, imu_acc m/s², imu_mag µT, opt_quat (w x y z, IMU to
 // ENU, NaN where markers were lost) -> truth.q_eb, movement -> truth.active, sampling_rate;
 // trials.json groups -> attributes (group name -> "1"/"0", category -> group, "description").
+// opt_pos is not loaded.
 #pragma once
 
 #include <filesystem>

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <matio.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -93,6 +94,7 @@ std::vector<double> MatMatrix::column(std::size_t c) const {
 
 struct MatFile::Impl {
   mat_t* mat = nullptr;
+  std::vector<std::string> names;  ///< scanned once at open: has() must not re-inflate the file
   ~Impl() {
     if (mat != nullptr) Mat_Close(mat);
   }
@@ -115,6 +117,12 @@ MatFile::MatFile(const std::filesystem::path& path) : impl_(std::make_unique<Imp
   if (impl_->mat == nullptr)
     throw std::runtime_error(path_ + ": not a readable MATLAB .mat file (v5 or v7.3/HDF5 expected)");
   if (Mat_GetVersion(impl_->mat) == MAT_FT_MAT5) check_v5_structure(path, path_);
+  Mat_Rewind(impl_->mat);
+  while (matvar_t* v = Mat_VarReadNextInfo(impl_->mat)) {
+    if (v->name != nullptr) impl_->names.emplace_back(v->name);
+    Mat_VarFree(v);
+  }
+  Mat_Rewind(impl_->mat);
 }
 
 MatFile::~MatFile() = default;
@@ -130,24 +138,10 @@ std::string MatFile::version() const {
   }
 }
 
-std::vector<std::string> MatFile::variables() const {
-  std::vector<std::string> out;
-  Mat_Rewind(impl_->mat);
-  while (matvar_t* v = Mat_VarReadNextInfo(impl_->mat)) {
-    if (v->name != nullptr) out.emplace_back(v->name);
-    Mat_VarFree(v);
-  }
-  Mat_Rewind(impl_->mat);
-  return out;
-}
+std::vector<std::string> MatFile::variables() const { return impl_->names; }
 
 bool MatFile::has(const std::string& name) const {
-  Mat_Rewind(impl_->mat);
-  matvar_t* v = Mat_VarReadInfo(impl_->mat, name.c_str());
-  Mat_Rewind(impl_->mat);
-  if (v == nullptr) return false;
-  Mat_VarFree(v);
-  return true;
+  return std::find(impl_->names.begin(), impl_->names.end(), name) != impl_->names.end();
 }
 
 MatMatrix MatFile::matrix(const std::string& name) const {
