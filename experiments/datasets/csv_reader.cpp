@@ -125,9 +125,20 @@ bool parse_double(std::string_view text, double& out) {
 CsvTable CsvTable::read(const std::filesystem::path& path, const CsvOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path.string(), options);
+  // One read into a sized buffer: a stringstream round trip copies the file twice.
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  std::string text;
+  if (!ec) {
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+  } else {
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  return parse(text, path.string(), options);
 }
 
 CsvTable CsvTable::parse(std::string_view text, const std::string& file_name, const CsvOptions& o) {
@@ -159,6 +170,8 @@ CsvTable CsvTable::parse(std::string_view text, const std::string& file_name, co
   } else if (!o.column_names.empty()) {
     t.header_ = o.column_names;
   }
+  t.cells_.reserve(text.size());
+  t.start_.reserve(text.size() / 4 + 1);
   t.start_.push_back(0);
   while (!sp.at_end()) {
     const std::size_t line = sp.next(f);
