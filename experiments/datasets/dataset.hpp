@@ -33,8 +33,20 @@ class Dataset {
   virtual Recording load(const std::string& id) const = 0;
 };
 
-/// Known names: "wagyromag_rig", "broad", "pyshoe_vicon", "imucal_ferraris", "imu_tk_xsens",
-/// "sunsided_sphere", "ck_tumble". Throws std::invalid_argument naming the known ones.
+/// Known names (each adapter's header states its conversions):
+///   wagyromag_rig      12 rig files, SI after the authors' preprocessing; truth.angle_rad,
+///                      angle_rate_rad_s, intensity = active (r > 35 deg/s); channels angle_ref_deg,
+///                      rate_ref_deg_s, rate_rms_deg_s, angle_raw, temp_raw, battery_raw,
+///                      packet_counter; scalars gravity_m_s2 (9.797024), rmse_skip_samples (300)
+///   wagyromag_rig_raw  the same in raw counts (units = counts); wagyromag_calibration() gives the models
+///   broad              9 trials; truth.q_eb (NaN kept), truth.active = movement; attributes = trial groups
+///   pyshoe_vicon       28 trials; truth.active = vicon_speed >= 0.05 m/s; channels gt_x/y/z,
+///                      vicon_speed_m_s, zv_*_opt; scalars G_*_opt, trial_error_*, best_error, gravity_m_s2
+///   imucal_ferraris    annotated_session (counts), example_ferraris_session (SI); labels, poses, turns
+///   imu_tk_xsens       xsens (counts, 100 Hz)
+///   sunsided_sphere    mpu6050 (acc, gyr, temp), hmc5883l (mag only): separate rates, not resampled
+///   ck_tumble          acc_mag_log (acc + mag, rate unknown: fs_hz = 1)
+/// Throws std::invalid_argument naming the known ones.
 std::unique_ptr<Dataset> make_dataset(const std::string& name);
 std::vector<std::string> dataset_names();
 
