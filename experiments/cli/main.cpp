@@ -1,1 +1,168 @@
-int main() { return 0; }
+// The `imubench` command: list, run, merge, report, synth, apply, correct (architecture.md).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "algorithms/registry.hpp"
+#include "experiments/cli/commands.hpp"
+#include "experiments/engine/config.hpp"
+#include "experiments/engine/runner.hpp"
+#include "experiments/engine/tuners.hpp"
+#include "synth/synth.hpp"
+
+using namespace imubench;
+
+namespace {
+
+std::string type_name(ParamType t) {
+  switch (t) {
+    case ParamType::boolean: return "bool";
+    case ParamType::integer: return "int";
+    case ParamType::real: return "real";
+    case ParamType::choice: return "choice";
+  }
+  return "?";
+}
+
+int cmd_list(const std::string& what) {
+  auto family = [&](Family f, const char* title) {
+    std::printf("%s\n", title);
+    for (const auto& a : algorithms()) {
+      if (a.family != f) continue;
+      std::printf("  %-18s %s\n", a.name.c_str(), a.description.c_str());
+      for (const auto& p : a.params) {
+        std::string range;
+        if (p.type == ParamType::choice) range = fmt::format("{{{}}}", fmt::join(p.choices, ", "));
+        else if (p.type != ParamType::boolean) range = fmt::format("[{}, {}]", p.min, p.max);
+        std::printf("      %-22s %-6s default %-10s %-18s %s%s\n", p.name.c_str(), type_name(p.type).c_str(),
+                    param_value_str(p.default_value).c_str(), range.c_str(), p.unit.empty() ? "" : ("(" + p.unit + ") ").c_str(),
+                    p.doc.c_str());
+      }
+    }
+  };
+  const bool all = what.empty();
+  if (all || what == "calibrators") family(Family::calibrator, "calibrators");
+  if (all || what == "detectors") family(Family::detector, "detectors");
+  if (all || what == "filters") family(Family::filter, "filters");
+  if (all || what == "tuners") {
+    std::printf("tuners\n");
+    for (const auto& [n, d] : engine::tuner_list()) std::printf("  %-18s %s\n", n.c_str(), d.c_str());
+  }
+  if (all || what == "synth") {
+    std::printf("synth keys\n");
+    for (const auto& k : synth::list_keys()) std::printf("  %-48s = %-14s %s\n", k.key.c_str(), k.default_value.c_str(), k.doc.c_str());
+  }
+  return 0;
+}
+
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& s) {
+  const auto slash = s.find('/');
+  if (slash == std::string::npos) throw CLI::ValidationError("--shard", "expected k/N, e.g. 2/4");
+  const std::size_t k = std::stoul(s.substr(0, slash)), n = std::stoul(s.substr(slash + 1));
+  if (n < 1 || k < 1 || k > n) throw CLI::ValidationError("--shard", "need 1 <= k <= N (1-based)");
+  return {k, n};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"imubench: benchmark harness for magnetic and inertial sensor signal processing"};
+  app.require_subcommand(1);
+
+  std::string list_what;
+  auto* list = app.add_subcommand("list", "names, parameters, defaults and references of the registered algorithms");
+  list->add_option("what", list_what, "calibrators | detectors | filters | tuners | synth")
+      ->check(CLI::IsMember({"calibrators", "detectors", "filters", "tuners", "synth"}));
+
+  engine::RunOptions ro;
+  std::string run_config, shard = "1/1", progress = "auto";
+  std::size_t trials = 0;
+  auto* run = app.add_subcommand("run", "run an experiment config");
+  run->add_option("config", run_config, "experiment config (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", ro.out, "output folder (default results/runs/NAME)");
+  run->add_option("--threads", ro.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run->add_option("--trials", trials, "override the Monte Carlo trial count")->check(CLI::PositiveNumber);
+  run->add_option("--shard", shard, "run the deterministic slice k of N (1-based): work item i belongs to shard (i mod N) + 1");
+  run->add_flag("--resume", ro.resume, "skip work items whose results exist");
+  run->add_flag("--quick", ro.quick, "apply the config's [quick] overrides");
+  run->add_flag("--quiet", ro.quiet, "no progress line");
+  run->add_option("--progress", progress, "auto | plain | none")->check(CLI::IsMember({"auto", "plain", "none"}));
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  auto* merge = app.add_subcommand("merge", "combine shard outputs into exactly what one process would have written");
+  merge->add_option("dirs", merge_dirs, "shard output folders")->required()->check(CLI::ExistingDirectory);
+  merge->add_option("--out", merge_out, "merged output folder")->required();
+
+  std::string report_dir;
+  auto* report = app.add_subcommand("report", "re-render the summary and tables of a run folder");
+  report->add_option("dir", report_dir, "run folder")->required()->check(CLI::ExistingDirectory);
+
+  cli::SynthArgs sa;
+  auto* syn = app.add_subcommand("synth", "write one synthesized signal with all its truth columns");
+  syn->add_option("config", sa.config, "experiment or synth config (TOML)")->required()->check(CLI::ExistingFile);
+  syn->add_option("--out", sa.out, "output CSV (a FILE.json sidecar is written beside it)")->required();
+  syn->add_option("--cell", sa.cell, "source cell (default 0)");
+  syn->add_option("--trial", sa.trial, "trial index (default 0)");
+
+  cli::ApplyArgs aa;
+  std::vector<std::string> params;
+  auto* apply = app.add_subcommand("apply", "run one registered algorithm on a recording (CSV or .mat)");
+  apply->add_option("algorithm", aa.algorithm, "registry name (imubench list)")->required();
+  apply->add_option("input", aa.input, "recording: generic CSV t,gyr_x..z,acc_x..z[,mag_x..z] or MATLAB .mat")->required()->check(CLI::ExistingFile);
+  apply->add_option("--param", params, "k=v parameter (repeatable)");
+  apply->add_option("--out", aa.out, "output file (default stdout)");
+  apply->add_option("--gyr-unit", aa.gyr_unit, "rad_s | dps | counts")->check(CLI::IsMember({"rad_s", "dps", "counts"}));
+  apply->add_option("--acc-unit", aa.acc_unit, "m_s2 | g | counts")->check(CLI::IsMember({"m_s2", "g", "counts"}));
+  apply->add_option("--mag-unit", aa.mag_unit, "ut | gauss | nt | counts")->check(CLI::IsMember({"ut", "gauss", "nt", "counts"}));
+  apply->add_option("--fs", aa.fs_hz, "sampling rate (Hz) when the input has no time column")->check(CLI::PositiveNumber);
+  apply->add_option("--mat-vars", aa.mat_vars, "gyr=..,acc=..,mag=..,t=.. variable names of a .mat input");
+
+  cli::CorrectArgs ca;
+  auto* correct = app.add_subcommand("correct", "apply a saved calibration (MODEL.json) to a recording");
+  correct->add_option("input", ca.input, "recording (generic CSV)")->required()->check(CLI::ExistingFile);
+  correct->add_option("--model", ca.model, "MODEL.json written by `imubench apply CALIBRATOR`")->required()->check(CLI::ExistingFile);
+  correct->add_option("--out", ca.out, "output CSV (default stdout)");
+  correct->add_option("--gyr-unit", ca.gyr_unit, "rad_s | dps | counts");
+  correct->add_option("--acc-unit", ca.acc_unit, "m_s2 | g | counts");
+  correct->add_option("--mag-unit", ca.mag_unit, "ut | gauss | nt | counts");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*list) return cmd_list(list_what);
+    if (*run) {
+      std::tie(ro.shard_k, ro.shard_n) = parse_shard(shard);
+      ro.progress = progress;
+      if (trials > 0) ro.trials = trials;
+      const std::string out = engine::run_experiment(run_config, ro);
+      if (!ro.quiet) std::fprintf(stderr, "run written to %s\n", out.c_str());
+      return 0;
+    }
+    if (*merge) {
+      engine::merge_runs(merge_dirs, merge_out);
+      return 0;
+    }
+    if (*report) {
+      engine::report_run(report_dir);
+      return 0;
+    }
+    if (*syn) return cli::cmd_synth(sa);
+    if (*apply) {
+      for (const auto& p : params) {
+        const auto eq = p.find('=');
+        if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--param '" + p + "': expected k=v");
+        aa.params[p.substr(0, eq)] = parse_param_text(p.substr(eq + 1));
+      }
+      return cli::cmd_apply(aa);
+    }
+    if (*correct) return cli::cmd_correct(ca);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "imubench: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,145 @@
+#include "experiments/cli/commands.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <cstdio>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "algorithms/core/quaternion.hpp"
+#include "algorithms/registry.hpp"
+#include "experiments/cli/apply_calibrator.hpp"
+#include "experiments/datasets/generic_recording.hpp"
+#include "experiments/engine/csv.hpp"
+#include "experiments/engine/files.hpp"
+
+namespace imubench::cli {
+
+using engine::fmt_num;
+
+namespace {
+
+/// Writes to --out atomically, or to stdout.
+void emit(const std::string& out, const std::string& text) {
+  if (out.empty()) std::fwrite(text.data(), 1, text.size(), stdout);
+  else engine::write_file_atomic(out, text);
+}
+
+datasets::RecordingOptions recording_options(const ApplyArgs& a, Family f, const std::string& sensor) {
+  datasets::RecordingOptions o;
+  o.gyr_unit = datasets::parse_gyr_unit(a.gyr_unit);
+  o.acc_unit = datasets::parse_acc_unit(a.acc_unit);
+  o.mag_unit = datasets::parse_mag_unit(a.mag_unit);
+  o.fs_hz = a.fs_hz;
+  if (!a.mat_vars.empty()) o.mat_vars = datasets::parse_mat_vars(a.mat_vars);
+  if (f == Family::calibrator) {  // a calibrator needs only its sensor's triad (and acc for aided gyro forms)
+    o.need_gyr = sensor == "gyr";
+    o.need_acc = sensor == "acc";
+    o.need_mag = sensor == "mag";
+  }
+  return o;
+}
+
+}  // namespace
+
+int cmd_apply(const ApplyArgs& a) {
+  const AlgorithmInfo* info = find_algorithm(a.algorithm);
+  if (info == nullptr) {
+    std::string known;
+    for (const auto& x : algorithms()) known += (known.empty() ? "" : ", ") + x.name;
+    throw std::invalid_argument("unknown algorithm '" + a.algorithm + "' (registered: " + known + ")");
+  }
+  std::string sensor = "acc";
+  if (auto it = a.params.find("sensor"); it != a.params.end()) sensor = param_value_str(it->second);
+  const auto rec = datasets::read_recording(a.input, recording_options(a, info->family, sensor));
+  for (const auto& w : rec.warnings) std::fprintf(stderr, "imubench: warning: %s\n", w.c_str());
+  const ImuSeries& s = rec.series;
+
+  if (info->family == Family::filter) {
+    auto f = make_filter(a.algorithm, a.params);
+    const FilterOutput out = f->run(s);
+    const bool angle = f->is_limb_angle();
+    std::string text = angle ? "t,qw,qx,qy,qz,angle_deg\n" : "t,qw,qx,qy,qz\n";
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const Quat q = quat_canonical(out.q_eb[k]);
+      text += fmt::format("{},{},{},{},{}", fmt_num(s.t_s[k]), fmt_num(q.w()), fmt_num(q.x()), fmt_num(q.y()), fmt_num(q.z()));
+      text += angle ? "," + fmt_num(out.angle_rad[k] * 180.0 / 3.14159265358979323846) + "\n" : "\n";
+    }
+    emit(a.out, text);
+    return 0;
+  }
+  if (info->family == Family::detector) {
+    auto d = make_detector(a.algorithm, a.params);
+    const DetectorOutput out = d->run(s);
+    std::string text = "t,score,active\n";
+    for (std::size_t k = 0; k < s.size(); ++k) text += fmt::format("{},{},{}\n", fmt_num(s.t_s[k]), fmt_num(out.score[k]), out.active[k]);
+    emit(a.out, text);
+    return 0;
+  }
+  const CalibrationOutput out = apply_calibrator(a.algorithm, a.params, s, a.input);
+  emit(a.out, out.model_json);
+  return out.ok ? 0 : 1;
+}
+
+int cmd_correct(const CorrectArgs& a) {
+  const auto model = nlohmann::json::parse(engine::read_file(a.model));
+  const std::string sensor = model.at("sensor").get<std::string>();
+  if (!model.value("valid", false) || model.value("status", std::string("failed")).rfind("failed", 0) == 0)
+    throw std::runtime_error(a.model + ": the model is not valid (status " + model.value("status", std::string("?")) + "); refusing to apply it");
+  Eigen::Matrix3d A;
+  Eigen::Vector3d b;
+  for (int i = 0; i < 3; ++i) {
+    b(i) = model.at("b").at(i).get<double>();
+    for (int j = 0; j < 3; ++j) A(i, j) = model.at("A").at(i).at(j).get<double>();
+  }
+  const Eigen::Matrix3d C = A.inverse();
+  Eigen::Matrix3d K_ga = Eigen::Matrix3d::Zero();
+  bool has_kga = false;
+  if (model.contains("extra") && model["extra"].is_object()) {
+    for (const auto& [k, v] : model["extra"].items()) {
+      if (k == "K_ga") {
+        has_kga = true;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) K_ga(i, j) = v.at(i).at(j).get<double>();
+      } else {
+        throw std::runtime_error(a.model + ": extra term '" + k + "' is not supported by correct yet");
+      }
+    }
+  }
+  const engine::CsvTable t = engine::read_csv_file(a.input);
+  std::array<int, 3> col{}, acc{};
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = sensor + "_" + "xyz"[i];
+    col[i] = t.column(name);
+    if (col[i] < 0) throw std::runtime_error(a.input + ":1: column '" + name + "' is missing (the model is for " + sensor + ")");
+    acc[i] = t.column(std::string("acc_") + "xyz"[i]);
+    if (has_kga && acc[i] < 0) throw std::runtime_error(a.input + ":1: the gyroscope model's K_ga needs acc_x..z columns");
+  }
+  std::string out = engine::csv_line(t.header);
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    auto row = t.rows[r];
+    auto num = [&](int c) {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(row[static_cast<std::size_t>(c)], &used);
+        if (used != row[static_cast<std::size_t>(c)].size()) throw std::invalid_argument("");
+        return v;
+      } catch (const std::exception&) {
+        throw std::runtime_error(fmt::format("{}:{}: column '{}' is not a number: '{}'", a.input, r + 2, t.header[static_cast<std::size_t>(c)],
+                                             row[static_cast<std::size_t>(c)]));
+      }
+    };
+    Eigen::Vector3d y(num(col[0]), num(col[1]), num(col[2]));
+    if (has_kga) y -= K_ga * Eigen::Vector3d(num(acc[0]), num(acc[1]), num(acc[2]));
+    const Eigen::Vector3d u = C * (y - b);
+    for (int i = 0; i < 3; ++i) row[static_cast<std::size_t>(col[i])] = fmt_num(u(i));
+    out += engine::csv_line(row);
+  }
+  emit(a.out, out);
+  return 0;
+}
+
+}  // namespace imubench::cli

@@ -1,0 +1,421 @@
+#include "experiments/engine/config.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <set>
+
+#include "algorithms/registry.hpp"
+#include "experiments/engine/files.hpp"
+#include "experiments/engine/tuners.hpp"
+
+namespace imubench::engine {
+
+std::string where(const std::string& origin, const toml::node* node) {
+  if (node != nullptr && node->source().begin.line > 0) return fmt::format("{}:{}: ", origin, node->source().begin.line);
+  return origin + ": ";
+}
+
+namespace {
+
+struct Ctx {
+  std::string origin;
+  [[noreturn]] void fail(const toml::node* n, const std::string& path, const std::string& msg) const {
+    throw ConfigError(where(origin, n) + path + ": " + msg);
+  }
+  void only_keys(const toml::table& t, const std::string& path, std::initializer_list<const char*> allowed) const {
+    for (const auto& [k, v] : t) {
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || k.str() == a;
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(&v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()), "unknown key (allowed: " + list + ")");
+      }
+    }
+  }
+  std::string str(const toml::table& t, const char* key, const std::string& path, std::optional<std::string> def) const {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) {
+      if (!def) fail(&t, path + key, "required key is missing");
+      return *def;
+    }
+    if (!n->is_string()) fail(n, path + key, "must be a string");
+    return std::string(*n->value<std::string>());
+  }
+  std::int64_t integer(const toml::table& t, const char* key, const std::string& path, std::int64_t def, std::int64_t lo,
+                       std::int64_t hi) const {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) return def;
+    if (!n->is_integer()) fail(n, path + key, "must be an integer");
+    const std::int64_t v = *n->value<std::int64_t>();
+    if (v < lo || v > hi) fail(n, path + key, fmt::format("= {} is out of range [{}, {}]", v, lo, hi));
+    return v;
+  }
+  std::vector<std::string> strings(const toml::table& t, const char* key, const std::string& path) const {
+    std::vector<std::string> out;
+    const toml::node* n = t.get(key);
+    if (n == nullptr) return out;
+    const toml::array* a = n->as_array();
+    if (a == nullptr) fail(n, path + key, "must be an array of strings");
+    for (const auto& e : *a) {
+      if (!e.is_string()) fail(&e, path + key, "must be an array of strings");
+      out.emplace_back(*e.value<std::string>());
+    }
+    return out;
+  }
+};
+
+ParamValue to_param(const Ctx& c, const toml::node& n, const std::string& path) {
+  if (n.is_boolean()) return *n.value<bool>();
+  if (n.is_integer()) return *n.value<std::int64_t>();
+  if (n.is_floating_point()) return *n.value<double>();
+  if (n.is_string()) return std::string(*n.value<std::string>());
+  c.fail(&n, path, "must be a boolean, number or string");
+}
+
+double to_real(const Ctx& c, const toml::node& n, const std::string& path) {
+  if (n.is_integer()) return static_cast<double>(*n.value<std::int64_t>());
+  if (n.is_floating_point()) return *n.value<double>();
+  c.fail(&n, path, "must be a number");
+}
+
+GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n, const std::string& path) {
+  GridAxis axis{param, {}};
+  if (const toml::array* a = n.as_array()) {  // shorthand: window = [2, 3, 4]
+    for (const auto& e : *a) axis.values.push_back(to_param(c, e, path));
+  } else if (const toml::table* t = n.as_table()) {
+    c.only_keys(*t, path, {"values", "linspace", "logspace", "range"});
+    if (t->size() != 1) c.fail(&n, path, "give exactly one of values, linspace, logspace, range");
+    const auto first = t->begin();
+    const std::string kind(first->first.str());
+    const toml::node& v = first->second;
+    const toml::array* a = v.as_array();
+    if (a == nullptr) c.fail(&v, path + "." + kind, "must be an array");
+    if (kind == "values") {
+      for (const auto& e : *a) axis.values.push_back(to_param(c, e, path + ".values"));
+    } else if (kind == "range") {  // [start, stop, step] inclusive, integers or reals
+      if (a->size() != 3) c.fail(&v, path + ".range", "must be [start, stop, step]");
+      const bool ints = (*a)[0].is_integer() && (*a)[1].is_integer() && (*a)[2].is_integer();
+      const double s0 = to_real(c, (*a)[0], path + ".range"), s1 = to_real(c, (*a)[1], path + ".range"),
+                   st = to_real(c, (*a)[2], path + ".range");
+      if (!(st > 0) || s1 < s0) c.fail(&v, path + ".range", "needs start <= stop and step > 0");
+      const auto n_steps = static_cast<std::size_t>(std::floor((s1 - s0) / st + 1e-9)) + 1;
+      for (std::size_t i = 0; i < n_steps; ++i) {
+        const double x = s0 + st * static_cast<double>(i);
+        if (ints) axis.values.push_back(static_cast<std::int64_t>(std::llround(x)));
+        else axis.values.push_back(x);
+      }
+    } else {  // linspace / logspace: [a, b, n]
+      if (a->size() != 3 || !(*a)[2].is_integer()) c.fail(&v, path + "." + kind, "must be [a, b, n] with integer n");
+      const double lo = to_real(c, (*a)[0], path), hi = to_real(c, (*a)[1], path);
+      const std::int64_t count = *(*a)[2].value<std::int64_t>();
+      if (count < 1) c.fail(&v, path, "n must be >= 1");
+      for (std::int64_t i = 0; i < count; ++i) {
+        const double f = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
+        const double x = lo + (hi - lo) * f;
+        axis.values.push_back(kind == "logspace" ? std::pow(10.0, x) : x);
+      }
+    }
+  } else {
+    c.fail(&n, path, "must be an array of values or a table {values|linspace|logspace|range}");
+  }
+  if (axis.values.empty()) c.fail(&n, path, "the grid axis is empty");
+  return axis;
+}
+
+AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::string& path, std::size_t n_cells,
+                               const std::vector<SourceCell>& cells) {
+  c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "tuner", "tune", "bounds", "cells"});
+  AlgorithmEntry e;
+  e.where = where(c.origin, &t);
+  e.name = c.str(t, "name", path + ".", std::nullopt);
+  const AlgorithmInfo* info = find_algorithm(e.name);
+  if (info == nullptr) {
+    std::string known;
+    for (const auto& a : algorithms()) known += (known.empty() ? "" : ", ") + a.name;
+    c.fail(t.get("name"), path + ".name", "unknown algorithm '" + e.name + "' (registered: " + known + ")");
+  }
+  e.label = c.str(t, "label", path + ".", e.name);
+  e.key = c.strings(t, "key", path + ".");
+  if (e.key.empty()) e.key = {e.label};
+  e.reference_key = c.strings(t, "reference_key", path + ".");
+  if (e.reference_key.empty()) e.reference_key = e.key;
+  auto check = [&](const ParamSet& ps, const toml::node* n, const std::string& p) {
+    try {
+      validate_params(e.name, ps);
+    } catch (const std::exception& ex) {
+      c.fail(n, p, ex.what());
+    }
+  };
+  if (const toml::node* n = t.get("params")) {
+    const toml::table* pt = n->as_table();
+    if (pt == nullptr) c.fail(n, path + ".params", "must be a table");
+    for (const auto& [k, v] : *pt) e.fixed[std::string(k.str())] = to_param(c, v, path + ".params." + std::string(k.str()));
+    check(e.fixed, n, path + ".params");
+  }
+  if (const toml::node* n = t.get("grid")) {
+    const toml::table* gt = n->as_table();
+    if (gt == nullptr) c.fail(n, path + ".grid", "must be a table");
+    for (const auto& [k, v] : *gt) {
+      const std::string p = path + ".grid." + std::string(k.str());
+      GridAxis axis = parse_axis(c, std::string(k.str()), v, p);
+      for (const auto& val : axis.values) {
+        ParamSet ps = e.fixed;
+        ps[axis.param] = val;
+        check(ps, &v, p);
+      }
+      e.grid.push_back(std::move(axis));
+    }
+  }
+  e.tuner = c.str(t, "tuner", path + ".", "grid");
+  if (!is_tuner(e.tuner)) c.fail(t.get("tuner"), path + ".tuner", "unknown tuner '" + e.tuner + "' (known: " + tuner_names() + ")");
+  e.tune = c.strings(t, "tune", path + ".");
+  if (e.tuner != "grid" && e.tune.empty()) c.fail(&t, path + ".tune", "a continuous tuner needs the parameters to tune");
+  const toml::table* bt = t.get("bounds") ? t.get("bounds")->as_table() : nullptr;
+  if (t.get("bounds") && bt == nullptr) c.fail(t.get("bounds"), path + ".bounds", "must be a table of [lo, hi]");
+  for (const auto& p : e.tune) {
+    const ParamSpec* spec = nullptr;
+    for (const auto& s : info->params)
+      if (s.name == p) spec = &s;
+    if (spec == nullptr || (spec->type != ParamType::real && spec->type != ParamType::integer))
+      c.fail(t.get("tune"), path + ".tune", "'" + p + "' is not a numeric parameter of " + e.name);
+    double lo = spec->min, hi = spec->max;
+    if (bt != nullptr) {
+      if (const toml::node* b = bt->get(p)) {
+        const toml::array* a = b->as_array();
+        if (a == nullptr || a->size() != 2) c.fail(b, path + ".bounds." + p, "must be [lo, hi]");
+        lo = to_real(c, (*a)[0], path + ".bounds." + p);
+        hi = to_real(c, (*a)[1], path + ".bounds." + p);
+        if (!(lo < hi) || lo < spec->min || hi > spec->max)
+          c.fail(b, path + ".bounds." + p, fmt::format("must satisfy lo < hi inside [{}, {}]", spec->min, spec->max));
+      }
+    }
+    if (!std::isfinite(lo) || !std::isfinite(hi)) c.fail(&t, path + ".bounds." + p, "a tuned parameter needs finite bounds");
+    e.bounds.emplace_back(lo, hi);
+  }
+  if (bt != nullptr)
+    for (const auto& [k, v] : *bt)
+      if (std::find(e.tune.begin(), e.tune.end(), std::string(k.str())) == e.tune.end())
+        c.fail(&v, path + ".bounds." + std::string(k.str()), "bounds for a parameter that is not tuned");
+  if (const toml::node* n = t.get("cells")) {
+    const toml::array* a = n->as_array();
+    if (a == nullptr) c.fail(n, path + ".cells", "must be an array of cell labels or indices");
+    for (const auto& x : *a) {
+      if (x.is_integer()) {
+        const auto i = *x.value<std::int64_t>();
+        if (i < 0 || static_cast<std::size_t>(i) >= n_cells) c.fail(&x, path + ".cells", fmt::format("cell {} does not exist", i));
+        e.cells.push_back(static_cast<std::size_t>(i));
+      } else if (x.is_string()) {
+        const std::string want(*x.value<std::string>());
+        std::size_t i = 0;
+        while (i < cells.size() && cells[i].label != want) ++i;
+        if (i == cells.size()) c.fail(&x, path + ".cells", "no source cell labelled '" + want + "'");
+        e.cells.push_back(i);
+      } else {
+        c.fail(&x, path + ".cells", "must be an array of cell labels or indices");
+      }
+    }
+  }
+  return e;
+}
+
+/// Sets a dotted key ("source.intensity", "synth.limb_pitch.high_amp_deg") inside the cell tables.
+void set_dotted(const Ctx& c, SourceCell& cell, const std::string& key, const toml::node& value, const toml::node* at) {
+  const auto dot = key.find('.');
+  const std::string root = key.substr(0, dot);
+  if (dot == std::string::npos || (root != "source" && root != "synth"))
+    c.fail(at, "sweep.key", "'" + key + "' must start with source. or synth.");
+  toml::table* t = root == "source" ? &cell.source : &cell.synth;
+  std::string rest = key.substr(dot + 1);
+  for (auto d = rest.find('.'); d != std::string::npos; d = rest.find('.')) {
+    const std::string part = rest.substr(0, d);
+    if (!t->contains(part)) t->insert(part, toml::table{});
+    t = (*t)[part].as_table();
+    if (t == nullptr) c.fail(at, "sweep.key", "'" + key + "' goes through a non-table value");
+    rest = rest.substr(d + 1);
+  }
+  t->insert_or_assign(rest, value);
+}
+
+std::string value_text(const toml::node& n) {
+  if (n.is_string()) return std::string(*n.value<std::string>());
+  std::ostringstream ss;
+  n.visit([&](const auto& x) { ss << x; });
+  return ss.str();
+}
+
+}  // namespace
+
+std::size_t AlgorithmEntry::grid_size() const {
+  std::size_t n = 1;
+  for (const auto& a : grid) n *= a.values.size();
+  return n;
+}
+
+ParamSet AlgorithmEntry::grid_point(std::size_t i) const {
+  ParamSet ps = fixed;
+  for (std::size_t k = grid.size(); k-- > 0;) {
+    const auto& a = grid[k];
+    ps[a.param] = a.values[i % a.values.size()];
+    i /= a.values.size();
+  }
+  return ps;
+}
+
+ExperimentConfig parse_config(const std::string& text, const std::string& origin, const LoadOptions& opt) {
+  Ctx c{origin};
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", origin, e.source().begin.line, e.description()));
+  }
+  c.only_keys(root, "", {"name", "study", "description", "trials", "master_seed", "metric", "split", "source", "synth",
+                         "sweep", "algorithm", "table", "quick"});
+  ExperimentConfig cfg;
+  cfg.path = origin;
+  cfg.text = text;
+  cfg.quick = opt.quick;
+  {
+    std::string stem = std::filesystem::path(origin).stem().string();
+    cfg.name = c.str(root, "name", "", stem);
+  }
+  cfg.study = c.str(root, "study", "", std::nullopt);
+  if (cfg.study != "orientation" && cfg.study != "detection" && cfg.study != "calibration")
+    c.fail(root.get("study"), "study", "must be orientation, detection or calibration");
+  cfg.description = c.str(root, "description", "", "");
+  cfg.trials = static_cast<std::size_t>(c.integer(root, "trials", "", 1, 1, 1000000));
+  cfg.master_seed = static_cast<std::uint64_t>(c.integer(root, "master_seed", "", 0, 0, INT64_MAX));
+  if (const toml::node* mn = root.get("metric")) {  // metric = "name", or [metric] name = ..., options
+    if (mn->is_string()) cfg.metric = std::string(*mn->value<std::string>());
+    else if (const toml::table* mt = mn->as_table()) {
+      cfg.metric_options = *mt;
+      cfg.metric = c.str(*mt, "name", "metric.", "");
+    } else c.fail(mn, "metric", "must be a metric name or a table");
+  }
+  cfg.split = c.str(root, "split", "", "none");
+  if (cfg.split != "none" && cfg.split != "half" && cfg.split != "loo") c.fail(root.get("split"), "split", "must be none, half or loo");
+
+  const toml::table* source = root["source"].as_table();
+  if (source == nullptr) c.fail(&root, "source", "required table is missing");
+  cfg.source_kind = c.str(*source, "kind", "source.", std::nullopt);
+  if (cfg.source_kind == "dataset") {
+    c.only_keys(*source, "source", {"kind", "dataset", "recordings"});
+    cfg.dataset = c.str(*source, "dataset", "source.", std::nullopt);
+    cfg.recordings = c.strings(*source, "recordings", "source.");
+  } else if (cfg.source_kind != "synth") {
+    c.fail(source->get("kind"), "source.kind", "must be synth or dataset");
+  }
+  const toml::table* synth = root["synth"].as_table();
+  if (root.contains("synth") && synth == nullptr) c.fail(root.get("synth"), "synth", "must be a table");
+
+  // Quick overrides.
+  std::size_t grid_stride = 1;
+  if (const toml::node* qn = root.get("quick")) {
+    const toml::table* q = qn->as_table();
+    if (q == nullptr) c.fail(qn, "quick", "must be a table");
+    c.only_keys(*q, "quick", {"trials", "grid_stride", "recordings"});
+    if (opt.quick) {
+      cfg.trials = static_cast<std::size_t>(c.integer(*q, "trials", "quick.", static_cast<std::int64_t>(cfg.trials), 1, 1000000));
+      grid_stride = static_cast<std::size_t>(c.integer(*q, "grid_stride", "quick.", 1, 1, 1000));
+      if (q->contains("recordings")) cfg.recordings = c.strings(*q, "recordings", "quick.");
+    }
+  }
+  if (opt.trials) cfg.trials = *opt.trials;
+
+  // Source cells: the cartesian product of [[sweep]] entries (first entry slowest).
+  cfg.cells.push_back(SourceCell{"", *source, synth ? *synth : toml::table{}});
+  if (const toml::node* sn = root.get("sweep")) {
+    const toml::array* sweeps = sn->as_array();
+    if (sweeps == nullptr) c.fail(sn, "sweep", "must be an array of tables [[sweep]]");
+    for (std::size_t si = 0; si < sweeps->size(); ++si) {
+      const toml::table* s = (*sweeps)[si].as_table();
+      const std::string path = fmt::format("sweep[{}]", si);
+      if (s == nullptr) c.fail(&(*sweeps)[si], path, "must be a table");
+      c.only_keys(*s, path, {"key", "values"});
+      const std::string key = c.str(*s, "key", path + ".", std::nullopt);
+      const toml::array* vals = s->get("values") ? s->get("values")->as_array() : nullptr;
+      if (vals == nullptr || vals->empty()) c.fail(s, path + ".values", "must be a non-empty array");
+      std::vector<SourceCell> next;
+      for (const auto& cell : cfg.cells)
+        for (const auto& v : *vals) {
+          SourceCell nc = cell;
+          set_dotted(c, nc, key, v, s);
+          const std::string leaf = key.substr(key.rfind('.') + 1);
+          nc.label += (nc.label.empty() ? "" : ",") + leaf + "=" + value_text(v);
+          next.push_back(std::move(nc));
+        }
+      cfg.cells = std::move(next);
+    }
+  }
+
+
+  const toml::node* an = root.get("algorithm");
+  const toml::array* algos = an ? an->as_array() : nullptr;
+  if (algos == nullptr || algos->empty()) c.fail(an ? an : &root, "algorithm", "at least one [[algorithm]] is required");
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < algos->size(); ++i) {
+    const toml::table* t = (*algos)[i].as_table();
+    const std::string path = fmt::format("algorithm[{}]", i);
+    if (t == nullptr) c.fail(&(*algos)[i], path, "must be a table");
+    AlgorithmEntry e = parse_algorithm(c, *t, path, cfg.cells.size(), cfg.cells);
+    std::string k;
+    for (const auto& s : e.key) k += s + "\x1f";
+    if (!labels.insert(k).second) c.fail(t, path + ".label", "duplicate row '" + e.label + "' (give each entry its own label/key)");
+    if (grid_stride > 1)
+      for (auto& axis : e.grid) {
+        std::vector<ParamValue> kept;
+        for (std::size_t j = 0; j < axis.values.size(); j += grid_stride) kept.push_back(axis.values[j]);
+        axis.values = std::move(kept);
+      }
+    cfg.algorithms.push_back(std::move(e));
+  }
+
+  if (const toml::node* tn = root.get("table")) {
+    const toml::array* tables = tn->as_array();
+    if (tables == nullptr) c.fail(tn, "table", "must be an array of tables [[table]]");
+    for (std::size_t i = 0; i < tables->size(); ++i) {
+      const toml::table* t = (*tables)[i].as_table();
+      const std::string path = fmt::format("table[{}]", i);
+      if (t == nullptr) c.fail(&(*tables)[i], path, "must be a table");
+      c.only_keys(*t, path, {"stem", "publish", "reference", "cell", "title", "footnote"});
+      TableSpec ts;
+      ts.stem = c.str(*t, "stem", path + ".", std::nullopt);
+      ts.publish = c.str(*t, "publish", path + ".", "beyond");
+      if (ts.publish != "thesis" && ts.publish != "real" && ts.publish != "beyond")
+        c.fail(t->get("publish"), path + ".publish", "must be thesis, real or beyond");
+      ts.reference = c.str(*t, "reference", path + ".", "");
+      ts.title = c.str(*t, "title", path + ".", ts.stem);
+      ts.footnote = c.str(*t, "footnote", path + ".", "");
+      if (const toml::node* cn = t->get("cell")) {
+        if (cn->is_integer()) {
+          const auto ci = *cn->value<std::int64_t>();
+          if (ci < 0 || static_cast<std::size_t>(ci) >= cfg.cells.size()) c.fail(cn, path + ".cell", "no such source cell");
+          ts.cell = static_cast<std::size_t>(ci);
+        } else if (cn->is_string()) {
+          const std::string want(*cn->value<std::string>());
+          std::size_t ci = 0;
+          while (ci < cfg.cells.size() && cfg.cells[ci].label != want) ++ci;
+          if (ci == cfg.cells.size()) c.fail(cn, path + ".cell", "no source cell labelled '" + want + "'");
+          ts.cell = ci;
+        } else {
+          c.fail(cn, path + ".cell", "must be a cell label or index");
+        }
+      }
+      cfg.tables.push_back(std::move(ts));
+    }
+  }
+  return cfg;
+}
+
+ExperimentConfig load_config(const std::string& path, const LoadOptions& options) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const std::exception& e) {
+    throw ConfigError(e.what());
+  }
+  return parse_config(text, path, options);
+}
+
+}  // namespace imubench::engine

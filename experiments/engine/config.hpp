@@ -1,0 +1,93 @@
+// Experiment configs (TOML): parsed and validated before any trial. Every error names the file,
+// the line (where toml++ knows it) and the key path: "FILE:LINE: algorithm[2].grid.window: ...".
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "algorithms/core/params.hpp"
+
+namespace imubench::engine {
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// One parameter axis of a grid: values, linspace = [a, b, n] or logspace = [a, b, n] (decades).
+struct GridAxis {
+  std::string param;
+  std::vector<ParamValue> values;
+};
+
+struct AlgorithmEntry {
+  std::string name;                        ///< registry name
+  std::string label;                       ///< row name in tables (e.g. "NLMS", "FSD")
+  std::vector<std::string> key;            ///< values of the reference table's key columns (default [label])
+  std::vector<std::string> reference_key;  ///< key to look up in the reference table (default key)
+  ParamSet fixed;                          ///< fixed parameters
+  std::vector<GridAxis> grid;              ///< swept parameters (cartesian product)
+  std::string tuner = "grid";              ///< a tuner registry name
+  std::vector<std::string> tune;           ///< parameters the continuous tuner moves
+  std::vector<std::pair<double, double>> bounds;  ///< per tuned parameter
+  std::vector<std::size_t> cells;          ///< source cells it runs on (empty: all)
+  std::string where;                       ///< "FILE:LINE" of the entry, for messages
+
+  /// Number of grid cells (product of axis sizes; 1 without a grid).
+  std::size_t grid_size() const;
+  /// Fixed parameters plus the grid point with flat index i (last axis fastest).
+  ParamSet grid_point(std::size_t i) const;
+};
+
+struct SourceCell {
+  std::string label;    ///< "intensity=low", or "" for a single cell
+  toml::table source;   ///< the [source] table with this cell's swept values
+  toml::table synth;    ///< the [synth] table with this cell's swept values
+};
+
+struct TableSpec {
+  std::string stem;
+  std::string publish = "beyond";  ///< thesis | real | beyond
+  std::string reference;           ///< stem in results/reference/thesis (empty: none)
+  std::optional<std::size_t> cell; ///< source cell shown (default: all cells, one block each)
+  std::string title, footnote;
+};
+
+struct ExperimentConfig {
+  std::string path;       ///< the file it came from
+  std::string name;
+  std::string study;      ///< orientation | detection | calibration
+  std::string description;
+  std::size_t trials = 1;
+  std::uint64_t master_seed = 0;
+  std::string metric;     ///< the headline metric (study default when empty)
+  std::string split = "none";  ///< held-out protocol: none | half | loo
+  std::string source_kind;     ///< synth | dataset
+  std::string dataset;         ///< dataset name (kind = dataset)
+  std::vector<std::string> recordings;  ///< subset of a dataset (empty: all)
+  std::vector<SourceCell> cells;
+  toml::table metric_options;  ///< [metric] table, validated by the study
+  std::vector<AlgorithmEntry> algorithms;
+  std::vector<TableSpec> tables;
+  bool quick = false;
+  std::string text;  ///< the file's text (hashed into the manifest)
+};
+
+struct LoadOptions {
+  bool quick = false;                    ///< apply the [quick] overrides
+  std::optional<std::size_t> trials;     ///< --trials
+};
+
+/// Parses and validates a config file; throws ConfigError.
+ExperimentConfig load_config(const std::string& path, const LoadOptions& options = {});
+/// Same, from text (tests).
+ExperimentConfig parse_config(const std::string& text, const std::string& origin, const LoadOptions& options = {});
+
+/// "FILE:LINE: " for a node (or "FILE: " without a line).
+std::string where(const std::string& origin, const toml::node* node);
+
+}  // namespace imubench::engine

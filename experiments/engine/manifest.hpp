@@ -1,0 +1,18 @@
+// manifest.json: what produced a run (git sha, compiler, flags, dependency versions, threads, wall time).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "experiments/engine/config.hpp"
+
+namespace imubench::engine {
+
+void write_manifest(const std::filesystem::path& out, const ExperimentConfig& cfg, const std::string& config_path, bool quick,
+                    std::size_t work_items, std::size_t items_run, std::size_t shard_k, std::size_t shard_n, double wall_s);
+/// The short hash of a run's manifest identity (config hash + git sha), for table footnotes.
+std::string manifest_id(const std::filesystem::path& run_dir);
+/// `git rev-parse HEAD` of the source tree, or "unknown".
+std::string git_sha();
+
+}  // namespace imubench::engine

@@ -1,0 +1,32 @@
+// The experiment runner: config -> plan -> OpenMP over (source cell × trial) work items -> one
+// fragment per item (items/NNNNNN.csv, counts/NNNNNN.bin, written atomically) -> trials.csv in item
+// order -> summary -> tables. Results are identical byte for byte for any thread count and sharding.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace imubench::engine {
+
+struct RunOptions {
+  std::string out;                      ///< output folder (default results/runs/NAME)
+  int threads = 0;                      ///< 0: OpenMP default
+  std::optional<std::size_t> trials;    ///< override the config's trial count
+  std::size_t shard_k = 1, shard_n = 1; ///< run work items i with (i mod N) + 1 == k
+  bool resume = false;                  ///< skip work items whose fragment exists
+  bool quick = false;                   ///< apply the config's [quick] overrides
+  bool quiet = false;
+  std::string progress = "auto";        ///< auto (a terminal line when stderr is a tty) | plain | none
+};
+
+/// Runs a config; returns the output folder. Throws ConfigError / std::runtime_error.
+std::string run_experiment(const std::string& config_path, const RunOptions& options);
+/// Combines shard folders into exactly what one process would have written.
+void merge_runs(const std::vector<std::string>& dirs, const std::string& out);
+/// Re-renders summary and tables from a finished run folder.
+void report_run(const std::string& dir);
+/// Default output folder for a config.
+std::string default_out_dir(const std::string& config_path, bool quick);
+
+}  // namespace imubench::engine

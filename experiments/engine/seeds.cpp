@@ -1,1 +1,0 @@
-#include "experiments/engine/seeds.hpp"

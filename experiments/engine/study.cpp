@@ -1,0 +1,24 @@
+#include "experiments/engine/study.hpp"
+
+#include <cmath>
+
+#include "experiments/engine/study_factory.hpp"
+
+namespace imubench::engine {
+
+double Evaluation::value(const std::string& name) const {
+  for (const auto& m : metrics)
+    if (m.name == name) return m.value;
+  return NAN;
+}
+
+std::unique_ptr<Study> make_study(const ExperimentConfig& cfg) {
+  std::unique_ptr<Study> s;
+  if (cfg.study == "orientation") s = make_orientation_study(cfg);
+  else if (cfg.study == "detection") s = make_detection_study(cfg);
+  else s = make_calibration_study(cfg);
+  for (const auto& e : cfg.algorithms) s->check(e);
+  return s;
+}
+
+}  // namespace imubench::engine

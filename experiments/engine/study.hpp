@@ -1,0 +1,53 @@
+// A study turns (source item, algorithm, parameter set) into metric values; the runner and the
+// summary are the same for the three studies. Metrics are computed apart from tables (evo/BROAD style).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "algorithms/core/detector.hpp"
+#include "algorithms/core/status.hpp"
+#include "experiments/engine/config.hpp"
+#include "experiments/engine/source.hpp"
+
+namespace imubench::engine {
+
+struct MetricValue {
+  std::string name;
+  double value;
+};
+
+struct Evaluation {
+  std::vector<MetricValue> metrics;  ///< the headline metric first; optimal inner parameters (e.g. threshold) too
+  Status status;
+  std::vector<double> residuals;     ///< per-sample errors (for the residual tuners), may be empty
+  std::vector<Confusion> counts;     ///< detection: confusion counts at the common thresholds
+  double value(const std::string& name) const;  ///< NaN when absent
+};
+
+class Study {
+ public:
+  virtual ~Study() = default;
+  virtual std::string default_metric() const = 0;
+  /// Whether larger is better for this metric.
+  virtual bool maximize(const std::string& metric) const = 0;
+  /// Checks that an algorithm belongs to this study (throws ConfigError naming the entry).
+  virtual void check(const AlgorithmEntry& entry) const = 0;
+  /// Deterministic first pass every process and shard repeats (detection: common thresholds).
+  virtual void prepare(const Source& /*source*/, const std::vector<AlgorithmEntry>& /*algorithms*/) {}
+  /// Common thresholds of (algorithm index, grid cell) after prepare (detection), else empty.
+  virtual const std::vector<double>& common_thresholds(std::size_t /*algorithm*/, std::size_t /*cell*/) const {
+    static const std::vector<double> none;
+    return none;
+  }
+  virtual Evaluation evaluate(const SourceItem& item, std::size_t algorithm, const AlgorithmEntry& entry,
+                              const ParamSet& params) const = 0;
+};
+
+/// "orientation", "detection", "calibration"; `options` is the config's [metric] table (validated here).
+std::unique_ptr<Study> make_study(const ExperimentConfig& cfg);
+
+}  // namespace imubench::engine

@@ -1,0 +1,12 @@
+// The three studies, one file each; make_study (study.cpp) picks by the config's `study`.
+#pragma once
+
+#include "experiments/engine/study.hpp"
+
+namespace imubench::engine {
+
+std::unique_ptr<Study> make_orientation_study(const ExperimentConfig& cfg);
+std::unique_ptr<Study> make_detection_study(const ExperimentConfig& cfg);
+std::unique_ptr<Study> make_calibration_study(const ExperimentConfig& cfg);
+
+}  // namespace imubench::engine

@@ -1,0 +1,119 @@
+// Orientation study (spec-orientation §2, §6.2): 1-D limb-angle RMSE in degrees after a warm-up,
+// or the BROAD errors (total / heading / inclination, RMS over the samples with movement set).
+#include <cmath>
+#include <fmt/format.h>
+
+#include "algorithms/core/conventions.hpp"
+#include "algorithms/core/quaternion.hpp"
+#include "algorithms/registry.hpp"
+#include "experiments/engine/study_factory.hpp"
+
+namespace imubench::engine {
+
+namespace {
+
+class OrientationStudy final : public Study {
+ public:
+  explicit OrientationStudy(const ExperimentConfig& cfg) {
+    const auto& o = cfg.metric_options;
+    for (const auto& [k, v] : o) {
+      const std::string key(k.str());
+      if (key != "name" && key != "warmup_s" && key != "mask")
+        throw ConfigError(where(cfg.path, &v) + "metric." + key + ": unknown key (allowed: name, warmup_s, mask)");
+    }
+    if (const auto* n = o.get("warmup_s")) {
+      if (!n->is_number() || *n->value<double>() < 0) throw ConfigError(where(cfg.path, n) + "metric.warmup_s: must be a number >= 0");
+      warmup_s_ = *n->value<double>();
+    }
+    if (const auto* n = o.get("mask")) {
+      if (!n->is_string()) throw ConfigError(where(cfg.path, n) + "metric.mask: must be a string");
+      mask_ = std::string(*n->value<std::string>());
+      if (mask_ != "all" && mask_ != "active")
+        throw ConfigError(where(cfg.path, n) + "metric.mask: must be all or active (BROAD: samples with movement set)");
+    }
+    metric_ = cfg.metric.empty() ? default_metric() : cfg.metric;
+    if (metric_ != "rmse_deg" && metric_ != "total_deg" && metric_ != "heading_deg" && metric_ != "inclination_deg")
+      throw ConfigError(cfg.path + ": metric: '" + metric_ + "' is not an orientation metric (rmse_deg, total_deg, heading_deg, inclination_deg)");
+  }
+
+  std::string default_metric() const override { return "rmse_deg"; }
+  bool maximize(const std::string&) const override { return false; }
+
+  void check(const AlgorithmEntry& e) const override {
+    const AlgorithmInfo* info = find_algorithm(e.name);
+    if (info == nullptr || info->family != Family::filter)
+      throw ConfigError(e.where + "algorithm '" + e.name + "' is not an orientation filter (known: " + algorithm_names(Family::filter) + ")");
+  }
+
+  Evaluation evaluate(const SourceItem& item, std::size_t, const AlgorithmEntry& e, const ParamSet& params) const override {
+    Evaluation ev;
+    const ImuSeries& s = item.sets.front();
+    if (!s.truth) {
+      ev.status = Status::failed("no_truth", "the source has no reference orientation");
+      return ev;
+    }
+    auto filter = make_filter(e.name, params);
+    const FilterOutput out = filter->run(s);
+    const Truth& tr = *s.truth;
+    const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
+    auto counted = [&](std::size_t k) {
+      if (s.t_s[k] - t0 < warmup_s_ - 1e-9) return false;
+      return mask_ == "all" || tr.active.empty() || tr.active[k] != 0;
+    };
+    if (metric_ == "rmse_deg") {
+      if (tr.angle_rad.size() != s.size()) {
+        ev.status = Status::failed("no_truth", "rmse_deg needs a reference angle (truth.angle_rad)");
+        return ev;
+      }
+      double sum = 0;
+      std::size_t n = 0;
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        if (!counted(k) || !std::isfinite(tr.angle_rad[k])) continue;
+        const double err = rad2deg(out.angle_rad[k] - tr.angle_rad[k]);
+        ev.residuals.push_back(err);
+        sum += err * err;
+        ++n;
+      }
+      const double rmse = n ? std::sqrt(sum / static_cast<double>(n)) : NAN;
+      ev.metrics.push_back({"rmse_deg", std::isfinite(rmse) ? rmse : NAN});
+      if (!std::isfinite(rmse)) ev.status = Status::failed("diverged", "non-finite angle estimate");
+      return ev;
+    }
+    if (tr.q_eb.size() != s.size()) {
+      ev.status = Status::failed("no_truth", metric_ + " needs a reference orientation (truth.q_eb)");
+      return ev;
+    }
+    double st = 0, sh = 0, si = 0;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const Quat& q = tr.q_eb[k];
+      if (!counted(k) || !std::isfinite(q.w())) continue;
+      const AttitudeError err = attitude_error(out.q_eb[k], q);
+      st += err.total_rad * err.total_rad;
+      sh += err.heading_rad * err.heading_rad;
+      si += err.inclination_rad * err.inclination_rad;
+      const double r = metric_ == "total_deg" ? err.total_rad : metric_ == "heading_deg" ? err.heading_rad : err.inclination_rad;
+      ev.residuals.push_back(rad2deg(r));
+      ++n;
+    }
+    auto rms = [&](double x) { return n ? rad2deg(std::sqrt(x / static_cast<double>(n))) : NAN; };
+    const double total = rms(st), heading = rms(sh), incl = rms(si);
+    const double headline = metric_ == "total_deg" ? total : metric_ == "heading_deg" ? heading : incl;
+    ev.metrics.push_back({metric_, headline});
+    for (const auto& [name, v] : {std::pair{"total_deg", total}, {"heading_deg", heading}, {"inclination_deg", incl}})
+      if (name != metric_) ev.metrics.push_back({name, v});
+    if (!std::isfinite(headline)) ev.status = Status::failed("diverged", "non-finite orientation estimate");
+    return ev;
+  }
+
+ private:
+  std::string metric_;
+  double warmup_s_ = 0.0;
+  std::string mask_ = "active";
+};
+
+}  // namespace
+
+std::unique_ptr<Study> make_orientation_study(const ExperimentConfig& cfg) { return std::make_unique<OrientationStudy>(cfg); }
+
+}  // namespace imubench::engine

@@ -1,0 +1,313 @@
+#include "experiments/engine/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "experiments/engine/csv.hpp"
+#include "experiments/engine/files.hpp"
+#include "experiments/engine/manifest.hpp"
+#include "experiments/engine/tables.hpp"
+
+namespace fs = std::filesystem;
+
+namespace imubench::engine {
+
+namespace {
+
+struct Point {  // one evaluated parameter set of one item
+  std::string params;
+  std::map<std::string, double> metrics;
+  bool failed = false;
+};
+
+struct ItemResult {
+  std::size_t item = 0;
+  std::vector<Point> grid;       // by grid cell
+  std::optional<Point> tuned;
+  std::vector<std::vector<Confusion>> counts;  // by grid cell
+};
+
+std::map<std::string, double> numeric_params(const std::string& text, const AlgorithmEntry& e) {
+  std::set<std::string> varied(e.tune.begin(), e.tune.end());
+  for (const auto& a : e.grid) varied.insert(a.param);
+  std::map<std::string, double> out;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const auto semi = text.find(';', pos);
+    const std::string kv = text.substr(pos, semi == std::string::npos ? std::string::npos : semi - pos);
+    const auto eq = kv.find('=');
+    if (eq != std::string::npos && varied.count(kv.substr(0, eq))) {
+      const ParamValue v = parse_param_text(kv.substr(eq + 1));
+      if (const auto* d = std::get_if<double>(&v)) out[kv.substr(0, eq)] = *d;
+      else if (const auto* i = std::get_if<std::int64_t>(&v)) out[kv.substr(0, eq)] = static_cast<double>(*i);
+    }
+    if (semi == std::string::npos) break;
+    pos = semi + 1;
+  }
+  return out;
+}
+
+Stat stat_of(const std::vector<double>& xs) {
+  Stat s;
+  std::vector<double> v;
+  for (double x : xs)
+    if (std::isfinite(x)) v.push_back(x);
+  s.n = v.size();
+  s.n_failed = xs.size() - v.size();
+  if (v.empty()) return s;
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  } else {
+    s.sd = 0.0;
+  }
+  return s;
+}
+
+class Summariser {
+ public:
+  Summariser(const ExperimentConfig& cfg, const Study& study, std::size_t a, std::size_t cell, std::vector<ItemResult> items)
+      : cfg_(cfg), study_(study), a_(a), e_(cfg.algorithms[a]), cell_(cell), items_(std::move(items)),
+        max_(study.maximize(cfg.metric)) {}
+
+  bool better(double v, double best) const { return std::isfinite(v) && (!std::isfinite(best) || (max_ ? v > best : v < best)); }
+
+  const Point* optimum(const ItemResult& r) const {
+    if (r.tuned) return &*r.tuned;
+    const Point* best = nullptr;
+    double bv = NAN;
+    for (const auto& p : r.grid) {
+      const double v = p.failed ? NAN : p.metrics.at(cfg_.metric);
+      if (better(v, bv)) { bv = v; best = &p; }
+    }
+    return best;
+  }
+
+  /// A global parameter point: grid cell g, and for detection the common-threshold index j (or -1).
+  struct Global {
+    std::size_t g = 0;
+    long j = -1;
+  };
+
+  bool use_counts() const {
+    for (const auto& r : items_)
+      for (const auto& c : r.counts)
+        if (!c.empty()) return true;
+    return false;
+  }
+
+  double value_at(const ItemResult& r, const Global& gp, const std::string& metric) const {
+    if (gp.j >= 0) {
+      const auto& c = r.counts[gp.g];
+      if (static_cast<std::size_t>(gp.j) >= c.size()) return NAN;
+      const Confusion& k = c[static_cast<std::size_t>(gp.j)];
+      const double tp = k.tp, tn = k.tn, fp = k.fp, fn = k.fn;
+      if (metric == "accuracy") return (tp + tn) / (tp + tn + fp + fn);
+      if (metric == "correlation") {
+        const double den = std::sqrt((tp + fp) * (tp + fn) * (tn + fp) * (tn + fn));
+        return den > 0 ? (tp * tn - fp * fn) / den : NAN;
+      }
+      return NAN;
+    }
+    const Point& p = r.grid[gp.g];
+    if (p.failed) return NAN;
+    const auto it = p.metrics.find(metric);
+    return it == p.metrics.end() ? NAN : it->second;
+  }
+
+  Global choose(const std::vector<const ItemResult*>& subset) const {
+    Global best;
+    double bv = NAN;
+    const std::size_t G = e_.grid_size();
+    const bool counts = use_counts();
+    for (std::size_t g = 0; g < G; ++g) {
+      const std::size_t J = counts ? study_.common_thresholds(a_, g).size() : 1;
+      for (std::size_t j = 0; j < J; ++j) {
+        const Global gp{g, counts ? static_cast<long>(j) : -1};
+        double sum = 0;
+        bool ok = true;
+        for (const auto* r : subset) {
+          const double v = value_at(*r, gp, cfg_.metric);
+          if (!std::isfinite(v)) { ok = false; break; }  // a cell that fails on a signal is never global
+          sum += v;
+        }
+        const double mean = subset.empty() ? NAN : sum / static_cast<double>(subset.size());
+        if (ok && better(mean, bv)) { bv = mean; best = gp; }
+      }
+    }
+    return best;
+  }
+
+  std::map<std::string, double> params_of(const Global& gp) const {
+    std::string text;
+    for (const auto& [k, v] : e_.grid_point(gp.g)) text += (text.empty() ? "" : ";") + k + "=" + param_value_str(v);
+    auto out = numeric_params(text, e_);
+    if (gp.j >= 0) out["threshold"] = study_.common_thresholds(a_, gp.g)[static_cast<std::size_t>(gp.j)];
+    return out;
+  }
+
+  RowSummary run() const {
+    RowSummary s;
+    s.label = e_.label;
+    s.algorithm = e_.name;
+    s.key = e_.key;
+    s.reference_key = e_.reference_key;
+    s.cell = cell_;
+    s.cell_label = cfg_.cells[cell_].label;
+    s.tuner = e_.tuner;
+    s.n_trials = items_.size();
+    // per-trial optimum
+    std::vector<std::string> metric_names{cfg_.metric};
+    std::map<std::string, std::vector<double>> vals;
+    std::vector<std::string> param_names;
+    for (const auto& r : items_) {
+      const Point* p = optimum(r);
+      if (p == nullptr) {
+        vals[cfg_.metric].push_back(NAN);
+        continue;
+      }
+      for (const auto& [m, v] : p->metrics) {
+        if (std::find(metric_names.begin(), metric_names.end(), m) == metric_names.end()) metric_names.push_back(m);
+        vals[m].push_back(v);
+      }
+      for (const auto& [k, v] : numeric_params(p->params, e_)) {
+        if (std::find(param_names.begin(), param_names.end(), k) == param_names.end()) param_names.push_back(k);
+        vals["param:" + k].push_back(v);
+      }
+    }
+    for (const auto& m : metric_names) s.optimum.push_back({m, stat_of(vals[m])});
+    for (const auto& k : param_names) s.optimum.push_back({"param:" + k, stat_of(vals["param:" + k])});
+    // TAGP over all trials
+    std::vector<const ItemResult*> all;
+    for (const auto& r : items_) all.push_back(&r);
+    if (!items_.empty() && e_.grid_size() > 0) {
+      const Global gp = choose(all);
+      std::vector<double> v, c;
+      for (const auto* r : all) {
+        v.push_back(value_at(*r, gp, cfg_.metric));
+        if (cfg_.study == "detection") c.push_back(value_at(*r, gp, "correlation"));
+      }
+      s.tagp.push_back({cfg_.metric, stat_of(v)});
+      if (!c.empty()) s.tagp.push_back({"correlation", stat_of(c)});
+      s.tagp_params = params_of(gp);
+      // held-out
+      std::vector<double> held;
+      if (cfg_.split == "half" && items_.size() >= 2) {
+        const std::size_t half = items_.size() / 2;
+        std::vector<const ItemResult*> train(all.begin(), all.begin() + static_cast<long>(half)), test(all.begin() + static_cast<long>(half), all.end());
+        const Global hp = choose(train);
+        for (const auto* r : test) held.push_back(value_at(*r, hp, cfg_.metric));
+      } else if (cfg_.split == "loo" && items_.size() >= 2) {
+        for (std::size_t i = 0; i < all.size(); ++i) {
+          std::vector<const ItemResult*> train;
+          for (std::size_t k = 0; k < all.size(); ++k)
+            if (k != i) train.push_back(all[k]);
+          held.push_back(value_at(*all[i], choose(train), cfg_.metric));
+        }
+      }
+      if (!held.empty()) s.heldout.push_back({cfg_.metric, stat_of(held)});
+    }
+    return s;
+  }
+
+ private:
+  const ExperimentConfig& cfg_;
+  const Study& study_;
+  std::size_t a_;
+  const AlgorithmEntry& e_;
+  std::size_t cell_;
+  std::vector<ItemResult> items_;
+  bool max_;
+};
+
+}  // namespace
+
+void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, const Study& study) {
+  const CsvTable trials = read_csv_file((dir / "trials.csv").string());
+  const int c_item = trials.column("item"), c_cell = trials.column("cell"), c_label = trials.column("label"),
+            c_stage = trials.column("stage"), c_grid = trials.column("grid_cell"), c_params = trials.column("params"),
+            c_metric = trials.column("metric"), c_value = trials.column("value"), c_status = trials.column("status");
+  std::map<std::string, std::size_t> by_label;
+  for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) by_label[cfg.algorithms[a].label] = a;
+  // [algorithm][cell] -> item -> result
+  std::vector<std::vector<std::map<std::size_t, ItemResult>>> res(cfg.algorithms.size(),
+                                                                  std::vector<std::map<std::size_t, ItemResult>>(cfg.cells.size()));
+  for (const auto& row : trials.rows) {
+    const std::size_t a = by_label.at(row[c_label]);
+    const std::size_t cell = std::stoul(row[c_cell]), item = std::stoul(row[c_item]), g = std::stoul(row[c_grid]);
+    ItemResult& r = res[a][cell][item];
+    r.item = item;
+    Point* p;
+    if (row[c_stage] == "tuned") {
+      if (!r.tuned) r.tuned = Point{};
+      p = &*r.tuned;
+    } else {
+      if (r.grid.size() <= g) r.grid.resize(g + 1);
+      p = &r.grid[g];
+    }
+    p->params = row[c_params];
+    const double v = row[c_value] == "nan" ? NAN : std::stod(row[c_value]);
+    p->metrics[row[c_metric]] = v;
+    if (row[c_status].rfind("failed", 0) == 0) p->failed = true;
+  }
+  // counts sidecars: per item, per algorithm that ran on its cell, per grid cell: n + n Confusion
+  for (std::size_t cell = 0; cell < cfg.cells.size(); ++cell) {
+    std::set<std::size_t> items;
+    for (std::size_t a = 0; a < cfg.algorithms.size(); ++a)
+      for (const auto& [i, r] : res[a][cell]) items.insert(i);
+    for (std::size_t i : items) {
+      const fs::path f = dir / "counts" / fmt::format("{:06d}.bin", i);
+      if (!fs::exists(f)) continue;
+      const std::string bin = read_file(f);
+      std::size_t pos = 0;
+      for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
+        const auto& e = cfg.algorithms[a];
+        if (!e.cells.empty() && std::find(e.cells.begin(), e.cells.end(), cell) == e.cells.end()) continue;
+        ItemResult& r = res[a][cell][i];
+        r.counts.resize(e.grid_size());
+        for (std::size_t g = 0; g < e.grid_size(); ++g) {
+          std::uint32_t n = 0;
+          if (pos + sizeof n > bin.size()) throw std::runtime_error(f.string() + ": truncated counts file");
+          std::memcpy(&n, bin.data() + pos, sizeof n);
+          pos += sizeof n;
+          r.counts[g].resize(n);
+          if (pos + n * sizeof(Confusion) > bin.size()) throw std::runtime_error(f.string() + ": truncated counts file");
+          std::memcpy(r.counts[g].data(), bin.data() + pos, n * sizeof(Confusion));
+          pos += n * sizeof(Confusion);
+        }
+      }
+    }
+  }
+  std::vector<RowSummary> rows;
+  for (std::size_t cell = 0; cell < cfg.cells.size(); ++cell)
+    for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
+      if (res[a][cell].empty()) continue;
+      std::vector<ItemResult> items;
+      for (auto& [i, r] : res[a][cell]) items.push_back(std::move(r));
+      rows.push_back(Summariser(cfg, study, a, cell, std::move(items)).run());
+    }
+  // summary.csv
+  std::string out = csv_line({"cell", "cell_label", "algorithm", "label", "stat", "quantity", "mean", "sd", "n", "n_failed"});
+  for (const auto& r : rows) {
+    auto emit = [&](const char* stat, const std::vector<std::pair<std::string, Stat>>& xs) {
+      for (const auto& [q, s] : xs)
+        out += csv_line({std::to_string(r.cell), r.cell_label, r.algorithm, r.label, stat, q, fmt_num(s.mean), fmt_num(s.sd),
+                         std::to_string(s.n), std::to_string(s.n_failed)});
+    };
+    emit("optimum", r.optimum);
+    emit("tagp", r.tagp);
+    for (const auto& [k, v] : r.tagp_params)
+      out += csv_line({std::to_string(r.cell), r.cell_label, r.algorithm, r.label, "tagp", "param:" + k, fmt_num(v), "0", "1", "0"});
+    emit("heldout", r.heldout);
+  }
+  write_file_atomic(dir / "summary.csv", out);
+  render_tables(dir, cfg, rows);
+}
+
+}  // namespace imubench::engine

@@ -1,0 +1,179 @@
+#include "experiments/engine/tables.hpp"
+
+#include <fmt/format.h>
+#include <set>
+
+#include "experiments/engine/csv.hpp"
+#include "experiments/engine/files.hpp"
+#include "experiments/engine/manifest.hpp"
+
+namespace fs = std::filesystem;
+
+namespace imubench::engine {
+
+fs::path reference_dir() { return fs::path(IMUBENCH_SOURCE_DIR) / "results" / "reference" / "thesis"; }
+
+namespace {
+
+const std::set<std::string> kKeyColumns{"method", "detector", "variant", "algorithm", "optimizer"};
+
+struct Reference {
+  std::vector<std::string> key_columns;
+  int mean_col = -1, sd_col = -1;
+  CsvTable table;
+  const std::vector<std::string>* find(const std::vector<std::string>& key) const {
+    for (const auto& row : table.rows) {
+      bool eq = true;
+      for (std::size_t k = 0; k < key_columns.size(); ++k) eq = eq && k < key.size() && row[k] == key[k];
+      if (eq) return &row;
+    }
+    return nullptr;
+  }
+};
+
+Reference load_reference(const std::string& stem) {
+  Reference r;
+  r.table = read_csv_file((reference_dir() / (stem + ".csv")).string());
+  std::size_t k = 0;
+  while (k < r.table.header.size() && kKeyColumns.count(r.table.header[k])) r.key_columns.push_back(r.table.header[k++]);
+  for (std::size_t c = k; c < r.table.header.size(); ++c) {
+    const std::string& h = r.table.header[c];
+    if (r.mean_col < 0 && (h.size() > 5 && h.compare(h.size() - 5, 5, "_mean") == 0)) {
+      r.mean_col = static_cast<int>(c);
+      const std::string sd = h.substr(0, h.size() - 5) + "_sd";
+      r.sd_col = r.table.column(sd);
+      if (r.sd_col < 0 && h.rfind("mean_", 0) == 0) r.sd_col = r.table.column("sd_" + h.substr(5));
+    }
+  }
+  if (r.mean_col < 0) {  // e.g. mean_error_g / sd_error_g, or a single-value column (rmse_deg)
+    for (std::size_t c = k; c < r.table.header.size() && r.mean_col < 0; ++c) {
+      const std::string& h = r.table.header[c];
+      if (h.rfind("mean_", 0) == 0) {
+        r.mean_col = static_cast<int>(c);
+        r.sd_col = r.table.column("sd_" + h.substr(5));
+      }
+    }
+    if (r.mean_col < 0 && k < r.table.header.size()) r.mean_col = static_cast<int>(k);
+  }
+  return r;
+}
+
+std::string pm(const Stat& s, int digits = 4) {
+  if (!std::isfinite(s.mean)) return "failed";
+  return fmt::format("{:.{}g} ± {:.{}g}", s.mean, digits, std::isfinite(s.sd) ? s.sd : 0.0, digits > 1 ? digits - 1 : 1);
+}
+
+std::string strip(const std::string& q) { return q.rfind("param:", 0) == 0 ? q.substr(6) : q; }
+
+std::string tex_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '_' || c == '%' || c == '&' || c == '#') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+}  // namespace
+
+void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::vector<RowSummary>& rows) {
+  std::vector<TableSpec> specs = cfg.tables;
+  if (specs.empty()) specs.push_back(TableSpec{cfg.name, "beyond", "", std::nullopt, cfg.name, ""});
+  const std::string run_id = fs::exists(dir / "manifest.json") ? manifest_id(dir) : "unknown";
+  for (const auto& spec : specs) {
+    std::optional<Reference> ref;
+    if (!spec.reference.empty()) ref = load_reference(spec.reference);
+    std::vector<const RowSummary*> sel;
+    for (const auto& r : rows)
+      if (!spec.cell || r.cell == *spec.cell) sel.push_back(&r);
+    const bool multi_cell = !spec.cell && cfg.cells.size() > 1;
+    // Columns: key columns, (cell), ours_mean, ours_sd, every other optimum quantity as NAME_mean/NAME_sd,
+    // tagp, held-out, counts, thesis.
+    std::vector<std::string> keys = ref ? ref->key_columns : std::vector<std::string>{"algorithm"};
+    std::vector<std::string> quantities;
+    for (const auto* r : sel)
+      for (std::size_t q = 1; q < r->optimum.size(); ++q)
+        if (std::find(quantities.begin(), quantities.end(), r->optimum[q].first) == quantities.end())
+          quantities.push_back(r->optimum[q].first);
+    std::vector<std::string> header = keys;
+    if (multi_cell) header.push_back("cell");
+    header.insert(header.end(), {"ours_mean", "ours_sd"});
+    for (const auto& q : quantities) header.insert(header.end(), {strip(q) + "_mean", strip(q) + "_sd"});
+    header.insert(header.end(), {"tagp_mean", "tagp_sd", "tagp_params", "heldout_mean", "heldout_sd", "n_trials", "n_failed",
+                                 "thesis_mean", "thesis_sd"});
+    std::string csv = csv_line(header);
+    std::string md = fmt::format("# {}\n\n", spec.title);
+    md += fmt::format("Metric: `{}` ({}), per-trial optimum mean ± sd over trials; TAGP = one global parameter set for all "
+                      "trials{}.\n\n",
+                      cfg.metric, cfg.study == "detection" ? "larger is better" : "smaller is better",
+                      cfg.split == "half" ? "; held out: tuned on the first half of the trials, scored on the second"
+                      : cfg.split == "loo" ? "; held out: leave one trial out" : "");
+    md += "| " + fmt::format("{}", fmt::join(keys, " | ")) + (multi_cell ? " | cell" : "") +
+          " | ours | thesis | optimal parameters | TAGP | held out | failed/total |\n|";
+    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + 6; ++i) md += "---|";
+    md += "\n";
+    std::string tex = "\\begin{tabular}{l" + std::string(keys.size() + (multi_cell ? 1 : 0), 'l') + "llll}\n\\hline\n";
+    tex += tex_escape(fmt::format("{}", fmt::join(keys, " & "))) + (multi_cell ? " & cell" : "") +
+           " & ours & thesis & TAGP & failed/total \\\\\n\\hline\n";
+    for (const auto* r : sel) {
+      std::vector<std::string> f;
+      for (std::size_t k = 0; k < keys.size(); ++k) f.push_back(k < r->key.size() ? r->key[k] : "");
+      if (multi_cell) f.push_back(r->cell_label);
+      const Stat& head = r->optimum.front().second;
+      f.push_back(fmt_num(head.mean));
+      f.push_back(fmt_num(head.sd));
+      std::string params_md;
+      for (const auto& q : quantities) {
+        Stat s;
+        for (const auto& [name, st] : r->optimum)
+          if (name == q) s = st;
+        f.push_back(s.n + s.n_failed ? fmt_num(s.mean) : "");
+        f.push_back(s.n + s.n_failed ? fmt_num(s.sd) : "");
+        if (q.rfind("param:", 0) == 0 && s.n) params_md += (params_md.empty() ? "" : ", ") + strip(q) + " = " + pm(s, 3);
+      }
+      Stat tg, ho;
+      for (const auto& [name, st] : r->tagp)
+        if (name == cfg.metric) tg = st;
+      for (const auto& [name, st] : r->heldout)
+        if (name == cfg.metric) ho = st;
+      std::string tp;
+      for (const auto& [k, v] : r->tagp_params) tp += (tp.empty() ? "" : ";") + k + "=" + fmt_num(v);
+      f.insert(f.end(), {tg.n ? fmt_num(tg.mean) : "", tg.n ? fmt_num(tg.sd) : "", tp, ho.n ? fmt_num(ho.mean) : "",
+                         ho.n ? fmt_num(ho.sd) : "", std::to_string(r->n_trials), std::to_string(head.n_failed)});
+      std::string th_mean, th_sd;
+      if (ref) {
+        if (const auto* row = ref->find(r->reference_key)) {
+          th_mean = ref->mean_col >= 0 ? (*row)[static_cast<std::size_t>(ref->mean_col)] : "";
+          th_sd = ref->sd_col >= 0 ? (*row)[static_cast<std::size_t>(ref->sd_col)] : "";
+        }
+      }
+      f.push_back(th_mean);
+      f.push_back(th_sd);
+      csv += csv_line(f);
+      const std::string thesis = th_mean.empty() ? "—" : th_mean + (th_sd.empty() ? "" : " ± " + th_sd);
+      std::string key_md;
+      for (std::size_t k = 0; k < keys.size(); ++k) key_md += (k ? " | " : "") + (k < r->key.size() ? r->key[k] : "");
+      md += fmt::format("| {}{} | {} | {} | {} | {} | {} | {}/{} |\n", key_md, multi_cell ? " | " + r->cell_label : "", pm(head),
+                        thesis, params_md.empty() ? "—" : params_md, tg.n ? pm(tg) : "—", ho.n ? pm(ho) : "—", head.n_failed,
+                        r->n_trials);
+      tex += tex_escape(key_md) + (multi_cell ? " & " + tex_escape(r->cell_label) : "") + " & " + pm(head) + " & " + thesis + " & " +
+             (tg.n ? pm(tg) : "--") + fmt::format(" & {}/{} \\\\\n", head.n_failed, r->n_trials);
+    }
+    tex += "\\hline\n\\end{tabular}\n";
+    md += fmt::format("\nSource: `{}` ({} trials per cell, master seed {}); run {}, config hash {}.", cfg.path, cfg.trials, cfg.master_seed,
+                      run_id, hash_hex(cfg.text));
+    if (cfg.source_kind == "synth")
+      md += " Signals from the imubench synthesizer — a RECONSTRUCTION: the thesis's generator was never published.";
+    if (!spec.footnote.empty()) md += "\n\n" + spec.footnote;
+    md += "\n";
+    write_file_atomic(dir / "tables" / (spec.stem + ".csv"), csv);
+    write_file_atomic(dir / "tables" / (spec.stem + ".md"), md);
+    write_file_atomic(dir / "tables" / (spec.stem + ".tex"), tex);
+  }
+  // Which tables are published where (read by scripts/reproduce.sh).
+  std::string pub = csv_line({"stem", "publish"});
+  for (const auto& spec : specs) pub += csv_line({spec.stem, spec.publish});
+  write_file_atomic(dir / "tables" / "publish.csv", pub);
+}
+
+}  // namespace imubench::engine

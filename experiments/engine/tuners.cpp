@@ -1,0 +1,222 @@
+#include "experiments/engine/tuners.hpp"
+
+#include <algorithm>
+#include <ceres/ceres.h>
+#include <cmath>
+#include <limits>
+#include <nlopt.h>
+#include <numeric>
+#include <stdexcept>
+
+namespace imubench::engine {
+
+namespace {
+
+const std::vector<std::pair<std::string, std::string>>& list() {
+  static const std::vector<std::pair<std::string, std::string>> l{
+      {"grid", "exhaustive search over the config grid"},
+      {"nelder_mead", "Nelder-Mead simplex (NLopt LN_NELDERMEAD), box-bounded"},
+      {"subplex", "Subplex (Rowan 1990; NLopt LN_SBPLX), box-bounded"},
+      {"bobyqa", "BOBYQA quadratic model (Powell 2009; NLopt LN_BOBYQA), box-bounded"},
+      {"anms", "adaptive Nelder-Mead (Gao & Han 2012), as INMED 2014 used; bounds by projection"},
+      {"gauss_newton", "Gauss-Newton on the residual vector (Ceres, numeric derivatives)"},
+      {"lm", "Levenberg-Marquardt on the residual vector (Ceres, numeric derivatives)"},
+  };
+  return l;
+}
+
+struct Counted {
+  const TuneProblem* p;
+  int evals = 0;
+  double operator()(const std::vector<double>& x) {
+    ++evals;
+    const double v = p->objective(x);
+    return std::isfinite(v) ? v : std::numeric_limits<double>::max();
+  }
+};
+
+double nlopt_trampoline(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;  // derivative-free algorithms only
+  auto* c = static_cast<Counted*>(data);
+  return (*c)(std::vector<double>(x, x + n));
+}
+
+TuneResult run_nlopt(nlopt_algorithm alg, const TuneProblem& p) {
+  const unsigned n = static_cast<unsigned>(p.x0.size());
+  nlopt_opt opt = nlopt_create(alg, n);
+  Counted c{&p};
+  nlopt_set_min_objective(opt, nlopt_trampoline, &c);
+  nlopt_set_lower_bounds(opt, p.lo.data());
+  nlopt_set_upper_bounds(opt, p.hi.data());
+  nlopt_set_xtol_rel(opt, p.xtol_rel);
+  nlopt_set_maxeval(opt, p.max_evaluations);
+  std::vector<double> step(n);
+  for (unsigned i = 0; i < n; ++i) step[i] = 0.1 * (p.hi[i] - p.lo[i]);
+  nlopt_set_initial_step(opt, step.data());
+  TuneResult r;
+  r.x = p.x0;
+  for (unsigned i = 0; i < n; ++i) r.x[i] = std::clamp(r.x[i], p.lo[i], p.hi[i]);
+  double f = 0;
+  const nlopt_result res = nlopt_optimize(opt, r.x.data(), &f);
+  nlopt_destroy(opt);
+  r.value = f;
+  r.evaluations = c.evals;
+  r.converged = res > 0;
+  r.message = res > 0 ? "converged" : "nlopt stopped with code " + std::to_string(static_cast<int>(res));
+  return r;
+}
+
+/// Adaptive Nelder–Mead: coefficients scaled with the dimension (Gao & Han, Comput. Optim. Appl.
+/// 51 (2012) 259–277), vertices projected on the box; stops on simplex size or evaluation budget.
+TuneResult run_anms(const TuneProblem& p) {
+  const std::size_t n = p.x0.size();
+  const double dn = static_cast<double>(n);
+  const double alpha = 1.0, beta = 1.0 + 2.0 / dn, gamma = 0.75 - 1.0 / (2.0 * dn), delta = 1.0 - 1.0 / dn;
+  Counted c{&p};
+  auto clampv = [&](std::vector<double> x) {
+    for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], p.lo[i], p.hi[i]);
+    return x;
+  };
+  std::vector<std::vector<double>> s(n + 1, clampv(p.x0));
+  for (std::size_t i = 0; i < n; ++i) {
+    const double h = 0.1 * (p.hi[i] - p.lo[i]);
+    s[i + 1][i] = s[i + 1][i] + h <= p.hi[i] ? s[i + 1][i] + h : s[i + 1][i] - h;
+  }
+  std::vector<double> f(n + 1);
+  for (std::size_t i = 0; i <= n; ++i) f[i] = c(s[i]);
+  std::vector<std::size_t> idx(n + 1);
+  TuneResult r;
+  while (c.evals < p.max_evaluations) {
+    std::iota(idx.begin(), idx.end(), std::size_t{0});
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return f[a] < f[b]; });
+    double size = 0.0;
+    for (std::size_t i = 1; i <= n; ++i)
+      for (std::size_t k = 0; k < n; ++k)
+        size = std::max(size, std::abs(s[idx[i]][k] - s[idx[0]][k]) / std::max(1e-12, p.hi[k] - p.lo[k]));
+    if (size < p.xtol_rel) {
+      r.converged = true;
+      break;
+    }
+    const std::size_t worst = idx[n];
+    std::vector<double> cen(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < n; ++k) cen[k] += s[idx[i]][k] / dn;
+    auto along = [&](double t) {
+      std::vector<double> x(n);
+      for (std::size_t k = 0; k < n; ++k) x[k] = cen[k] + t * (s[worst][k] - cen[k]);
+      return clampv(x);
+    };
+    const auto xr = along(-alpha);
+    const double fr = c(xr);
+    if (fr < f[idx[0]]) {
+      const auto xe = along(-alpha * beta);
+      const double fe = c(xe);
+      if (fe < fr) { s[worst] = xe; f[worst] = fe; }
+      else { s[worst] = xr; f[worst] = fr; }
+    } else if (fr < f[idx[n - 1]]) {
+      s[worst] = xr; f[worst] = fr;
+    } else {
+      const bool outside = fr < f[worst];
+      const auto xc = along(outside ? -alpha * gamma : gamma);
+      const double fc = c(xc);
+      if (fc < std::min(fr, f[worst])) {
+        s[worst] = xc; f[worst] = fc;
+      } else {  // shrink towards the best vertex
+        for (std::size_t i = 1; i <= n; ++i) {
+          auto& v = s[idx[i]];
+          for (std::size_t k = 0; k < n; ++k) v[k] = s[idx[0]][k] + delta * (v[k] - s[idx[0]][k]);
+          v = clampv(v);
+          f[idx[i]] = c(v);
+        }
+      }
+    }
+  }
+  const std::size_t best = static_cast<std::size_t>(std::min_element(f.begin(), f.end()) - f.begin());
+  r.x = s[best];
+  r.value = f[best];
+  r.evaluations = c.evals;
+  r.message = r.converged ? "converged" : "evaluation budget reached";
+  return r;
+}
+
+struct ResidualFunctor {
+  const TuneProblem* p;
+  int* evals;
+  std::size_t m;
+  bool operator()(double const* const* params, double* residuals) const {
+    ++*evals;
+    std::vector<double> x(params[0], params[0] + p->x0.size());
+    const std::vector<double> r = p->residuals(x);
+    if (r.size() != m) return false;
+    std::copy(r.begin(), r.end(), residuals);
+    return true;
+  }
+};
+
+TuneResult run_ceres(bool lm, const TuneProblem& p) {
+  TuneProblem q = p;
+  if (!q.residuals) q.residuals = [&p](const std::vector<double>& x) { return std::vector<double>{std::sqrt(std::max(0.0, p.objective(x)))}; };
+  std::vector<double> x = p.x0;
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], p.lo[i], p.hi[i]);
+  const std::size_t m = q.residuals(x).size();
+  int evals = 1;
+  auto* cost = new ceres::DynamicNumericDiffCostFunction<ResidualFunctor>(new ResidualFunctor{&q, &evals, m});
+  cost->AddParameterBlock(static_cast<int>(x.size()));
+  cost->SetNumResiduals(static_cast<int>(m));
+  ceres::Problem problem;
+  problem.AddResidualBlock(cost, nullptr, x.data());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    problem.SetParameterLowerBound(x.data(), static_cast<int>(i), p.lo[i]);
+    problem.SetParameterUpperBound(x.data(), static_cast<int>(i), p.hi[i]);
+  }
+  ceres::Solver::Options o;
+  o.linear_solver_type = ceres::DENSE_QR;
+  o.num_threads = 1;
+  o.max_num_iterations = std::max(1, p.max_evaluations / static_cast<int>(x.size() + 1));
+  o.logging_type = ceres::SILENT;
+  if (!lm) {  // Gauss–Newton: a trust region so large it never binds
+    o.trust_region_strategy_type = ceres::DOGLEG;
+    o.dogleg_type = ceres::TRADITIONAL_DOGLEG;
+    o.initial_trust_region_radius = 1e12;
+    o.max_trust_region_radius = 1e16;
+  }
+  ceres::Solver::Summary s;
+  ceres::Solve(o, &problem, &s);
+  TuneResult r;
+  r.x = x;
+  r.value = p.objective(x);
+  r.evaluations = evals;
+  r.converged = s.termination_type == ceres::CONVERGENCE;
+  r.message = s.message;
+  return r;
+}
+
+}  // namespace
+
+bool is_tuner(const std::string& name) {
+  for (const auto& [n, d] : list())
+    if (n == name) return true;
+  return false;
+}
+
+std::string tuner_names() {
+  std::string s;
+  for (const auto& [n, d] : list()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+std::vector<std::pair<std::string, std::string>> tuner_list() { return list(); }
+
+TuneResult run_tuner(const std::string& name, const TuneProblem& p) {
+  if (p.x0.empty() || p.lo.size() != p.x0.size() || p.hi.size() != p.x0.size())
+    throw std::invalid_argument("tuner " + name + ": x0, lo and hi must have the same non-zero size");
+  if (name == "nelder_mead") return run_nlopt(NLOPT_LN_NELDERMEAD, p);
+  if (name == "subplex") return run_nlopt(NLOPT_LN_SBPLX, p);
+  if (name == "bobyqa") return run_nlopt(NLOPT_LN_BOBYQA, p);
+  if (name == "anms") return run_anms(p);
+  if (name == "gauss_newton") return run_ceres(false, p);
+  if (name == "lm") return run_ceres(true, p);
+  throw std::invalid_argument("'" + name + "' is not a continuous tuner (known: " + tuner_names() + ")");
+}
+
+}  // namespace imubench::engine

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Set-up, build, run every config in experiments/configs/thesis/ (calib_coverage first), and
+# publish the tables to results/<publish>/STEM.{md,csv,tex} and figures to results/figures/.
+#   scripts/reproduce.sh [--quick]   (--quick: the configs' [quick] overrides, into results/quick/)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+quick=()
+res="$here/results"
+if [ "${1:-}" = "--quick" ]; then
+  quick=(--quick)
+  res="$here/results/quick"
+fi
+"$here/scripts/setup.sh"
+tb=$(date +%s)
+"$here/scripts/build.sh" release imubench
+echo "reproduce.sh: build took $(( $(date +%s) - tb )) s"
+bin="$here/build/release/imubench"
+configs=()
+[ -f "$here/experiments/configs/thesis/calib_coverage.toml" ] && configs+=("$here/experiments/configs/thesis/calib_coverage.toml")
+for c in "$here"/experiments/configs/thesis/*.toml; do
+  [ "$(basename "$c")" = calib_coverage.toml ] || configs+=("$c")
+done
+t0=$(date +%s)
+for c in "${configs[@]}"; do
+  name=$(basename "$c" .toml)
+  out="$res/runs/$name"
+  ts=$(date +%s)
+  "$bin" run "$c" --out "$out" --progress=plain "${quick[@]}"
+  echo "reproduce.sh: $name took $(( $(date +%s) - ts )) s"
+  # publish: every table the config declares, to results/<publish>/ (atomic: copy then rename)
+  tail -n +2 "$out/tables/publish.csv" | while IFS=, read -r stem publish; do
+    mkdir -p "$res/$publish"
+    for ext in md csv tex; do
+      cp "$out/tables/$stem.$ext" "$res/$publish/.$stem.$ext.tmp" && mv "$res/$publish/.$stem.$ext.tmp" "$res/$publish/$stem.$ext"
+    done
+  done
+done
+echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
+if [ -x "$here/scripts/plot.py" ] || [ -f "$here/scripts/plot.py" ]; then
+  python3 "$here/scripts/plot.py" results "$res" || echo "reproduce.sh: warning: plotting failed" >&2
+fi

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Slurm job-array recipe: N shards of one config, then one merge.
+#   sbatch --array=1-N scripts/slurm_array.sh CONFIG OUTROOT N        (each task runs one shard)
+#   build/release/imubench merge OUTROOT/shard_* --out OUTROOT/merged  (after all tasks end)
+#SBATCH --cpus-per-task=2
+set -euo pipefail
+config="$1"; outroot="$2"; n="$3"
+k="${SLURM_ARRAY_TASK_ID:?run under sbatch --array=1-N}"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$here/build/release/imubench" run "$config" --shard "$k/$n" --out "$outroot/shard_$k" --threads "${SLURM_CPUS_PER_TASK:-2}" --progress=plain
