@@ -23,8 +23,9 @@ Scenario make(const std::string& scenario, const std::string& preset, const std:
 void run(benchmark::State& state, const Scenario& s) {
   std::uint64_t seed = 1;
   std::size_t samples = 0;
+  imubench::synth::SynthResult r;  // reused across trials, as the engine does per thread
   for (auto _ : state) {
-    const auto r = s.generate(seed++, 0);
+    s.generate_into(seed++, 0, r);
     if (r.sets.empty()) samples += r.series.size();
     for (const auto& x : r.sets) samples += x.size();
     benchmark::DoNotOptimize(r.series.acc_b.data());
@@ -36,6 +37,7 @@ void BM_SynthDailyWagyromag(benchmark::State& st) { run(st, make("daily_activity
 void BM_SynthDailyWagyromagCounts(benchmark::State& st) {
   run(st, make("daily_activity", "wagyromag", "output_units = \"counts\"\n"));
 }
+void BM_SynthDailyIdeal(benchmark::State& st) { run(st, make("daily_activity", "ideal")); }
 void BM_SynthDailyThesisWhite(benchmark::State& st) { run(st, make("daily_activity", "thesis_white")); }
 void BM_SynthLimbPitchMixed(benchmark::State& st) {
   run(st, make("limb_pitch", "thesis_white", "[synth.limb_pitch]\nintensity = \"mixed\"\n"));
@@ -60,6 +62,7 @@ void BM_SynthCalibGyroAll(benchmark::State& st) {
 
 BENCHMARK(BM_SynthDailyWagyromag)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthDailyWagyromagCounts)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SynthDailyIdeal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthDailyThesisWhite)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthLimbPitchMixed)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthRotation3dMems16)->Unit(benchmark::kMillisecond);

@@ -171,7 +171,12 @@ toml::array range_array(Range r, double canon) {
 }
 std::string range_text(Range r, double canon) {
   if (r.fixed()) return fmt_number(r.lo / canon);
-  return "[" + fmt_number(r.lo / canon) + ", " + fmt_number(r.hi / canon) + "]";
+  std::string s(1, '[');
+  s += fmt_number(r.lo / canon);
+  s += ", ";
+  s += fmt_number(r.hi / canon);
+  s += ']';
+  return s;
 }
 }  // namespace
 
@@ -239,7 +244,7 @@ Vec3 Section::vec3(std::string_view canonical, Qty q, const Vec3& def, std::stri
   const std::string def_text =
       def.x() == def.y() && def.y() == def.z()
           ? fmt_number(back(def.x()))
-          : "[" + fmt_number(back(def.x())) + ", " + fmt_number(back(def.y())) + ", " + fmt_number(back(def.z())) + "]";
+          : std::string("[") + fmt_number(back(def.x())) + ", " + fmt_number(back(def.y())) + ", " + fmt_number(back(def.z())) + "]";
   if (ctx_.docs) ctx_.docs->push_back(KeyDoc{path_ + "." + std::string(canonical), def_text, std::string(doc)});
   if (!f.node) {
     used_.insert(std::string(canonical));
@@ -302,7 +307,7 @@ std::string Section::choice(std::string_view key, std::string_view def, std::ini
   }
   used_.insert(std::string(key));
   if (ctx_.docs)
-    ctx_.docs->push_back(KeyDoc{path_ + "." + std::string(key), "\"" + std::string(def) + "\"", std::string(doc) + " (" + opts + ")"});
+    ctx_.docs->push_back(KeyDoc{path_ + "." + std::string(key), std::string("\"").append(def).append("\""), std::string(doc) + " (" + opts + ")"});
   table_at(ctx_.resolved, path_).insert_or_assign(std::string(key), v);
   return v;
 }

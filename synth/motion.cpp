@@ -8,6 +8,7 @@ void compose(const Quat& q0, const Vec3* axes, const double* theta, const double
   q = q0;
   w.setZero();
   for (int j = 0; j < n; ++j) {
+    if (theta[j] == 0.0 && rate[j] == 0.0) continue;  // identity factor (most axes at rest)
     const double h = 0.5 * theta[j];
     const Quat e(std::cos(h), std::sin(h) * axes[j].x(), std::sin(h) * axes[j].y(), std::sin(h) * axes[j].z());
     q = q * e;

@@ -137,10 +137,10 @@ void read_daily(Section& s, DailyParams& p) {
       int idx = -1;
       for (int i = 0; i < 6; ++i)
         if (k.str() == names[i]) idx = i;
-      if (idx < 0) s.fail(&v, "weights." + std::string(k.str()), "unknown bout type");
-      if (!v.is_number()) s.fail(&v, "weights." + std::string(k.str()), "expected a number");
+      if (idx < 0) s.fail(&v, std::string("weights.").append(k.str()), "unknown bout type");
+      if (!v.is_number()) s.fail(&v, std::string("weights.").append(k.str()), "expected a number");
       p.weights[std::size_t(idx)] = v.value<double>().value();
-      if (p.weights[std::size_t(idx)] < 0) s.fail(&v, "weights." + std::string(k.str()), "must be >= 0");
+      if (p.weights[std::size_t(idx)] < 0) s.fail(&v, std::string("weights.").append(k.str()), "must be >= 0");
     }
     double sum = 0;
     for (double x : p.weights) sum += x;

@@ -70,8 +70,10 @@ struct SeqState {
   std::uint64_t drop_left = 0;
 };
 
-ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t model_seed, bool nominal,
-                       std::uint64_t holes_seed, std::size_t chunk, std::shared_ptr<const Trajectory>* traj_out) {
+/// Writes one series into S, reusing its buffers' capacity (the engine keeps one per thread, so a
+/// trial costs no page faults); every per-sample field is overwritten.
+void generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t model_seed, bool nominal,
+                  std::uint64_t holes_seed, std::size_t chunk, std::shared_ptr<const Trajectory>* traj_out, ImuSeries& S) {
   const Seeds seeds{derive(stream_seed, kScript), derive(stream_seed, kShape), derive(stream_seed, kPlacement)};
   const std::shared_ptr<Motion> motion = make_motion(P, seeds);
   if (traj_out) *traj_out = motion;
@@ -131,7 +133,6 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
                                   CounterRng(derive(stream_seed, kBiasMag))};
   const CounterRng jit_rng(derive(stream_seed, kJitter)), drop_rng(derive(stream_seed, kDrop));
 
-  ImuSeries S;
   S.fs_hz = fs;
   S.units.acc = S.units.gyr = S.units.mag = P.counts ? TriadUnits::counts : TriadUnits::si;
   S.has_mag = true;
@@ -143,7 +144,15 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
   S.temp_c.resize(N);
   const bool labelled = P.is_calibration();
   if (labelled) S.label.resize(N);
-  Truth& T = S.truth.emplace();
+  else S.label.clear();
+  Truth& T = S.truth ? *S.truth : S.truth.emplace();
+  T.segments.clear();
+  T.poses.clear();
+  T.turns.clear();
+  if (!motion->has_angle) {
+    T.angle_rad.clear();
+    T.angle_rate_rad_s.clear();
+  }
   T.q_eb.resize(N);
   T.omega_b.resize(N);
   T.f_b.resize(N);
@@ -162,8 +171,10 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
   T.bias_gyr.resize(N);
   T.bias_mag.resize(N);
   T.temp_true_c.resize(N);
-  std::vector<double> t_eval(N);
-  std::vector<std::uint8_t> keep(N, 1);
+  // Only drops, holes and timestamp jitter need these side buffers.
+  const bool may_drop = P.timing.drop_prob > 0.0 || (!caps.empty() && P.calib.hole_remove);
+  std::vector<std::uint8_t> keep(may_drop ? N : 0, 1);
+  std::vector<double> t_eval(P.timing.jitter_timestamp ? N : 0);
 
   // Sequential terms: Gauss-Markov starts stationary, N(0, σ_b²) (component 6 + axis at index 0).
   SeqState st;
@@ -219,7 +230,7 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
       }
       const double te = P.timing.jitter_timestamp ? t_grid : t_grid + jit;
       S.t_s[k] = t_grid + jit;
-      t_eval[k] = te;
+      if (!t_eval.empty()) t_eval[k] = te;
       motion->eval(te, ms);
       const Quat qc = ms.q.conjugate();
       const Vec3 f_b = qc * (ms.a_e - g_e);
@@ -281,7 +292,7 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
       T.mag_disturbed[k] = disturbed ? 1 : 0;
       T.saturated[k] = sat ? 1 : 0;
       T.temp_true_c[k] = Ttrue;
-      if (labelled && ms.label) S.label[k] = ms.label;
+      if (labelled) S.label[k] = ms.label ? ms.label : "";
       // Drops: bursts of geometric length (stream DROP).
       if (P.timing.drop_prob > 0.0) {
         if (st.drop_left == 0 && drop_rng.uniform(k, 0) < P.timing.drop_prob) {
@@ -314,10 +325,8 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
   T.data_seed = stream_seed;
 
   // Compaction: dropped (and hole) samples leave the series and the truth alike.
-  std::vector<double> kept_t;
-  kept_t.reserve(N);
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < N; ++k) {
+  std::size_t n = may_drop ? 0 : N;
+  for (std::size_t k = 0; may_drop && k < N; ++k) {
     if (!keep[k]) continue;
     if (n != k) {
       S.t_s[n] = S.t_s[k];
@@ -345,7 +354,7 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
       T.bias_mag[n] = T.bias_mag[k];
       T.temp_true_c[n] = T.temp_true_c[k];
     }
-    kept_t.push_back(t_eval[k]);
+    if (!t_eval.empty()) t_eval[n] = t_eval[k];
     ++n;
   }
   if (n != N) {
@@ -361,7 +370,10 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
       if (!v->empty()) v->resize(n);
     for (auto* v : {&T.active, &T.intensity, &T.mag_disturbed, &T.saturated}) v->resize(n);
     T.activity.resize(n);
+    if (!t_eval.empty()) t_eval.resize(n);
   }
+  // Sampling instants of the kept samples (t_s itself unless timestamps were jittered).
+  const std::vector<double>& kept_t = t_eval.empty() ? S.t_s : t_eval;
   auto index_of = [&](double t) { return std::size_t(std::lower_bound(kept_t.begin(), kept_t.end(), t - 1e-12) - kept_t.begin()); };
   for (const auto& sg : motion->segments) {
     const std::size_t a = index_of(sg.t0), b = index_of(sg.t1);
@@ -388,27 +400,32 @@ ImuSeries generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t
     turn.label = tr.label;
     T.turns.push_back(turn);
   }
-  return S;
 }
 
 }  // namespace
 
-SynthResult Scenario::generate_chunked(std::uint64_t trial_seed, std::uint64_t cell_seed, std::size_t chunk) const {
+void Scenario::generate_into(std::uint64_t trial_seed, std::uint64_t cell_seed, SynthResult& R, std::size_t chunk) const {
   const Params& P = impl_->P;
   const bool nominal = P.model_scope == "fixed";
   const std::uint64_t model_seed = P.model_scope == "cell" ? cell_seed : trial_seed;
-  SynthResult R;
   if (P.is_calibration()) {
+    R.sets.resize(std::size_t(P.calib.sets));
     for (long k = 0; k < P.calib.sets; ++k) {
       std::shared_ptr<const Trajectory> traj;
-      R.sets.push_back(generate_one(P, derive(trial_seed, kSetBase + std::uint64_t(k)), model_seed, nominal,
-                                    derive(trial_seed, kHoles), chunk, &traj));
+      generate_one(P, derive(trial_seed, kSetBase + std::uint64_t(k)), model_seed, nominal, derive(trial_seed, kHoles), chunk,
+                   &traj, R.sets[std::size_t(k)]);
       if (k == 0) R.trajectory = traj;
     }
     R.series = R.sets.front();
   } else {
-    R.series = generate_one(P, trial_seed, model_seed, nominal, derive(trial_seed, kHoles), chunk, &R.trajectory);
+    R.sets.clear();
+    generate_one(P, trial_seed, model_seed, nominal, derive(trial_seed, kHoles), chunk, &R.trajectory, R.series);
   }
+}
+
+SynthResult Scenario::generate_chunked(std::uint64_t trial_seed, std::uint64_t cell_seed, std::size_t chunk) const {
+  SynthResult R;
+  generate_into(trial_seed, cell_seed, R, chunk);
   return R;
 }
 

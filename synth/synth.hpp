@@ -58,6 +58,10 @@ class Scenario {
   /// same for every chunk size (the determinism tests check 1, 7 and 65536).
   SynthResult generate_chunked(std::uint64_t trial_seed, std::uint64_t cell_seed, std::size_t chunk) const;
 
+  /// generate() into `out`, reusing its buffers' capacity: keep one SynthResult per thread and a
+  /// trial allocates nothing once the buffers have grown (same bytes as generate()).
+  void generate_into(std::uint64_t trial_seed, std::uint64_t cell_seed, SynthResult& out, std::size_t chunk = 65536) const;
+
   const std::string& name() const;  ///< the scenario name after alias resolution
   const std::string& preset() const;  ///< the device preset
   double fs_hz() const;
