@@ -75,8 +75,27 @@ TEST(WagyromagRigData, ShapesRatesAndRestGravityWithinSpec) {
     const double nn = static_cast<double>(n);
     const double corr = (sgr - sg * sr / nn) / std::sqrt((srr - sr * sr / nn) * (sgg - sg * sg / nn));
     const double gain = sgr / srr;
-    std::printf("%s: N=%zu |a|/g rest=%.4f offset=%.3f deg range=%.1f..%.1f deg intense=%.3f corr=%.4f gain=%.4f lost=%s\n",
-                id.c_str(), s.size(), an, off, lo, hi, frac, corr, gain, r.attributes.at("lost_packets").c_str());
+    // spec-orientation §6.1: from sample 300 on, the accelerometer angle alone has RMSE 14.8-22.9 deg
+    // and the integral of the rig gyro (y) alone 9-323 deg.
+    double se_acc = 0, se_gyr = 0, theta_g = ang[0];
+    std::size_t ne = 0;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      if (k > 0) theta_g += s.gyr_b[k].y() * kRadToDeg * s.dt(k);
+      if (k < 300 || !std::isfinite(ang[k])) continue;
+      const auto& a = s.acc_b[k];
+      const double theta_a = std::atan2(std::hypot(a.y(), a.z()), -a.x()) * kRadToDeg;
+      se_acc += (theta_a - ang[k]) * (theta_a - ang[k]);
+      se_gyr += (theta_g - ang[k]) * (theta_g - ang[k]);
+      ++ne;
+    }
+    const double rmse_acc = std::sqrt(se_acc / static_cast<double>(ne)), rmse_gyr = std::sqrt(se_gyr / static_cast<double>(ne));
+    EXPECT_GE(rmse_acc, 14.8 - 0.05) << id;
+    EXPECT_LE(rmse_acc, 22.9 + 0.05) << id;
+    EXPECT_GE(rmse_gyr, 9.0 - 0.5) << id;
+    EXPECT_LE(rmse_gyr, 323.0 + 0.5) << id;
+    std::printf("%s: N=%zu |a|/g rest=%.4f offset=%.3f deg range=%.1f..%.1f deg intense=%.3f corr=%.4f gain=%.4f "
+                "rmse acc-only=%.2f gyro-only=%.1f deg lost=%s\n",
+                id.c_str(), s.size(), an, off, lo, hi, frac, corr, gain, rmse_acc, rmse_gyr, r.attributes.at("lost_packets").c_str());
     EXPECT_GE(std::abs(corr), 0.99) << id;
     EXPECT_GE(std::abs(gain), 0.995) << id;
     EXPECT_LE(std::abs(gain), 1.02) << id;
