@@ -2,6 +2,7 @@
 // a code and a message and model.valid = false — never a silent identity model.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,13 @@ struct CoverageReport {
   int bins_empty = 0;
   double empty_fraction = 0.0;
   double threshold = 0.0;  ///< the committed threshold it was compared with (0: none)
+  std::size_t n_points = 0;       ///< directions histogrammed
+  double expected_empty = 0.0;    ///< E_N: expected empty bins of N uniformly spread directions
+  double empty_excess = 0.0;      ///< bins_empty - expected_empty
+  bool equal_area = false;        ///< row binning in sin(theta) instead of theta
+  bool passed = true;             ///< bins_empty < threshold (or no threshold)
+  std::vector<std::uint32_t> histogram;  ///< rows (theta) x columns (phi), row-major counts
+  Vec3 centre = Vec3::Zero();     ///< the sphere-fit centre the directions were taken from
 };
 
 /// The Ferraris/imucal form K_a R_a b_a K_g R_g K_ga b_g, kept for the imucal comparison.

@@ -1,0 +1,33 @@
+#include "algorithms/calibration/bonnet2009.hpp"
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include "algorithms/calibration/common.hpp"
+#include "algorithms/calibration/quadric.hpp"
+
+namespace imubench {
+
+const ParamTable<Bonnet2009::Params>& Bonnet2009::param_table() {
+  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params)};
+  return t;
+}
+
+CalibResult Bonnet2009::calibrate(const CalibSession& s) const {
+  calib::Prepared pr;
+  CalibResult fail;
+  if (!calib::prepare_norm(s, p_, "bonnet2009", false, 11, pr, fail)) return fail;
+  const calib::Normalisation nz = calib::Normalisation::of(pr.y);
+  const Eigen::MatrixXd D = calib::quadric_design(pr.y, nz);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(D);
+  const Eigen::Matrix<double, 10, 10> R = qr.matrixQR().topRows(10).triangularView<Eigen::Upper>();
+  Eigen::JacobiSVD<Eigen::Matrix<double, 10, 10>> svd(R, Eigen::ComputeFullV);
+  const calib::Vec10 v = svd.matrixV().col(9);
+  const calib::EllipsoidFit e = calib::extract_ellipsoid(v, nz, pr.ref, calib::RootForm::upper_cholesky);
+  calib::MethodFit f;
+  f.C = e.C;
+  f.b = e.b;
+  f.status = e.status;
+  return calib::finish_norm(pr, s, f, "bonnet2009");
+}
+
+}  // namespace imubench

@@ -1,0 +1,30 @@
+// camps2009 — Camps et al., "Numerical calibration for 3-axis accelerometers and magnetometers", IEEE EIT 2009.
+// Built: h = T·K^-1 (v - b), T lower unit-diagonal, K diagonal, LM on J2 (thesis slide eq. 1);
+// variant olivares2015 (the author's APA toolbox form, symmetric C with 1/s on the diagonal,
+// residual as a norm).
+#pragma once
+
+#include <string>
+
+#include "algorithms/calibration/norm_method.hpp"
+#include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/params.hpp"
+
+namespace imubench {
+
+class Camps2009 final : public Calibrator {
+ public:
+  struct Params : calib::NormCommon {
+    /// "published" (default: T·K^-1) or "olivares2015" (symmetric C, 1/s diagonal).
+    std::string form = "published";
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Camps2009(const Params& p) : p_(p) {}
+  CalibResult calibrate(const CalibSession& session) const override;
+  SensorKind sensor() const override { return calib::norm_sensor(p_); }
+
+ private:
+  Params p_;
+};
+
+}  // namespace imubench

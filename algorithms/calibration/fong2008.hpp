@@ -1,0 +1,28 @@
+// fong2008 — Fong, Ong & Nee, "Methods for in-field user calibration of an inertial measurement unit without
+// external equipment", Meas. Sci. Technol. 19, 2008. RECONSTRUCTION of the form (spec decision 11):
+// LM on J1, C = U·diag(k) with U upper unit-diagonal (imu_tk's body-frame form). Its gyro part is
+// gyro_acc_aided (spec §5.2).
+#pragma once
+
+#include <string>
+
+#include "algorithms/calibration/norm_method.hpp"
+#include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/params.hpp"
+
+namespace imubench {
+
+class Fong2008 final : public Calibrator {
+ public:
+  struct Params : calib::NormCommon {
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Fong2008(const Params& p) : p_(p) {}
+  CalibResult calibrate(const CalibSession& session) const override;
+  SensorKind sensor() const override { return calib::norm_sensor(p_); }
+
+ private:
+  Params p_;
+};
+
+}  // namespace imubench

@@ -1,0 +1,27 @@
+// gebre2006 — Gebre-Egziabher et al., "Calibration of strapdown magnetometers in magnetic field domain",
+// J. Aerosp. Eng. 19, 2006. Built: step 1 pseudo-linear LS of the axis-aligned ellipsoid
+// (RECONSTRUCTION of its exact form, spec §4 decision 11), step 2 LM on J1 with C lower-triangular.
+#pragma once
+
+#include <string>
+
+#include "algorithms/calibration/norm_method.hpp"
+#include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/params.hpp"
+
+namespace imubench {
+
+class Gebre2006 final : public Calibrator {
+ public:
+  struct Params : calib::NormCommon {
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Gebre2006(const Params& p) : p_(p) {}
+  CalibResult calibrate(const CalibSession& session) const override;
+  SensorKind sensor() const override { return calib::norm_sensor(p_); }
+
+ private:
+  Params p_;
+};
+
+}  // namespace imubench

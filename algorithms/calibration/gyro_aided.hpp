@@ -1,0 +1,24 @@
+// The aided gyroscope fit shared by gyro_acc_aided and gyro_mag_aided (spec-calibration §5.2, §5.3,
+// RECONSTRUCTION of the thesis's proposal in the imu_tk src/calibration.cpp form):
+// ω = T_g K_g (ω_raw - b_g), T_g = [[1, -m_yz, m_zy], [m_xz, 1, -m_zx], [-m_xy, m_yx, 1]], K_g diagonal;
+// for consecutive static poses the gyro integrated over the gap (quaternion RK4, explicit dt) must
+// carry the unit reference direction of pose p onto that of pose p+1: Σ‖R_{p,p+1}ᵀ r̂_p - r̂_{p+1}‖².
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "algorithms/core/calibrator.hpp"
+
+namespace imubench::calib {
+
+struct AidedOptions {
+  bool refine_bias = false;       ///< also fit b_g (else the mean over the initial rest)
+  double nominal_sensitivity = 0; ///< raw per rad/s for the start; 0: 1 when SI, else from the first gap
+  double norm_gate = 0.0;         ///< keep poses whose ‖r‖ is within this fraction of the median (mag: 0.02)
+};
+
+/// `ref` = raw aiding triad (acc_y or mag_y), calibrated by `session.aiding`.
+CalibResult aided_gyro_fit(const CalibSession& s, const std::vector<Vec3>& ref, const AidedOptions& o, const char* who);
+
+}  // namespace imubench::calib

@@ -1,0 +1,38 @@
+#include "algorithms/calibration/jurman2007.hpp"
+
+#include <Eigen/QR>
+#include "algorithms/calibration/common.hpp"
+#include "algorithms/calibration/quadric.hpp"
+
+namespace imubench {
+
+const ParamTable<Jurman2007::Params>& Jurman2007::param_table() {
+  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params)};
+  return t;
+}
+
+CalibResult Jurman2007::calibrate(const CalibSession& s) const {
+  calib::Prepared pr;
+  CalibResult fail;
+  if (!calib::prepare_norm(s, p_, "jurman2007", false, 9, pr, fail)) return fail;
+  // a + b + c = 1: substitute c = 1 - a - b; unknowns [a b f g h p q r d], rhs -z².
+  const calib::Normalisation nz = calib::Normalisation::of(pr.y);
+  const Eigen::MatrixXd D = calib::quadric_design(pr.y, nz);
+  Eigen::MatrixXd A(D.rows(), 9);
+  A.col(0) = D.col(0) - D.col(2);
+  A.col(1) = D.col(1) - D.col(2);
+  A.rightCols(7) = D.rightCols(7);
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+  if (qr.rank() < 9) return calib::failed("degenerate_geometry", "jurman2007: the constrained design has rank < 9");
+  const Eigen::VectorXd w = qr.solve(-D.col(2));
+  calib::Vec10 v;
+  v << w(0), w(1), 1.0 - w(0) - w(1), w(2), w(3), w(4), w(5), w(6), w(7), w(8);
+  const calib::EllipsoidFit e = calib::extract_ellipsoid(v, nz, pr.ref, calib::RootForm::symmetric);
+  calib::MethodFit f;
+  f.C = e.C;
+  f.b = e.b;
+  f.status = e.status;
+  return calib::finish_norm(pr, s, f, "jurman2007");
+}
+
+}  // namespace imubench

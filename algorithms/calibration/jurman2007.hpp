@@ -1,0 +1,27 @@
+// jurman2007 — Jurman et al., "Calibration and data fusion solution for the miniature attitude and heading
+// reference system", Sens. Actuators A 138, 2007. RECONSTRUCTION (spec §4): linear LS quadric fit
+// with the trace constraint a + b + c = 1 (c substituted, 9 unknowns), eigen-decomposition of Q̂.
+#pragma once
+
+#include <string>
+
+#include "algorithms/calibration/norm_method.hpp"
+#include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/params.hpp"
+
+namespace imubench {
+
+class Jurman2007 final : public Calibrator {
+ public:
+  struct Params : calib::NormCommon {
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Jurman2007(const Params& p) : p_(p) {}
+  CalibResult calibrate(const CalibSession& session) const override;
+  SensorKind sensor() const override { return calib::norm_sensor(p_); }
+
+ private:
+  Params p_;
+};
+
+}  // namespace imubench

@@ -1,0 +1,110 @@
+#include "algorithms/calibration/norm_method.hpp"
+
+#include "algorithms/calibration/common.hpp"
+#include "algorithms/calibration/quadric.hpp"
+
+namespace imubench::calib {
+
+SensorKind norm_sensor(const NormCommon& c) { return c.sensor == "mag" ? SensorKind::mag : SensorKind::acc; }
+
+bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, bool acc_only, std::size_t min_points,
+                  Prepared& out, CalibResult& fail) {
+  const std::string w(who);
+  out.kind = c.sensor == "auto" ? s.kind : sensor_kind_from(c.sensor);
+  if (out.kind == SensorKind::gyr) {
+    fail = failed("bad_input", w + ": a norm method calibrates acc or mag, not gyr");
+    return false;
+  }
+  if (acc_only && out.kind == SensorKind::mag) {
+    fail = failed("bad_input", w + ": accelerometer-only method (needs static poses under gravity), sensor = mag refused");
+    return false;
+  }
+  if (Status st = check_finite(s.y, who); st.is_failed()) {
+    fail = failed(st.code, st.message);
+    return false;
+  }
+  const std::string input = c.input != "auto" ? c.input : (out.kind == SensorKind::acc ? "pose_means" : "samples");
+  out.pose_means = input == "pose_means" && !s.poses.empty();
+  out.y = norm_input(s, input);
+  for (const auto& v : out.y)
+    if (!v.allFinite()) {
+      fail = failed("bad_input", w + ": a pose mean is not finite");
+      return false;
+    }
+  out.ref = c.ref_norm > 0.0 ? c.ref_norm : s.ref_norm;
+  if (!(out.ref > 0.0)) {
+    fail = failed("bad_input", w + ": ref_norm must be > 0");
+    return false;
+  }
+  if (out.y.size() < min_points) {
+    fail = failed("too_few_poses", w + ": needs >= " + std::to_string(min_points) + " points, got " +
+                                       std::to_string(out.y.size()));
+    return false;
+  }
+  if (planarity(out.y) < 1e-8) {
+    fail = failed("degenerate_geometry", w + ": the points lie on one plane (rank-deficient design)");
+    return false;
+  }
+  // Coverage (§6): skipped for labelled six-position data, and when switched off.
+  if (c.coverage_policy != "off" && !has_six_labels(s)) {
+    CoverageParams cp;
+    if (c.coverage_threshold > 0.0 && !out.pose_means) cp.thresholds = {{1.0, c.coverage_threshold}};
+    out.coverage = coverage(out.y, cp);
+    if (!out.coverage.passed && c.coverage_policy == "refuse") {
+      fail = failed("poor_coverage", w + ": " + std::to_string(out.coverage.bins_empty) + " of 8000 bins empty (threshold " +
+                                         std::to_string(out.coverage.threshold) + ")");
+      fail.coverage = out.coverage;
+      return false;
+    }
+  }
+  return true;
+}
+
+CalibResult finish_norm(const Prepared& pr, const CalibSession& s, const MethodFit& f, const char* who) {
+  if (f.status.is_failed()) {
+    CalibResult r = failed(f.status.code, std::string(who) + ": " + f.status.message);
+    r.coverage = pr.coverage;
+    r.iterations = f.iterations;
+    return r;
+  }
+  CalibResult r;
+  r.model = norm_only_model(f.C, f.b);
+  r.model.unit_in = s.unit_in;
+  r.model.unit_out = pr.kind == SensorKind::mag ? (pr.ref == 1.0 ? "normalised" : "ut") : "m_s2";
+  r.iterations = f.iterations;
+  r.cost = f.cost;
+  r.cond = cond3(f.C);
+  r.coverage = pr.coverage;
+  if (!r.model.valid) {
+    CalibResult fr = failed("improper_axes", std::string(who) + ": the fitted correction is singular or not finite");
+    fr.coverage = pr.coverage;
+    return fr;
+  }
+  r.status = f.status;
+  if (r.status.is_ok() && pr.coverage.computed && !pr.coverage.passed)
+    r.status = Status::warning("poor_coverage", std::to_string(pr.coverage.bins_empty) + " of 8000 bins empty (threshold " +
+                                                    std::to_string(pr.coverage.threshold) + ")");
+  if (!f.start.empty()) r.status.message += (r.status.message.empty() ? "" : "; ") + std::string("start: ") + f.start;
+  return r;
+}
+
+MethodFit iterative_fit(const Prepared& pr, const CalibSession& s, const NormCommon& c, CForm form, NormCost cost,
+                        const std::vector<Mat3>& cov_over_n, const Start* start) {
+  const Start st = start ? *start : common_start(pr.y, s, pr.ref);
+  NormData d{pr.y, pr.ref, cov_over_n};
+  NormFitOptions o;
+  o.form = form;
+  o.cost = cost;
+  o.solver = c.solver;
+  const NormFit nf = norm_fit(d, st.C, st.b, o);
+  MethodFit f;
+  f.C = nf.C;
+  f.b = nf.b;
+  f.status = nf.status;
+  f.iterations = nf.iterations;
+  f.cost = nf.cost;
+  f.start = st.which;
+  return f;
+}
+
+}  // namespace imubench::calib

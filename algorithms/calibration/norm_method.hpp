@@ -1,0 +1,76 @@
+// What every norm-only (9-parameter) calibrator shares (spec-calibration §2.3, §3, §6): the common
+// parameters (sensor, input, ref_norm, solver, coverage policy), the input checks (sensor kind,
+// finite samples, enough points, one-plane data, coverage), and the result form (A = S·T, M dropped).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "algorithms/calibration/coverage.hpp"
+#include "algorithms/calibration/norm_fit.hpp"
+#include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/params.hpp"
+
+namespace imubench::calib {
+
+struct NormCommon {
+  /// Triad: "auto" (default: the session's kind), "acc" or "mag" (spec §4, conclusion (e)).
+  std::string sensor = "auto";
+  /// "auto" (default: pose means for acc, samples for mag), "pose_means" or "samples".
+  std::string input = "auto";
+  /// Reference norm (m/s^2, uT or 1); 0 (default): the session's ref_norm.
+  double ref_norm = 0.0;
+  /// Nonlinear solver: "lm" (Ceres LM, default), "subplex" or "bobyqa" (NLopt cross-check).
+  std::string solver = "lm";
+  /// Coverage check before fitting (§6): "warn" (default, experiments), "refuse" (imubench apply), "off".
+  std::string coverage_policy = "warn";
+  /// Empty-bin threshold of the coverage check (of 8000); 0 (default): reported, not enforced.
+  double coverage_threshold = 0.0;
+};
+
+/// The NormCommon fields of a ParamTable (P derives from NormCommon).
+#define IMUBENCH_NORM_COMMON_FIELDS(P)                                                                        \
+  choice<P>("sensor", &P::sensor, {"auto", "acc", "mag"}, "triad: auto (session kind), acc or mag"),        \
+      choice<P>("input", &P::input, {"auto", "pose_means", "samples"},                                       \
+                "fitted points: auto (acc pose means, mag samples), pose_means or samples"),                 \
+      real<P>("ref_norm", &P::ref_norm, 0.0, 1e9, "", "reference norm; 0 = the session's ref_norm"),        \
+      choice<P>("solver", &P::solver, {"lm", "subplex", "bobyqa"}, "Ceres LM or NLopt cross-check"),        \
+      choice<P>("coverage_policy", &P::coverage_policy, {"warn", "refuse", "off"},                           \
+                "input-data coverage check before the fit (spec §6)"),                                      \
+      real<P>("coverage_threshold", &P::coverage_threshold, 0.0, 8000.0, "bins",                             \
+              "empty-bin threshold of the coverage check; 0 = report only")
+
+/// A method's fit of the prepared points: C, b with a status (ok, warning or failed).
+struct MethodFit {
+  Mat3 C = Mat3::Identity();
+  Vec3 b = Vec3::Zero();
+  Status status;
+  int iterations = 0;
+  double cost = 0.0;
+  std::string start;  ///< the start used (iterative methods), logged in the status message
+};
+
+struct Prepared {
+  std::vector<Vec3> y;  ///< the points to fit
+  double ref = 1.0;
+  SensorKind kind = SensorKind::acc;
+  bool pose_means = false;
+  CoverageReport coverage;
+};
+
+/// Checks and prepares the session; returns a failed CalibResult in `fail` when it cannot be fitted.
+/// `acc_only` refuses sensor = mag (bad_input); `min_points` gives too_few_poses below it.
+bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, bool acc_only, std::size_t min_points,
+                  Prepared& out, CalibResult& fail);
+
+/// The CalibResult of a norm-only fit (model A = S·T from C, M not identified).
+CalibResult finish_norm(const Prepared& pr, const CalibSession& s, const MethodFit& f, const char* who);
+
+/// The common LM step of the iterative methods: common start (or `start` if given) + norm_fit.
+MethodFit iterative_fit(const Prepared& pr, const CalibSession& s, const NormCommon& c, CForm form, NormCost cost,
+                        const std::vector<Mat3>& cov_over_n = {}, const Start* start = nullptr);
+
+SensorKind norm_sensor(const NormCommon& c);
+
+}  // namespace imubench::calib

@@ -1,0 +1,27 @@
+// skog2006 — Skog & Händel, "Calibration of a MEMS inertial measurement unit", IMEKO XVIII 2006. Built: LM on
+// J1 over >= 9 static pose means, C = (S·T(alpha, beta, gamma))^-1; the Earth-rate gyro step is
+// omitted (MEMS gyros cannot resolve it).
+#pragma once
+
+#include <string>
+
+#include "algorithms/calibration/norm_method.hpp"
+#include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/params.hpp"
+
+namespace imubench {
+
+class Skog2006 final : public Calibrator {
+ public:
+  struct Params : calib::NormCommon {
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Skog2006(const Params& p) : p_(p) {}
+  CalibResult calibrate(const CalibSession& session) const override;
+  SensorKind sensor() const override { return calib::norm_sensor(p_); }
+
+ private:
+  Params p_;
+};
+
+}  // namespace imubench

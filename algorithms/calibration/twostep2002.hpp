@@ -1,0 +1,30 @@
+// twostep2002 — Alonso & Shuster, "TWOSTEP: a fast robust algorithm for attitude-independent magnetometer-bias
+// determination" / "Complete linear attitude-independent magnetometer calibration", J. Astronaut.
+// Sci. 50, 2002. Built: the centred linear step for (E, e), D from I + E = (I + D)², then LM on J2
+// (u = (I + D)(y - b), D symmetric); variant bias_only (D = 0, 3 parameters).
+#pragma once
+
+#include <string>
+
+#include "algorithms/calibration/norm_method.hpp"
+#include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/params.hpp"
+
+namespace imubench {
+
+class Twostep2002 final : public Calibrator {
+ public:
+  struct Params : calib::NormCommon {
+    /// "full" (default, D symmetric + b) or "bias_only" (D = 0, the original TWOSTEP).
+    std::string variant = "full";
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Twostep2002(const Params& p) : p_(p) {}
+  CalibResult calibrate(const CalibSession& session) const override;
+  SensorKind sensor() const override { return calib::norm_sensor(p_); }
+
+ private:
+  Params p_;
+};
+
+}  // namespace imubench

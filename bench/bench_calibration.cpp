@@ -1,0 +1,82 @@
+// Solve time of every registered calibrator on 1,000 and 100,000 samples (spec-calibration,
+// issue "Benchmarks"): clean synthetic data built from a known SensorModel, so every fit succeeds.
+// Norm methods get raw samples (input = samples) on the sphere; ferraris1995 six labelled poses
+// of N/6 samples; the gyroscope procedures need sessions of their own and are not timed here.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <string>
+
+#include "algorithms/registry.hpp"
+
+namespace imubench {
+namespace {
+
+SensorModel bench_model() {
+  return SensorModel::from_parameters(Vec3(1.02, 0.98, 1.01), 1.565, 1.58, 1.57, 0.01, -0.02, 0.015, Vec3(0.2, -0.3, 0.1));
+}
+
+CalibSession sphere_session(std::size_t n) {
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  const SensorModel m = bench_model();
+  CalibSession s;
+  s.kind = SensorKind::acc;
+  s.ref_norm = 9.80665;
+  for (std::size_t k = 0; k < n; ++k) {
+    Vec3 d(nd(rng), nd(rng), nd(rng));
+    s.y.push_back(m.apply(9.80665 * d.normalized()) + 0.01 * Vec3(nd(rng), nd(rng), nd(rng)));
+    s.t_s.push_back(0.01 * static_cast<double>(k));
+  }
+  return s;
+}
+
+CalibSession six_session(std::size_t n) {
+  const SensorModel m = bench_model();
+  CalibSession s;
+  s.ref_norm = 9.80665;
+  const char* labels[6] = {"x_p", "x_a", "y_p", "y_a", "z_p", "z_a"};
+  for (int k = 0; k < 6; ++k) {
+    StaticPose p;
+    p.begin = s.y.size();
+    for (std::size_t i = 0; i < n / 6; ++i) s.y.push_back(m.apply((k % 2 ? -9.80665 : 9.80665) * Vec3::Unit(k / 2)));
+    p.end = s.y.size();
+    p.label = labels[k];
+    s.poses.push_back(p);
+  }
+  s.t_s.resize(s.y.size());
+  return s;
+}
+
+void solve(benchmark::State& st, const std::string& name, std::size_t n) {
+  const bool six = name == "ferraris1995";
+  const CalibSession s = six ? six_session(n) : sphere_session(n);
+  ParamSet ps;
+  if (!six) ps = {{"input", std::string("samples")}, {"coverage_policy", std::string("off")}};
+  const auto cal = make_calibrator(name, ps);
+  for (auto _ : st) {
+    CalibResult r = cal->calibrate(s);
+    if (r.status.is_failed()) {
+      st.SkipWithError((name + ": " + r.status.code + " " + r.status.message).c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(r.model.A);
+  }
+  st.counters["samples"] = static_cast<double>(n);
+  st.counters["s_per_sample"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                                           benchmark::Counter::kInvert);
+}
+
+const int registered = [] {
+  for (const auto& a : algorithms()) {
+    if (a.family != Family::calibrator || a.name.rfind("gyro_", 0) == 0) continue;
+    for (std::size_t n : {std::size_t{1000}, std::size_t{100000}})
+      benchmark::RegisterBenchmark(("calibrate/" + a.name + "/" + std::to_string(n)).c_str(),
+                                   [name = a.name, n](benchmark::State& st) { solve(st, name, n); })
+          ->Unit(benchmark::kMillisecond);
+  }
+  return 0;
+}();
+
+}  // namespace
+}  // namespace imubench
