@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -190,4 +191,14 @@ TEST(SectionsFromLabels, RunsBecomePosesAndTurns) {
   EXPECT_EQ(s.truth->turns[0].axis_b, Vec3::UnitZ());
   EXPECT_EQ(s.truth->turns[0].start, 4u);
   EXPECT_EQ(s.truth->turns[0].end, 6u);
+}
+
+TEST(DatasetRegistry, MissingDataRootSaysWhatIsMissing) {
+  const char* old = std::getenv("IMUBENCH_DATA");
+  const std::string saved = old != nullptr ? old : "";
+  ::setenv("IMUBENCH_DATA", "/nonexistent/imubench-data", 1);
+  expect_error([] { (void)ds::make_dataset("broad")->recordings(); }, "/nonexistent/imubench-data", "IMUBENCH_DATA");
+  expect_error([] { (void)ds::make_dataset("wagyromag_rig")->load("pitch_fast_slow_01"); }, "/nonexistent/imubench-data", "does not exist");
+  if (old != nullptr) ::setenv("IMUBENCH_DATA", saved.c_str(), 1);
+  else ::unsetenv("IMUBENCH_DATA");
 }
