@@ -49,4 +49,17 @@ double normal_quantile(double p) {
   return q < 0.0 ? -v : v;
 }
 
+void normal_quantile_n(const double* p, double* z, int n) {
+  bool tail = false;
+  for (int i = 0; i < n; ++i) {
+    const double q = p[i] - 0.5;
+    const double r = 0.180625 - q * q;
+    z[i] = q * horner(kA, r) / horner(kB, r);
+    tail = tail || std::fabs(q) > 0.425;
+  }
+  if (tail)
+    for (int i = 0; i < n; ++i)
+      if (std::fabs(p[i] - 0.5) > 0.425) z[i] = normal_quantile(p[i]);
+}
+
 }  // namespace imubench::synth

@@ -57,6 +57,8 @@ constexpr double uniform_from_bits(std::uint64_t x) {
 
 /// Wichura AS241 PPND16: the standard normal quantile of p in (0, 1), ~1e-16 relative.
 double normal_quantile(double p);
+/// z[i] = normal_quantile(p[i]) bit for bit, n <= any; the central branch runs as a plain loop.
+void normal_quantile_n(const double* p, double* z, int n);
 
 /// One stream: a key and the counter layout (index low 32, component, index high 32, 0).
 class CounterRng {

@@ -255,20 +255,34 @@ void generate_one(const Params& P, std::uint64_t stream_seed, std::uint64_t mode
       const Vec3 u[3] = {f_b, ms.w, m_b};
       Vec3 y[3];
       bool sat = false;
+      // This sample's normals, transformed as one batch (the central AS241 branch vectorizes);
+      // the same uniforms and the same arithmetic as one at a time, so the same bits.
+      double ub[27], zb[27];
+      int nb = 0;
       for (int j = 0; j < 3; ++j) {
         const TriadDevice& d = dev[j];
         if (k > 0 && d.K_rw > 0.0)
-          for (int i = 0; i < 3; ++i) st.rw[j][i] += d.K_rw * sqdt * bias_rng[j].normal(k, std::uint32_t(i));
+          for (int i = 0; i < 3; ++i) ub[nb++] = bias_rng[j].uniform(k, std::uint32_t(i));
+        if (k > 0 && d.sigma_gm > 0.0)
+          for (int i = 0; i < 3; ++i) ub[nb++] = bias_rng[j].uniform(k, std::uint32_t(3 + i));
+        for (int i = 0; i < 3; ++i)
+          if (d.sigma[i] > 0.0) ub[nb++] = noise[3 * j + i].uniform(k, 0);
+      }
+      normal_quantile_n(ub, zb, nb);
+      int ib = 0;
+      for (int j = 0; j < 3; ++j) {
+        const TriadDevice& d = dev[j];
+        if (k > 0 && d.K_rw > 0.0)
+          for (int i = 0; i < 3; ++i) st.rw[j][i] += d.K_rw * sqdt * zb[ib++];
         if (k > 0 && d.sigma_gm > 0.0)
           for (int i = 0; i < 3; ++i)
-            st.gm[j][i] = phi_gm[j] * st.gm[j][i] +
-                          d.sigma_gm * std::sqrt(1.0 - phi_gm[j] * phi_gm[j]) * bias_rng[j].normal(k, std::uint32_t(3 + i));
+            st.gm[j][i] = phi_gm[j] * st.gm[j][i] + d.sigma_gm * std::sqrt(1.0 - phi_gm[j] * phi_gm[j]) * zb[ib++];
         Vec3 beta = st.rw[j] + st.gm[j] + d.c1 * dT;
         if (d.c2 != 0.0) beta.array() += d.c2 * dT * dT;
         Vec3 yp = d.STM * (d.W * u[j] + d.h) + d.b0 + beta;
         if (j == 1 && d.G(0, 0) != 0.0) yp += d.G * f_b;
         for (int i = 0; i < 3; ++i)
-          if (d.sigma[i] > 0.0) yp[i] += d.sigma[i] * noise[3 * j + i].normal(k, 0);
+          if (d.sigma[i] > 0.0) yp[i] += d.sigma[i] * zb[ib++];
         sat = d.output(yp, y[j]) || sat;
         const Vec3 bt = d.out_bias(d.b0 + beta + (j == 2 ? Vec3(d.STM * d.h) : Vec3::Zero()));
         (j == 0 ? T.bias_acc : j == 1 ? T.bias_gyr : T.bias_mag)[k] = bt;
