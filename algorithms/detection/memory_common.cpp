@@ -138,6 +138,14 @@ class KernelRing {
     for (std::size_t p = s; p <= nw; ++p) set(p, nw);
   }
   double w(std::size_t p, std::size_t q) const { return w_[(p % n_) * n_ + q % n_]; }
+  /// Buffer-relative copy k[l * N + c] = w(s + l, s + c), so inner loops need no modulo.
+  void local(std::size_t s, std::vector<double>& k) const {
+    k.resize(n_ * n_);
+    for (std::size_t l = 0; l < n_; ++l) {
+      const std::size_t rl = ((s + l) % n_) * n_;
+      for (std::size_t c = 0; c < n_; ++c) k[l * n_ + c] = w_[rl + (s + c) % n_];
+    }
+  }
   /// exponent d^2 / (2 lambda^2) (for log-sum-exp when the kernel underflows)
   double e(std::size_t p, std::size_t q) const { return e_[(p % n_) * n_ + q % n_]; }
 
@@ -190,18 +198,20 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
   const std::size_t m = len - n + 1;
   std::vector<double> v(m);
   KernelRing kr(x, n, lambda);
-  std::vector<double> after(n), before(n);
+  std::vector<double> after(n), before(n), km;
   for (std::size_t s = 0; s < m; ++s) {
     if (s == 0) kr.fill(0);
     else kr.add(s + n - 1, s);
+    kr.local(s, km);
+    auto w = [&](std::size_t l, std::size_t c) { return km[l * n + c]; };
     double best = -std::numeric_limits<double>::infinity();
     // 0-based: after [j, n-1], before [i, j-1], 0 <= i < j <= n-1.
     std::fill(after.begin(), after.end(), 0.0);
     for (std::size_t j = n - 1; j >= 1; --j) {
       // after[l] = sum_{k in [j, n-1]} w(l, k) for l >= j: extend every row by column j, add row j.
-      for (std::size_t l = j + 1; l < n; ++l) after[l] += kr.w(s + l, s + j);
+      for (std::size_t l = j + 1; l < n; ++l) after[l] += w(l, j);
       after[j] = 0.0;
-      for (std::size_t k = j; k < n; ++k) after[j] += kr.w(s + j, s + k);
+      for (std::size_t k = j; k < n; ++k) after[j] += w(j, k);
       const double na = static_cast<double>(n - j);
       LogProduct num;
       double num_extra = 0.0;
@@ -217,7 +227,7 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
         LogProduct den;
         double den_extra = 0.0;
         for (std::size_t l = j; l < n; ++l) {
-          before[l] += kr.w(s + l, s + i);
+          before[l] += w(l, i);
           const double b = before[l] / nb;
           if (b > 0.0) den.mul(b);
           else den_extra += log_mean_lse(kr, s + l, s + i, s + j - 1);
@@ -238,18 +248,19 @@ std::vector<double> mbcd_olivares2015(const std::vector<double>& x, std::size_t 
   const std::size_t m = len - n + 1;
   std::vector<double> v(m);
   KernelRing kr(x, n, lambda);
-  std::vector<double> term(n * n);  // term[i*n + mm] = log mu_mm - log nu_mm(i), i < mm
+  std::vector<double> term(n * n), km;  // term[i*n + mm] = log mu_mm - log nu_mm(i), i < mm
   for (std::size_t s = 0; s < m; ++s) {
     if (s == 0) kr.fill(0);
     else kr.add(s + n - 1, s);
+    kr.local(s, km);
     for (std::size_t mm = 1; mm < n; ++mm) {
       double after = 0.0;
-      for (std::size_t k = mm; k < n; ++k) after += kr.w(s + mm, s + k);
+      for (std::size_t k = mm; k < n; ++k) after += km[mm * n + k];
       const double mu = after / static_cast<double>(n - mm);
       const double log_mu = mu > 0.0 ? std::log(mu) : log_mean_lse(kr, s + mm, s + mm, s + n - 1);
       double before = 0.0;
       for (std::size_t i = mm; i-- > 0;) {
-        before += kr.w(s + mm, s + i);
+        before += km[mm * n + i];
         const double nu = before / static_cast<double>(mm - i);
         const double log_nu = nu > 0.0 ? std::log(nu) : log_mean_lse(kr, s + mm, s + i, s + mm - 1);
         term[i * n + mm] = log_mu - log_nu;

@@ -15,7 +15,8 @@ namespace imubench::detection {
 namespace {
 
 // FFTW planning is not thread-safe: plans are created once per size under this mutex and then
-// executed with the new-array interface on per-call buffers, which is thread-safe.
+// executed with the new-array interface on per-call fftw_alloc buffers (same SIMD alignment as the
+// planning arrays, so no FFTW_UNALIGNED and its loss of SIMD codelets), which is thread-safe.
 struct Plan {
   fftw_plan plan = nullptr;
 };
@@ -28,7 +29,7 @@ fftw_plan r2c_plan(std::size_t n) {
   if (it != plans.end()) return it->second.plan;
   double* in = fftw_alloc_real(n);
   fftw_complex* out = fftw_alloc_complex(n / 2 + 1);
-  fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_MEASURE | FFTW_UNALIGNED);
+  fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_MEASURE);
   fftw_free(in);
   fftw_free(out);
   if (p == nullptr) throw std::runtime_error("fftw: cannot plan a real FFT of size " + std::to_string(n));
@@ -47,6 +48,34 @@ struct FftBuffers {
   double* in;
   fftw_complex* out;
 };
+
+// Eight independent lanes so that the compiler vectorises the reductions (float addition is not
+// associative, so a single accumulator would stay scalar); a fixed lane order keeps it deterministic.
+float sum_sq_ratio(const float* e, const float* inv_noise, std::size_t n) {
+  float lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t l = 0;
+  for (; l + 8 <= n; l += 8)
+    for (std::size_t k = 0; k < 8; ++k) {
+      const float r = e[l + k] * inv_noise[l + k];
+      lane[k] += r * r;
+    }
+  float acc = 0.0f;
+  for (; l < n; ++l) acc += e[l] * inv_noise[l] * e[l] * inv_noise[l];
+  for (float v : lane) acc += v;
+  return acc;
+}
+
+float max_of(const float* x, std::size_t n) {
+  float lane[8];
+  for (std::size_t k = 0; k < 8; ++k) lane[k] = x[0];
+  std::size_t l = 0;
+  for (; l + 8 <= n; l += 8)
+    for (std::size_t k = 0; k < 8; ++k) lane[k] = lane[k] > x[l + k] ? lane[k] : x[l + k];
+  float m = x[0];
+  for (; l < n; ++l) m = m > x[l] ? m : x[l];
+  for (float v : lane) m = m > v ? m : v;
+  return m;
+}
 
 }  // namespace
 
@@ -67,19 +96,17 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
   const fftw_plan plan = r2c_plan(c.nfft);
   FftBuffers buf(c.nfft);
   std::fill(buf.in, buf.in + c.nfft, 0.0);
-  x_.resize(frames_ * bins_);
+  x_.reset(new float[frames_ * bins_]);
   for (std::size_t f = 0; f < frames_; ++f) {
     const std::size_t s0 = f * c.hop;
     for (std::size_t n = 0; n < w_; ++n) buf.in[n] = h[n] * x[s0 + n];
     std::fill(buf.in + w_, buf.in + c.nfft, 0.0);
     fftw_execute_dft_r2c(plan, buf.in, buf.out);
     float* row = &x_[f * bins_];
-    for (std::size_t l = 0; l < bins_; ++l) row[l] = static_cast<float>(std::hypot(buf.out[l][0], buf.out[l][1]));
+    for (std::size_t l = 0; l < bins_; ++l) row[l] = static_cast<float>(std::sqrt(buf.out[l][0] * buf.out[l][0] + buf.out[l][1] * buf.out[l][1]));
   }
-  if (c.order == 0) {
-    env_ = x_;
-  } else {
-    env_.resize(x_.size());
+  if (c.order > 0) {
+    env_.reset(new float[frames_ * bins_]);
     for (std::size_t f = 0; f < frames_; ++f) {
       const std::size_t j0 = f >= c.order ? f - c.order : 0;
       const std::size_t j1 = c.symmetric ? std::min(frames_ - 1, f + c.order) : f;
@@ -121,17 +148,13 @@ std::vector<double> SpectralFrames::frame_scores(double threshold) const {
   float nmax = 0.0f;
   for (std::size_t f = fi; f < frames_; ++f) {
     if (dirty) {
-      nmax = *std::max_element(noise.begin(), noise.end());
+      nmax = max_of(noise.data(), bins_);
       const float floor = 1e-12f * nmax + 1e-30f;
       for (std::size_t l = 0; l < bins_; ++l) floored[l] = 1.0f / std::max(noise[l], floor);
       dirty = false;
     }
-    const float* e = &env_[f * bins_];
-    float acc = 0.0f;
-    for (std::size_t l = 0; l < bins_; ++l) {
-      const float r = e[l] * floored[l];
-      acc += r * r;
-    }
+    const float* e = env_ ? &env_[f * bins_] : &x_[f * bins_];
+    const float acc = sum_sq_ratio(e, floored.data(), bins_);
     const double mean_ratio = std::max(static_cast<double>(acc) / static_cast<double>(bins_), 1e-30);
     v[f] = 10.0 * std::log10(mean_ratio);
     if (c_.gated && !(v[f] > threshold)) {

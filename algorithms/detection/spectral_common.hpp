@@ -43,8 +43,10 @@ class SpectralFrames {
  private:
   SpectralConfig c_;
   std::size_t len_ = 0, w_ = 0, frames_ = 0, bins_ = 0;
-  std::vector<float> x_;    // X(l, f), frame-major
-  std::vector<float> env_;  // E(l, f) (== X for order 0)
+  // X(l, f) and, for ltsd, E(l, f) (a direct max over <= 2 order + 1 cached frames), frame-major:
+  // default-initialised arrays (large for small hops; every element is written, so no zero fill).
+  // E is cached because a sweep runs the recursion for many thresholds.
+  std::unique_ptr<float[]> x_, env_;
   std::vector<std::int64_t> sample_frame_;
 };
 
