@@ -1,8 +1,22 @@
-// Calibration study (spec-calibration §7). PARTIAL: the leave-one-set-out protocol over the
-// synthesizer's calibration sets is scored by the mean norm error of the held-out sets' static
-// poses; the thesis's element-error tables (T1–T3 exact scoring) are not wired yet.
+// Calibration study (spec-calibration §7, §8). A trial of a synthetic calibration scenario carries
+// its sets (5 sessions of one device); every calibrator is fitted leave-one-set-out (fit on the
+// other sets pooled, score the held-out one) and scored in-sample on its own training sets; the
+// per-trial value is the mean over the folds (`heldout_set_sd` = sd of the held-out per-set scores).
+// A recording of a dataset (one set) is split into `folds` contiguous blocks when unlabelled; a
+// labelled recording (six-position session) is scored in-sample only.
+// Scores (algorithms/core/calibration_metrics.hpp), in g (acc), Gauss (synthetic mag) or normalised
+// radius (real mag, ref_norm = 1):
+//   element  six-position element error, aligned (Kabsch on the training poses) and raw;
+//   norm     RMS(‖û‖ − 1·ref) over the static-pose samples (acc) or every sample (mag);
+//   radius   RMS(‖û‖/R̂ − 1), R̂ = 1 the model's (ref_norm = 1) radius.
+// A failed fit in any fold fails the evaluation with the calibrator's code and message.
 #include <cmath>
+#include <fmt/format.h>
 
+#include "algorithms/calibration/common.hpp"
+#include "algorithms/calibration/session.hpp"
+#include "algorithms/core/calibration_metrics.hpp"
+#include "algorithms/core/conventions.hpp"
 #include "algorithms/registry.hpp"
 #include "experiments/engine/study_factory.hpp"
 
@@ -10,27 +24,311 @@ namespace imubench::engine {
 
 namespace {
 
+const std::vector<std::string> kMetricNames{"heldout_aligned", "heldout_raw", "insample_aligned", "insample_raw",
+                                            "heldout", "insample"};
+
+enum class Score { auto_, element, norm, radius };
+
+/// A sub-series [b, e) of an unlabelled recording (a contiguous fold).
+ImuSeries slice(const ImuSeries& s, std::size_t b, std::size_t e) {
+  ImuSeries o;
+  o.fs_hz = s.fs_hz;
+  o.units = s.units;
+  o.has_mag = s.has_mag;
+  o.source = s.source;
+  auto cut = [&](const auto& v, auto& out) {
+    if (v.size() == s.size()) out.assign(v.begin() + static_cast<std::ptrdiff_t>(b), v.begin() + static_cast<std::ptrdiff_t>(e));
+  };
+  cut(s.t_s, o.t_s);
+  cut(s.acc_b, o.acc_b);
+  cut(s.gyr_b, o.gyr_b);
+  cut(s.mag_b, o.mag_b);
+  cut(s.temp_c, o.temp_c);
+  cut(s.label, o.label);
+  return o;
+}
+
+/// Pools training sessions into one. `group_labels`: the samples of every pose label are made
+/// contiguous (one pose per label: the Ferraris closed form wants x_p..z_a once), else each
+/// session's poses are kept apart (an N-point method sees all 24 placements).
+CalibSession pool(const std::vector<const CalibSession*>& in, bool group_labels) {
+  CalibSession o;
+  const CalibSession& f = *in.front();
+  o.kind = f.kind;
+  o.ref_norm = f.ref_norm;
+  o.unit_in = f.unit_in;
+  double dt = 0.01;
+  if (f.t_s.size() > 1) dt = (f.t_s.back() - f.t_s.front()) / static_cast<double>(f.t_s.size() - 1);
+  if (group_labels) {
+    std::vector<std::string> labels;
+    for (const auto* s : in)
+      for (const auto& p : s->poses)
+        if (std::find(labels.begin(), labels.end(), p.label) == labels.end()) labels.push_back(p.label);
+    for (const auto& l : labels) {
+      StaticPose q;
+      q.label = l;
+      q.begin = o.y.size();
+      for (const auto* s : in)
+        for (const auto& p : s->poses)
+          if (p.label == l)
+            for (std::size_t k = p.begin; k < p.end && k < s->y.size(); ++k) o.y.push_back(s->y[k]);
+      q.end = o.y.size();
+      q.mean = calib::pose_mean(o.y, q);
+      q.cov = calib::pose_cov(o.y, q);
+      o.poses.push_back(q);
+    }
+    for (std::size_t k = 0; k < o.y.size(); ++k) o.t_s.push_back(static_cast<double>(k) * dt);
+    return o;
+  }
+  for (const auto* s : in) {
+    const std::size_t off = o.y.size();
+    const double t_off = o.t_s.empty() ? 0.0 : o.t_s.back() + dt - (s->t_s.empty() ? 0.0 : s->t_s.front());
+    o.y.insert(o.y.end(), s->y.begin(), s->y.end());
+    for (double t : s->t_s) o.t_s.push_back(t + t_off);
+    if (s->acc_y.size() == s->y.size()) o.acc_y.insert(o.acc_y.end(), s->acc_y.begin(), s->acc_y.end());
+    if (s->mag_y.size() == s->y.size()) o.mag_y.insert(o.mag_y.end(), s->mag_y.begin(), s->mag_y.end());
+    if (s->temp_c.size() == s->y.size()) o.temp_c.insert(o.temp_c.end(), s->temp_c.begin(), s->temp_c.end());
+    for (auto p : s->poses) {
+      p.begin += off;
+      p.end += off;
+      o.poses.push_back(p);
+    }
+    for (auto r : s->rotations) {
+      r.begin += off;
+      r.end += off;
+      o.rotations.push_back(r);
+    }
+  }
+  if (o.acc_y.size() != o.y.size()) o.acc_y.clear();
+  if (o.mag_y.size() != o.y.size()) o.mag_y.clear();
+  if (o.temp_c.size() != o.y.size()) o.temp_c.clear();
+  return o;
+}
+
+bool has_six_labels(const CalibSession& s) {
+  int n = 0;
+  for (const auto& l : calib::six_labels())
+    n += calib::find_pose(s, l) != nullptr;
+  return n == 6;
+}
+
 class CalibrationStudy final : public Study {
  public:
   explicit CalibrationStudy(const ExperimentConfig& cfg) {
+    const auto& o = cfg.metric_options;
+    const std::vector<std::string> keys{"name", "sensor", "score", "acc6_metric", "ref_norm", "folds", "param_errors"};
+    const std::string allowed = "name, sensor, score, acc6_metric, ref_norm, folds, param_errors";
+    for (const auto& [k, v] : o) {
+      const std::string key(k.str());
+      if (std::find(keys.begin(), keys.end(), key) == keys.end())
+        throw ConfigError(where(cfg.path, &v) + "metric." + key + ": unknown key (allowed: " + allowed + ")");
+    }
+    auto str = [&](const char* key, std::initializer_list<const char*> values, std::string& out) {
+      const toml::node* n = o.get(key);
+      if (!n) return;
+      std::string list;
+      for (const char* v : values) list += (list.empty() ? "" : ", ") + std::string(v);
+      if (!n->is_string()) throw ConfigError(where(cfg.path, n) + "metric." + key + ": must be a string (" + list + ")");
+      out = std::string(*n->value<std::string>());
+      for (const char* v : values)
+        if (out == v) return;
+      throw ConfigError(where(cfg.path, n) + "metric." + key + ": '" + out + "' is not one of " + list);
+    };
+    std::string sensor = "acc", score = "auto", acc6 = "per_sample";
+    str("sensor", {"acc", "mag"}, sensor);
+    str("score", {"auto", "element", "norm", "radius"}, score);
+    str("acc6_metric", {"per_sample", "static_mean"}, acc6);
+    kind_ = sensor == "mag" ? SensorKind::mag : SensorKind::acc;
+    score_ = score == "element" ? Score::element : score == "norm" ? Score::norm : score == "radius" ? Score::radius : Score::auto_;
+    element_ = element_metric_from(acc6);
+    if (const auto* n = o.get("ref_norm")) {
+      if (!n->is_number() || !(*n->value<double>() > 0))
+        throw ConfigError(where(cfg.path, n) + "metric.ref_norm: must be a number > 0 (m/s^2 for acc, uT or 1 for mag)");
+      ref_norm_ = *n->value<double>();
+    }
+    if (const auto* n = o.get("folds")) {
+      if (!n->is_integer() || *n->value<std::int64_t>() < 2 || *n->value<std::int64_t>() > 100)
+        throw ConfigError(where(cfg.path, n) + "metric.folds: must be an integer in [2, 100] (contiguous blocks of a recording)");
+      folds_ = static_cast<std::size_t>(*n->value<std::int64_t>());
+    }
+    if (const auto* n = o.get("param_errors")) {
+      if (!n->is_boolean()) throw ConfigError(where(cfg.path, n) + "metric.param_errors: must be true or false");
+      param_errors_ = *n->value<bool>();
+    }
     metric_ = cfg.metric.empty() ? default_metric() : cfg.metric;
+    if (std::find(kMetricNames.begin(), kMetricNames.end(), metric_) == kMetricNames.end())
+      throw ConfigError(cfg.path + ": metric: '" + metric_ +
+                        "' is not a calibration metric (heldout_aligned, heldout_raw, insample_aligned, insample_raw, heldout, insample)");
   }
-  std::string default_metric() const override { return "heldout_norm_error"; }
+
+  std::string default_metric() const override { return "heldout_aligned"; }
   bool maximize(const std::string&) const override { return false; }
+
   void check(const AlgorithmEntry& e) const override {
     const AlgorithmInfo* info = find_algorithm(e.name);
     if (info == nullptr || info->family != Family::calibrator)
       throw ConfigError(e.where + "algorithm '" + e.name + "' is not a calibrator (known: " + algorithm_names(Family::calibrator) + ")");
   }
-  Evaluation evaluate(const SourceItem&, std::size_t, const AlgorithmEntry&, const ParamSet&) const override {
+
+  Evaluation evaluate(const SourceItem& item, std::size_t, const AlgorithmEntry& e, const ParamSet& params) const override {
     Evaluation ev;
-    ev.status = Status::failed("not_implemented", "the calibration study scoring is not wired into the engine yet");
-    ev.metrics.push_back({metric_, NAN});
+    const ImuSeries& s0 = item.sets.front();
+    SessionOptions so;
+    const bool truth = s0.truth.has_value();
+    so.ref_norm = ref_norm_ > 0 ? ref_norm_
+                  : kind_ == SensorKind::acc ? (truth ? s0.truth->earth.gravity_m_s2 : 9.80665)
+                                             : (truth ? s0.truth->earth.mag_field_ut : 1.0);
+    so.detect_when_unlabelled = kind_ == SensorKind::acc;
+    // Error unit: g (acc), Gauss (synthetic mag, uT inside) or the normalised radius (real mag).
+    const double unit = kind_ == SensorKind::mag && truth && ref_norm_ <= 0 ? so.ref_norm / kUtPerGauss : 1.0;
+
+    std::vector<CalibSession> sets;
+    bool in_sample_only = false;
+    if (item.sets.size() > 1) {
+      for (const auto& s : item.sets) sets.push_back(session_from_series(s, kind_, so));
+    } else if (!s0.label.empty()) {
+      sets.push_back(session_from_series(s0, kind_, so));
+      in_sample_only = true;
+    } else {
+      for (std::size_t f = 0; f < folds_; ++f)
+        sets.push_back(session_from_series(slice(s0, f * s0.size() / folds_, (f + 1) * s0.size() / folds_), kind_, so));
+    }
+    Score score = score_;
+    if (score == Score::auto_)
+      score = kind_ == SensorKind::acc ? (has_six_labels(sets.front()) ? Score::element : Score::norm)
+                                       : (truth ? Score::norm : Score::radius);
+    if (score == Score::element)
+      for (const auto& s : sets)
+        if (!has_six_labels(s)) {
+          ev.status = Status::failed("missing_pose", "the element score needs the six labelled poses x_p..z_a in every set");
+          return ev;
+        }
+
+    auto calibrator = make_calibrator(e.name, params);
+    const bool group = e.name == "ferraris1995";  // one pose per label (closed form)
+    const double scale = 1.0 / so.ref_norm;
+
+    // Calibrated poses of a session (one pose of every sample for the magnetometer).
+    auto scored = [&](const CalibSession& s, const SensorModel& m) {
+      std::vector<ScoredPose> out;
+      if (kind_ == SensorKind::mag || s.poses.empty()) {
+        out.push_back({"", calibrate_samples(m, s.y, 0, s.y.size(), scale)});
+        return out;
+      }
+      for (const auto& p : s.poses) out.push_back({p.label, calibrate_samples(m, s.y, p.begin, p.end, scale)});
+      return out;
+    };
+    auto norm_score = [&](const std::vector<ScoredPose>& poses) {
+      if (score == Score::radius) {
+        std::vector<Vec3> all;
+        for (const auto& p : poses) all.insert(all.end(), p.u.begin(), p.u.end());
+        return normalised_radius_rms(all, 1.0);
+      }
+      return norm_error(poses, kind_ == SensorKind::mag ? ElementMetric::per_sample : element_);
+    };
+
+    std::vector<double> ho_al, ho_raw, in_al, in_raw;
+    double pe_scale = 0, pe_nonorth = 0, pe_mis = 0, pe_bias = 0;
+    std::size_t n_fit = 0;
+    const std::size_t n_folds = in_sample_only ? 1 : sets.size();
+    for (std::size_t f = 0; f < n_folds; ++f) {
+      std::vector<const CalibSession*> train;
+      for (std::size_t j = 0; j < sets.size(); ++j)
+        if (in_sample_only || j != f) train.push_back(&sets[j]);
+      const CalibSession fit_on = pool(train, group);
+      const CalibResult res = calibrator->calibrate(fit_on);
+      if (res.status.is_failed() || !res.model.valid) {
+        ev.status = res.status.is_failed() ? res.status : Status::failed("invalid_model", "the calibrator returned an invalid model");
+        ev.status.message = fmt::format("fold {}: {}", f, ev.status.message);
+        ev.metrics.clear();
+        return ev;
+      }
+      if (res.status.level == Status::Level::warning && ev.status.is_ok()) ev.status = res.status;
+      // Alignment on the training poses (spec §2.3); identity for scores that ignore direction.
+      std::vector<ScoredPose> train_poses;
+      for (const auto* t : train) {
+        auto p = scored(*t, res.model);
+        train_poses.insert(train_poses.end(), p.begin(), p.end());
+      }
+      Mat3 R = Mat3::Identity();
+      if (score == Score::element) R = six_position_alignment(train_poses);
+      auto add = [&](const std::vector<ScoredPose>& poses, std::vector<double>& al, std::vector<double>& raw) {
+        if (score == Score::element) {
+          al.push_back(element_error(poses, R, element_) * unit);
+          raw.push_back(element_error(poses, Mat3::Identity(), element_) * unit);
+        } else {
+          al.push_back(norm_score(poses) * unit);
+        }
+      };
+      for (const auto* t : train) add(scored(*t, res.model), in_al, in_raw);
+      if (!in_sample_only) add(scored(sets[f], res.model), ho_al, ho_raw);
+      if (param_errors_ && truth) {
+        const ParamErrors pe = parameter_errors(res.model, kind_ == SensorKind::acc ? s0.truth->acc : s0.truth->mag);
+        pe_scale += pe.scale_rel * 100.0;
+        pe_nonorth += rad2deg(pe.nonorth_rad);
+        pe_mis += rad2deg(pe.misalign_rad);
+        pe_bias += pe.bias * scale * unit;
+        ++n_fit;
+      }
+    }
+    auto mean = [](const std::vector<double>& v) -> double {
+      if (v.empty()) return NAN;
+      double s = 0;
+      for (double x : v) s += x;
+      return s / static_cast<double>(v.size());
+    };
+    auto sd = [&](const std::vector<double>& v) -> double {
+      if (v.size() < 2) return NAN;
+      const double m = mean(v);
+      double s = 0;
+      for (double x : v) s += (x - m) * (x - m);
+      return std::sqrt(s / static_cast<double>(v.size() - 1));
+    };
+    // Names: the element score's aligned values answer to "heldout"/"insample" when the config's
+    // headline is one of those (calib_acc_npos scores its six-position cell with the T1 metric).
+    const bool plain = metric_ == "heldout" || metric_ == "insample";
+    std::vector<MetricValue> all;
+    if (score == Score::element) {
+      all = {{plain ? "heldout" : "heldout_aligned", mean(ho_al)},
+             {"heldout_raw", mean(ho_raw)},
+             {plain ? "insample" : "insample_aligned", mean(in_al)},
+             {"insample_raw", mean(in_raw)}};
+    } else {
+      all = {{"heldout", mean(ho_al)}, {"insample", mean(in_al)}};
+    }
+    if (in_sample_only)
+      all.erase(std::remove_if(all.begin(), all.end(), [](const MetricValue& m) { return m.name.rfind("heldout", 0) == 0; }),
+                all.end());
+    auto head = std::find_if(all.begin(), all.end(), [&](const MetricValue& m) { return m.name == metric_; });
+    if (head == all.end()) {
+      ev.status = Status::failed("bad_metric", "metric '" + metric_ + "' is not produced by this score" +
+                                                   (in_sample_only ? " (a labelled recording is scored in-sample only)" : ""));
+      return ev;
+    }
+    ev.metrics.push_back(*head);
+    for (const auto& m : all)
+      if (m.name != metric_) ev.metrics.push_back(m);
+    if (!in_sample_only) ev.metrics.push_back({"heldout_set_sd", sd(ho_al)});
+    if (n_fit) {
+      const double n = static_cast<double>(n_fit);
+      ev.metrics.push_back({"scale_err_pct", pe_scale / n});
+      ev.metrics.push_back({"nonorth_err_deg", pe_nonorth / n});
+      ev.metrics.push_back({"misalign_err_deg", pe_mis / n});
+      ev.metrics.push_back({"bias_err", pe_bias / n});
+    }
+    if (!std::isfinite(ev.metrics.front().value) && !ev.status.is_failed())
+      ev.status = Status::failed("no_score", "the headline score is not finite (no scored samples?)");
     return ev;
   }
 
  private:
   std::string metric_;
+  SensorKind kind_ = SensorKind::acc;
+  Score score_ = Score::auto_;
+  ElementMetric element_ = ElementMetric::per_sample;
+  double ref_norm_ = 0.0;
+  std::size_t folds_ = 5;
+  bool param_errors_ = false;
 };
 
 }  // namespace
