@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "algorithms/core/conventions.hpp"
 #include "algorithms/core/quaternion.hpp"
 #include "algorithms/registry.hpp"
 #include "experiments/cli/apply_calibrator.hpp"
@@ -28,17 +29,15 @@ void emit(const std::string& out, const std::string& text) {
   else engine::write_file_atomic(out, text);
 }
 
-datasets::RecordingOptions recording_options(const ApplyArgs& a, Family f, const std::string& sensor) {
+datasets::RecordingOptions recording_options(const ApplyArgs& a, Family f) {
   datasets::RecordingOptions o;
   o.gyr_unit = datasets::parse_gyr_unit(a.gyr_unit);
   o.acc_unit = datasets::parse_acc_unit(a.acc_unit);
   o.mag_unit = datasets::parse_mag_unit(a.mag_unit);
   o.fs_hz = a.fs_hz;
   if (!a.mat_vars.empty()) o.mat_vars = datasets::parse_mat_vars(a.mat_vars);
-  if (f == Family::calibrator) {  // a calibrator needs only its sensor's triad (and acc for aided gyro forms)
-    o.need_gyr = sensor == "gyr";
-    o.need_acc = sensor == "acc";
-    o.need_mag = sensor == "mag";
+  if (f == Family::calibrator) {  // a calibrator reads whichever triads are present; the session builder checks its own
+    o.need_gyr = o.need_acc = o.need_mag = false;
   }
   return o;
 }
@@ -48,13 +47,11 @@ datasets::RecordingOptions recording_options(const ApplyArgs& a, Family f, const
 int cmd_apply(const ApplyArgs& a) {
   const AlgorithmInfo* info = find_algorithm(a.algorithm);
   if (info == nullptr) {
-    std::string known;
-    for (const auto& x : algorithms()) known += (known.empty() ? "" : ", ") + x.name;
-    throw std::invalid_argument("unknown algorithm '" + a.algorithm + "' (registered: " + known + ")");
+    throw std::invalid_argument("unknown algorithm '" + a.algorithm + "' (filters: " + algorithm_names(Family::filter) +
+                                "; detectors: " + algorithm_names(Family::detector) + "; calibrators: " +
+                                algorithm_names(Family::calibrator) + ")");
   }
-  std::string sensor = "acc";
-  if (auto it = a.params.find("sensor"); it != a.params.end()) sensor = param_value_str(it->second);
-  const auto rec = datasets::read_recording(a.input, recording_options(a, info->family, sensor));
+  const auto rec = datasets::read_recording(a.input, recording_options(a, info->family));
   for (const auto& w : rec.warnings) std::fprintf(stderr, "imubench: warning: %s\n", w.c_str());
   const ImuSeries& s = rec.series;
 
@@ -66,7 +63,8 @@ int cmd_apply(const ApplyArgs& a) {
     for (std::size_t k = 0; k < s.size(); ++k) {
       const Quat q = quat_canonical(out.q_eb[k]);
       text += fmt::format("{},{},{},{},{}", fmt_num(s.t_s[k]), fmt_num(q.w()), fmt_num(q.x()), fmt_num(q.y()), fmt_num(q.z()));
-      text += angle ? "," + fmt_num(out.angle_rad[k] * 180.0 / 3.14159265358979323846) + "\n" : "\n";
+      if (angle) text += fmt::format(",{}", fmt_num(rad2deg(out.angle_rad[k])));
+      text += '\n';
     }
     emit(a.out, text);
     return 0;
