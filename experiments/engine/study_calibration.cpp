@@ -50,7 +50,8 @@ ImuSeries slice(const ImuSeries& s, std::size_t b, std::size_t e) {
 
 /// Pools training sessions into one. `group_labels`: the samples of every pose label are made
 /// contiguous (one pose per label: the Ferraris closed form wants x_p..z_a once), else each
-/// session's poses are kept apart (an N-point method sees all 24 placements).
+/// session's poses are kept apart (an N-point method sees all 24 placements). Accelerometer pools
+/// keep the static-pose samples only (transitions and turns are never fitted; less copying).
 CalibSession pool(const std::vector<const CalibSession*>& in, bool group_labels) {
   CalibSession o;
   const CalibSession& f = *in.front();
@@ -80,6 +81,26 @@ CalibSession pool(const std::vector<const CalibSession*>& in, bool group_labels)
     for (std::size_t k = 0; k < o.y.size(); ++k) o.t_s.push_back(static_cast<double>(k) * dt);
     return o;
   }
+  if (o.kind == SensorKind::acc) {  // static poses only: what every accelerometer method fits
+    std::size_t n = 0;
+    for (const auto* s : in)
+      for (const auto& p : s->poses) n += p.end - p.begin;
+    o.y.reserve(n);
+    for (const auto* s : in)
+      for (auto p : s->poses) {
+        const std::size_t b = o.y.size();
+        for (std::size_t k = p.begin; k < p.end && k < s->y.size(); ++k) o.y.push_back(s->y[k]);
+        p.begin = b;
+        p.end = o.y.size();
+        o.poses.push_back(p);
+      }
+    for (std::size_t k = 0; k < o.y.size(); ++k) o.t_s.push_back(static_cast<double>(k) * dt);
+    return o;
+  }
+  std::size_t n = 0;
+  for (const auto* s : in) n += s->y.size();
+  o.y.reserve(n);
+  o.t_s.reserve(n);
   for (const auto* s : in) {
     const std::size_t off = o.y.size();
     const double t_off = o.t_s.empty() ? 0.0 : o.t_s.back() + dt - (s->t_s.empty() ? 0.0 : s->t_s.front());
