@@ -1,0 +1,79 @@
+#include "algorithms/fusion/adaptive_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace imubench {
+
+namespace {
+AdaptiveKernelParams kernel_params(const AdaptiveParams& p, AdaptiveKind kind) {
+  if (p.lambda > 1.0 && !p.allow_lambda_gt1)
+    throw ParamError("parameter 'lambda' = " + std::to_string(p.lambda) + " > 1 needs allow_lambda_gt1 = true");
+  AdaptiveKernelParams k;
+  k.kind = kind;
+  k.L = static_cast<std::size_t>(p.L);
+  k.mu = p.mu, k.eps = p.eps, k.rho = p.rho, k.lambda = p.lambda;
+  k.p0 = p.delta;
+  if (p.delta_semantics == "toolbox") {
+    if (kind == AdaptiveKind::hrls) k.p0 = p.delta * p.delta;                   // S(0) = δI
+    if (kind == AdaptiveKind::qrdrls) k.p0 = 1.0 / (p.delta * p.delta);         // R(0) = δI
+  }
+  return k;
+}
+}  // namespace
+
+AdaptiveLimbFilter::AdaptiveLimbFilter(const AdaptiveParams& p, AdaptiveKind kind, bool drift)
+    : LimbFilter(parse_limb_convention(p.convention)), p_(p), drift_(drift), kernel_(kernel_params(p, kind)) {}
+
+void AdaptiveLimbFilter::prepare(const ImuSeries& s) {
+  have_line_ = false;
+  if (!drift_ || p_.detrend != "line" || s.size() < 2) return;
+  // Least-squares line of the drift b(n) = θg(n) − θa(n) over the record (non-causal, as documented).
+  double tg = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  const double n = static_cast<double>(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const double ta = limb_projection_deg(s.acc_b[k], conv_);
+    if (k == 0) tg = ta;
+    tg += limb_rate_dps(s.gyr_b[k], conv_) * s.dt(k);
+    const double x = static_cast<double>(k), y = tg - ta;
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double den = n * sxx - sx * sx;
+  line_b_ = den != 0.0 ? (n * sxy - sx * sy) / den : 0.0;
+  line_a_ = (sy - line_b_ * sx) / n;
+  have_line_ = true;
+}
+
+void AdaptiveLimbFilter::reset(double /*fs_hz*/, const Quat* initial) {
+  kernel_.reset();
+  u_.assign(static_cast<std::size_t>(p_.L), 0.0);
+  started_ = false, diverged_ = false;
+  n_ = 0;
+  if (initial != nullptr) theta_g_ = limb_angle_of_quat_deg(*initial, conv_), started_ = true;
+  angle_deg_ = 0.0;
+}
+
+void AdaptiveLimbFilter::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* /*mag_b*/, double dt) {
+  const double ta = limb_projection_deg(acc_b, conv_);
+  if (!started_) theta_g_ = ta, started_ = true;
+  theta_g_ += limb_rate_dps(gyr_b, conv_) * dt;
+  for (std::size_t i = u_.size() - 1; i > 0; --i) u_[i] = u_[i - 1];
+  u_[0] = theta_g_ + p_.offset_deg;
+  double y = 0.0;
+  if (!drift_) {
+    y = kernel_.step(u_.data(), ta + p_.offset_deg);
+    angle_deg_ = y - p_.offset_deg;
+  } else {
+    const double b = have_line_ ? line_a_ + line_b_ * static_cast<double>(n_) : theta_g_ - ta;
+    y = kernel_.step(u_.data(), b);
+    angle_deg_ = theta_g_ - y;
+  }
+  if (!std::isfinite(angle_deg_)) diverged_ = true;
+  ++n_;
+}
+
+Diagnostics AdaptiveLimbFilter::diagnostics() const {
+  return {{"w0", kernel_.weights()[0]}, {"theta_g_deg", theta_g_}, {"diverged", diverged_ ? 1.0 : 0.0}};
+}
+
+}  // namespace imubench

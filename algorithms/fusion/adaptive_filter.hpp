@@ -1,0 +1,85 @@
+// The thesis's adaptive 1-D fusion scheme around an AdaptiveKernel (spec-orientation §3.5):
+// input u = integrated gyro angle θg (regressor of the last L values, zero-padded), desired
+// d = accelerometer projection θa, output y = wᵀu, w(0) = e₁. `offset_deg` is added to θg and θa
+// and removed from the output. The (R) variants (RECONSTRUCTION) use desired = drift
+// b = θg − θa (or its least-squares line over the record, `detrend = "line"`) and angle = θg − y.
+// Unit exception: computes in deg and deg/s (the step sizes were defined so); inputs/outputs SI.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "algorithms/core/params.hpp"
+#include "algorithms/fusion/adaptive_kernels.hpp"
+#include "algorithms/fusion/limb_common.hpp"
+
+namespace imubench {
+
+struct AdaptiveParams {
+  /// Filter length L (taps), default 1 (the thesis optimum).
+  int L = 1;
+  /// Step size μ (lms, nlms, mnlms); per-method default (lms 1e-6, nlms 0.1, mnlms 1e-3).
+  double mu = 0.1;
+  /// Regularisation ε of the normalised updates (deg²), default 1e-6.
+  double eps = 1e-6;
+  /// mnlms power forgetting ρ, default 0.99 (RECONSTRUCTION).
+  double rho = 0.99;
+  /// Forgetting factor λ (rls family), default 0.99; (0, 1] unless allow_lambda_gt1.
+  double lambda = 0.99;
+  /// Initialisation δ (rls family); default rls 100, hrls/qrdrls 10. See delta_semantics.
+  double delta = 100.0;
+  /// "covariance": P(0) = δI for all three (so hrls ≡ qrdrls ≡ rls); "toolbox" (RECONSTRUCTION of
+  /// the MATLAB adaptfilt arguments): rls P(0) = δI, hrls S(0) = δI, qrdrls R(0) = δI.
+  std::string delta_semantics = "covariance";
+  /// Allow λ > 1 (only to rerun the thesis's λ > 1 grid points; may diverge). Default false.
+  bool allow_lambda_gt1 = false;
+  /// Offset added to θg and θa before filtering and removed from the output (deg), default 0.
+  double offset_deg = 0.0;
+  /// (R) variants: "none" (desired = b) or "line" (least-squares line of b over the record, prepare()).
+  std::string detrend = "none";
+  /// Angle convention: "pitch" (thesis projection, default) or "rig".
+  std::string convention = "pitch";
+};
+
+#define IMUBENCH_ADAPTIVE_LEN_FIELD(P) integer<P, int>("L", &P::L, 1, 1000, "taps", "filter length; default 1")
+#define IMUBENCH_ADAPTIVE_TAIL_FIELDS(P)                                                                     \
+  real<P>("offset_deg", &P::offset_deg, -1e6, 1e6, "deg", "offset added to the inputs, removed from the output"), \
+      choice<P>("convention", &P::convention, limb_convention_choices(), "angle convention: pitch or rig")
+#define IMUBENCH_LMS_FIELDS(P)                                                                  \
+  IMUBENCH_ADAPTIVE_LEN_FIELD(P), real<P>("mu", &P::mu, 0.0, 1e12, "", "step size mu"),          \
+      real<P>("eps", &P::eps, 0.0, 1e12, "deg^2", "normalisation regulariser; default 1e-6"),   \
+      real<P>("rho", &P::rho, 0.0, 1.0, "", "mnlms power forgetting; default 0.99 (reconstruction)"), \
+      IMUBENCH_ADAPTIVE_TAIL_FIELDS(P)
+#define IMUBENCH_RLS_FIELDS(P)                                                                              \
+  IMUBENCH_ADAPTIVE_LEN_FIELD(P), real<P>("lambda", &P::lambda, 1e-6, 2.0, "", "forgetting factor; (0,1] unless allow_lambda_gt1"), \
+      real<P>("delta", &P::delta, 1e-15, 1e15, "", "initialisation: P(0) = delta I (covariance semantics)"),      \
+      choice<P>("delta_semantics", &P::delta_semantics, {"covariance", "toolbox"},                              \
+                "covariance: P(0) = delta I for all; toolbox: MATLAB adaptfilt meaning (reconstruction)"),     \
+      boolean<P>("allow_lambda_gt1", &P::allow_lambda_gt1, "allow lambda > 1 (thesis grid points; may diverge)"), \
+      IMUBENCH_ADAPTIVE_TAIL_FIELDS(P)
+#define IMUBENCH_DETREND_FIELD(P) \
+  choice<P>("detrend", &P::detrend, {"none", "line"}, "(R) desired: raw drift or its least-squares line")
+
+class AdaptiveLimbFilter : public LimbFilter {
+ public:
+  /// drift: the (R) variant.
+  AdaptiveLimbFilter(const AdaptiveParams& p, AdaptiveKind kind, bool drift);
+
+  void prepare(const ImuSeries& series) override;
+  void reset(double fs_hz, const Quat* initial) override;
+  void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
+  Diagnostics diagnostics() const override;
+
+ private:
+  AdaptiveParams p_;
+  bool drift_;
+  AdaptiveKernel kernel_;
+  std::vector<double> u_;
+  double theta_g_ = 0.0;
+  bool started_ = false, diverged_ = false;
+  std::size_t n_ = 0;
+  bool have_line_ = false;
+  double line_a_ = 0.0, line_b_ = 0.0;  // b(n) ≈ a + b n (n = sample index)
+};
+
+}  // namespace imubench

@@ -1,0 +1,55 @@
+// Adaptive-filter kernels of the thesis's 1-D fusion scheme (spec-orientation §3.5): one sample in
+// (regressor u, desired d), the a-priori output y = wᵀu out, the weights updated.
+//   lms    w ← w + μ e u                                    (Widrow & Hoff)
+//   nlms   w ← w + μ e u / (ε + uᵀu)
+//   mnlms  w ← w + μ e u / (ε + L σ²), σ² a running power of u₀  (RECONSTRUCTION, spec §3.5)
+//   rls    conventional RLS with P(0) = δI (Haykin, Adaptive Filter Theory, ch. 10)
+//   hrls   inverse-QR RLS with one Householder reflection per sample on the square root of P
+//   qrdrls QR-decomposition RLS with L Givens rotations on R = P^{-1/2} and back substitution
+// In exact arithmetic rls, hrls and qrdrls give the same weights from the same P(0) and w(0).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace imubench {
+
+enum class AdaptiveKind { lms, nlms, mnlms, rls, hrls, qrdrls };
+
+struct AdaptiveKernelParams {
+  AdaptiveKind kind = AdaptiveKind::nlms;
+  std::size_t L = 1;
+  double mu = 0.1, eps = 1e-6, rho = 0.99;
+  double lambda = 0.99;
+  /// Initial covariance P(0) = p0 I (already translated from δ and its semantics).
+  double p0 = 100.0;
+};
+
+class AdaptiveKernel {
+ public:
+  explicit AdaptiveKernel(const AdaptiveKernelParams& p);
+  /// w(0) = e₁ (pass-through) and P/S/R from p0.
+  void reset();
+  /// u has L entries (newest first). Returns the a-priori output wᵀu before the update.
+  double step(const double* u, double d);
+  const std::vector<double>& weights() const;
+
+ private:
+  double step_lms(const double* u, double d);
+  double step_rls(const double* u, double d);
+  double step_hrls(const double* u, double d);
+  double step_qrdrls(const double* u, double d);
+
+  AdaptiveKernelParams p_;
+  std::size_t L_;
+  // Extended precision: with nearly collinear taps the three forms agree to 1e-9 deg only so.
+  std::vector<double> w_;
+  std::vector<long double> M_, v_, work_, p_vec_;  // M_: S (hrls) or R (qrdrls), row-major L×L
+  std::vector<long double> pl_, pl_work_;  // rls: P in extended precision
+  double sigma2_ = 0.0;
+  bool first_ = true;
+};
+
+}  // namespace imubench

@@ -1,0 +1,133 @@
+#include "algorithms/fusion/madgwick.hpp"
+
+#include <cmath>
+
+namespace imubench {
+
+namespace {
+const Quat kZ90(std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5));
+
+// One filter step in precision T; q in the native frame, a/m raw (normalised here).
+template <class T>
+void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T beta, T b_scale, T dt) {
+  const T half = T(0.5), two = T(2);
+  T q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
+  T d0 = half * (-q1 * gx - q2 * gy - q3 * gz);
+  T d1 = half * (q0 * gx + q2 * gz - q3 * gy);
+  T d2 = half * (q0 * gy - q1 * gz + q3 * gx);
+  T d3 = half * (q0 * gz + q1 * gy - q2 * gx);
+  const T an = std::sqrt(ax * ax + ay * ay + az * az);
+  if (an > T(0)) {
+    ax /= an, ay /= an, az /= an;
+    // Accelerometer residual f_g = R(q)ᵀe_z − â and its Jacobian rows (spec §3.6).
+    const T fg0 = two * (q1 * q3 - q0 * q2) - ax;
+    const T fg1 = two * (q0 * q1 + q2 * q3) - ay;
+    const T fg2 = two * (half - q1 * q1 - q2 * q2) - az;
+    T s0 = -two * q2 * fg0 + two * q1 * fg1;
+    T s1 = two * q3 * fg0 + two * q0 * fg1 - T(4) * q1 * fg2;
+    T s2 = -two * q0 * fg0 + two * q3 * fg1 - T(4) * q2 * fg2;
+    T s3 = two * q1 * fg0 + two * q2 * fg1;
+    T mn = T(0);
+    if (m != nullptr) mn = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    if (mn > T(0)) {
+      const T mx = m[0] / mn, my = m[1] / mn, mz = m[2] / mn;
+      // h = R(q) m̂, b = [√(h_x² + h_y²), 0, h_z] (times b_scale: 0.5 reproduces the C code).
+      const T hx = two * (mx * (half - q2 * q2 - q3 * q3) + my * (q1 * q2 - q0 * q3) + mz * (q1 * q3 + q0 * q2));
+      const T hy = two * (mx * (q1 * q2 + q0 * q3) + my * (half - q1 * q1 - q3 * q3) + mz * (q2 * q3 - q0 * q1));
+      const T hz = two * (mx * (q1 * q3 - q0 * q2) + my * (q2 * q3 + q0 * q1) + mz * (half - q1 * q1 - q2 * q2));
+      const T bx = b_scale * std::sqrt(hx * hx + hy * hy), bz = b_scale * hz;
+      const T fb0 = two * bx * (half - q2 * q2 - q3 * q3) + two * bz * (q1 * q3 - q0 * q2) - mx;
+      const T fb1 = two * bx * (q1 * q2 - q0 * q3) + two * bz * (q0 * q1 + q2 * q3) - my;
+      const T fb2 = two * bx * (q0 * q2 + q1 * q3) + two * bz * (half - q1 * q1 - q2 * q2) - mz;
+      s0 += -two * bz * q2 * fb0 + (-two * bx * q3 + two * bz * q1) * fb1 + two * bx * q2 * fb2;
+      s1 += two * bz * q3 * fb0 + (two * bx * q2 + two * bz * q0) * fb1 + (two * bx * q3 - T(4) * bz * q1) * fb2;
+      s2 += (-T(4) * bx * q2 - two * bz * q0) * fb0 + (two * bx * q1 + two * bz * q3) * fb1 +
+            (two * bx * q0 - T(4) * bz * q2) * fb2;
+      s3 += (-T(4) * bx * q3 + two * bz * q1) * fb0 + (-two * bx * q0 + two * bz * q2) * fb1 + two * bx * q1 * fb2;
+    }
+    const T sn = std::sqrt(s0 * s0 + s1 * s1 + s2 * s2 + s3 * s3);
+    if (sn > T(0)) {
+      d0 -= beta * s0 / sn, d1 -= beta * s1 / sn, d2 -= beta * s2 / sn, d3 -= beta * s3 / sn;
+    }
+  }
+  q0 += d0 * dt, q1 += d1 * dt, q2 += d2 * dt, q3 += d3 * dt;
+  const T qn = std::sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
+  q[0] = q0 / qn, q[1] = q1 / qn, q[2] = q2 / qn, q[3] = q3 / qn;
+}
+}  // namespace
+
+Quat nwu_to_enu(const Quat& q) { return kZ90 * q; }
+Quat enu_to_nwu(const Quat& q) { return kZ90.conjugate() * q; }
+
+const ParamTable<Madgwick::Params>& Madgwick::param_table() {
+  static const ParamTable<Params> t{
+      IMUBENCH_3D_COMMON_FIELDS(Params),
+      real<Params>("beta", &Params::beta, 0.0, 100.0, "rad/s", "gradient step beta; default 0.1"),
+      choice<Params>("mag_ref", &Params::mag_ref, {"correct", "xio2011"},
+                     "correct (default) or xio2011: the C code's half-size field reference (BROAD regression)"),
+      choice<Params>("precision", &Params::precision, {"double", "float32"}, "arithmetic precision")};
+  return t;
+}
+
+Madgwick::Madgwick(const Params& p)
+    : Filter3D(p), p_(p), b_scale_(p.mag_ref == "xio2011" ? 0.5 : 1.0), f32_(p.precision == "float32") {}
+
+void Madgwick::reset(double /*fs_hz*/, const Quat* initial) {
+  started_ = initial != nullptr;
+  const Quat q = initial ? enu_to_nwu(initial->normalized()) : Quat::Identity();
+  q_[0] = q.w(), q_[1] = q.x(), q_[2] = q.y(), q_[3] = q.z();
+  for (int i = 0; i < 4; ++i) qf_[i] = static_cast<float>(q_[i]);
+}
+
+void Madgwick::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) {
+  const Vec3* m = mag_or_null(mag_b);
+  if (!started_) {
+    const Quat q = enu_to_nwu(quat_from_acc_mag(a, m));
+    q_[0] = q.w(), q_[1] = q.x(), q_[2] = q.y(), q_[3] = q.z();
+    for (int i = 0; i < 4; ++i) qf_[i] = static_cast<float>(q_[i]);
+    started_ = true;
+  }
+  if (f32_) {
+    float mf[3];
+    if (m) mf[0] = static_cast<float>(m->x()), mf[1] = static_cast<float>(m->y()), mf[2] = static_cast<float>(m->z());
+    madgwick_step<float>(qf_, float(g.x()), float(g.y()), float(g.z()), float(a.x()), float(a.y()), float(a.z()),
+                         m ? mf : nullptr, float(p_.beta), float(b_scale_), float(dt));
+  } else {
+    double md[3];
+    if (m) md[0] = m->x(), md[1] = m->y(), md[2] = m->z();
+    madgwick_step<double>(q_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? md : nullptr, p_.beta, b_scale_, dt);
+  }
+}
+
+Quat Madgwick::q_eb() const {
+  const Quat q = f32_ ? Quat(qf_[0], qf_[1], qf_[2], qf_[3]) : Quat(q_[0], q_[1], q_[2], q_[3]);
+  return nwu_to_enu(q);
+}
+
+Eigen::Vector4d Madgwick::gradient(const Eigen::Vector4d& q, const Vec3& a, const Vec3* m, double b_scale) {
+  // The same expressions as madgwick_step, unnormalised (the step only uses the direction).
+  const double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
+  const Vec3 an = a.normalized();
+  const double fg0 = 2 * (q1 * q3 - q0 * q2) - an.x(), fg1 = 2 * (q0 * q1 + q2 * q3) - an.y(),
+               fg2 = 2 * (0.5 - q1 * q1 - q2 * q2) - an.z();
+  Eigen::Vector4d s(-2 * q2 * fg0 + 2 * q1 * fg1, 2 * q3 * fg0 + 2 * q0 * fg1 - 4 * q1 * fg2,
+                    -2 * q0 * fg0 + 2 * q3 * fg1 - 4 * q2 * fg2, 2 * q1 * fg0 + 2 * q2 * fg1);
+  if (m != nullptr) {
+    const Vec3 mn = m->normalized();
+    const double mx = mn.x(), my = mn.y(), mz = mn.z();
+    const double hx = 2 * (mx * (0.5 - q2 * q2 - q3 * q3) + my * (q1 * q2 - q0 * q3) + mz * (q1 * q3 + q0 * q2));
+    const double hy = 2 * (mx * (q1 * q2 + q0 * q3) + my * (0.5 - q1 * q1 - q3 * q3) + mz * (q2 * q3 - q0 * q1));
+    const double hz = 2 * (mx * (q1 * q3 - q0 * q2) + my * (q2 * q3 + q0 * q1) + mz * (0.5 - q1 * q1 - q2 * q2));
+    const double bx = b_scale * std::sqrt(hx * hx + hy * hy), bz = b_scale * hz;
+    const double fb0 = 2 * bx * (0.5 - q2 * q2 - q3 * q3) + 2 * bz * (q1 * q3 - q0 * q2) - mx;
+    const double fb1 = 2 * bx * (q1 * q2 - q0 * q3) + 2 * bz * (q0 * q1 + q2 * q3) - my;
+    const double fb2 = 2 * bx * (q0 * q2 + q1 * q3) + 2 * bz * (0.5 - q1 * q1 - q2 * q2) - mz;
+    s[0] += -2 * bz * q2 * fb0 + (-2 * bx * q3 + 2 * bz * q1) * fb1 + 2 * bx * q2 * fb2;
+    s[1] += 2 * bz * q3 * fb0 + (2 * bx * q2 + 2 * bz * q0) * fb1 + (2 * bx * q3 - 4 * bz * q1) * fb2;
+    s[2] += (-4 * bx * q2 - 2 * bz * q0) * fb0 + (2 * bx * q1 + 2 * bz * q3) * fb1 + (2 * bx * q0 - 4 * bz * q2) * fb2;
+    s[3] += (-4 * bx * q3 + 2 * bz * q1) * fb0 + (-2 * bx * q0 + 2 * bz * q2) * fb1 + 2 * bx * q1 * fb2;
+  }
+  return s;
+}
+
+}  // namespace imubench

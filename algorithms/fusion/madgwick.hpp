@@ -1,0 +1,49 @@
+// madgwick — Madgwick, Harrison & Vaidyanathan, "Estimation of IMU and MARG orientation using a
+// gradient descent algorithm", ICORR 2011 (and the 2010 report). IMU and MARG forms, spec §3.6:
+// q_eb in the filter's native NWU frame, output q_ENU = q_z(+90°) ⊗ q. Objective f = [R(q)ᵀe_z − â;
+// R(q)ᵀb − m̂], b = [√(h_x² + h_y²), 0, h_z], h = R(q) m̂; ∇ = Jᵀf normalised; q̇ = ½ q ⊗ ω − β ∇/|∇|.
+// mag_ref = "correct" (default) follows those equations; "xio2011" reproduces the widely copied C
+// code, whose reference field is half its size (used only for the BROAD regression). precision =
+// "float32" runs every operation in single precision (default double).
+#pragma once
+
+#include "algorithms/fusion/filter3d_common.hpp"
+
+namespace imubench {
+
+class Madgwick : public Filter3D {
+ public:
+  struct Params : Filter3DCommonParams {
+    /// Gradient step β (rad/s), default 0.1 (BROAD TAGP 0.12).
+    double beta = 0.1;
+    /// "correct" (default) or "xio2011" (half-size field reference of the C code; BROAD regression only).
+    std::string mag_ref = "correct";
+    /// "double" (default) or "float32" (single precision throughout, as the C code).
+    std::string precision = "double";
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Madgwick(const Params& p);
+
+  void reset(double fs_hz, const Quat* initial) override;
+  void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
+  Quat q_eb() const override;
+  Diagnostics diagnostics() const override { return {{"beta", p_.beta}}; }
+
+  /// The gradient Jᵀf (unnormalised) at q for unit a, m (MARG; m == nullptr: IMU), native frame.
+  /// Exposed for the Jacobian test; b_scale = 1 (correct) or 0.5 (xio2011).
+  static Eigen::Vector4d gradient(const Eigen::Vector4d& q, const Vec3& a, const Vec3* m, double b_scale);
+
+ private:
+  Params p_;
+  double b_scale_;
+  bool f32_;
+  bool started_ = false;
+  double q_[4] = {1, 0, 0, 0};   // native frame, double
+  float qf_[4] = {1, 0, 0, 0};   // native frame, float32 mode
+};
+
+/// ENU <-> the native NWU frame of the Madgwick/Mahony filters: q_ENU = q_z(+90°) ⊗ q_NWU.
+Quat nwu_to_enu(const Quat& q_nwu);
+Quat enu_to_nwu(const Quat& q_enu);
+
+}  // namespace imubench

@@ -1,0 +1,38 @@
+// mahony — Mahony, Hamel & Pflimlin, "Nonlinear complementary filters on the special orthogonal
+// group", IEEE TAC 53(5) 2008, explicit complementary filter with bias (the MARG form of the
+// widely used C implementation), spec §3.7: native NWU frame and output rotation as madgwick;
+// e = â × v̂ + m̂ × ŵ (v̂ = R(q)ᵀe_z, ŵ = R(q)ᵀb, b from h = R(q)m̂); I ← I + Ki e dt (Ki > 0);
+// ω ← ω + I + Kp e; q ← normalise(q + ½ q ⊗ ω dt). precision = "float32" as madgwick.
+#pragma once
+
+#include "algorithms/fusion/filter3d_common.hpp"
+
+namespace imubench {
+
+class Mahony : public Filter3D {
+ public:
+  struct Params : Filter3DCommonParams {
+    /// Proportional gain Kp (rad/s), default 0.5 (BROAD TAGP 0.74).
+    double kp = 0.5;
+    /// Integral gain Ki (rad/s²), default 0 (off; BROAD TAGP 0.0012).
+    double ki = 0.0;
+    /// "double" (default) or "float32" (single precision throughout, as the C code).
+    std::string precision = "double";
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Mahony(const Params& p) : Filter3D(p), p_(p), f32_(p.precision == "float32") {}
+
+  void reset(double fs_hz, const Quat* initial) override;
+  void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
+  Quat q_eb() const override;
+  Diagnostics diagnostics() const override;
+
+ private:
+  Params p_;
+  bool f32_;
+  bool started_ = false;
+  double q_[4] = {1, 0, 0, 0}, i_[3] = {0, 0, 0};
+  float qf_[4] = {1, 0, 0, 0}, if_[3] = {0, 0, 0};
+};
+
+}  // namespace imubench

@@ -1,0 +1,27 @@
+// mnlms, mnlms_r — running-power normalised LMS (RECONSTRUCTION, spec §3.5), in the thesis's 1-D fusion scheme (spec-orientation §3.5): input the
+// integrated gyro angle, desired the accelerometer angle, output y = wᵀu, w(0) = e₁.
+// mnlms_r: the (R) variant (RECONSTRUCTION): desired = gyro drift θg − θa, angle = θg − y.
+// Unit exception: computes in deg and deg/s (the thesis's step sizes); inputs/outputs SI.
+#pragma once
+
+#include "algorithms/fusion/adaptive_filter.hpp"
+
+namespace imubench {
+
+class Mnlms : public AdaptiveLimbFilter {
+ public:
+  struct Params : AdaptiveParams {
+    Params() { mu = 1e-3; }
+  };
+  static const ParamTable<Params>& param_table();
+  explicit Mnlms(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::mnlms, false) {}
+};
+
+class MnlmsR : public AdaptiveLimbFilter {
+ public:
+  using Params = Mnlms::Params;
+  static const ParamTable<Params>& param_table();
+  explicit MnlmsR(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::mnlms, true) {}
+};
+
+}  // namespace imubench

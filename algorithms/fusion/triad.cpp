@@ -1,0 +1,15 @@
+#include "algorithms/fusion/triad.hpp"
+
+namespace imubench {
+
+const ParamTable<Triad::Params>& Triad::param_table() {
+  static const ParamTable<Params> t{IMUBENCH_3D_COMMON_FIELDS(Params)};
+  return t;
+}
+
+void Triad::update(const Vec3& /*gyr_b*/, const Vec3& acc_b, const Vec3* mag_b, double /*dt*/) {
+  if (acc_b.squaredNorm() == 0.0) return;
+  q_ = sign_aligned(quat_from_acc_mag(acc_b, mag_or_null(mag_b)), q_);
+}
+
+}  // namespace imubench

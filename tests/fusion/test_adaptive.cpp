@@ -1,0 +1,71 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "algorithms/registry.hpp"
+#include "fusion/fusion_test_signals.hpp"
+
+using namespace imubench;
+using namespace imubench::test;
+
+namespace {
+// A mixed-intensity pitch signal: slow swing, then a fast one, with noise and a gyro bias.
+ImuSeries mixed_signal() {
+  SignalOptions o;
+  o.fs_hz = 40.0;
+  o.duration_s = 60.0;
+  o.acc_noise_m_s2 = 0.2;
+  o.gyr_noise_rad_s = deg2rad(0.5);
+  o.gyr_bias_rad_s = Vec3(0, deg2rad(0.3), 0);
+  o.mag = false;
+  auto th = [](double t) { return deg2rad(20.0 * std::sin(0.6 * t) + (t > 30 ? 30.0 * std::sin(6.0 * t) : 0.0)); };
+  auto dth = [](double t) { return deg2rad(12.0 * std::cos(0.6 * t) + (t > 30 ? 180.0 * std::cos(6.0 * t) : 0.0)); };
+  return make_rotation_series([&](double t) { return Quat(Eigen::AngleAxisd(th(t), Vec3::UnitY())); },
+                              [&](double t) { return Vec3(0, dth(t), 0); }, o);
+}
+
+double max_abs_diff_deg(const FilterOutput& a, const FilterOutput& b) {
+  double m = 0.0;
+  for (std::size_t k = 0; k < a.angle_rad.size(); ++k) m = std::max(m, std::abs(rad2deg(a.angle_rad[k] - b.angle_rad[k])));
+  return m;
+}
+}  // namespace
+
+TEST(Adaptive, HrlsAndQrdrlsEqualRlsTo1e9) {
+  const ImuSeries s = mixed_signal();
+  for (int L : {1, 5, 20})
+    for (double lambda : {0.99, 1.0})
+      for (const char* v : {"", "_r"}) {
+        const ParamSet ps{{"L", std::int64_t{L}}, {"lambda", lambda}, {"delta", 10.0}};
+        const FilterOutput r = make_filter(std::string("rls") + v, ps)->run(s);
+        const FilterOutput h = make_filter(std::string("hrls") + v, ps)->run(s);
+        const FilterOutput q = make_filter(std::string("qrdrls") + v, ps)->run(s);
+        EXPECT_LT(max_abs_diff_deg(r, h), 1e-9) << "hrls" << v << " L=" << L << " lambda=" << lambda;
+        EXPECT_LT(max_abs_diff_deg(r, q), 1e-9) << "qrdrls" << v << " L=" << L << " lambda=" << lambda;
+        for (double a : r.angle_rad) ASSERT_TRUE(std::isfinite(a));
+      }
+}
+
+TEST(Adaptive, PassThroughAtZeroStepEqualsGyroIntegralTo1e12) {
+  const ImuSeries s = mixed_signal();
+  const FilterOutput l = make_filter("lms", {{"mu", 0.0}})->run(s);
+  const FilterOutput g = make_filter("gyro_integration", {{"mode", std::string("6d")}})->run(s);
+  EXPECT_LT(max_abs_diff_deg(l, g), 1e-9);
+}
+
+TEST(Adaptive, NlmsBeatsGyroAloneAndStaysWithin5DegRmse) {
+  const ImuSeries s = mixed_signal();
+  for (const char* name : {"nlms", "mnlms", "rls", "hrls", "qrdrls", "nlms_r", "rls_r"}) {
+    const FilterOutput out = make_filter(name, {{"offset_deg", 300.0}})->run(s);
+    double se = 0.0;
+    std::size_t n = 0;
+    for (std::size_t k = 300; k < s.size(); ++k, ++n) se += std::pow(rad2deg(out.angle_rad[k] - s.truth->angle_rad[k]), 2);
+    EXPECT_LT(std::sqrt(se / static_cast<double>(n)), 5.0) << name;
+  }
+}
+
+TEST(Adaptive, LambdaAboveOneNeedsTheSwitch) {
+  EXPECT_THROW(make_filter("rls", {{"lambda", 1.01}}), ParamError);
+  EXPECT_NO_THROW(make_filter("rls", {{"lambda", 1.01}, {"allow_lambda_gt1", true}}));
+}

@@ -1,0 +1,130 @@
+// Behavioural tests looped over every registered filter (spec-orientation §8.2), on signals built
+// from analytic rotations: static attitudes with noise and a constant gyro bias, and a slow rotation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "algorithms/core/orientation_metrics.hpp"
+#include "algorithms/core/quaternion.hpp"
+#include "algorithms/registry.hpp"
+#include "fusion/fusion_test_signals.hpp"
+
+using namespace imubench;
+using namespace imubench::test;
+
+namespace {
+std::vector<std::string> filter_names() {
+  std::vector<std::string> v;
+  for (const auto& a : algorithms())
+    if (a.family == Family::filter) v.push_back(a.name);
+  return v;
+}
+
+// RMS errors over samples k >= n0 (single-frame filters carry the per-sample acc noise, so a
+// maximum would test the noise tail, not convergence).
+double max_angle_err_deg(const FilterOutput& out, const ImuSeries& s, std::size_t n0) {
+  return angle_rmse_deg(out.angle_rad, s.truth->angle_rad, n0);
+}
+double max_incl_err_deg(const FilterOutput& out, const ImuSeries& s, std::size_t n0) {
+  double m = 0.0;
+  for (std::size_t k = n0; k < s.size(); ++k) m += std::pow(rad2deg(attitude_error(out.q_eb[k], s.truth->q_eb[k]).inclination_rad), 2);
+  return std::sqrt(m / static_cast<double>(s.size() - n0));
+}
+// The thesis's adaptive scheme is a gain on the integrated angle at L = 1: it cannot remove an
+// additive drift near 0 deg, which is why the authors added an offset (300 deg) to both inputs.
+ParamSet test_params(const std::string& name) {
+  for (const char* a : {"lms", "nlms", "mnlms", "rls", "hrls", "qrdrls"})
+    if (name == a || name == std::string(a) + "_r") return {{"offset_deg", 300.0}};
+  return {};
+}
+SignalOptions noisy(double fs) {
+  SignalOptions o;
+  o.fs_hz = fs;
+  o.gyr_noise_rad_s = deg2rad(0.2);
+  o.acc_noise_m_s2 = 0.05;
+  o.mag_noise_ut = 0.3;
+  o.gyr_bias_rad_s = Vec3(deg2rad(0.5), deg2rad(0.5), deg2rad(-0.5));
+  return o;
+}
+}  // namespace
+
+TEST(FilterRegistry, EveryFilterIsListedAndBuildsAtDefaults) {
+  const auto names = filter_names();
+  EXPECT_GE(names.size(), 20u);
+  for (const auto& n : names) EXPECT_NO_THROW((void)make_filter(n)) << n;
+}
+
+TEST(FilterRegistry, StaticConvergesWithin1DegAfter20s) {
+  for (double fs : {40.0, 285.714}) {
+    SignalOptions o = noisy(fs);
+    const std::size_t n0 = static_cast<std::size_t>(20.0 * fs);
+    for (const auto& name : filter_names()) {
+      auto f = make_filter(name);
+      if (f->is_limb_angle()) {
+        o.gyr_bias_rad_s = Vec3(0, deg2rad(0.5), 0);
+        for (double pitch : {0.0, 30.0, -50.0}) {
+          const ImuSeries s = make_static_series(0.0, deg2rad(pitch), deg2rad(40.0), o);
+          const FilterOutput out = make_filter(name, test_params(name))->run(s);
+          EXPECT_LT(max_angle_err_deg(out, s, n0), 1.0) << name << " fs=" << fs << " pitch=" << pitch;
+        }
+        continue;
+      }
+      o.gyr_bias_rad_s = Vec3(deg2rad(0.5), deg2rad(0.5), deg2rad(-0.5));
+      for (auto [roll, pitch] : {std::pair{0.0, 0.0}, {30.0, -20.0}, {-60.0, 45.0}, {170.0, 10.0}}) {
+        const ImuSeries s = make_static_series(deg2rad(roll), deg2rad(pitch), deg2rad(40.0), o);
+        const FilterOutput out = make_filter(name)->run(s);
+        if (name == "gyro_integration") {
+          // Exempt from convergence: its drift must match bias · t instead.
+          const double drift = rad2deg(quat_angle_between(out.q_eb.back(), s.truth->q_eb.back()));
+          const double expected = rad2deg(o.gyr_bias_rad_s.norm()) * (s.t_s.back() + 1.0 / fs);
+          EXPECT_NEAR(drift, expected, 0.05 * expected + 1.0) << name;
+          continue;
+        }
+        EXPECT_LT(max_incl_err_deg(out, s, n0), 1.0) << name << " fs=" << fs << " roll=" << roll << " pitch=" << pitch;
+      }
+    }
+  }
+}
+
+TEST(FilterRegistry, SlowRotationInclinationWithin2DegAfter10s) {
+  SignalOptions o;
+  o.fs_hz = 100.0;
+  o.duration_s = 60.0;
+  const Vec3 w = Vec3(0.3, -0.2, 0.25);  // rad/s: a slow tumble through many attitudes
+  const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.2, -0.3, 1.0), w, o);
+  for (const auto& name : filter_names()) {
+    auto f = make_filter(name);
+    if (f->is_limb_angle()) continue;  // 1-D filters model a rotation about body y only
+    const FilterOutput out = f->run(s);
+    EXPECT_LT(max_incl_err_deg(out, s, 1000), 2.0) << name;
+  }
+}
+
+TEST(FilterRegistry, OutputsAreUnitQuaternionsWithoutSignFlips) {
+  SignalOptions o = noisy(100.0);
+  o.duration_s = 20.0;
+  const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.5, 0.2, -2.0), Vec3(0.1, 0.2, 0.4), o);
+  for (const auto& name : filter_names()) {
+    const FilterOutput out = make_filter(name)->run(s);
+    for (std::size_t k = 1; k < out.q_eb.size(); ++k) {
+      ASSERT_NEAR(out.q_eb[k].norm(), 1.0, 1e-6) << name;
+      ASSERT_GT(out.q_eb[k].coeffs().dot(out.q_eb[k - 1].coeffs()), 0.0) << name << " sign flip at " << k;
+    }
+  }
+}
+
+TEST(OrientationMetrics, BroadErrorAcceptsPlusMinusQAndRemovesHeadingOffsetTo1e9) {
+  std::vector<Quat> ref, est, neg;
+  const Quat off(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  for (int k = 0; k < 100; ++k) {
+    const Quat q = quat_from_euler_zyx(0.01 * k, -0.02 * k, 0.03 * k);
+    ref.push_back(q);
+    est.push_back(off * q);
+    neg.push_back(Quat(-q.w(), -q.x(), -q.y(), -q.z()));
+  }
+  const auto r = broad_rmse(est, ref, {});
+  EXPECT_NEAR(r.heading_deg, rad2deg(0.3), 1e-9);
+  EXPECT_NEAR(r.inclination_deg, 0.0, 1e-6);
+  EXPECT_NEAR(broad_rmse(est, ref, {}, true).total_deg, 0.0, 1e-6);
+  EXPECT_NEAR(broad_rmse(neg, ref, {}).total_deg, 0.0, 1e-6);
+}
