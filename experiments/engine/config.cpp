@@ -124,8 +124,8 @@ GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n,
 }
 
 AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::string& path, std::size_t n_cells,
-                               const std::vector<SourceCell>& cells) {
-  c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "tuner", "tune", "bounds", "cells"});
+                               const std::vector<SourceCell>& cells, std::size_t grid_stride) {
+  c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "skip_invalid", "tuner", "tune", "bounds", "cells"});
   AlgorithmEntry e;
   e.where = where(c.origin, &t);
   e.name = c.str(t, "name", path + ".", std::nullopt);
@@ -140,18 +140,10 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
   if (e.key.empty()) e.key = {e.label};
   e.reference_key = c.strings(t, "reference_key", path + ".");
   if (e.reference_key.empty()) e.reference_key = e.key;
-  auto check = [&](const ParamSet& ps, const toml::node* n, const std::string& p) {
-    try {
-      validate_params(e.name, ps);
-    } catch (const std::exception& ex) {
-      c.fail(n, p, ex.what());
-    }
-  };
   if (const toml::node* n = t.get("params")) {
     const toml::table* pt = n->as_table();
     if (pt == nullptr) c.fail(n, path + ".params", "must be a table");
     for (const auto& [k, v] : *pt) e.fixed[std::string(k.str())] = to_param(c, v, path + ".params." + std::string(k.str()));
-    check(e.fixed, n, path + ".params");
   }
   if (const toml::node* n = t.get("grid")) {
     const toml::table* gt = n->as_table();
@@ -159,14 +151,38 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
     for (const auto& [k, v] : *gt) {
       const std::string p = path + ".grid." + std::string(k.str());
       GridAxis axis = parse_axis(c, std::string(k.str()), v, p);
-      for (const auto& val : axis.values) {
-        ParamSet ps = e.fixed;
-        ps[axis.param] = val;
-        check(ps, &v, p);
+      if (grid_stride > 1) {  // --quick: every k-th value of each axis, from the first
+        std::vector<ParamValue> kept;
+        for (std::size_t j = 0; j < axis.values.size(); j += grid_stride) kept.push_back(axis.values[j]);
+        axis.values = std::move(kept);
       }
       e.grid.push_back(std::move(axis));
     }
   }
+  // Every grid point is validated as a whole (parameters constrain each other, e.g. hop <= window);
+  // with skip_invalid = true the invalid combinations are dropped instead of being an error.
+  const toml::node* skip_node = t.get("skip_invalid");
+  if (skip_node && !skip_node->is_boolean()) c.fail(skip_node, path + ".skip_invalid", "must be true or false");
+  const bool skip = skip_node && *skip_node->value<bool>();
+  std::size_t total = 1;
+  for (const auto& a : e.grid) total *= a.values.size();
+  std::string first_error;
+  for (std::size_t i = 0; i < total; ++i) {
+    ParamSet ps = e.fixed;
+    std::size_t rest = i;
+    for (std::size_t k = e.grid.size(); k-- > 0;) {
+      ps[e.grid[k].param] = e.grid[k].values[rest % e.grid[k].values.size()];
+      rest /= e.grid[k].values.size();
+    }
+    try {
+      validate_params(e.name, ps);
+      e.points.push_back(std::move(ps));
+    } catch (const std::exception& ex) {
+      if (!skip) c.fail(t.get("grid") ? t.get("grid") : &t, path + (t.get("grid") ? ".grid" : ".params"), ex.what());
+      if (first_error.empty()) first_error = ex.what();
+    }
+  }
+  if (e.points.empty()) c.fail(&t, path + ".grid", "no valid grid point (first error: " + first_error + ")");
   e.tuner = c.str(t, "tuner", path + ".", "grid");
   if (!is_tuner(e.tuner)) c.fail(t.get("tuner"), path + ".tuner", "unknown tuner '" + e.tuner + "' (known: " + tuner_names() + ")");
   e.tune = c.strings(t, "tune", path + ".");
@@ -245,22 +261,6 @@ std::string value_text(const toml::node& n) {
 }
 
 }  // namespace
-
-std::size_t AlgorithmEntry::grid_size() const {
-  std::size_t n = 1;
-  for (const auto& a : grid) n *= a.values.size();
-  return n;
-}
-
-ParamSet AlgorithmEntry::grid_point(std::size_t i) const {
-  ParamSet ps = fixed;
-  for (std::size_t k = grid.size(); k-- > 0;) {
-    const auto& a = grid[k];
-    ps[a.param] = a.values[i % a.values.size()];
-    i /= a.values.size();
-  }
-  return ps;
-}
 
 ExperimentConfig parse_config(const std::string& text, const std::string& origin, const LoadOptions& opt) {
   Ctx c{origin};
@@ -358,16 +358,10 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
     const toml::table* t = (*algos)[i].as_table();
     const std::string path = fmt::format("algorithm[{}]", i);
     if (t == nullptr) c.fail(&(*algos)[i], path, "must be a table");
-    AlgorithmEntry e = parse_algorithm(c, *t, path, cfg.cells.size(), cfg.cells);
+    AlgorithmEntry e = parse_algorithm(c, *t, path, cfg.cells.size(), cfg.cells, grid_stride);
     std::string k;
     for (const auto& s : e.key) k += s + "\x1f";
     if (!labels.insert(k).second) c.fail(t, path + ".label", "duplicate row '" + e.label + "' (give each entry its own label/key)");
-    if (grid_stride > 1)
-      for (auto& axis : e.grid) {
-        std::vector<ParamValue> kept;
-        for (std::size_t j = 0; j < axis.values.size(); j += grid_stride) kept.push_back(axis.values[j]);
-        axis.values = std::move(kept);
-      }
     cfg.algorithms.push_back(std::move(e));
   }
 
@@ -378,7 +372,7 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
       const toml::table* t = (*tables)[i].as_table();
       const std::string path = fmt::format("table[{}]", i);
       if (t == nullptr) c.fail(&(*tables)[i], path, "must be a table");
-      c.only_keys(*t, path, {"stem", "publish", "reference", "cell", "title", "footnote"});
+      c.only_keys(*t, path, {"stem", "publish", "reference", "cell", "title", "footnote", "rows"});
       TableSpec ts;
       ts.stem = c.str(*t, "stem", path + ".", std::nullopt);
       ts.publish = c.str(*t, "publish", path + ".", "beyond");
@@ -387,6 +381,10 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
       ts.reference = c.str(*t, "reference", path + ".", "");
       ts.title = c.str(*t, "title", path + ".", ts.stem);
       ts.footnote = c.str(*t, "footnote", path + ".", "");
+      ts.rows = c.strings(*t, "rows", path + ".");
+      for (const auto& r : ts.rows)
+        if (std::none_of(cfg.algorithms.begin(), cfg.algorithms.end(), [&](const AlgorithmEntry& e) { return e.label == r; }))
+          c.fail(t->get("rows"), path + ".rows", "no [[algorithm]] labelled '" + r + "'");
       if (const toml::node* cn = t->get("cell")) {
         if (cn->is_integer()) {
           const auto ci = *cn->value<std::int64_t>();

@@ -31,16 +31,17 @@ struct AlgorithmEntry {
   std::vector<std::string> reference_key;  ///< key to look up in the reference table (default key)
   ParamSet fixed;                          ///< fixed parameters
   std::vector<GridAxis> grid;              ///< swept parameters (cartesian product)
+  std::vector<ParamSet> points;            ///< the valid grid points, last axis fastest (skip_invalid drops the others)
   std::string tuner = "grid";              ///< a tuner registry name
   std::vector<std::string> tune;           ///< parameters the continuous tuner moves
   std::vector<std::pair<double, double>> bounds;  ///< per tuned parameter
   std::vector<std::size_t> cells;          ///< source cells it runs on (empty: all)
   std::string where;                       ///< "FILE:LINE" of the entry, for messages
 
-  /// Number of grid cells (product of axis sizes; 1 without a grid).
-  std::size_t grid_size() const;
-  /// Fixed parameters plus the grid point with flat index i (last axis fastest).
-  ParamSet grid_point(std::size_t i) const;
+  /// Number of grid cells (1 without a grid).
+  std::size_t grid_size() const { return points.size(); }
+  /// Fixed parameters plus grid point i.
+  const ParamSet& grid_point(std::size_t i) const { return points[i]; }
 };
 
 struct SourceCell {
@@ -55,6 +56,7 @@ struct TableSpec {
   std::string reference;           ///< stem in results/reference/thesis (empty: none)
   std::optional<std::size_t> cell; ///< source cell shown (default: all cells, one block each)
   std::string title, footnote;
+  std::vector<std::string> rows;   ///< labels shown, in this order (empty: every algorithm, config order)
 };
 
 struct ExperimentConfig {

@@ -78,14 +78,21 @@ std::string tex_escape(const std::string& s) {
 
 void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::vector<RowSummary>& rows) {
   std::vector<TableSpec> specs = cfg.tables;
-  if (specs.empty()) specs.push_back(TableSpec{cfg.name, "beyond", "", std::nullopt, cfg.name, ""});
+  if (specs.empty()) specs.push_back(TableSpec{cfg.name, "beyond", "", std::nullopt, cfg.name, "", {}});
   const std::string run_id = fs::exists(dir / "manifest.json") ? manifest_id(dir) : "unknown";
   for (const auto& spec : specs) {
     std::optional<Reference> ref;
     if (!spec.reference.empty()) ref = load_reference(spec.reference);
     std::vector<const RowSummary*> sel;
-    for (const auto& r : rows)
-      if (!spec.cell || r.cell == *spec.cell) sel.push_back(&r);
+    auto shown = [&](const RowSummary& r) { return !spec.cell || r.cell == *spec.cell; };
+    if (spec.rows.empty()) {
+      for (const auto& r : rows)
+        if (shown(r)) sel.push_back(&r);
+    } else {
+      for (const auto& label : spec.rows)
+        for (const auto& r : rows)
+          if (shown(r) && r.label == label) sel.push_back(&r);
+    }
     const bool multi_cell = !spec.cell && cfg.cells.size() > 1;
     // Columns: key columns, (cell), ours_mean, ours_sd, every other optimum quantity as NAME_mean/NAME_sd,
     // tagp, held-out, counts, thesis.

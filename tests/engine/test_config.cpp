@@ -67,14 +67,13 @@ TEST(Config, UnknownAlgorithmNamesTheEntry) {
 
 TEST(Config, UnknownParameterNamesTheGridKey) {
   const auto e = error_of(replace(kGood, "alpha = {", "alfa = {"));
-  EXPECT_NE(e.find("algorithm[0].grid.alfa"), std::string::npos) << e;
+  EXPECT_NE(e.find("cfg.toml:9: algorithm[0].grid: kf: unknown parameter 'alfa'"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown parameter 'alfa'"), std::string::npos) << e;
 }
 
 TEST(Config, OutOfRangeParameterValueIsRejected) {
   const auto e = error_of(replace(kGood, "logspace = [0.0, 2.0, 3]", "values = [-1.0]"));
-  EXPECT_NE(e.find("algorithm[0].grid.alpha"), std::string::npos) << e;
-  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+  EXPECT_NE(e.find("algorithm[0].grid: parameter 'alpha' = -1 is out of range"), std::string::npos) << e;
 }
 
 TEST(Config, UnknownTunerIsRejected) {
