@@ -123,6 +123,13 @@ struct LogProduct {
     }
   }
   double log() const { return std::log(mant) + static_cast<double>(exp2) * std::numbers::ln2; }
+  /// Canonical form mant in [0.5, 1) so that products compare without a log.
+  void canonical() {
+    int e = 0;
+    mant = std::frexp(mant, &e);
+    exp2 += e;
+  }
+  bool less(const LogProduct& o) const { return exp2 != o.exp2 ? exp2 < o.exp2 : mant < o.mant; }
 };
 
 // Kernel ring: w(p, q) for absolute indices p, q in the current buffer, stored at [p mod N][q mod N].
@@ -141,9 +148,11 @@ class KernelRing {
   /// Buffer-relative copy k[l * N + c] = w(s + l, s + c), so inner loops need no modulo.
   void local(std::size_t s, std::vector<double>& k) const {
     k.resize(n_ * n_);
+    col_.resize(n_);
+    for (std::size_t c = 0; c < n_; ++c) col_[c] = (s + c) % n_;
     for (std::size_t l = 0; l < n_; ++l) {
-      const std::size_t rl = ((s + l) % n_) * n_;
-      for (std::size_t c = 0; c < n_; ++c) k[l * n_ + c] = w_[rl + (s + c) % n_];
+      const double* row = &w_[col_[l] * n_];
+      for (std::size_t c = 0; c < n_; ++c) k[l * n_ + c] = row[col_[c]];
     }
   }
   /// exponent d^2 / (2 lambda^2) (for log-sum-exp when the kernel underflows)
@@ -161,6 +170,7 @@ class KernelRing {
   std::size_t n_;
   double inv2l2_;
   std::vector<double> w_, e_;
+  mutable std::vector<std::size_t> col_;
 };
 
 // log of the kernel mean over k in [k0, k1] of row l, by log-sum-exp (used where the mean underflows).
@@ -222,18 +232,36 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
       }
       const double log_num = num.log() + num_extra;
       std::fill(before.begin() + static_cast<std::ptrdiff_t>(j), before.end(), 0.0);
+      // max_i [log_num - log den_ij] = log_num - log(min_i den_ij): the products are compared in
+      // canonical mantissa/exponent form and only the smallest is logged (one log per j).
+      LogProduct min_den;
+      bool have_min = false;
       for (std::size_t i = j; i-- > 0;) {
-        const double nb = static_cast<double>(j - i);
+        const double inv_nb = 1.0 / static_cast<double>(j - i);
         LogProduct den;
         double den_extra = 0.0;
+        bool lse = false;
         for (std::size_t l = j; l < n; ++l) {
           before[l] += w(l, i);
-          const double b = before[l] / nb;
-          if (b > 0.0) den.mul(b);
-          else den_extra += log_mean_lse(kr, s + l, s + i, s + j - 1);
+          const double b = before[l] * inv_nb;
+          if (b > 0.0) {
+            den.mul(b);
+          } else {
+            den_extra += log_mean_lse(kr, s + l, s + i, s + j - 1);
+            lse = true;
+          }
         }
-        best = std::max(best, log_num - den.log() - den_extra);
+        if (lse) {
+          best = std::max(best, log_num - den.log() - den_extra);
+        } else {
+          den.canonical();
+          if (!have_min || den.less(min_den)) {
+            min_den = den;
+            have_min = true;
+          }
+        }
       }
+      if (have_min) best = std::max(best, log_num - min_den.log());
     }
     v[s] = best;
   }
