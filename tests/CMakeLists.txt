@@ -40,3 +40,7 @@ imubench_test_dir(fusion imubench_algorithms imubench_synth imubench_datasets)
 imubench_test_dir(calibration imubench_algorithms imubench_synth imubench_datasets)
 imubench_test_dir(datasets imubench_datasets)
 imubench_test_dir(engine imubench_engine)
+
+# The command end to end (label cli: it needs the imubench binary, so the asan unit run skips it).
+add_test(NAME cli_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
+set_tests_properties(cli_end_to_end PROPERTIES LABELS "cli")

@@ -116,8 +116,8 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
                       cfg.split == "half" ? "; held out: tuned on the first half of the trials, scored on the second"
                       : cfg.split == "loo" ? "; held out: leave one trial out" : "");
     md += "| " + fmt::format("{}", fmt::join(keys, " | ")) + (multi_cell ? " | cell" : "") +
-          " | ours | thesis | optimal parameters | TAGP | held out | failed/total |\n|";
-    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + 6; ++i) md += "---|";
+          (ref ? " | ours | thesis" : " | ours") + " | optimal parameters | TAGP | held out | failed/total |\n|";
+    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + (ref ? 6 : 5); ++i) md += "---|";
     md += "\n";
     std::string tex = "\\begin{tabular}{l" + std::string(keys.size() + (multi_cell ? 1 : 0), 'l') + "llll}\n\\hline\n";
     tex += tex_escape(fmt::format("{}", fmt::join(keys, " & "))) + (multi_cell ? " & cell" : "") +
@@ -160,8 +160,8 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
       const std::string thesis = th_mean.empty() ? "—" : th_mean + (th_sd.empty() ? "" : " ± " + th_sd);
       std::string key_md;
       for (std::size_t k = 0; k < keys.size(); ++k) key_md += (k ? " | " : "") + (k < r->key.size() ? r->key[k] : "");
-      md += fmt::format("| {}{} | {} | {} | {} | {} | {} | {}/{} |\n", key_md, multi_cell ? " | " + r->cell_label : "", pm(head),
-                        thesis, params_md.empty() ? "—" : params_md, tg.n ? pm(tg) : "—", ho.n ? pm(ho) : "—", head.n_failed,
+      md += fmt::format("| {}{} | {}{} | {} | {} | {} | {}/{} |\n", key_md, multi_cell ? " | " + r->cell_label : "", pm(head),
+                        ref ? " | " + thesis : "", params_md.empty() ? "—" : params_md, tg.n ? pm(tg) : "—", ho.n ? pm(ho) : "—", head.n_failed,
                         r->n_trials);
       tex += tex_escape(key_md) + (multi_cell ? " & " + tex_escape(r->cell_label) : "") + " & " + pm(head) + " & " + thesis + " & " +
              (tg.n ? pm(tg) : "--") + fmt::format(" & {}/{} \\\\\n", head.n_failed, r->n_trials);
