@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -70,6 +72,10 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the process: the spectral detectors' per-signal caches (~2 MB) would
+  // otherwise be returned to the kernel and faulted in again for every signal (5x slower ltsd).
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum on 64-bit
   CLI::App app{"imubench: benchmark harness for magnetic and inertial sensor signal processing"};
   app.require_subcommand(1);
 

@@ -8,63 +8,13 @@
 #include <fmt/format.h>
 #include <numeric>
 
+#include "algorithms/core/detection_metrics.hpp"
 #include "algorithms/registry.hpp"
 #include "experiments/engine/study_factory.hpp"
 
 namespace imubench::engine {
 
 namespace {
-
-struct Rates {
-  double accuracy, correlation, tpr, fpr, f1;
-};
-
-Rates rates(const Confusion& c) {
-  const double tp = c.tp, tn = c.tn, fp = c.fp, fn = c.fn, n = tp + tn + fp + fn;
-  Rates r{};
-  r.accuracy = n > 0 ? (tp + tn) / n : NAN;
-  const double den = std::sqrt((tp + fp) * (tp + fn) * (tn + fp) * (tn + fn));
-  r.correlation = den > 0 ? (tp * tn - fp * fn) / den : NAN;  // phi = MCC; NaN when either marker is constant
-  r.tpr = tp + fn > 0 ? tp / (tp + fn) : NAN;
-  r.fpr = fp + tn > 0 ? fp / (fp + tn) : NAN;
-  r.f1 = 2 * tp + fp + fn > 0 ? 2 * tp / (2 * tp + fp + fn) : NAN;
-  return r;
-}
-
-/// Mann–Whitney AUC of the score against the reference (ties count 1/2).
-double auc(const std::vector<double>& score, const std::vector<std::uint8_t>& ref) {
-  std::vector<std::size_t> o(score.size());
-  std::iota(o.begin(), o.end(), std::size_t{0});
-  std::sort(o.begin(), o.end(), [&](std::size_t a, std::size_t b) { return score[a] < score[b]; });
-  double rank_sum = 0, pos = 0;
-  for (std::size_t i = 0; i < o.size();) {
-    std::size_t j = i;
-    while (j < o.size() && score[o[j]] == score[o[i]]) ++j;
-    const double mid_rank = 0.5 * static_cast<double>(i + j + 1);  // 1-based average rank
-    for (std::size_t k = i; k < j; ++k)
-      if (ref[o[k]]) { rank_sum += mid_rank; pos += 1; }
-    i = j;
-  }
-  const double neg = static_cast<double>(score.size()) - pos;
-  if (pos == 0 || neg == 0) return NAN;
-  return (rank_sum - pos * (pos + 1) / 2) / (pos * neg);
-}
-
-/// Exact best accuracy over every cut (score > th is active); th = midpoint of the best interval.
-std::pair<double, Confusion> best_cut(const std::vector<double>& score, const std::vector<std::uint8_t>& ref) {
-  std::vector<double> sorted = score;
-  std::sort(sorted.begin(), sorted.end());
-  std::vector<double> cuts;
-  cuts.push_back(sorted.front() - 1.0);  // everything active
-  for (std::size_t i = 1; i < sorted.size(); ++i)
-    if (sorted[i] != sorted[i - 1]) cuts.push_back(0.5 * (sorted[i] + sorted[i - 1]));
-  cuts.push_back(sorted.back());  // everything rest
-  const auto conf = sorted_sweep(score, ref, cuts);
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < conf.size(); ++i)
-    if (conf[i].tp + conf[i].tn > conf[best].tp + conf[best].tn) best = i;
-  return {cuts[best], conf[best]};
-}
 
 class DetectionStudy final : public Study {
  public:
@@ -136,17 +86,17 @@ class DetectionStudy final : public Study {
     auto det = make_detector(e.name, params);
     Confusion best;
     double th = det->threshold(), area = NAN;
-    if (det->threshold_dependent()) {
-      const auto c = det->sweep(s, ref, {th});
-      best = c.front();
-    } else {
+    if (det->threshold_dependent()) {  // fsd/ltsd: the threshold is a grid parameter
+      best = det->sweep(s, ref, {th}).front();
+    } else {  // exact per-signal optimum over every cut, and the counts at the common thresholds
       const auto score = det->score(s);
-      std::tie(th, best) = best_cut(score, ref);
-      area = auc(score, ref);
-      // the grid cell index is recovered from the parameters' position in the grid
+      const BestThreshold b = best_threshold(score, ref);
+      th = b.threshold;
+      best = b.counts;
+      area = auc_mann_whitney(score, ref);
       ev.counts = sorted_sweep(score, ref, thresholds_for(a, e, params));
     }
-    const Rates r = rates(best);
+    const DetectionMetrics r = detection_metrics(best);
     ev.metrics = {{"accuracy", r.accuracy}, {"correlation", r.correlation}, {"threshold", th}, {"tpr", r.tpr},
                   {"fpr", r.fpr},           {"f1", r.f1},                   {"auc", area}};
     return ev;

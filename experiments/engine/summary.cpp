@@ -7,6 +7,7 @@
 #include <numeric>
 #include <set>
 
+#include "algorithms/core/detection_metrics.hpp"
 #include "experiments/engine/csv.hpp"
 #include "experiments/engine/files.hpp"
 #include "experiments/engine/manifest.hpp"
@@ -107,12 +108,8 @@ class Summariser {
       const auto& c = r.counts[gp.g];
       if (static_cast<std::size_t>(gp.j) >= c.size()) return NAN;
       const Confusion& k = c[static_cast<std::size_t>(gp.j)];
-      const double tp = k.tp, tn = k.tn, fp = k.fp, fn = k.fn;
-      if (metric == "accuracy") return (tp + tn) / (tp + tn + fp + fn);
-      if (metric == "correlation") {
-        const double den = std::sqrt((tp + fp) * (tp + fn) * (tn + fp) * (tn + fn));
-        return den > 0 ? (tp * tn - fp * fn) / den : NAN;
-      }
+      if (metric == "accuracy") return accuracy(k);
+      if (metric == "correlation") return correlation(k);
       return NAN;
     }
     const Point& p = r.grid[gp.g];
