@@ -1,5 +1,6 @@
 #include "experiments/engine/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <set>
@@ -159,6 +160,9 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
       e.grid.push_back(std::move(axis));
     }
   }
+  // The threshold axis varies fastest: a threshold-dependent detector then reuses its cached
+  // spectra across consecutive grid points (study_detection.cpp).
+  std::stable_partition(e.grid.begin(), e.grid.end(), [](const GridAxis& g) { return g.param != "threshold"; });
   // Every grid point is validated as a whole (parameters constrain each other, e.g. hop <= window);
   // with skip_invalid = true the invalid combinations are dropped instead of being an error.
   const toml::node* skip_node = t.get("skip_invalid");

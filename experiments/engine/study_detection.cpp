@@ -86,8 +86,8 @@ class DetectionStudy final : public Study {
     auto det = make_detector(e.name, params);
     Confusion best;
     double th = det->threshold(), area = NAN;
-    if (det->threshold_dependent()) {  // fsd/ltsd: the threshold is a grid parameter
-      best = det->sweep(s, ref, {th}).front();
+    if (det->threshold_dependent()) {  // fsd/ltsd: the threshold is a grid parameter (the fastest axis)
+      best = cached_scores(item, a, params, *det).sweep(ref, {th}).front();
     } else {  // exact per-signal optimum over every cut, and the counts at the common thresholds
       const auto score = det->score(s);
       const BestThreshold b = best_threshold(score, ref);
@@ -108,6 +108,32 @@ class DetectionStudy final : public Study {
       if (e.grid_point(g) == params) return thresholds_.at(a).at(g);
     static const std::vector<double> none;
     return none;
+  }
+
+  /// The detector's spectra of one (signal, non-threshold parameters), kept per thread across the
+  /// consecutive grid points that differ only in the threshold.
+  static const ScoreCache& cached_scores(const SourceItem& item, std::size_t a, const ParamSet& params, const MotionDetector& det) {
+    struct Slot {
+      const ImuSeries* series = nullptr;
+      std::string id;
+      std::uint64_t seed = 0;
+      std::size_t algorithm = SIZE_MAX;
+      ParamSet key;
+      std::unique_ptr<ScoreCache> cache;
+    };
+    thread_local Slot slot;
+    ParamSet key = params;
+    key.erase("threshold");
+    const ImuSeries& s = item.sets.front();
+    if (!slot.cache || slot.series != &s || slot.id != item.id || slot.seed != item.data_seed || slot.algorithm != a || slot.key != key) {
+      slot.cache = det.prepare(s);
+      slot.series = &s;
+      slot.id = item.id;
+      slot.seed = item.data_seed;
+      slot.algorithm = a;
+      slot.key = std::move(key);
+    }
+    return *slot.cache;
   }
 
   const ExperimentConfig& cfg_;
