@@ -36,6 +36,14 @@ for c in "${configs[@]}"; do
   done
 done
 echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
-if [ -x "$here/scripts/plot.py" ] || [ -f "$here/scripts/plot.py" ]; then
-  python3 "$here/scripts/plot.py" results "$res" || echo "reproduce.sh: warning: plotting failed" >&2
-fi
+# Figures: every published table, and synthesized signals with their labels (the thesis's figures).
+/usr/bin/python3 "$here/scripts/plot_results.py" "$res"
+tmp=$(mktemp -d)
+for spec in "daily_activity:0" "limb_pitch:2"; do
+  scen=${spec%%:*}
+  printf '[source]\nkind = "synth"\nscenario = "%s"\nfs_hz = 40.0\nduration_s = 60.0\n' "$scen" > "$tmp/$scen.toml"
+  [ "$scen" = limb_pitch ] && printf '[synth.limb_pitch]\nintensity = "mixed"\n' >> "$tmp/$scen.toml"
+  "$bin" synth "$tmp/$scen.toml" --out "$tmp/$scen.csv" --trial "${spec##*:}"
+  /usr/bin/python3 "$here/scripts/plot.py" "$tmp/$scen.csv" --out "$res/figures/synth_$scen.png"
+done
+rm -rf "$tmp"
