@@ -12,6 +12,13 @@ double Evaluation::value(const std::string& name) const {
   return NAN;
 }
 
+void Study::check(const AlgorithmEntry& e) const {
+  const AlgorithmInfo* info = find_algorithm(e.name);
+  if (info == nullptr || info->family != family())
+    throw ConfigError(e.where + "algorithm '" + e.name + "' is not a " + family_name(family()) + " (known: " +
+                      algorithm_names(family()) + ")");
+}
+
 std::unique_ptr<Study> make_study(const ExperimentConfig& cfg) {
   std::unique_ptr<Study> s;
   if (cfg.study == "orientation") s = make_orientation_study(cfg);

@@ -10,6 +10,7 @@
 
 #include "algorithms/core/detector.hpp"
 #include "algorithms/core/status.hpp"
+#include "algorithms/registry.hpp"
 #include "experiments/engine/config.hpp"
 #include "experiments/engine/source.hpp"
 
@@ -34,8 +35,10 @@ class Study {
   virtual std::string default_metric() const = 0;
   /// Whether larger is better for this metric.
   virtual bool maximize(const std::string& metric) const = 0;
-  /// Checks that an algorithm belongs to this study (throws ConfigError naming the entry).
-  virtual void check(const AlgorithmEntry& entry) const = 0;
+  /// The algorithm family this study evaluates.
+  virtual Family family() const = 0;
+  /// Checks that an algorithm belongs to this study's family (throws ConfigError naming the entry).
+  void check(const AlgorithmEntry& entry) const;
   /// Deterministic first pass every process and shard repeats (detection: common thresholds).
   virtual void prepare(const Source& /*source*/, const std::vector<AlgorithmEntry>& /*algorithms*/) {}
   /// Common thresholds of (algorithm index, grid cell) after prepare (detection), else empty.

@@ -185,11 +185,7 @@ class CalibrationStudy final : public Study {
   std::string default_metric() const override { return "heldout_aligned"; }
   bool maximize(const std::string&) const override { return false; }
 
-  void check(const AlgorithmEntry& e) const override {
-    const AlgorithmInfo* info = find_algorithm(e.name);
-    if (info == nullptr || info->family != Family::calibrator)
-      throw ConfigError(e.where + "algorithm '" + e.name + "' is not a calibrator (known: " + algorithm_names(Family::calibrator) + ")");
-  }
+  Family family() const override { return Family::calibrator; }
 
   Evaluation evaluate(const SourceItem& item, std::size_t, const AlgorithmEntry& e, const ParamSet& params) const override {
     Evaluation ev;

@@ -35,11 +35,7 @@ class DetectionStudy final : public Study {
   std::string default_metric() const override { return "accuracy"; }
   bool maximize(const std::string& m) const override { return m != "fpr"; }
 
-  void check(const AlgorithmEntry& e) const override {
-    const AlgorithmInfo* info = find_algorithm(e.name);
-    if (info == nullptr || info->family != Family::detector)
-      throw ConfigError(e.where + "algorithm '" + e.name + "' is not a detector (known: " + algorithm_names(Family::detector) + ")");
-  }
+  Family family() const override { return Family::detector; }
 
   void prepare(const Source& source, const std::vector<AlgorithmEntry>& algos) override {
     thresholds_.assign(algos.size(), {});

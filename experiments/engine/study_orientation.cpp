@@ -39,11 +39,7 @@ class OrientationStudy final : public Study {
   std::string default_metric() const override { return "rmse_deg"; }
   bool maximize(const std::string&) const override { return false; }
 
-  void check(const AlgorithmEntry& e) const override {
-    const AlgorithmInfo* info = find_algorithm(e.name);
-    if (info == nullptr || info->family != Family::filter)
-      throw ConfigError(e.where + "algorithm '" + e.name + "' is not an orientation filter (known: " + algorithm_names(Family::filter) + ")");
-  }
+  Family family() const override { return Family::filter; }
 
   Evaluation evaluate(const SourceItem& item, std::size_t, const AlgorithmEntry& e, const ParamSet& params) const override {
     Evaluation ev;
