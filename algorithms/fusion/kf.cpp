@@ -27,14 +27,17 @@ void Kf::reset(double /*fs_hz*/, const Quat* initial) {
 }
 
 void Kf::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
-  const double z = measure(acc_b, mag_b);
+  step(gyr_b, measure(acc_b, mag_b), dt, common_.alpha, common_.beta);
+}
+
+void Kf::step(const Vec3& gyr_b, double z, double dt, double alpha, double beta) {
   const double w = limb_rate_dps(gyr_b, conv_);
   const LimbVariances v = var_.update(z, w, dt);
   if (!started_) {
     kf_.init(have_initial_ ? initial_deg_ : (common_.init == "zero" ? 0.0 : z));
     started_ = true;
   }
-  const KfNoise n = kf_noise(common_, common_.alpha, common_.beta, v);
+  const KfNoise n = kf_noise(common_, alpha, beta, v);
   kf_.step(w, z, dt, n.q_th, n.q_b, n.r, common_.joseph);
   angle_deg_ = kf_.th;
 }

@@ -50,7 +50,11 @@ struct KfCommonParams {
       real<P>("sz", &P::sz, 1e-12, 1e12, "deg^2", "absolute form: measurement variance; default 0.3"),           \
       real<P>("var_angle", &P::var_angle, 0.0, 1e12, "deg^2", "absolute form: angle process variance; 0.1"),     \
       real<P>("var_bias", &P::var_bias, 0.0, 1e12, "dps^2", "absolute form: bias process variance; 0.005"),      \
-      choice<P>("init", &P::init, {"first", "zero"}, "first: theta0 = z(1); zero: x0 = 0 (2015 code)"),           \
+      IMUBENCH_KF_RUN_FIELDS(P)
+
+/// The fields of KfCommonParams that are not noise parameters (the gated variants bring their own sets).
+#define IMUBENCH_KF_RUN_FIELDS(P)                                                                                \
+  choice<P>("init", &P::init, {"first", "zero"}, "first: theta0 = z(1); zero: x0 = 0 (2015 code)"),           \
       boolean<P>("joseph", &P::joseph, "Joseph-form covariance update"),                                         \
       choice<P>("variance", &P::variance, {"record", "causal"}, "record (whole record, non-causal) or causal"),   \
       real<P>("causal_s", &P::causal_s, 0.0, 1e6, "s", "causal variance window; default 2"),                     \
@@ -76,6 +80,9 @@ class Kf : public LimbFilter {
  protected:
   /// The measured angle z (deg); kf_quest overrides it with the QUEST angle.
   virtual double measure(const Vec3& acc_b, const Vec3* /*mag_b*/) { return limb_projection_deg(acc_b, conv_); }
+  /// One filter step on the measured angle z (deg) with the scaled-form set (alpha, beta); the
+  /// gated variants (kf_dynamic, kf_quest_dynamic) call it with the set their marker selects.
+  void step(const Vec3& gyr_b, double z, double dt, double alpha, double beta);
 
   KfCommonParams common_;
   LimbVarianceSource var_;

@@ -1,0 +1,82 @@
+// The quaternion EKF shared by ekf, ekf_quest, ekf_gated and ekf_quest_gated (spec-orientation
+// §3.10): state q = [w x y z] (q_eb, ENU), covariance P (4×4). Not an algorithm itself (no registry
+// line). Predict q⁻ = Φ q with the exact rotation Φ = cos(|ω|dt/2) I4 + sin(|ω|dt/2)/|ω| Ω(ω),
+// Q = σ_w² (dt/2)² Ξ(q)Ξ(q)ᵀ; measurement either the unit vectors [â; m̂] with h(q) = [R(q)ᵀe_z;
+// R(q)ᵀm_e] and its analytic Jacobian, or a QUEST quaternion with H = I4; after each update q is
+// normalised and P ← J P Jᵀ with the normalisation Jacobian J = (I − q̂q̂ᵀ)/|q|.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+
+#include "algorithms/core/types.hpp"
+#include "algorithms/fusion/filter3d_common.hpp"
+
+namespace imubench {
+
+/// R(q)ᵀ v in the homogeneous quadratic form (equals the rotation for unit q) and its 3×4 Jacobian.
+Vec3 ekf_rotate_t(const Eigen::Vector4d& q, const Vec3& v);
+Eigen::Matrix<double, 3, 4> ekf_rotate_t_jacobian(const Eigen::Vector4d& q, const Vec3& v);
+
+struct QuatEkf {
+  Eigen::Vector4d q{1.0, 0.0, 0.0, 0.0};
+  Eigen::Matrix4d P = Eigen::Matrix4d::Identity() * 0.1;
+
+  void init(const Quat& q0, double p0);
+  void predict(const Vec3& omega_b, double dt, double sigma_w);
+  /// Vector update: a (unit, body), optional m (unit, body) against references e_z and m_e.
+  void update_vectors(const Vec3& a, const Vec3* m, const Vec3& m_e, double sigma_obs);
+  /// Quaternion update with H = I4 (z is sign-aligned with q here).
+  void update_quat(const Quat& z, double sigma_obs);
+  Quat quat() const { return Quat(q[0], q[1], q[2], q[3]); }
+
+ private:
+  void normalise();
+};
+
+/// Options of every EKF variant (spec §3.10).
+struct EkfCommonParams : Filter3DCommonParams {
+  /// Initial covariance P0 = p0 I4, default 0.1 (spec §3.10).
+  double p0 = 0.1;
+  /// Magnetic dip I (deg); NaN (default) = mean of angle(â, m̂) − 90° over the first dip_window_s.
+  double dip_deg = std::numeric_limits<double>::quiet_NaN();
+  /// Dip estimation window (s), default 1 (spec §3.9).
+  double dip_window_s = 1.0;
+};
+
+#define IMUBENCH_EKF_COMMON_FIELDS(P)                                                                   \
+  IMUBENCH_3D_COMMON_FIELDS(P),                                                                         \
+      real<P>("p0", &P::p0, 1e-12, 1e6, "", "initial covariance P0 = p0 I4; default 0.1"),              \
+      real<P>("dip_deg", &P::dip_deg, -90.0, 90.0, "deg", "magnetic dip; NaN = estimated"),            \
+      real<P>("dip_window_s", &P::dip_window_s, 0.0, 1e6, "s", "dip estimation window; default 1")
+
+/// One (σ_w, σ_obs) set.
+struct EkfNoise {
+  double sigma_w, sigma_obs;
+};
+
+/// The EKF with its initialisation (first acc/mag triad, or the given attitude), dip estimate and
+/// measurement choice: what each registered EKF variant runs per sample with its noise set.
+class EkfAttitude {
+ public:
+  enum class Measurement { vectors, quest };
+  EkfAttitude(const EkfCommonParams& p, Measurement meas, double a1 = 0.3, double a2 = 0.9);
+  void reset(const Quat* initial);
+  /// m: magnetometer sample or nullptr (6d / none).
+  void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* m, double dt, const EkfNoise& n);
+  Quat q_eb() const { return ekf_.quat(); }
+  double p_trace() const { return ekf_.P.trace(); }
+
+ private:
+  Vec3 field_reference(const Vec3& a, const Vec3& m, double dt);
+  EkfCommonParams p_;
+  Measurement meas_;
+  double a1_, a2_;
+  QuatEkf ekf_;
+  bool started_ = false;
+  double t_ = 0.0, dip_sum_ = 0.0;
+  int dip_n_ = 0;
+};
+
+}  // namespace imubench

@@ -1,0 +1,69 @@
+// The smooth/intense marker of the gated (dynamic) filters kf_dynamic, kf_quest_dynamic, ekf_gated
+// and ekf_quest_gated (spec-orientation §3.4, §3.10): m(n) ∈ {0 smooth, 1 intense} per sample, from
+// any registered MotionDetector run over the whole record in prepare() (the detectors' windows are
+// non-causal anyway), or the synthesizer's intensity class ("oracle", synthetic data only).
+// Not an algorithm itself (no registry line).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "algorithms/core/params.hpp"
+#include "algorithms/core/types.hpp"
+
+namespace imubench {
+
+/// Every registered detector name plus "oracle" (taken from registry.def, so new detectors appear).
+const std::vector<std::string>& marker_detector_choices();
+
+struct MarkerParams {
+  /// Marker source: a registered detector (default "fsd", the thesis/INMED gating) or "oracle"
+  /// (truth.intensity of a synthesized series; spec §3.4's `marker = "oracle"`).
+  std::string detector = "fsd";
+  /// Detector threshold in the detector's own units; NaN (default) = 6 dB for fsd (spec §3.4, γ)
+  /// and the detector's own default otherwise.
+  double detector_threshold = std::numeric_limits<double>::quiet_NaN();
+  /// Window/frame-to-sample mapping passed to detectors that have one: "authors" (default, spec
+  /// §3.4: the frame decision written to all its samples, later frames overwrite) or "centre".
+  std::string align = "authors";
+};
+
+#define IMUBENCH_MARKER_FIELDS(P)                                                                            \
+  choice<P>("detector", &P::detector, marker_detector_choices(),                                            \
+            "marker source: a registered detector (default fsd) or oracle (synthetic intensity class)"),    \
+      real<P>("detector_threshold", &P::detector_threshold, -1e12, 1e12, "detector units",                  \
+              "detector threshold; NaN = 6 dB for fsd, the detector's default otherwise"),                  \
+      choice<P>("align", &P::align, {"authors", "centre"}, "detector frame-to-sample mapping; default authors")
+
+class GatedMarker {
+ public:
+  /// Builds the detector now, so invalid detector settings throw ParamError at construction.
+  explicit GatedMarker(const MarkerParams& p);
+  /// Computes the marker of the whole record. Throws std::invalid_argument for "oracle" without
+  /// truth.intensity of the series' length.
+  void prepare(const ImuSeries& series);
+  void reset() { k_ = 0; }
+  /// The marker of the next sample (1 intense). Without prepare() (or past the prepared record)
+  /// the smooth set is used and missing() reports it.
+  int next() {
+    const std::size_t k = k_++;
+    if (k < m_.size()) return m_[k];
+    ++missing_;
+    return 0;
+  }
+  /// Samples that had no marker since the last prepare (diagnostics).
+  std::size_t missing() const { return missing_; }
+  /// Fraction of the prepared samples marked intense.
+  double intense_fraction() const;
+
+ private:
+  MarkerParams p_;
+  ParamSet detector_params_;
+  std::vector<std::uint8_t> m_;
+  std::size_t k_ = 0, missing_ = 0;
+};
+
+}  // namespace imubench

@@ -1,0 +1,53 @@
+#include "algorithms/fusion/kf_dynamic.hpp"
+
+namespace imubench {
+
+const ParamTable<KfDynamic::Params>& KfDynamic::param_table() {
+  static const ParamTable<Params> t{IMUBENCH_KF_GATED_FIELDS(Params), IMUBENCH_MARKER_FIELDS(Params),
+                                    IMUBENCH_KF_RUN_FIELDS(Params)};
+  return t;
+}
+
+namespace {
+Kf::Params kf_part(const KfCommonParams& c) {
+  Kf::Params k;
+  static_cast<KfCommonParams&>(k) = c;
+  k.form = "scaled";  // the two sets are scaled-form (α, β); the absolute form has no gated variant
+  return k;
+}
+}  // namespace
+
+KfDynamic::KfDynamic(const Params& p) : Kf(kf_part(p)), sets_(p), marker_(p) {}
+
+void KfDynamic::prepare(const ImuSeries& s) {
+  Kf::prepare(s);
+  marker_.prepare(s);
+}
+
+void KfDynamic::reset(double fs_hz, const Quat* initial) {
+  Kf::reset(fs_hz, initial);
+  marker_.reset();
+  last_marker_ = 0;
+}
+
+void KfDynamic::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
+  gated_step(gyr_b, measure(acc_b, mag_b), dt);
+}
+
+void KfDynamic::gated_step(const Vec3& gyr_b, double z, double dt) {
+  last_marker_ = marker_.next();
+  const bool intense = last_marker_ != 0;
+  const double alpha = intense ? sets_.alpha2 : sets_.alpha1;
+  const double beta = sets_.switching == "RQ" ? (intense ? sets_.beta2 : sets_.beta1) : 1.0;
+  step(gyr_b, z, dt, alpha, beta);
+}
+
+Diagnostics KfDynamic::diagnostics() const {
+  Diagnostics d = Kf::diagnostics();
+  d.emplace_back("marker", last_marker_);
+  d.emplace_back("intense_fraction", marker_.intense_fraction());
+  d.emplace_back("marker_missing", static_cast<double>(marker_.missing()));
+  return d;
+}
+
+}  // namespace imubench

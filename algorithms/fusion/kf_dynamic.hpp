@@ -1,0 +1,61 @@
+// kf_dynamic — the dynamic (gated) 1-D limb-angle Kalman filter (spec-orientation §3.4): the kf model
+// of §3.3 (scaled noise form, record variances) with two parameter sets, one for smooth and one for
+// intense motion, switched per sample by a marker. After Olivares et al., "Using frequency analysis
+// to improve the precision of human body posture algorithms", INMED 2014 (gating by the FSD
+// detector) and the thesis's dynamic Kalman (α1, α2 with β = 1 = `switch = "R"`, the default;
+// `switch = "RQ"` = INMED's (α1, β1, α2, β2)). The marker comes from any registered detector run
+// over the record in prepare() (default fsd, γ = 6 dB, align = "authors"), or from the synthesizer's
+// intensity class (`detector = "oracle"`). Without prepare() the smooth set is used throughout
+// (reported by the diagnostic marker_missing).
+// Unit exception: computes in deg and deg/s like kf; inputs/outputs SI.
+#pragma once
+
+#include <string>
+
+#include "algorithms/fusion/gated_marker.hpp"
+#include "algorithms/fusion/kf.hpp"
+
+namespace imubench {
+
+/// The two scaled-form parameter sets of the gated kf variants (set 1 smooth, set 2 intense).
+struct KfGatedSets {
+  /// "R" (thesis, default): α1/α2 switch, β = 1; "RQ" (INMED 2014): (α1, β1) / (α2, β2) switch.
+  std::string switching = "R";
+  /// Smooth-motion measurement-noise scale α1 (dimensionless), default 1 (trust the accelerometer).
+  double alpha1 = 1.0;
+  /// Intense-motion measurement-noise scale α2 (dimensionless), default 100.
+  double alpha2 = 100.0;
+  /// Smooth-motion process-noise scale β1 (switch RQ only), default 1; INMED's start is 100.
+  double beta1 = 1.0;
+  /// Intense-motion process-noise scale β2 (switch RQ only), default 1; INMED's start is 0.1.
+  double beta2 = 1.0;
+};
+
+#define IMUBENCH_KF_GATED_FIELDS(P)                                                                         \
+  choice<P>("switch", &P::switching, {"R", "RQ"}, "R: alpha1/alpha2 with beta = 1 (thesis); RQ: (alpha, beta) pairs (INMED)"), \
+      real<P>("alpha1", &P::alpha1, 1e-12, 1e15, "", "smooth-motion R = alpha1 var(z); default 1"),          \
+      real<P>("alpha2", &P::alpha2, 1e-12, 1e15, "", "intense-motion R = alpha2 var(z); default 100"),       \
+      real<P>("beta1", &P::beta1, 1e-12, 1e15, "", "smooth-motion Q scale (switch RQ); default 1"),          \
+      real<P>("beta2", &P::beta2, 1e-12, 1e15, "", "intense-motion Q scale (switch RQ); default 1")
+
+class KfDynamic : public Kf {
+ public:
+  struct Params : KfCommonParams, MarkerParams, KfGatedSets {};
+  static const ParamTable<Params>& param_table();
+  explicit KfDynamic(const Params& p);
+
+  void prepare(const ImuSeries& series) override;
+  void reset(double fs_hz, const Quat* initial) override;
+  void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
+  Diagnostics diagnostics() const override;
+
+ protected:
+  /// One step on the measured angle z (deg) with the set the next marker sample selects.
+  void gated_step(const Vec3& gyr_b, double z, double dt);
+
+  KfGatedSets sets_;
+  GatedMarker marker_;
+  int last_marker_ = 0;
+};
+
+}  // namespace imubench

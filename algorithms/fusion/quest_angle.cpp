@@ -1,0 +1,31 @@
+#include "algorithms/fusion/quest_angle.hpp"
+
+namespace imubench {
+
+Quest::Params QuestAngle::quest_params(const QuestAngleParams& p) {
+  Quest::Params q;
+  q.mode = p.mode, q.a1 = p.a1, q.a2 = p.a2, q.dip_deg = p.dip_deg;
+  return q;
+}
+
+QuestAngle::QuestAngle(const QuestAngleParams& p, LimbConvention c) : qp_(quest_params(p)), quest_(qp_), conv_(c) {}
+
+double QuestAngle::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
+  quest_.update(gyr_b, acc_b, mag_b, dt);
+  return limb_angle_of_quat_deg(quest_.q_eb(), conv_);
+}
+
+LimbVariances QuestAngle::record_variances(const ImuSeries& s) const {
+  Quest q(qp_);
+  q.reset(s.fs_hz, nullptr);
+  const bool mag = q.uses_mag() && s.has_mag;
+  RunningVariance z, w;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    q.update(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
+    z.add(limb_angle_of_quat_deg(q.q_eb(), conv_));
+    w.add(limb_rate_dps(s.gyr_b[k], conv_));
+  }
+  return {z.variance(), w.variance()};
+}
+
+}  // namespace imubench

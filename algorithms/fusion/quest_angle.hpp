@@ -1,0 +1,48 @@
+// The QUEST measurement of kf_quest and kf_quest_dynamic (spec-orientation §3.10): z = the limb
+// angle (spec §2: projection of the gravity axis) of the QUEST attitude of §3.9, and its record
+// variance for the scaled noise form. Not an algorithm itself (no registry line).
+#pragma once
+
+#include <limits>
+#include <string>
+
+#include "algorithms/fusion/limb_common.hpp"
+#include "algorithms/fusion/quest.hpp"
+
+namespace imubench {
+
+struct QuestAngleParams {
+  /// "9d" (default: QUEST on acc + mag) or "6d" (no magnetometer: the accelerometer tilt, i.e. kf).
+  std::string mode = "9d";
+  /// QUEST accelerometer weight a1, default 0.3 (INMED 2014 start).
+  double a1 = 0.3;
+  /// QUEST magnetometer weight a2, default 0.9 (INMED 2014 start).
+  double a2 = 0.9;
+  /// Magnetic dip I (deg); NaN (default) = estimated over the first second (spec §3.9).
+  double dip_deg = std::numeric_limits<double>::quiet_NaN();
+};
+
+#define IMUBENCH_QUEST_ANGLE_FIELDS(P)                                                                 \
+  choice<P>("mode", &P::mode, {"6d", "9d"}, "9d: QUEST on acc + mag (default); 6d: accelerometer only"), \
+      real<P>("a1", &P::a1, 0.0, 1e6, "", "QUEST accelerometer weight; default 0.3"),                   \
+      real<P>("a2", &P::a2, 0.0, 1e6, "", "QUEST magnetometer weight; default 0.9"),                    \
+      real<P>("dip_deg", &P::dip_deg, -90.0, 90.0, "deg", "magnetic dip; NaN = estimated")
+
+class QuestAngle {
+ public:
+  QuestAngle(const QuestAngleParams& p, LimbConvention c);
+  bool uses_mag() const { return quest_.uses_mag(); }
+  void reset() { quest_.reset(0.0, nullptr); }
+  /// Feeds one sample; returns the limb angle (deg) of the QUEST attitude.
+  double update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt);
+  /// Record variances (spec §2) with z = this QUEST angle: a fresh QUEST over the whole series.
+  LimbVariances record_variances(const ImuSeries& s) const;
+
+ private:
+  static Quest::Params quest_params(const QuestAngleParams& p);
+  Quest::Params qp_;
+  Quest quest_;
+  LimbConvention conv_;
+};
+
+}  // namespace imubench
