@@ -1,0 +1,168 @@
+// vqf behaviour (spec-orientation §3.12, §8.2): static convergence and heading stability, rest bias
+// estimation under a constant gyro bias, slow-rotation tracking, magnetic disturbance rejection.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "algorithms/core/quaternion.hpp"
+#include "algorithms/fusion/vqf.hpp"
+#include "algorithms/registry.hpp"
+#include "fusion/fusion_test_signals.hpp"
+
+using namespace imubench;
+using namespace imubench::test;
+
+namespace {
+SignalOptions noisy(double fs) {
+  SignalOptions o;
+  o.fs_hz = fs;
+  o.gyr_noise_rad_s = deg2rad(0.2);
+  o.acc_noise_m_s2 = 0.05;
+  o.mag_noise_ut = 0.3;
+  return o;
+}
+
+struct Errors {
+  double incl_rms_deg = 0.0, total_rms_deg = 0.0, heading_max_deg = 0.0;
+};
+Errors errors(const FilterOutput& out, const ImuSeries& s, std::size_t n0) {
+  Errors e;
+  for (std::size_t k = n0; k < s.size(); ++k) {
+    const AttitudeError a = attitude_error(out.q_eb[k], s.truth->q_eb[k]);
+    e.incl_rms_deg += std::pow(rad2deg(a.inclination_rad), 2);
+    e.total_rms_deg += std::pow(rad2deg(a.total_rad), 2);
+    e.heading_max_deg = std::max(e.heading_max_deg, rad2deg(a.heading_rad));
+  }
+  const double n = static_cast<double>(s.size() - n0);
+  e.incl_rms_deg = std::sqrt(e.incl_rms_deg / n), e.total_rms_deg = std::sqrt(e.total_rms_deg / n);
+  return e;
+}
+
+FilterOutput run_vqf(const Vqf::Params& p, const ImuSeries& s) {
+  Vqf f(p);
+  return f.run(s);
+}
+}  // namespace
+
+TEST(Vqf, IsRegisteredWithPaperDefaults) {
+  ASSERT_NE(find_algorithm("vqf"), nullptr);
+  const Vqf::Params p = Vqf::param_table().parse({}, "vqf");
+  EXPECT_EQ(p.tau_acc, 3.0);
+  EXPECT_EQ(p.tau_mag, 9.0);
+  EXPECT_TRUE(p.motion_bias && p.rest_bias && p.mag_rejection);
+}
+
+TEST(Vqf, StaticInclinationWithin0p5DegAfter20sAndHeadingDriftBelow0p5DegFrom20To60s) {
+  // Static start: no field has been accepted yet (that needs rotation), so after the start-up mean
+  // the heading rests on the gyro and the rest bias estimate; spec §8.2 bounds its drift.
+  for (double fs : {40.0, 285.714}) {
+    SignalOptions o = noisy(fs);
+    o.gyr_bias_rad_s = Vec3(deg2rad(0.5), deg2rad(0.5), deg2rad(-0.5));
+    const ImuSeries s = make_static_series(deg2rad(30.0), deg2rad(-20.0), deg2rad(40.0), o);
+    const FilterOutput out = run_vqf({}, s);
+    const Errors e = errors(out, s, static_cast<std::size_t>(20.0 * fs));
+    EXPECT_LT(e.incl_rms_deg, 0.5) << "fs=" << fs;
+    auto heading = [&](std::size_t k) {
+      const AttitudeError a = attitude_error(out.q_eb[k], s.truth->q_eb[k]);
+      return rad2deg(a.heading_rad);
+    };
+    const std::size_t n0 = static_cast<std::size_t>(20.0 * fs);
+    double lo = 1e9, hi = -1e9;
+    for (std::size_t k = n0; k < s.size(); ++k) {
+      const Quat qe = out.q_eb[k] * s.truth->q_eb[k].conjugate();
+      const double signed_h = rad2deg(2.0 * std::atan2(qe.z(), qe.w()));
+      lo = std::min(lo, signed_h), hi = std::max(hi, signed_h);
+    }
+    std::printf("fs %.3f heading err at 20 s %.3f, at end %.3f, drift range 20-60 s %.3f deg\n", fs, heading(n0),
+                heading(s.size() - 1), hi - lo);
+    // The offset left by the first seconds (bias not yet estimated, heading from the start-up mean).
+    EXPECT_LT(heading(n0), 1.0) << "fs=" << fs;
+    EXPECT_LT(hi - lo, 0.5) << "fs=" << fs;
+  }
+}
+
+TEST(Vqf, BasicVariantStaticWithoutBiasWithin0p5Deg) {
+  Vqf::Params p;
+  p.motion_bias = p.rest_bias = p.mag_rejection = false;
+  const ImuSeries s = make_static_series(deg2rad(-60.0), deg2rad(45.0), deg2rad(-100.0), noisy(100.0));
+  const Errors e = errors(run_vqf(p, s), s, 1000);
+  EXPECT_LT(e.total_rms_deg, 0.5);
+}
+
+TEST(Vqf, RestBiasEstimateWithin0p05DpsAfter30sStatic) {
+  SignalOptions o = noisy(100.0);
+  o.gyr_bias_rad_s = Vec3(deg2rad(0.8), deg2rad(-0.4), deg2rad(0.6));
+  o.duration_s = 30.0;
+  const ImuSeries s = make_static_series(deg2rad(10.0), deg2rad(25.0), deg2rad(0.0), o);
+  Vqf f({});
+  f.reset(s.fs_hz, nullptr);
+  for (std::size_t k = 0; k < s.size(); ++k) f.update(s.gyr_b[k], s.acc_b[k], &s.mag_b[k], s.dt(k));
+  EXPECT_TRUE(f.rest_detected());
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(rad2deg(f.bias()[i]), rad2deg(o.gyr_bias_rad_s[i]), 0.05) << "axis " << i;
+  EXPECT_LT(rad2deg(f.bias_sigma()), 0.1);
+}
+
+TEST(Vqf, BiasEstimationOffHasNoBiasEstimate) {
+  Vqf::Params p;
+  p.motion_bias = p.rest_bias = false;
+  SignalOptions o = noisy(100.0);
+  o.gyr_bias_rad_s = Vec3(deg2rad(0.8), 0.0, 0.0);
+  o.duration_s = 10.0;
+  const ImuSeries s = make_static_series(0.0, 0.0, 0.0, o);
+  Vqf f(p);
+  (void)f.run(s);
+  EXPECT_EQ(f.bias().norm(), 0.0);
+}
+
+TEST(Vqf, MotionBiasErrorBelow25PercentOfTrueBiasAfter120sSlowRotation) {
+  SignalOptions o = noisy(100.0);
+  o.gyr_bias_rad_s = Vec3(deg2rad(1.0), deg2rad(-0.7), deg2rad(0.5));
+  o.duration_s = 120.0;
+  const Vec3 w(0.3, -0.2, 0.25);
+  const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.2, -0.3, 1.0), w, o);
+  Vqf f({});
+  (void)f.run(s);
+  EXPECT_FALSE(f.rest_detected());
+  const Vec3 err = f.bias() - o.gyr_bias_rad_s;
+  std::printf("bias error %.3f %.3f %.3f deg/s\n", rad2deg(err.x()), rad2deg(err.y()), rad2deg(err.z()));
+  // At the default weights (steady-state sd 0.1 deg/s reached only after minutes) the motion estimate
+  // converges slowly by design; 120 s remove most of the bias, and a sign error would grow it.
+  EXPECT_LT(err.norm(), 0.25 * o.gyr_bias_rad_s.norm());
+}
+
+TEST(Vqf, SlowRotationInclinationWithin1DegAndTotalWithin2DegAfter10s) {
+  SignalOptions o;
+  o.fs_hz = 100.0;
+  o.duration_s = 60.0;
+  const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.2, -0.3, 1.0), Vec3(0.3, -0.2, 0.25), o);
+  for (const char* mode : {"6d", "9d"}) {
+    Vqf::Params p;
+    p.mode = mode;
+    const Errors e = errors(run_vqf(p, s), s, 1000);
+    EXPECT_LT(e.incl_rms_deg, 1.0) << mode;
+    if (std::string(mode) == "9d") {
+      EXPECT_LT(e.total_rms_deg, 2.0) << mode;
+    }
+  }
+}
+
+TEST(Vqf, MagneticDisturbanceRejectionKeepsHeadingWithin2Deg) {
+  // Static sensor; from 30 s to 50 s a 30 µT horizontal disturbance (changes both norm and heading).
+  SignalOptions o = noisy(100.0);
+  o.duration_s = 70.0;
+  ImuSeries s = make_static_series(deg2rad(5.0), deg2rad(-10.0), deg2rad(20.0), o);
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (s.t_s[k] >= 30.0 && s.t_s[k] < 50.0) s.mag_b[k] += Vec3(30.0, 0.0, 0.0);
+  auto heading_max_after = [&](bool rejection) {
+    Vqf::Params p;
+    p.mag_rejection = rejection;
+    const FilterOutput out = run_vqf(p, s);
+    double m = 0.0;
+    for (std::size_t k = 3000; k < s.size(); ++k)
+      m = std::max(m, rad2deg(attitude_error(out.q_eb[k], s.truth->q_eb[k]).heading_rad));
+    return m;
+  };
+  const double with = heading_max_after(true), without = heading_max_after(false);
+  EXPECT_LT(with, 2.0);
+  EXPECT_GT(without, 5.0);  // the disturbance is large enough to matter
+}
