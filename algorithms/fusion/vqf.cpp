@@ -240,29 +240,31 @@ void Vqf::update_acc(const Vec3& a) {
   // Process noise also without a measurement, bounded by the initial uncertainty.
   if (P_(0, 0) < bias_p0_) P_.diagonal().array() += bias_v_;
 
-  Vec3 e;
+  // Measurement y = H b with diagonal noise W: processed as three scalar updates, which is the
+  // batch Kalman update without the 3x3 inverse.
+  Vec3 y;
   Mat3 h;
   Vec3 wdiag;
   if (rest_ && p_.rest_bias) {
-    e = rest_gyr_last_ - bias_;
+    y = rest_gyr_last_;
     h = Mat3::Identity();
     wdiag.setConstant(w_rest_);
   } else if (p_.motion_bias) {
     // Correction as an angular rate in E': the estimated drift is its negative (horizontal only).
-    const Vec3 hb = rlp * bias_;
-    e = Vec3(-a_e.y() / ts_ + rb[0] - hb.x(), a_e.x() / ts_ + rb[1] - hb.y(), -hb.z());
+    y = Vec3(-a_e.y() / ts_ + rb[0], a_e.x() / ts_ + rb[1], 0.0);
     h = rlp;
     wdiag = Vec3(w_motion_, w_motion_, w_vertical_);
   } else {
     return;
   }
-  for (int i = 0; i < 3; ++i) e[i] = clip(e[i], bias_clip_);
-  const Mat3 pht = P_ * h.transpose();
-  Mat3 s = h * pht;
-  s.diagonal() += wdiag;
-  const Mat3 k = pht * s.inverse();
-  bias_ += k * e;
-  P_ -= k * h * P_;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 hi = h.row(i).transpose();
+    const double e = clip(y[i] - hi.dot(bias_), bias_clip_);
+    const Vec3 ph = P_ * hi;
+    const Vec3 k = ph / (hi.dot(ph) + wdiag[i]);
+    bias_ += k * e;
+    P_.noalias() -= k * ph.transpose();
+  }
   for (int i = 0; i < 3; ++i) bias_[i] = clip(bias_[i], bias_clip_);
 }
 
@@ -287,7 +289,7 @@ void Vqf::update_mag(const Vec3& m) {
     // A new homogeneous field is accepted only after being consistent while the sensor rotates
     // (at rest a local disturbance would look consistent too).
     if (std::abs(nd[0] - cand_norm_) < th * cand_norm_ && std::abs(nd[1] - cand_dip_) < mag_dip_th_) {
-      if (rest_gyr_last_.norm() >= mag_new_min_gyr_) cand_t_ += ts_;
+      if (rest_gyr_last_.squaredNorm() >= mag_new_min_gyr_ * mag_new_min_gyr_) cand_t_ += ts_;
       cand_norm_ += k_mag_ref_ * (nd[0] - cand_norm_);
       cand_dip_ += k_mag_ref_ * (nd[1] - cand_dip_);
       if (mag_dist_ && (cand_t_ >= p_.mag_new_time || (ref_norm_ == 0.0 && cand_t_ >= p_.mag_new_first_time))) {
