@@ -126,6 +126,7 @@ Vqf::Vqf(const Params& p)
 
 void Vqf::configure(double ts) {
   ts_ = ts;
+  inv_ts_ = 1.0 / ts;
   auto gain = [ts](double tau) { return tau > 0.0 ? 1.0 - std::exp(-ts / tau) : 1.0; };
   k_mag_ = gain(p_.tau_mag);
   k_mag_ref_ = gain(p_.mag_ref_tau);
@@ -200,8 +201,17 @@ void Vqf::update_gyr(const Vec3& g, double dt) {
   const double wn = w.norm();
   if (wn > 1e-12) {
     const double h = 0.5 * wn * dt;
-    const double s = std::sin(h) / wn;
-    q_gyr_ = q_gyr_ * Quat(std::cos(h), s * w.x(), s * w.y(), s * w.z());
+    double c, s;
+    if (h < 0.05) {
+      // Taylor series of cos h and sin(h)/|ω| (error below 1e-14 at h < 0.05): a per-sample
+      // rotation is small at IMU rates and this avoids sincos.
+      const double h2 = h * h;
+      c = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0 - h2 / 720.0));
+      s = 0.5 * dt * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 / 5040.0)));
+    } else {
+      c = std::cos(h), s = std::sin(h) / wn;
+    }
+    q_gyr_ = q_gyr_ * Quat(c, s * w.x(), s * w.y(), s * w.z());
     q_gyr_.normalize();
   }
 }
@@ -251,7 +261,7 @@ void Vqf::update_acc(const Vec3& a) {
     wdiag.setConstant(w_rest_);
   } else if (p_.motion_bias) {
     // Correction as an angular rate in E': the estimated drift is its negative (horizontal only).
-    y = Vec3(-a_e.y() / ts_ + rb[0], a_e.x() / ts_ + rb[1], 0.0);
+    y = Vec3(-a_e.y() * inv_ts_ + rb[0], a_e.x() * inv_ts_ + rb[1], 0.0);
     h = rlp;
     wdiag = Vec3(w_motion_, w_motion_, w_vertical_);
   } else {

@@ -116,7 +116,7 @@ class Vqf : public Filter3D {
 
   Params p_;
   // Constants in SI, derived from p_ (and the sample time for the filter coefficients).
-  double ts_ = 0.0;
+  double ts_ = 0.0, inv_ts_ = 0.0;
   double bias_clip_, rest_th_gyr2_, rest_th_acc2_, mag_dip_th_, mag_new_min_gyr_;
   double k_mag_ = 0.0, k_mag_ref_ = 0.0;
   double bias_p0_ = 0.0, bias_v_ = 0.0, w_motion_ = 0.0, w_vertical_ = 0.0, w_rest_ = 0.0;
