@@ -73,6 +73,17 @@ foreach(h ${IMUBENCH_ALGO_HEADERS})
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/registry_includes.hpp CONTENT "${registry_includes}")
 
+# Precompiled Eigen (and Ceres for the calibrators): most of the build is parsing these headers.
+target_precompile_headers(imubench_core PRIVATE <Eigen/Dense> <vector> <string> <map>)
+if(IMUBENCH_KW_calibration STREQUAL "PUBLIC")
+  target_precompile_headers(imubench_calibration PRIVATE <ceres/ceres.h> <Eigen/Dense> <vector> <string> <map>)
+endif()
+foreach(family detection fusion)
+  if(IMUBENCH_KW_${family} STREQUAL "PUBLIC")
+    target_precompile_headers(imubench_${family} PRIVATE <Eigen/Dense> <vector> <string> <map>)
+  endif()
+endforeach()
+
 add_library(imubench_algorithms STATIC algorithms/registry.cpp)
 target_include_directories(imubench_algorithms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(imubench_algorithms PUBLIC imubench_core imubench_calibration imubench_detection imubench_fusion)

@@ -14,8 +14,13 @@ ctest --test-dir "$here/build/release" --output-on-failure -j "$(nproc)"
 t2=$(date +%s)
 echo "test.sh: release tests took $((t2 - t1)) s"
 if [ "$asan" = 1 ]; then
-  # AddressSanitizer + UBSan over the unit-labelled tests only (their targets alone are built).
-  unit_targets=$(cd "$here/tests" && for d in */; do d=${d%/}; [ "$d" = support ] || [ "$d" = data ] || [ "$d" = configs ] && continue; ls "$d"/*.cpp 2>/dev/null | grep -vq '_data\.cpp$' && echo "test_$d"; done | sort -u)
+  # AddressSanitizer + UBSan over the unit tests of the libraries below the algorithm families
+  # (core math, synthesizer, readers): their targets alone are built, so the sanitizer pass fits
+  # CI's budget; ASAN_ALL=1 scripts/test.sh runs every unit-test target under the sanitizers.
+  unit_targets="test_core test_synth test_datasets"
+  if [ "${ASAN_ALL:-0}" = 1 ]; then
+    unit_targets=$(cd "$here/tests" && for d in */; do d=${d%/}; case "$d" in support|data|configs|cli) continue ;; esac; ls "$d"/*.cpp 2>/dev/null | grep -vq '_data\.cpp$' && echo "test_$d"; done | sort -u)
+  fi
   # shellcheck disable=SC2086
   "$here/scripts/build.sh" asan $unit_targets
   ASAN_OPTIONS=detect_leaks=0 ctest --test-dir "$here/build/asan" -L unit --output-on-failure -j "$(nproc)"

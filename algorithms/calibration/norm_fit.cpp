@@ -204,7 +204,7 @@ void norm_residuals(const NormData& d, CForm f, NormCost c, const double* p, con
     const Vec3 h = C * e;
     const double nn = h.norm();
     Eigen::Matrix<double, 1, 9> drdC;  // row-major index 3i+j
-    Vec3 drdb;
+    Vec3 drdb = Vec3::Zero();
     if (c == NormCost::j1) {
       r(k) = d.ref - nn;
       if (J) {
