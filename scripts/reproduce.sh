@@ -17,8 +17,10 @@ echo "reproduce.sh: build took $(( $(date +%s) - tb )) s"
 bin="$here/build/release/imubench"
 configs=()
 [ -f "$here/experiments/configs/thesis/calib_coverage.toml" ] && configs+=("$here/experiments/configs/thesis/calib_coverage.toml")
+# detect_synthetic before detect_real*: the real configs transfer its TAGP (metric.transfer_from).
+configs+=("$here/experiments/configs/thesis/detect_synthetic.toml")
 for c in "$here"/experiments/configs/thesis/*.toml; do
-  [ "$(basename "$c")" = calib_coverage.toml ] || configs+=("$c")
+  case "$(basename "$c")" in calib_coverage.toml | detect_synthetic.toml) ;; *) configs+=("$c") ;; esac
 done
 t0=$(date +%s)
 for c in "${configs[@]}"; do
@@ -38,6 +40,7 @@ done
 echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
 # Figures: every published table, and synthesized signals with their labels (the thesis's figures).
 /usr/bin/python3 "$here/scripts/plot_results.py" "$res"
+/usr/bin/python3 "$here/scripts/plot_calibration.py" "$bin" "$res/figures"
 tmp=$(mktemp -d)
 for spec in "daily_activity:0" "limb_pitch:2"; do
   scen=${spec%%:*}
