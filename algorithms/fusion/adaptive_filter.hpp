@@ -18,7 +18,7 @@ namespace imubench {
 struct AdaptiveParams {
   /// Filter length L (taps), default 1 (the thesis optimum).
   int L = 1;
-  /// Step size μ (lms, nlms, mnlms); per-method default (lms 1e-6, nlms 0.1, mnlms 1e-3).
+  /// Step size μ (lms, nlms, mnlms); per-method default (lms 1e-6, nlms 0.1, mnlms 0.1).
   double mu = 0.1;
   /// Regularisation ε of the normalised updates (deg²), default 1e-6.
   double eps = 1e-6;

@@ -9,6 +9,8 @@ AdaptiveKernel::AdaptiveKernel(const AdaptiveKernelParams& p) : p_(p), L_(p.L) {
 void AdaptiveKernel::reset() {
   w_.assign(L_, 0.0);
   w_[0] = 1.0;
+  wl_.assign(L_, 0.0L);
+  wl_[0] = 1.0L;
   M_.assign(L_ * L_, 0.0L);
   v_.assign(L_ + 1, 0.0L);
   work_.assign((L_ + 1) * (L_ + 1), 0.0L);
@@ -18,17 +20,39 @@ void AdaptiveKernel::reset() {
   if (p_.kind == AdaptiveKind::qrdrls) diag = 1.0L / std::sqrt(static_cast<long double>(p_.p0));  // R = P^{-1/2}
   for (std::size_t i = 0; i < L_; ++i) M_[i * L_ + i] = diag;
   if (p_.kind == AdaptiveKind::qrdrls)
-    for (std::size_t i = 0; i < L_; ++i) p_vec_[i] = M_[i * L_ + i] * w_[i];  // p = R w
+    for (std::size_t i = 0; i < L_; ++i) p_vec_[i] = M_[i * L_ + i] * wl_[i];  // p = R w
   if (p_.kind == AdaptiveKind::rls) {
     pl_.assign(L_ * L_, 0.0L);
     pl_work_.assign(L_, 0.0L);
+    uv_.assign(L_, 0.0L);
     for (std::size_t i = 0; i < L_; ++i) pl_[i * L_ + i] = static_cast<long double>(p_.p0);
+    // Orthonormal DCT-II, C_ij = c_i cos(π (j + ½) i / L); w'(0) = C e₁ = first column of C.
+    dct_.assign(L_ * L_, 0.0L);
+    const long double pi_l = 3.141592653589793238462643383279502884L, Ll = static_cast<long double>(L_);
+    for (std::size_t i = 0; i < L_; ++i)
+      for (std::size_t j = 0; j < L_; ++j)
+        dct_[i * L_ + j] = std::sqrt((i == 0 ? 1.0L : 2.0L) / Ll) *
+                           std::cos(pi_l * (static_cast<long double>(j) + 0.5L) * static_cast<long double>(i) / Ll);
+    for (std::size_t i = 0; i < L_; ++i) wl_[i] = dct_[i * L_];
   }
   sigma2_ = 0.0;
   first_ = true;
 }
 
-const std::vector<double>& AdaptiveKernel::weights() const { return w_; }
+std::vector<double> AdaptiveKernel::weights() const {
+  if (p_.kind == AdaptiveKind::lms || p_.kind == AdaptiveKind::nlms || p_.kind == AdaptiveKind::mnlms) return w_;
+  std::vector<double> w(L_, 0.0);
+  for (std::size_t j = 0; j < L_; ++j) {
+    if (p_.kind != AdaptiveKind::rls) {
+      w[j] = static_cast<double>(wl_[j]);
+      continue;
+    }
+    long double s = 0.0L;  // w = Cᵀ w'
+    for (std::size_t i = 0; i < L_; ++i) s += dct_[i * L_ + j] * wl_[i];
+    w[j] = static_cast<double>(s);
+  }
+  return w;
+}
 
 double AdaptiveKernel::step(const double* u, double d) {
   switch (p_.kind) {
@@ -57,26 +81,33 @@ double AdaptiveKernel::step_lms(const double* u, double d) {
   return y;
 }
 
-double AdaptiveKernel::step_rls(const double* u, double d) {
-  // Conventional RLS loses digits to the cancellation in P − kπᵀ when the regressor taps are nearly
-  // collinear (successive integrated angles); extended precision keeps it within 1e-9 deg of the
-  // square-root forms, which do not suffer from it.
+double AdaptiveKernel::step_rls(const double* u_in, double d) {
   using LD = long double;
   const std::size_t L = L_;
-  LD* pi = pl_work_.data();  // π = P u
+  const LD* u = uv_.data();
+  if (L == 1) {
+    uv_[0] = u_in[0];
+  } else {
+    for (std::size_t i = 0; i < L; ++i) {  // v = C u
+      LD s = 0.0L;
+      for (std::size_t j = 0; j < L; ++j) s += dct_[i * L + j] * u_in[j];
+      uv_[i] = s;
+    }
+  }
+  LD* pi = pl_work_.data();  // π = P v
   LD y = 0.0L, upu = 0.0L;
   for (std::size_t i = 0; i < L; ++i) {
     LD s = 0.0L;
     for (std::size_t j = 0; j < L; ++j) s += pl_[i * L + j] * u[j];
     pi[i] = s;
     upu += u[i] * s;
-    y += static_cast<LD>(w_[i]) * u[i];
+    y += wl_[i] * u[i];
   }
   const LD e = static_cast<LD>(d) - y;
   const LD inv = 1.0L / (static_cast<LD>(p_.lambda) + upu);
   const LD il = 1.0L / static_cast<LD>(p_.lambda);
-  for (std::size_t i = 0; i < L; ++i) w_[i] = static_cast<double>(w_[i] + pi[i] * inv * e);
-  // P ← (P − k πᵀ)/λ with k = π/(λ + uᵀπ); computed on the upper triangle and mirrored (symmetric).
+  for (std::size_t i = 0; i < L; ++i) wl_[i] += pi[i] * inv * e;
+  // P ← (P − k πᵀ)/λ with k = π/(λ + vᵀπ); computed on the upper triangle and mirrored (symmetric).
   for (std::size_t i = 0; i < L; ++i)
     for (std::size_t j = i; j < L; ++j) {
       const LD v = (pl_[i * L + j] - pi[i] * pi[j] * inv) * il;
@@ -90,7 +121,7 @@ double AdaptiveKernel::step_hrls(const double* u, double d) {
   const std::size_t L = L_, n = L + 1;
   const long double sl = 1.0 / std::sqrt(p_.lambda);
   long double y = 0.0L;
-  for (std::size_t i = 0; i < L; ++i) y += w_[i] * u[i];
+  for (std::size_t i = 0; i < L; ++i) y += wl_[i] * u[i];
   const long double e = d - y;
   // Pre-array A = [[1, λ^{-1/2} uᵀS], [0, λ^{-1/2} S]], row-major n×n in work_.
   long double* A = work_.data();
@@ -122,7 +153,7 @@ double AdaptiveKernel::step_hrls(const double* u, double d) {
   // Post-array [[γ^{-1/2}, 0], [g, S_new]]: gain k = g / γ^{-1/2}.
   const long double g0 = A[0];
   for (std::size_t i = 0; i < L; ++i) {
-    w_[i] = static_cast<double>(w_[i] + A[(i + 1) * n] / g0 * e);
+    wl_[i] += A[(i + 1) * n] / g0 * e;
     for (std::size_t j = 0; j < L; ++j) M_[i * L + j] = A[(i + 1) * n + 1 + j];
   }
   return static_cast<double>(y);
@@ -131,7 +162,7 @@ double AdaptiveKernel::step_hrls(const double* u, double d) {
 double AdaptiveKernel::step_qrdrls(const double* u, double d) {
   const std::size_t L = L_;
   long double y = 0.0L;
-  for (std::size_t i = 0; i < L; ++i) y += w_[i] * u[i];
+  for (std::size_t i = 0; i < L; ++i) y += wl_[i] * u[i];
   const long double sl = std::sqrt(p_.lambda);
   long double* x = work_.data();  // the appended row [uᵀ, d]
   for (std::size_t j = 0; j < L; ++j) x[j] = u[j];
@@ -156,8 +187,8 @@ double AdaptiveKernel::step_qrdrls(const double* u, double d) {
   }
   for (std::size_t ii = L; ii-- > 0;) {  // back substitution R w = p
     long double s = p_vec_[ii];
-    for (std::size_t j = ii + 1; j < L; ++j) s -= M_[ii * L + j] * w_[j];
-    w_[ii] = static_cast<double>(s / M_[ii * L + ii]);
+    for (std::size_t j = ii + 1; j < L; ++j) s -= M_[ii * L + j] * wl_[j];
+    wl_[ii] = s / M_[ii * L + ii];
   }
   return static_cast<double>(y);
 }

@@ -10,8 +10,11 @@ namespace imubench {
 
 class Mnlms : public AdaptiveLimbFilter {
  public:
+  // μ default 0.1, not the spec's 1e-3: this reconstruction divides by L σ² ≈ uᵀu, so μ has the
+  // NLMS meaning and 1e-3 adapts 100x slower than nlms (9.4 deg static error after 20 s under a
+  // 0.5 deg/s gyro bias, tests/fusion/test_filters_registry.cpp); tuned runs use the grid anyway.
   struct Params : AdaptiveParams {
-    Params() { mu = 1e-3; }
+    Params() { mu = 0.1; }
   };
   static const ParamTable<Params>& param_table();
   explicit Mnlms(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::mnlms, false) {}

@@ -32,10 +32,10 @@ double max_abs_diff_deg(const FilterOutput& a, const FilterOutput& b) {
 }
 }  // namespace
 
-// KNOWN FAILURE, disabled so CI can land the rest (issue 5 stays open): at L = 5 and 20 the maximum
-// difference is 1.1-1.2e-9 deg, just over the spec's 1e-9 (L = 1 passes). Run with
-// --gtest_also_run_disabled_tests to see it.
-TEST(Adaptive, DISABLED_HrlsAndQrdrlsEqualRlsTo1e9) {
+// Was 1.1-1.2e-9 deg at L = 5, 20: roundoff of the covariance form, not an algorithmic difference
+// (against a 128-bit reference hrls/qrdrls were within 1e-12, rls 1.1e-9); fixed by running rls in
+// the DCT basis of the regressor (adaptive_kernels.hpp).
+TEST(Adaptive, HrlsAndQrdrlsEqualRlsTo1e9) {
   const ImuSeries s = mixed_signal();
   for (int L : {1, 5, 20})
     for (double lambda : {0.99, 1.0})
@@ -57,9 +57,8 @@ TEST(Adaptive, PassThroughAtZeroStepEqualsGyroIntegralTo1e12) {
   EXPECT_LT(max_abs_diff_deg(l, g), 1e-9);
 }
 
-// KNOWN FAILURE, disabled so CI can land the rest (issue 5 stays open): one adaptive filter ends
-// at 15.8 deg RMSE on this signal.
-TEST(Adaptive, DISABLED_NlmsBeatsGyroAloneAndStaysWithin5DegRmse) {
+// mnlms ended at 15.8 deg at its old default μ = 1e-3 (100x slower than nlms; see mnlms.hpp).
+TEST(Adaptive, NlmsBeatsGyroAloneAndStaysWithin5DegRmse) {
   const ImuSeries s = mixed_signal();
   for (const char* name : {"nlms", "mnlms", "rls", "hrls", "qrdrls", "nlms_r", "rls_r"}) {
     const FilterOutput out = make_filter(name, {{"offset_deg", 300.0}})->run(s);
