@@ -1,7 +1,11 @@
 #include "algorithms/calibration/dorveaux2009.hpp"
 
-#include <Eigen/QR>
+#include <fmt/format.h>
+
 #include <Eigen/LU>
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
 #include "algorithms/calibration/common.hpp"
 #include "algorithms/calibration/quadric.hpp"
 
@@ -26,6 +30,7 @@ CalibResult Dorveaux2009::calibrate(const CalibSession& s) const {
   const auto n = static_cast<Eigen::Index>(x.size());
   int it = 0;
   bool converged = false;
+  std::vector<double> steps;  // ‖A_k - I‖_F + ‖c_k‖ per iteration (the contraction rate when it stalls)
   for (; it < p_.max_iterations && !converged; ++it) {
     // min Σ‖A x_n + c - x_n/‖x_n‖‖²: one 4-column LS shared by the three output rows.
     Eigen::MatrixXd M(n, 4);
@@ -43,12 +48,26 @@ CalibResult Dorveaux2009::calibrate(const CalibSession& s) const {
     for (auto& v : x) v = Ak * v + ck;
     Atot = Ak * Atot;
     ctot = Ak * ctot + ck;
-    converged = (Ak - Mat3::Identity()).norm() + ck.norm() < p_.tolerance;
+    steps.push_back((Ak - Mat3::Identity()).norm() + ck.norm());
+    converged = steps.back() < p_.tolerance;
   }
   calib::MethodFit f;
   f.iterations = it;
   if (!converged) {
-    f.status = Status::failed("no_convergence", "no fixed point within " + std::to_string(p_.max_iterations) + " iterations");
+    // Why it stalls: the step shrinks linearly at rate rho; on six positions (placement error
+    // 0.5 deg) rho = 1 - 1e-4, because the cross-axis terms the iteration still moves are fixed
+    // only by the placement error (six directions determine 6 of the 9 parameters).
+    std::string why;
+    const std::size_t m = std::min<std::size_t>(50, steps.size() - 1);
+    if (m > 0 && steps[steps.size() - 1 - m] > 0.0) {
+      const double rho = std::pow(steps.back() / steps[steps.size() - 1 - m], 1.0 / static_cast<double>(m));
+      why = fmt::format(": step {:.3g} shrinking by {:.6f} per iteration", steps.back(), rho);
+      if (rho < 1.0 && steps.back() > p_.tolerance)
+        why += fmt::format(" (~{:.2g} more iterations)", std::log(p_.tolerance / steps.back()) / std::log(rho));
+    }
+    if (pr.directions < 9)
+      why += fmt::format("; points in {} distinct directions: the fixed point is not determined by the geometry", pr.directions);
+    f.status = Status::failed("no_convergence", "no fixed point within " + std::to_string(p_.max_iterations) + " iterations" + why);
     return calib::finish_norm(pr, s, f, "dorveaux2009");
   }
   // u = ref·(Atot (y - m)/s + ctot) = C (y - b).

@@ -1,6 +1,10 @@
 // dorveaux2009 — Dorveaux et al., "Iterative calibration method for inertial and magnetic sensors", IEEE CDC 2009.
 // Built: the fixed-point affine LS (12 unknowns per iteration) on the points pushed towards the unit
 // sphere, the maps composed and scaled by ref; the free rotation makes it a 9-parameter result.
+// On six positions it stops with failed{no_convergence} (message: the measured contraction rate):
+// the step falls to 1e-6 in ~20 iterations, then shrinks by only ~1 - 1e-4 per iteration, because
+// the cross-axis terms it still moves are fixed by the placement error alone (0.5 deg: ~7.6e4
+// iterations to 1e-10; exact six directions: never). Test Dorveaux2009.* shows it.
 #pragma once
 
 #include <string>

@@ -1,23 +1,12 @@
 #include "algorithms/calibration/gyro_acc_aided.hpp"
 
-#include "algorithms/calibration/gyro_aided.hpp"
-
 namespace imubench {
 
 const ParamTable<GyroAccAided::Params>& GyroAccAided::param_table() {
-  static const ParamTable<Params> t{
-      boolean<Params>("refine_bias", &Params::refine_bias, "also fit the gyro bias"),
-      real<Params>("nominal_sensitivity", &Params::nominal_sensitivity, 0.0, 1e9, "raw/(rad/s)", "start sensitivity; 0 = auto"),
-      real<Params>("norm_gate", &Params::norm_gate, 0.0, 1.0, "", "reference-norm gate (fraction of the median)")};
+  static const ParamTable<Params> t{IMUBENCH_AIDED_FIELDS(Params)};
   return t;
 }
 
-CalibResult GyroAccAided::calibrate(const CalibSession& s) const {
-  calib::AidedOptions o;
-  o.refine_bias = p_.refine_bias;
-  o.nominal_sensitivity = p_.nominal_sensitivity;
-  o.norm_gate = p_.norm_gate;
-  return calib::aided_gyro_fit(s, s.acc_y, o, "gyro_acc_aided");
-}
+CalibResult GyroAccAided::calibrate(const CalibSession& s) const { return calib::aided_calibrate(s, p_, false, "gyro_acc_aided"); }
 
 }  // namespace imubench

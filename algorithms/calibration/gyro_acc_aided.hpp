@@ -4,6 +4,7 @@
 // invisible (warning{ill_conditioned} when the Jacobian says so).
 #pragma once
 
+#include "algorithms/calibration/gyro_aided.hpp"
 #include "algorithms/core/calibrator.hpp"
 #include "algorithms/core/params.hpp"
 
@@ -11,14 +12,8 @@ namespace imubench {
 
 class GyroAccAided final : public Calibrator {
  public:
-  struct Params {
-    /// Also fit the bias (default false: the mean over the initial rest, the first pose).
-    bool refine_bias = false;
-    /// Nominal sensitivity for the start (raw per rad/s); 0 (default): 1 when SI, else from the first gap.
-    double nominal_sensitivity = 0.0;
-    /// Poses whose reference norm is off the median by more than this fraction are dropped (default 0.0).
-    double norm_gate = 0.0;
-  };
+  /// AidedParams (refine_bias, nominal_sensitivity, norm_gate = 0: no gate on gravity).
+  struct Params : calib::AidedParams {};
   static const ParamTable<Params>& param_table();
   explicit GyroAccAided(const Params& p) : p_(p) {}
   CalibResult calibrate(const CalibSession& session) const override;

@@ -158,4 +158,12 @@ CalibResult aided_gyro_fit(const CalibSession& s, const std::vector<Vec3>& ref, 
   return res;
 }
 
+CalibResult aided_calibrate(const CalibSession& s, const AidedParams& p, bool mag, const char* who) {
+  AidedOptions o;
+  o.refine_bias = p.refine_bias;
+  o.nominal_sensitivity = p.nominal_sensitivity;
+  o.norm_gate = p.norm_gate;
+  return aided_gyro_fit(s, mag ? s.mag_y : s.acc_y, o, who);
+}
+
 }  // namespace imubench::calib

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/params.hpp"
 
 namespace imubench::calib {
 
@@ -20,5 +21,25 @@ struct AidedOptions {
 
 /// `ref` = raw aiding triad (acc_y or mag_y), calibrated by `session.aiding`.
 CalibResult aided_gyro_fit(const CalibSession& s, const std::vector<Vec3>& ref, const AidedOptions& o, const char* who);
+
+/// The parameters gyro_acc_aided and gyro_mag_aided share (their Params derive from it).
+struct AidedParams {
+  /// Also fit the bias (default false: the mean over the initial rest, the first pose).
+  bool refine_bias = false;
+  /// Nominal sensitivity for the start (raw per rad/s); 0 (default): 1 when SI, else from the first gap.
+  double nominal_sensitivity = 0.0;
+  /// Poses whose reference norm is off the median by more than this fraction are dropped
+  /// (default 0: off; gyro_mag_aided sets 0.02, spec §5.3's disturbance gate).
+  double norm_gate = 0.0;
+};
+
+/// The AidedParams fields of a ParamTable (P derives from AidedParams).
+#define IMUBENCH_AIDED_FIELDS(P)                                                                                  \
+  boolean<P>("refine_bias", &P::refine_bias, "also fit the gyro bias"),                                          \
+      real<P>("nominal_sensitivity", &P::nominal_sensitivity, 0.0, 1e9, "raw/(rad/s)", "start sensitivity; 0 = auto"), \
+      real<P>("norm_gate", &P::norm_gate, 0.0, 1.0, "", "reference-norm gate (fraction of the median)")
+
+/// aided_gyro_fit on the session's acc_y (`mag` false) or mag_y (`mag` true).
+CalibResult aided_calibrate(const CalibSession& s, const AidedParams& p, bool mag, const char* who);
 
 }  // namespace imubench::calib

@@ -3,6 +3,7 @@
 // whose field norm is off the session median by more than norm_gate dropped (disturbances).
 #pragma once
 
+#include "algorithms/calibration/gyro_aided.hpp"
 #include "algorithms/core/calibrator.hpp"
 #include "algorithms/core/params.hpp"
 
@@ -10,13 +11,9 @@ namespace imubench {
 
 class GyroMagAided final : public Calibrator {
  public:
-  struct Params {
-    /// Also fit the bias (default false: the mean over the initial rest, the first pose).
-    bool refine_bias = false;
-    /// Nominal sensitivity for the start (raw per rad/s); 0 (default): 1 when SI, else from the first gap.
-    double nominal_sensitivity = 0.0;
-    /// Poses whose reference norm is off the median by more than this fraction are dropped (default 0.02).
-    double norm_gate = 0.02;
+  /// AidedParams with norm_gate = 0.02 by default (spec §5.3: field norm within 2 % of the median).
+  struct Params : calib::AidedParams {
+    Params() { norm_gate = 0.02; }
   };
   static const ParamTable<Params>& param_table();
   explicit GyroMagAided(const Params& p) : p_(p) {}

@@ -20,7 +20,7 @@ CalibResult Lotters1998::calibrate(const CalibSession& s) const {
   if (p_.mode == "batch") {
     const calib::Start st0 = calib::common_start(pr.y, s, pr.ref);
     const calib::MethodFit f = calib::iterative_fit(pr, s, p_, calib::CForm::inv_diag, calib::NormCost::j1, {}, &st0);
-    CalibResult r = calib::finish_norm(pr, s, f, "lotters1998");
+    CalibResult r = calib::finish_norm(pr, s, f, "lotters1998", 6);
     if (r.model.valid) r.model.identified = {true, true, true, false, false, false, false, false, false, true, true, true};
     return r;
   }
@@ -55,7 +55,7 @@ CalibResult Lotters1998::calibrate(const CalibSession& s) const {
   f.status = (sv.array() > 0).all() ? Status::ok_status() : Status::failed("no_convergence", "recursion diverged");
   f.iterations = 50;
   f.start = st.which;
-  CalibResult r = calib::finish_norm(pr, s, f, "lotters1998");
+  CalibResult r = calib::finish_norm(pr, s, f, "lotters1998", 6);
   if (r.model.valid) r.model.identified = {true, true, true, false, false, false, false, false, false, true, true, true};
   return r;
 }

@@ -1,9 +1,37 @@
 #include "algorithms/calibration/norm_method.hpp"
 
+#include <cmath>
+
 #include "algorithms/calibration/common.hpp"
 #include "algorithms/calibration/quadric.hpp"
+#include "algorithms/core/conventions.hpp"
 
 namespace imubench::calib {
+
+std::size_t distinct_directions(const std::vector<Vec3>& y) {
+  if (y.empty()) return 0;
+  Vec3 m = Vec3::Zero();
+  for (const auto& v : y) m += v;
+  m /= static_cast<double>(y.size());
+  const double cos_sep = std::cos(deg2rad(kDirectionSeparationDeg));
+  std::vector<Vec3> reps;
+  for (const auto& v : y) {
+    const Vec3 d = v - m;
+    if (!(d.norm() > 0.0)) continue;
+    const Vec3 u = d.normalized();
+    bool seen = false;
+    for (const auto& r : reps)
+      if (u.dot(r) > cos_sep) {
+        seen = true;
+        break;
+      }
+    if (!seen) {
+      reps.push_back(u);
+      if (reps.size() >= kDirectionCap) break;
+    }
+  }
+  return reps.size();
+}
 
 SensorKind norm_sensor(const NormCommon& c) { return c.sensor == "mag" ? SensorKind::mag : SensorKind::acc; }
 
@@ -45,6 +73,7 @@ bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, b
     fail = failed("degenerate_geometry", w + ": the points lie on one plane (rank-deficient design)");
     return false;
   }
+  out.directions = distinct_directions(out.y);
   // Coverage (§6): skipped for labelled six-position data, and when switched off.
   if (c.coverage_policy != "off" && !has_six_labels(s)) {
     CoverageParams cp;
@@ -60,7 +89,8 @@ bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, b
   return true;
 }
 
-CalibResult finish_norm(const Prepared& pr, const CalibSession& s, const MethodFit& f, const char* who) {
+CalibResult finish_norm(const Prepared& pr, const CalibSession& s, const MethodFit& f, const char* who,
+                        std::size_t n_params) {
   if (f.status.is_failed()) {
     CalibResult r = failed(f.status.code, std::string(who) + ": " + f.status.message);
     r.coverage = pr.coverage;
@@ -81,6 +111,9 @@ CalibResult finish_norm(const Prepared& pr, const CalibSession& s, const MethodF
     return fr;
   }
   r.status = f.status;
+  if (r.status.is_ok() && pr.directions < n_params)
+    r.status = Status::warning("ill_conditioned", "points in " + std::to_string(pr.directions) + " distinct directions for " +
+                                                      std::to_string(n_params) + " parameters (N-point methods need more than six positions)");
   if (r.status.is_ok() && pr.coverage.computed && !pr.coverage.passed)
     r.status = Status::warning("poor_coverage", std::to_string(pr.coverage.bins_empty) + " of 8000 bins empty (threshold " +
                                                     std::to_string(pr.coverage.threshold) + ")");

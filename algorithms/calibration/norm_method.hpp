@@ -57,15 +57,26 @@ struct Prepared {
   SensorKind kind = SensorKind::acc;
   bool pose_means = false;
   CoverageReport coverage;
+  /// Distinct directions of the points about their centroid (counted up to kDirectionCap).
+  std::size_t directions = 0;
 };
+
+/// Points closer than this angle (deg) count as one direction; counting stops at the cap.
+inline constexpr double kDirectionSeparationDeg = 5.0;
+inline constexpr std::size_t kDirectionCap = 12;
+/// Greedy count of the directions of (y - centroid) more than kDirectionSeparationDeg apart.
+std::size_t distinct_directions(const std::vector<Vec3>& y);
 
 /// Checks and prepares the session; returns a failed CalibResult in `fail` when it cannot be fitted.
 /// `acc_only` refuses sensor = mag (bad_input); `min_points` gives too_few_poses below it.
 bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, bool acc_only, std::size_t min_points,
                   Prepared& out, CalibResult& fail);
 
-/// The CalibResult of a norm-only fit (model A = S·T from C, M not identified).
-CalibResult finish_norm(const Prepared& pr, const CalibSession& s, const MethodFit& f, const char* who);
+/// The CalibResult of a norm-only fit (model A = S·T from C, M not identified). A fit of
+/// `n_params` parameters on fewer distinct directions is returned with warning{ill_conditioned}:
+/// six positions fix only six of an ellipsoid's nine (the cross-axis terms are set by noise).
+CalibResult finish_norm(const Prepared& pr, const CalibSession& s, const MethodFit& f, const char* who,
+                        std::size_t n_params = 9);
 
 /// The common LM step of the iterative methods: common start (or `start` if given) + norm_fit.
 MethodFit iterative_fit(const Prepared& pr, const CalibSession& s, const NormCommon& c, CForm form, NormCost cost,

@@ -1,8 +1,7 @@
 #include "algorithms/calibration/twostep2002.hpp"
 
 #include <Eigen/QR>
-#include <Eigen/Eigenvalues>
-#include <Eigen/Cholesky>
+#include <Eigen/SVD>
 #include "algorithms/calibration/common.hpp"
 #include "algorithms/calibration/quadric.hpp"
 
@@ -18,67 +17,68 @@ CalibResult Twostep2002::calibrate(const CalibSession& s) const {
   calib::Prepared pr;
   CalibResult fail;
   if (!calib::prepare_norm(s, p_, "twostep2002", false, 10, pr, fail)) return fail;
-  const bool bias_only = p_.variant == "bias_only";
-  // Step 1 (centred, linear): z = ‖y‖² - ref² = -yᵀE y + 2yᵀe + const; the means remove const.
-  const auto n = static_cast<Eigen::Index>(pr.y.size());
-  const int nu = bias_only ? 3 : 9;
-  Eigen::MatrixXd A(n, nu);
-  Eigen::VectorXd z(n);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const Vec3& y = pr.y[static_cast<std::size_t>(k)];
-    z(k) = y.squaredNorm() - pr.ref * pr.ref;
-    if (bias_only) A.row(k) << 2 * y.x(), 2 * y.y(), 2 * y.z();
-    else
-      A.row(k) << -y.x() * y.x(), -y.y() * y.y(), -y.z() * y.z(), -2 * y.y() * y.z(), -2 * y.x() * y.z(),
-          -2 * y.x() * y.y(), 2 * y.x(), 2 * y.y(), 2 * y.z();
-  }
-  z.array() -= z.mean();
-  for (int j = 0; j < nu; ++j) A.col(j).array() -= A.col(j).mean();
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-  // On noise-free data the full step 1 is rank-deficient by construction: the points satisfy their
-  // own quadric, a combination of the centred regressors that is constant (the scale information
-  // sits in the discarded constant). Then step 2 starts from the common algebraic start instead.
-  const bool step1_ok = qr.rank() == nu;
-  if (!step1_ok && bias_only) return calib::failed("degenerate_geometry", "twostep2002: the centred design is rank-deficient");
-  const Eigen::VectorXd w = step1_ok ? Eigen::VectorXd(qr.solve(z)) : Eigen::VectorXd::Zero(nu);
   calib::Start st;
-  st.which = "twostep step 1";
-  if (!step1_ok) {
-    st = calib::common_start(pr.y, s, pr.ref);
-    st.which += " (twostep step 1 rank-deficient)";
-  } else if (bias_only) {
+  if (p_.variant == "bias_only") {
+    // Step 1 (centred, linear): z = ‖y‖² - ref² = 2yᵀb + const with D = 0; the means remove const.
+    const auto n = static_cast<Eigen::Index>(pr.y.size());
+    Eigen::MatrixXd A(n, 3);
+    Eigen::VectorXd z(n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const Vec3& y = pr.y[static_cast<std::size_t>(k)];
+      z(k) = y.squaredNorm() - pr.ref * pr.ref;
+      A.row(k) = 2.0 * y.transpose();
+    }
+    z.array() -= z.mean();
+    for (int j = 0; j < 3; ++j) A.col(j).array() -= A.col(j).mean();
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+    if (qr.rank() < 3) return calib::failed("degenerate_geometry", "twostep2002: the centred design is rank-deficient");
     st.C = Mat3::Identity();
-    st.b = w;
-  } else {
-    Mat3 IE;
-    IE << 1 + w(0), w(5), w(4), w(5), 1 + w(1), w(3), w(4), w(3), 1 + w(2);
-    Eigen::SelfAdjointEigenSolver<Mat3> es(IE);
-    if (!(es.eigenvalues().minCoeff() > 0.0))
-      return calib::failed("non_pd_quadric", "twostep2002: I + E is not positive definite (poor coverage?)");
-    st.C = calib::sym_sqrt(IE);
-    st.b = IE.ldlt().solve(Vec3(w(6), w(7), w(8)));
-  }
-  // Step 2: LM on J2 (u = (I + D)(y - b), the symmetric form).
-  calib::MethodFit f;
-  if (bias_only) {
+    st.b = qr.solve(z);
+    st.which = "twostep step 1 (bias only)";
     calib::NormData d{pr.y, pr.ref, {}};
     calib::NormFitOptions o;
     o.cost = calib::NormCost::j2;
     o.solver = p_.solver;
     o.fix_c = true;
     const calib::NormFit nf = calib::norm_fit(d, st.C, st.b, o);
+    calib::MethodFit f;
     f.C = nf.C;
     f.b = nf.b;
     f.status = nf.status;
     f.iterations = nf.iterations;
     f.cost = nf.cost;
     f.start = st.which;
-  } else {
-    f = calib::iterative_fit(pr, s, p_, calib::CForm::symmetric, calib::NormCost::j2, {}, &st);
+    CalibResult r = calib::finish_norm(pr, s, f, "twostep2002", 3);
+    if (r.model.valid) r.model.identified = {false, false, false, false, false, false, false, false, false, true, true, true};
+    return r;
   }
-  CalibResult r = calib::finish_norm(pr, s, f, "twostep2002");
-  if (bias_only && r.model.valid) r.model.identified = {false, false, false, false, false, false, false, false, false, true, true, true};
-  return r;
+  // Step 1, full form. The paper's regression z = ‖y‖² - ref² = -yᵀE y + 2yᵀe + const cannot be
+  // used as printed when the reference norm is constant (a calibration session, not an orbit):
+  // after centring, E = -I, e = 0 fits every data set exactly (‖y‖² minus its mean is the centred
+  // ‖y‖² regressor), so the solution is that trivial point plus a free multiple of the true quadric
+  // and LS lands near I + E ≈ 0 (the non_pd_quadric of every earlier run). With P = I + E the
+  // centred equation yᵀP y - 2yᵀe = const is homogeneous in (P, e): its direction is the smallest
+  // right singular vector of the centred design, and the constant (mean of the uncentred quadric)
+  // then fixes the scale so that the mean of (y - b)ᵀ(I + E)(y - b) is ref² (RECONSTRUCTION).
+  const calib::Normalisation nz = calib::Normalisation::of(pr.y);
+  const Eigen::MatrixXd D = calib::quadric_design(pr.y, nz);
+  const Eigen::RowVectorXd mean9 = D.leftCols(9).colwise().mean();
+  const Eigen::MatrixXd Dc = D.leftCols(9).rowwise() - mean9;
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(Dc);
+  const Eigen::Matrix<double, 9, 9> R = qr.matrixQR().topRows(9).triangularView<Eigen::Upper>();
+  Eigen::JacobiSVD<Eigen::Matrix<double, 9, 9>> svd(R, Eigen::ComputeFullV);
+  calib::Vec10 v;
+  v.head<9>() = svd.matrixV().col(8);
+  v(9) = -mean9.dot(v.head<9>());
+  const calib::EllipsoidFit e = calib::extract_ellipsoid(v, nz, pr.ref, calib::RootForm::symmetric);
+  if (e.status.is_failed())
+    return calib::failed("non_pd_quadric", "twostep2002: step 1 gives I + E not positive definite (poor coverage?)");
+  st.C = e.C;
+  st.b = e.b;
+  st.which = "twostep step 1 (centred)";
+  // Step 2: LM on J2 (u = (I + D)(y - b), the symmetric form).
+  const calib::MethodFit f = calib::iterative_fit(pr, s, p_, calib::CForm::symmetric, calib::NormCost::j2, {}, &st);
+  return calib::finish_norm(pr, s, f, "twostep2002");
 }
 
 }  // namespace imubench

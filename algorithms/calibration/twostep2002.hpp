@@ -1,7 +1,10 @@
 // twostep2002 — Alonso & Shuster, "TWOSTEP: a fast robust algorithm for attitude-independent magnetometer-bias
 // determination" / "Complete linear attitude-independent magnetometer calibration", J. Astronaut.
-// Sci. 50, 2002. Built: the centred linear step for (E, e), D from I + E = (I + D)², then LM on J2
-// (u = (I + D)(y - b), D symmetric); variant bias_only (D = 0, 3 parameters).
+// Sci. 50, 2002. Built: a centred linear step for (E, e), D from I + E = (I + D)², then LM on J2
+// (u = (I + D)(y - b), D symmetric); variant bias_only (D = 0, 3 parameters, the paper's step 1 as
+// printed). RECONSTRUCTION of the full step 1 for a constant reference norm (the paper's field
+// magnitude varies along an orbit): the centred equation is solved as a homogeneous problem in
+// P = I + E and the scale taken from the uncentred mean (see the .cpp for why).
 #pragma once
 
 #include <string>
