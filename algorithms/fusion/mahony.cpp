@@ -7,37 +7,48 @@
 namespace imubench {
 
 namespace {
+// One step in precision T. The evaluation order is the widely copied C code's (x-io 2011: half
+// vectors, reciprocal-square-root normalisation, gains doubled, a fixed sample period), because in
+// float32 the published BROAD numbers depend on it at the 0.01 deg level; in double the order is
+// immaterial. two_kp = 2 Kp and two_ki = 2 Ki multiply the half errors, so the law is e = 2 half_e.
 template <class T>
-void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T kp, T ki, T dt) {
-  const T half = T(0.5), two = T(2);
+void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T two_kp, T two_ki, T dt) {
+  const T half = T(0.5), two = T(2), one = T(1);
   T q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
-  const T an = std::sqrt(ax * ax + ay * ay + az * az);
-  if (an > T(0)) {
-    ax /= an, ay /= an, az /= an;
-    // v̂ = R(q)ᵀ e_z
-    const T vx = two * (q1 * q3 - q0 * q2), vy = two * (q0 * q1 + q2 * q3), vz = two * (half - q1 * q1 - q2 * q2);
-    T ex = ay * vz - az * vy, ey = az * vx - ax * vz, ez = ax * vy - ay * vx;
-    T mn = T(0);
-    if (m != nullptr) mn = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-    if (mn > T(0)) {
-      const T mx = m[0] / mn, my = m[1] / mn, mz = m[2] / mn;
-      const T hx = two * (mx * (half - q2 * q2 - q3 * q3) + my * (q1 * q2 - q0 * q3) + mz * (q1 * q3 + q0 * q2));
-      const T hy = two * (mx * (q1 * q2 + q0 * q3) + my * (half - q1 * q1 - q3 * q3) + mz * (q2 * q3 - q0 * q1));
+  if (!(ax == T(0) && ay == T(0) && az == T(0))) {
+    T r = one / std::sqrt(ax * ax + ay * ay + az * az);
+    ax *= r, ay *= r, az *= r;
+    T hex, hey, hez;
+    if (m != nullptr) {
+      T mx = m[0], my = m[1], mz = m[2];
+      r = one / std::sqrt(mx * mx + my * my + mz * mz);
+      mx *= r, my *= r, mz *= r;
+      const T q0q0 = q0 * q0, q0q1 = q0 * q1, q0q2 = q0 * q2, q0q3 = q0 * q3, q1q1 = q1 * q1, q1q2 = q1 * q2,
+              q1q3 = q1 * q3, q2q2 = q2 * q2, q2q3 = q2 * q3, q3q3 = q3 * q3;
+      // h = R(q) m̂ and b = [√(h_x² + h_y²), 0, h_z] (full size: Mahony's code has no halving bug).
+      const T hx = two * (mx * (half - q2q2 - q3q3) + my * (q1q2 - q0q3) + mz * (q1q3 + q0q2));
+      const T hy = two * (mx * (q1q2 + q0q3) + my * (half - q1q1 - q3q3) + mz * (q2q3 - q0q1));
       const T bx = std::sqrt(hx * hx + hy * hy);
-      const T bz = two * (mx * (q1 * q3 - q0 * q2) + my * (q2 * q3 + q0 * q1) + mz * (half - q1 * q1 - q2 * q2));
-      // ŵ = R(q)ᵀ b
-      const T wx = two * (bx * (half - q2 * q2 - q3 * q3) + bz * (q1 * q3 - q0 * q2));
-      const T wy = two * (bx * (q1 * q2 - q0 * q3) + bz * (q0 * q1 + q2 * q3));
-      const T wz = two * (bx * (q0 * q2 + q1 * q3) + bz * (half - q1 * q1 - q2 * q2));
-      ex += my * wz - mz * wy, ey += mz * wx - mx * wz, ez += mx * wy - my * wx;
+      const T bz = two * (mx * (q1q3 - q0q2) + my * (q2q3 + q0q1) + mz * (half - q1q1 - q2q2));
+      // ½ v̂ = ½ R(q)ᵀ e_z and ½ ŵ = ½ R(q)ᵀ b.
+      const T vx = q1q3 - q0q2, vy = q0q1 + q2q3, vz = q0q0 - half + q3q3;
+      const T wx = bx * (half - q2q2 - q3q3) + bz * (q1q3 - q0q2);
+      const T wy = bx * (q1q2 - q0q3) + bz * (q0q1 + q2q3);
+      const T wz = bx * (q0q2 + q1q3) + bz * (half - q1q1 - q2q2);
+      hex = (ay * vz - az * vy) + (my * wz - mz * wy);
+      hey = (az * vx - ax * vz) + (mz * wx - mx * wz);
+      hez = (ax * vy - ay * vx) + (mx * wy - my * wx);
+    } else {
+      const T vx = q1 * q3 - q0 * q2, vy = q0 * q1 + q2 * q3, vz = q0 * q0 - half + q3 * q3;
+      hex = ay * vz - az * vy, hey = az * vx - ax * vz, hez = ax * vy - ay * vx;
     }
-    if (ki > T(0)) {
-      integral[0] += ki * ex * dt, integral[1] += ki * ey * dt, integral[2] += ki * ez * dt;
+    if (two_ki > T(0)) {
+      integral[0] += two_ki * hex * dt, integral[1] += two_ki * hey * dt, integral[2] += two_ki * hez * dt;
       gx += integral[0], gy += integral[1], gz += integral[2];
     } else {
-      integral[0] = integral[1] = integral[2] = T(0);
+      integral[0] = integral[1] = integral[2] = T(0);  // no wind-up while the integral term is off
     }
-    gx += kp * ex, gy += kp * ey, gz += kp * ez;
+    gx += two_kp * hex, gy += two_kp * hey, gz += two_kp * hez;
   }
   const T hdt = half * dt;
   gx *= hdt, gy *= hdt, gz *= hdt;
@@ -46,8 +57,8 @@ void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, cons
   q1 += a0 * gx + a2 * gz - q3 * gy;
   q2 += a0 * gy - a1 * gz + q3 * gx;
   q3 += a0 * gz + a1 * gy - a2 * gx;
-  const T qn = std::sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
-  q[0] = q0 / qn, q[1] = q1 / qn, q[2] = q2 / qn, q[3] = q3 / qn;
+  const T r = one / std::sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
+  q[0] = q0 * r, q[1] = q1 * r, q[2] = q2 * r, q[3] = q3 * r;
 }
 }  // namespace
 
@@ -60,8 +71,10 @@ const ParamTable<Mahony::Params>& Mahony::param_table() {
   return t;
 }
 
-void Mahony::reset(double /*fs_hz*/, const Quat* initial) {
+void Mahony::reset(double fs_hz, const Quat* initial) {
   started_ = initial != nullptr;
+  // The C code's fixed period 1.0f / sampleFreq (float32 mode only; double mode uses each dt).
+  dt_f32_ = fs_hz > 0.0 ? 1.0f / static_cast<float>(fs_hz) : 0.0f;
   const Quat q = initial ? enu_to_nwu(initial->normalized()) : Quat::Identity();
   q_[0] = q.w(), q_[1] = q.x(), q_[2] = q.y(), q_[3] = q.z();
   for (int i = 0; i < 4; ++i) qf_[i] = static_cast<float>(q_[i]);
@@ -80,11 +93,12 @@ void Mahony::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) 
     float mf[3];
     if (m) mf[0] = float(m->x()), mf[1] = float(m->y()), mf[2] = float(m->z());
     mahony_step<float>(qf_, if_, float(g.x()), float(g.y()), float(g.z()), float(a.x()), float(a.y()), float(a.z()),
-                       m ? mf : nullptr, float(p_.kp), float(p_.ki), float(dt));
+                       m ? mf : nullptr, 2.0f * float(p_.kp), 2.0f * float(p_.ki),
+                       dt_f32_ > 0.0f ? dt_f32_ : float(dt));
   } else {
     double md[3];
     if (m) md[0] = m->x(), md[1] = m->y(), md[2] = m->z();
-    mahony_step<double>(q_, i_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? md : nullptr, p_.kp, p_.ki, dt);
+    mahony_step<double>(q_, i_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? md : nullptr, 2.0 * p_.kp, 2.0 * p_.ki, dt);
   }
 }
 

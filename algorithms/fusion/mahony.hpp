@@ -16,7 +16,8 @@ class Mahony : public Filter3D {
     double kp = 0.5;
     /// Integral gain Ki (rad/s²), default 0 (off; BROAD TAGP 0.0012).
     double ki = 0.0;
-    /// "double" (default) or "float32" (single precision throughout, as the C code).
+    /// "double" (default) or "float32": single precision throughout in the C code's order, with its
+    /// fixed sample period 1/fs from reset() (the BROAD regression's compatibility mode, spec §8.3).
     std::string precision = "double";
   };
   static const ParamTable<Params>& param_table();
@@ -33,6 +34,7 @@ class Mahony : public Filter3D {
   bool started_ = false;
   double q_[4] = {1, 0, 0, 0}, i_[3] = {0, 0, 0};
   float qf_[4] = {1, 0, 0, 0}, if_[3] = {0, 0, 0};
+  float dt_f32_ = 0.0f;
 };
 
 }  // namespace imubench
