@@ -2,8 +2,9 @@
 // its sets (5 sessions of one device); every calibrator is fitted leave-one-set-out (fit on the
 // other sets pooled, score the held-out one) and scored in-sample on its own training sets; the
 // per-trial value is the mean over the folds (`heldout_set_sd` = sd of the held-out per-set scores).
-// A recording of a dataset (one set) is split into `folds` contiguous blocks when unlabelled; a
-// labelled recording (six-position session) is scored in-sample only.
+// A recording of a dataset (one set) is split into `folds` contiguous blocks when unlabelled (or,
+// `fold_by = "intervals"`, into every folds-th detected static interval); a labelled recording
+// (six-position session) is scored in-sample only.
 // Scores (algorithms/core/calibration_metrics.hpp), in g (acc), Gauss (synthetic mag) or normalised
 // radius (real mag, ref_norm = 1):
 //   element  six-position element error, aligned (Kabsch on the training poses) and raw;
@@ -25,7 +26,8 @@ namespace imubench::engine {
 namespace {
 
 const std::vector<std::string> kMetricNames{"heldout_aligned", "heldout_raw", "insample_aligned", "insample_raw",
-                                            "heldout", "insample"};
+                                            "heldout", "insample", "scale_err_pct", "nonorth_err_deg",
+                                            "misalign_err_deg", "bias_err_dps"};
 
 enum class Score { auto_, element, norm, radius };
 
@@ -137,8 +139,8 @@ class CalibrationStudy final : public Study {
  public:
   explicit CalibrationStudy(const ExperimentConfig& cfg) {
     const auto& o = cfg.metric_options;
-    const std::vector<std::string> keys{"name", "sensor", "score", "acc6_metric", "ref_norm", "folds", "param_errors"};
-    const std::string allowed = "name, sensor, score, acc6_metric, ref_norm, folds, param_errors";
+    const std::vector<std::string> keys{"name", "sensor", "score", "acc6_metric", "ref_norm", "folds", "fold_by", "param_errors", "aiding"};
+    const std::string allowed = "name, sensor, score, acc6_metric, ref_norm, folds, fold_by, param_errors, aiding";
     for (const auto& [k, v] : o) {
       const std::string key(k.str());
       if (std::find(keys.begin(), keys.end(), key) == keys.end())
@@ -156,10 +158,18 @@ class CalibrationStudy final : public Study {
       throw ConfigError(where(cfg.path, n) + "metric." + key + ": '" + out + "' is not one of " + list);
     };
     std::string sensor = "acc", score = "auto", acc6 = "per_sample";
-    str("sensor", {"acc", "mag"}, sensor);
+    str("sensor", {"acc", "mag", "gyr"}, sensor);
+    if (const toml::node* n = o.get("aiding")) {
+      if (!n->is_string() || find_algorithm(std::string(*n->value<std::string>())) == nullptr)
+        throw ConfigError(where(cfg.path, n) + "metric.aiding: must name a registered calibrator (the aiding acc/mag fit)");
+      aiding_ = std::string(*n->value<std::string>());
+    }
     str("score", {"auto", "element", "norm", "radius"}, score);
     str("acc6_metric", {"per_sample", "static_mean"}, acc6);
-    kind_ = sensor == "mag" ? SensorKind::mag : SensorKind::acc;
+    std::string fold_by = "blocks";
+    str("fold_by", {"blocks", "intervals"}, fold_by);
+    fold_intervals_ = fold_by == "intervals";
+    kind_ = sensor == "mag" ? SensorKind::mag : sensor == "gyr" ? SensorKind::gyr : SensorKind::acc;
     score_ = score == "element" ? Score::element : score == "norm" ? Score::norm : score == "radius" ? Score::radius : Score::auto_;
     element_ = element_metric_from(acc6);
     if (const auto* n = o.get("ref_norm")) {
@@ -188,6 +198,7 @@ class CalibrationStudy final : public Study {
   Family family() const override { return Family::calibrator; }
 
   Evaluation evaluate(const SourceItem& item, std::size_t, const AlgorithmEntry& e, const ParamSet& params) const override {
+    if (kind_ == SensorKind::gyr) return evaluate_gyro(item, e, params);
     Evaluation ev;
     const ImuSeries& s0 = item.sets.front();
     SessionOptions so;
@@ -206,6 +217,16 @@ class CalibrationStudy final : public Study {
     } else if (!s0.label.empty()) {
       sets.push_back(session_from_series(s0, kind_, so));
       in_sample_only = true;
+    } else if (fold_intervals_) {
+      // Every folds_-th detected static interval of the whole recording (spec §7, imu_tk xsens):
+      // the detector needs the recording's initial rest, which only the first block would have.
+      const CalibSession whole = session_from_series(s0, kind_, so);
+      for (std::size_t f = 0; f < folds_; ++f) {
+        CalibSession part = whole;
+        part.poses.clear();
+        for (std::size_t k = f; k < whole.poses.size(); k += folds_) part.poses.push_back(whole.poses[k]);
+        sets.push_back(std::move(part));
+      }
     } else {
       for (std::size_t f = 0; f < folds_; ++f)
         sets.push_back(session_from_series(slice(s0, f * s0.size() / folds_, (f + 1) * s0.size() / folds_), kind_, so));
@@ -339,12 +360,92 @@ class CalibrationStudy final : public Study {
   }
 
  private:
+  /// Gyroscope procedures (spec §7 calib_gyro): the aiding accelerometer (and magnetometer) fitted
+  /// first on the same recording by `aiding_`, then the procedure; errors of the identified
+  /// parameters against the synthesizer's gyro truth (scale %, non-orthogonality and misalignment
+  /// deg, bias deg/s; NaN where the procedure does not identify them).
+  Evaluation evaluate_gyro(const SourceItem& item, const AlgorithmEntry& e, const ParamSet& params) const {
+    Evaluation ev;
+    const ImuSeries& s0 = item.sets.front();
+    if (!s0.truth.has_value()) {
+      ev.status = Status::failed("no_truth", "the gyroscope score needs the synthesizer's truth model");
+      return ev;
+    }
+    SessionOptions so;
+    so.ref_norm = s0.truth->earth.gravity_m_s2;
+    CalibSession g = session_from_series(s0, SensorKind::gyr, so);
+    // The told angle and axis of every turn come from the truth (the protractor reading); the
+    // known-angle procedure uses only the turns about a body axis (the tilts and yaws are not).
+    std::vector<RotationSection> rots;
+    for (auto r : g.rotations) {
+      for (const auto& t : s0.truth->turns)
+        if (t.start == r.begin || t.label == r.label) {
+          r.told_rad = t.told_rad;
+          r.axis_b = t.axis_b;
+          break;
+        }
+      if (e.name != "gyro_known_angle" || r.axis_b.cwiseAbs().maxCoeff() > std::cos(deg2rad(1.0))) rots.push_back(r);
+    }
+    g.rotations = rots;
+    auto fit_aiding = [&](SensorKind k, double ref, SensorModel& out) {
+      SessionOptions sa = so;
+      sa.ref_norm = ref;
+      sa.detect_when_unlabelled = k == SensorKind::acc;
+      const CalibSession a = session_from_series(s0, k, sa);
+      const CalibResult r = make_calibrator(aiding_, {{"sensor", std::string(k == SensorKind::mag ? "mag" : "acc")}})->calibrate(a);
+      if (r.status.is_failed() || !r.model.valid) {
+        ev.status = Status::failed(r.status.code.empty() ? "invalid_model" : r.status.code,
+                                   "aiding " + aiding_ + ": " + r.status.message);
+        return false;
+      }
+      out = r.model;
+      return true;
+    };
+    SensorModel acc_model, mag_model;
+    if (!fit_aiding(SensorKind::acc, so.ref_norm, acc_model)) return ev;
+    g.aiding = &acc_model;
+    if (e.name == "gyro_mag_aided") {
+      if (!s0.has_mag) {
+        ev.status = Status::failed("bad_input", "gyro_mag_aided needs a magnetometer in the recording");
+        return ev;
+      }
+      if (!fit_aiding(SensorKind::mag, s0.truth->earth.mag_field_ut, mag_model)) return ev;
+      g.aiding = &mag_model;
+    }
+    const CalibResult r = make_calibrator(e.name, params)->calibrate(g);
+    if (r.status.is_failed() || !r.model.valid) {
+      ev.status = r.status.is_failed() ? r.status : Status::failed("invalid_model", "the calibrator returned an invalid model");
+      return ev;
+    }
+    if (r.status.level == Status::Level::warning) ev.status = r.status;
+    const ParamErrors pe = parameter_errors(r.model, s0.truth->gyr);
+    const auto& id = r.model.identified;
+    const bool scale = id[0] || id[1] || id[2], nonorth = id[3] || id[4] || id[5], mis = id[6] || id[7] || id[8];
+    std::vector<MetricValue> all{{"scale_err_pct", scale ? pe.scale_rel * 100.0 : NAN},
+                                 {"nonorth_err_deg", nonorth ? rad2deg(pe.nonorth_rad) : NAN},
+                                 {"misalign_err_deg", mis ? rad2deg(pe.misalign_rad) : NAN},
+                                 {"bias_err_dps", rad2deg(pe.bias)}};
+    auto head = std::find_if(all.begin(), all.end(), [&](const MetricValue& m) { return m.name == metric_; });
+    if (head == all.end()) {
+      ev.status = Status::failed("bad_metric", "metric '" + metric_ + "' is not a gyroscope score");
+      return ev;
+    }
+    ev.metrics.push_back(*head);
+    for (const auto& m : all)
+      if (m.name != metric_) ev.metrics.push_back(m);
+    if (!std::isfinite(ev.metrics.front().value) && !ev.status.is_failed())
+      ev.status = Status::failed("not_identified", e.name + " does not identify the headline parameter " + metric_);
+    return ev;
+  }
+
+  std::string aiding_ = "camps2009";
   std::string metric_;
   SensorKind kind_ = SensorKind::acc;
   Score score_ = Score::auto_;
   ElementMetric element_ = ElementMetric::per_sample;
   double ref_norm_ = 0.0;
   std::size_t folds_ = 5;
+  bool fold_intervals_ = false;  ///< folds = every folds_-th detected interval, not contiguous blocks
   bool param_errors_ = false;
 };
 
