@@ -8,11 +8,12 @@
 //   qrdrls QR-decomposition RLS with L Givens rotations on R = P^{-1/2} and back substitution
 // In exact arithmetic rls, hrls and qrdrls give the same weights from the same P(0) and w(0).
 // Numerics (measured against a 128-bit reference on the mixed test signal, L = 20, λ = 0.99): the
-// square-root forms stay within 1e-12 deg in extended precision, but the covariance form loses
-// digits in P's small eigenvalues (error ≈ ε κ(P), κ up to 1e10 with nearly collinear taps) and
-// was 1.1e-9 deg off. rls therefore runs on the orthonormal DCT-II of the regressor, v = C u,
+// covariance form loses digits in P's small eigenvalues (error ≈ ε κ(P), κ up to 1e10 with nearly
+// collinear taps): 1.1e-9 deg off even in extended precision, while the square-root forms were
+// within 1e-12. All three therefore run on the orthonormal DCT-II of the regressor, v = C u,
 // w' = C w: an exact change of basis that keeps P(0) = δI and y = w'ᵀv = wᵀu, and in which P of a
-// smooth tap sequence is nearly diagonal, so rounding stays relative to each eigenvalue (1e-13 deg).
+// smooth tap sequence is nearly diagonal, so rounding stays relative to each eigenvalue. rls then
+// needs extended precision (1e-13 deg; double: 6e-8 at offset 300), hrls/qrdrls only double (1e-11).
 #pragma once
 
 #include <cstddef>
@@ -51,11 +52,10 @@ class AdaptiveKernel {
 
   AdaptiveKernelParams p_;
   std::size_t L_;
-  std::vector<double> w_;  // lms family
-  // rls family in extended precision: with nearly collinear taps double loses the 1e-9 deg agreement.
-  std::vector<long double> wl_;                    // w (hrls, qrdrls) or w' = C w (rls)
-  std::vector<long double> M_, v_, work_, p_vec_;  // M_: S (hrls) or R (qrdrls), row-major L×L
-  std::vector<long double> pl_, pl_work_, dct_, uv_;  // rls: P (DCT basis), π, C (row-major), v = C u
+  std::vector<double> w_;       // lms family: w; rls family: w' = C w (hrls, qrdrls)
+  std::vector<double> dct_, v_;  // rls family: C (row-major L×L) and v = C u
+  std::vector<double> M_, work_, p_vec_;   // M_: S (hrls) or R (qrdrls), row-major L×L
+  std::vector<long double> wl_, pl_, pi_;  // rls: w', P and π = P v in extended precision
   double sigma2_ = 0.0;
   bool first_ = true;
 };

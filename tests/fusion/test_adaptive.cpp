@@ -39,13 +39,14 @@ TEST(Adaptive, HrlsAndQrdrlsEqualRlsTo1e9) {
   const ImuSeries s = mixed_signal();
   for (int L : {1, 5, 20})
     for (double lambda : {0.99, 1.0})
-      for (const char* v : {"", "_r"}) {
-        const ParamSet ps{{"L", std::int64_t{L}}, {"lambda", lambda}, {"delta", 10.0}};
+      for (const char* v : {"", "_r"})
+        for (double offset : {0.0, 300.0}) {  // 300: the authors' offset, used by the thesis configs
+        const ParamSet ps{{"L", std::int64_t{L}}, {"lambda", lambda}, {"delta", 10.0}, {"offset_deg", offset}};
         const FilterOutput r = make_filter(std::string("rls") + v, ps)->run(s);
         const FilterOutput h = make_filter(std::string("hrls") + v, ps)->run(s);
         const FilterOutput q = make_filter(std::string("qrdrls") + v, ps)->run(s);
-        EXPECT_LT(max_abs_diff_deg(r, h), 1e-9) << "hrls" << v << " L=" << L << " lambda=" << lambda;
-        EXPECT_LT(max_abs_diff_deg(r, q), 1e-9) << "qrdrls" << v << " L=" << L << " lambda=" << lambda;
+        EXPECT_LT(max_abs_diff_deg(r, h), 1e-9) << "hrls" << v << " L=" << L << " lambda=" << lambda << " offset=" << offset;
+        EXPECT_LT(max_abs_diff_deg(r, q), 1e-9) << "qrdrls" << v << " L=" << L << " lambda=" << lambda << " offset=" << offset;
         for (double a : r.angle_rad) ASSERT_TRUE(std::isfinite(a));
       }
 }
