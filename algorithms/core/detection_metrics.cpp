@@ -44,76 +44,71 @@ Confusion confusion(const std::vector<std::uint8_t>& active, const std::vector<s
   return c;
 }
 
-namespace {
-
-// Sample order by score (stable, so equal scores keep their order: deterministic).
-std::vector<std::size_t> order_by_score(const std::vector<double>& score) {
-  std::vector<std::size_t> o(score.size());
-  std::iota(o.begin(), o.end(), std::size_t{0});
-  std::stable_sort(o.begin(), o.end(), [&](std::size_t a, std::size_t b) { return score[a] < score[b]; });
-  return o;
+RankedScore::RankedScore(const std::vector<double>& score, const std::vector<std::uint8_t>& reference) {
+  if (score.size() != reference.size()) throw std::invalid_argument("detection metrics: score and reference lengths differ");
+  std::size_t n_pos = 0;
+  for (auto r : reference) n_pos += r ? 1 : 0;
+  pos_.reserve(n_pos);
+  neg_.reserve(score.size() - n_pos);
+  for (std::size_t k = 0; k < score.size(); ++k) (reference[k] ? pos_ : neg_).push_back(score[k]);
+  std::sort(pos_.begin(), pos_.end());
+  std::sort(neg_.begin(), neg_.end());
 }
 
-}  // namespace
-
-double auc_mann_whitney(const std::vector<double>& score, const std::vector<std::uint8_t>& reference) {
-  if (score.size() != reference.size()) throw std::invalid_argument("auc: score and reference lengths differ");
-  const auto o = order_by_score(score);
-  double neg_below = 0, num = 0, pos = 0, neg = 0;
-  for (std::size_t i = 0; i < o.size();) {
-    std::size_t j = i;
-    double pg = 0, ng = 0;
-    while (j < o.size() && score[o[j]] == score[o[i]]) {
-      (reference[o[j]] ? pg : ng) += 1;
-      ++j;
+template <class F>
+void RankedScore::groups(F&& f) const {
+  std::size_t i = 0, j = 0;
+  while (i < pos_.size() || j < neg_.size()) {
+    const double v = i == pos_.size() ? neg_[j] : j == neg_.size() ? pos_[i] : std::min(pos_[i], neg_[j]);
+    std::uint32_t pg = 0, ng = 0;
+    while (i < pos_.size() && pos_[i] == v) ++i, ++pg;
+    while (j < neg_.size() && neg_[j] == v) ++j, ++ng;
+    if (pg + ng == 0) {  // NaN (never equal to itself): a group of one sample, so the walk ends
+      if (i < pos_.size() && std::isnan(pos_[i])) ++i, ++pg;
+      else ++j, ++ng;
     }
-    num += pg * (neg_below + 0.5 * ng);
-    neg_below += ng;
-    pos += pg;
-    neg += ng;
-    i = j;
+    f(v, pg, ng);
   }
+}
+
+std::vector<Confusion> RankedScore::counts(const std::vector<double>& thresholds) const {
+  const auto pos = static_cast<std::uint32_t>(pos_.size()), neg = static_cast<std::uint32_t>(neg_.size());
+  std::vector<Confusion> out;
+  out.reserve(thresholds.size());
+  for (double th : thresholds) {  // samples with score <= th are predicted rest
+    Confusion c;
+    c.fn = static_cast<std::uint32_t>(std::upper_bound(pos_.begin(), pos_.end(), th) - pos_.begin());
+    c.tn = static_cast<std::uint32_t>(std::upper_bound(neg_.begin(), neg_.end(), th) - neg_.begin());
+    c.tp = pos - c.fn;
+    c.fp = neg - c.tn;
+    out.push_back(c);
+  }
+  return out;
+}
+
+double RankedScore::auc() const {
+  double neg_below = 0, num = 0;
+  groups([&](double, std::uint32_t pg, std::uint32_t ng) {
+    num += d(pg) * (neg_below + 0.5 * d(ng));
+    neg_below += d(ng);
+  });
+  const double pos = d(static_cast<std::uint32_t>(pos_.size())), neg = d(static_cast<std::uint32_t>(neg_.size()));
   return pos > 0 && neg > 0 ? num / (pos * neg) : kNaN;
 }
 
-double auc_trapezoid(const std::vector<Confusion>& roc) {
-  if (roc.empty()) return kNaN;
-  std::vector<std::pair<double, double>> pts{{0.0, 0.0}, {1.0, 1.0}};
-  for (const auto& c : roc) {
-    const double x = fpr(c), y = tpr(c);
-    if (std::isnan(x) || std::isnan(y)) return kNaN;
-    pts.emplace_back(x, y);
-  }
-  std::sort(pts.begin(), pts.end());
-  double a = 0;
-  for (std::size_t i = 1; i < pts.size(); ++i) a += (pts[i].first - pts[i - 1].first) * 0.5 * (pts[i].second + pts[i - 1].second);
-  return a;
-}
-
-BestThreshold best_threshold(const std::vector<double>& score, const std::vector<std::uint8_t>& reference) {
-  if (score.size() != reference.size()) throw std::invalid_argument("best_threshold: score and reference lengths differ");
+BestThreshold RankedScore::best() const {
   BestThreshold best;
-  const std::size_t n = score.size();
+  const std::size_t n = pos_.size() + neg_.size();
   if (n == 0) return best;
-  const auto o = order_by_score(score);
-  std::uint32_t pos = 0;
-  for (auto r : reference) pos += r ? 1u : 0u;
-  const std::uint32_t neg = static_cast<std::uint32_t>(n) - pos;
+  const auto pos = static_cast<std::uint32_t>(pos_.size()), neg = static_cast<std::uint32_t>(neg_.size());
   // Distinct values and cumulative counts: cut c (0 .. k) predicts rest for the first c groups.
   std::vector<double> values;
   std::vector<std::uint32_t> pos_below{0}, neg_below{0};
-  for (std::size_t i = 0; i < n;) {
-    std::size_t j = i;
-    std::uint32_t pg = 0, ng = 0;
-    while (j < n && score[o[j]] == score[o[i]]) {
-      (reference[o[j]] ? pg : ng)++;
-      ++j;
-    }
-    values.push_back(score[o[i]]);
+  groups([&](double v, std::uint32_t pg, std::uint32_t ng) {
+    values.push_back(v);
     pos_below.push_back(pos_below.back() + pg);
     neg_below.push_back(neg_below.back() + ng);
-    i = j;
-  }
+  });
   const std::size_t k = values.size();
   const double gap = k > 1 ? (values.back() - values.front()) / static_cast<double>(k - 1) : 1.0;
   std::size_t best_cut = 0;
@@ -138,6 +133,28 @@ BestThreshold best_threshold(const std::vector<double>& score, const std::vector
   best.counts.fp = neg - best.counts.tn;
   best.accuracy = static_cast<double>(best_correct) / static_cast<double>(n);
   return best;
+}
+
+double auc_trapezoid(const std::vector<Confusion>& roc) {
+  if (roc.empty()) return kNaN;
+  std::vector<std::pair<double, double>> pts{{0.0, 0.0}, {1.0, 1.0}};
+  for (const auto& c : roc) {
+    const double x = fpr(c), y = tpr(c);
+    if (std::isnan(x) || std::isnan(y)) return kNaN;
+    pts.emplace_back(x, y);
+  }
+  std::sort(pts.begin(), pts.end());
+  double a = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i) a += (pts[i].first - pts[i - 1].first) * 0.5 * (pts[i].second + pts[i - 1].second);
+  return a;
+}
+
+double auc_mann_whitney(const std::vector<double>& score, const std::vector<std::uint8_t>& reference) {
+  return RankedScore(score, reference).auc();
+}
+
+BestThreshold best_threshold(const std::vector<double>& score, const std::vector<std::uint8_t>& reference) {
+  return RankedScore(score, reference).best();
 }
 
 }  // namespace imubench

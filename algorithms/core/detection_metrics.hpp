@@ -52,4 +52,21 @@ struct BestThreshold {
 /// all-active / all-rest cuts sit half a mean gap (or 0.5 for a constant score) beyond the extremes.
 BestThreshold best_threshold(const std::vector<double>& score, const std::vector<std::uint8_t>& reference);
 
+/// A score ranked once against its reference (the sorted scores of the active samples and of the
+/// rest samples), so that one sort per (signal, cell) serves the exact sweep, the AUC and the counts
+/// at the common thresholds; each gives exactly the numbers of the functions above.
+class RankedScore {
+ public:
+  RankedScore(const std::vector<double>& score, const std::vector<std::uint8_t>& reference);
+  /// Confusion counts of (score > t) for each threshold (binary search per threshold).
+  std::vector<Confusion> counts(const std::vector<double>& thresholds) const;
+  BestThreshold best() const;
+  double auc() const;
+
+ private:
+  template <class F>
+  void groups(F&& f) const;  // f(value, positives, negatives) per distinct value, ascending
+  std::vector<double> pos_, neg_;
+};
+
 }  // namespace imubench

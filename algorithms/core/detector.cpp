@@ -1,5 +1,7 @@
 #include "algorithms/core/detector.hpp"
 
+#include "algorithms/core/detection_metrics.hpp"
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -44,30 +46,7 @@ std::unique_ptr<ScoreCache> MotionDetector::prepare(const ImuSeries& series) con
 std::vector<Confusion> sorted_sweep(const std::vector<double>& score, const std::vector<std::uint8_t>& reference,
                                     const std::vector<double>& thresholds) {
   if (score.size() != reference.size()) throw std::invalid_argument("sorted_sweep: score and reference lengths differ");
-  const std::size_t n = score.size();
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return score[a] < score[b]; });
-  std::vector<double> sorted(n);
-  std::vector<std::uint32_t> pos_below(n + 1, 0);  // positives among the first i sorted samples
-  for (std::size_t i = 0; i < n; ++i) {
-    sorted[i] = score[order[i]];
-    pos_below[i + 1] = pos_below[i] + (reference[order[i]] ? 1u : 0u);
-  }
-  const std::uint32_t pos = pos_below[n], neg = static_cast<std::uint32_t>(n) - pos;
-  std::vector<Confusion> out;
-  out.reserve(thresholds.size());
-  for (double th : thresholds) {
-    // samples with score <= th are predicted rest
-    const std::size_t k = static_cast<std::size_t>(std::upper_bound(sorted.begin(), sorted.end(), th) - sorted.begin());
-    Confusion c;
-    c.fn = pos_below[k];
-    c.tn = static_cast<std::uint32_t>(k) - c.fn;
-    c.tp = pos - c.fn;
-    c.fp = neg - c.tn;
-    out.push_back(c);
-  }
-  return out;
+  return RankedScore(score, reference).counts(thresholds);
 }
 
 }  // namespace imubench

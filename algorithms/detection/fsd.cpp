@@ -1,8 +1,5 @@
 #include "algorithms/detection/fsd.hpp"
 
-#include "algorithms/detection/detection_input.hpp"
-#include "algorithms/detection/spectral_common.hpp"
-
 namespace imubench {
 
 const ParamTable<Fsd::Params>& Fsd::param_table() {
@@ -10,50 +7,8 @@ const ParamTable<Fsd::Params>& Fsd::param_table() {
       integer("window", &Params::window, 2, 1e6, "samples", "frame length W (default 20)"),
       integer("hop", &Params::hop, 1, 1e6, "samples", "frame advance H, 1..W: the thesis's Overlap (default 19)"),
       real("threshold", &Params::threshold, -1e3, 1e3, "dB", "decision threshold (default 3.24, thesis real optimum)"),
-      choice("input", &Params::input, {"acc", "sum", "prod", "gyr"}, "scalar input |a|, |a|+|w|, |a||w|, |w|"),
-      integer("nfft", &Params::nfft, 2, 1 << 20, "bins", "FFT size, even, >= W (default 512)"),
-      integer("init_frames", &Params::init_frames, 1, 1e6, "frames", "initial noise frames (default 1)"),
-      real("alpha", &Params::alpha, 0.0, 1.0, "", "noise update factor (default 0.98)"),
-      choice("noise_update", &Params::noise_update, {"gated", "frozen"}, "noise update on inactive frames, or none"),
-      choice("align", &Params::align, {"centre", "authors"}, "frame-to-sample mapping (spec-detection §2.4)"),
-      choice("units", &Params::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")};
+      IMUBENCH_SPECTRAL_FIELDS(Params)};
   return t;
 }
-
-Fsd::Fsd(const Params& p) : p_(p) {
-  if (p_.hop > p_.window) throw ParamError("fsd: hop must not exceed window");
-  if (p_.nfft < p_.window || p_.nfft % 2 != 0) throw ParamError("fsd: nfft must be even and >= window");
-}
-
-namespace {
-
-detection::SpectralConfig config(const Fsd::Params& p_) {
-  detection::SpectralConfig c;
-  c.window = static_cast<std::size_t>(p_.window);
-  c.hop = static_cast<std::size_t>(p_.hop);
-  c.nfft = static_cast<std::size_t>(p_.nfft);
-  c.init_frames = static_cast<std::size_t>(p_.init_frames);
-  c.order = 0;
-  c.gated = p_.noise_update == "gated";
-  c.alpha = p_.alpha;
-  c.align = p_.align;
-  return c;
-}
-
-std::unique_ptr<detection::SpectralCache> make_cache(const ImuSeries& series, const Fsd::Params& p) {
-  const auto s = detection::to_detector_units(series, p.units, "fsd");
-  return std::make_unique<detection::SpectralCache>(detection::scalar_input(s, p.input), config(p));
-}
-
-}  // namespace
-
-std::vector<double> Fsd::score(const ImuSeries& series) const { return make_cache(series, p_)->score_at(p_.threshold); }
-
-std::vector<Confusion> Fsd::sweep(const ImuSeries& series, const std::vector<std::uint8_t>& reference,
-                                  const std::vector<double>& thresholds) const {
-  return make_cache(series, p_)->sweep(reference, thresholds);
-}
-
-std::unique_ptr<ScoreCache> Fsd::prepare(const ImuSeries& series) const { return make_cache(series, p_); }
 
 }  // namespace imubench

@@ -208,7 +208,8 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
   const std::size_t m = len - n + 1;
   std::vector<double> v(m);
   KernelRing kr(x, n, lambda);
-  std::vector<double> after(n), before(n), km;
+  std::vector<double> after(n), km, cum((n + 1) * n), inv_nb(n), prod(n);
+  std::vector<std::uint8_t> zero(n);
   for (std::size_t s = 0; s < m; ++s) {
     if (s == 0) kr.fill(0);
     else kr.add(s + n - 1, s);
@@ -231,24 +232,55 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
         else num_extra += log_mean_lse(kr, s + l, s + j, s + n - 1);
       }
       const double log_num = num.log() + num_extra;
-      std::fill(before.begin() + static_cast<std::ptrdiff_t>(j), before.end(), 0.0);
+      // Before-sums for every i at once, i descending (each row adds w(l, i) in the order of a
+      // single running sum, so the values are those of the one-i-at-a-time loop): cum[i*n + l] =
+      // sum_{k in [i, j-1]} w(l, k), contiguous in l because the kernel is symmetric.
+      for (std::size_t l = j; l < n; ++l) cum[j * n + l] = 0.0;
+      for (std::size_t i = j; i-- > 0;) {
+        const double* wi = &km[i * n];
+        const double* up = &cum[(i + 1) * n];
+        double* row = &cum[i * n];
+        for (std::size_t l = j; l < n; ++l) row[l] = up[l] + wi[l];
+      }
+      // Denominator products for every i at once, each multiplied in l order as LogProduct::mul
+      // would: independent chains (pipelined) instead of one latency-bound chain per i. A product
+      // that stays >= 1e-149 never triggered a renormalisation (factors are <= 1 up to rounding),
+      // so it is bit for bit the LogProduct mantissa; the others take the general path below.
+      for (std::size_t i = 0; i < j; ++i) {
+        inv_nb[i] = 1.0 / static_cast<double>(j - i);
+        prod[i] = 1.0;
+        zero[i] = 0;
+      }
+      for (std::size_t l = j; l < n; ++l)
+        for (std::size_t i = 0; i < j; ++i) {
+          const double b = cum[i * n + l] * inv_nb[i];
+          prod[i] *= b;
+          zero[i] |= b > 0.0 ? 0 : 1;
+        }
       // max_i [log_num - log den_ij] = log_num - log(min_i den_ij): the products are compared in
       // canonical mantissa/exponent form and only the smallest is logged (one log per j).
+      // Positive normal products order as their canonical forms do, so the fast ones are compared
+      // as plain doubles and only their minimum is put in canonical form.
       LogProduct min_den;
       bool have_min = false;
+      double fast_min = std::numeric_limits<double>::infinity();
       for (std::size_t i = j; i-- > 0;) {
-        const double inv_nb = 1.0 / static_cast<double>(j - i);
+        if (zero[i] == 0 && prod[i] >= 1e-149) {
+          fast_min = std::min(fast_min, prod[i]);
+          continue;
+        }
         LogProduct den;
         double den_extra = 0.0;
         bool lse = false;
-        for (std::size_t l = j; l < n; ++l) {
-          before[l] += w(l, i);
-          const double b = before[l] * inv_nb;
-          if (b > 0.0) {
-            den.mul(b);
-          } else {
-            den_extra += log_mean_lse(kr, s + l, s + i, s + j - 1);
-            lse = true;
+        {
+          for (std::size_t l = j; l < n; ++l) {
+            const double b = cum[i * n + l] * inv_nb[i];
+            if (b > 0.0) {
+              den.mul(b);
+            } else {
+              den_extra += log_mean_lse(kr, s + l, s + i, s + j - 1);
+              lse = true;
+            }
           }
         }
         if (lse) {
@@ -259,6 +291,15 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
             min_den = den;
             have_min = true;
           }
+        }
+      }
+      if (fast_min < std::numeric_limits<double>::infinity()) {
+        LogProduct den;
+        den.mant = fast_min;
+        den.canonical();
+        if (!have_min || den.less(min_den)) {
+          min_den = den;
+          have_min = true;
         }
       }
       if (have_min) best = std::max(best, log_num - min_den.log());

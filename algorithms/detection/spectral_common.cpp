@@ -2,6 +2,11 @@
 
 #include <fftw3.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#include <xmmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -9,6 +14,7 @@
 #include <stdexcept>
 
 #include "algorithms/core/conventions.hpp"
+#include "algorithms/detection/detection_input.hpp"
 
 namespace imubench::detection {
 
@@ -77,7 +83,106 @@ float max_of(const float* x, std::size_t n) {
   return m;
 }
 
+// |X| per bin, rounded to float. sqrt is correctly rounded in every form, so the two-lane SSE2
+// square root gives the same values as std::sqrt, without the scalar errno path that stops the
+// compiler from vectorising it.
+void magnitudes(const fftw_complex* out, float* row, std::size_t bins) {
+  std::size_t l = 0;
+#if defined(__SSE2__)
+  for (; l + 2 <= bins; l += 2) {
+    const __m128d a = _mm_loadu_pd(out[l]), b = _mm_loadu_pd(out[l + 1]);
+    const __m128d sa = _mm_mul_pd(a, a), sb = _mm_mul_pd(b, b);
+    // (re0^2 + im0^2, re1^2 + im1^2): the same sums as the scalar expression
+    const __m128d p = _mm_add_pd(_mm_unpacklo_pd(sa, sb), _mm_unpackhi_pd(sa, sb));
+    double r[2];
+    _mm_storeu_pd(r, _mm_sqrt_pd(p));
+    row[l] = static_cast<float>(r[0]);
+    row[l + 1] = static_cast<float>(r[1]);
+  }
+#endif
+  for (; l < bins; ++l) row[l] = static_cast<float>(std::sqrt(out[l][0] * out[l][0] + out[l][1] * out[l][1]));
+}
+
+// out[l] = 1 / max(noise[l], floor). The compiler keeps this loop scalar (one divss per bin, most of
+// the recursion's time); the SSE form computes the same IEEE quotients four at a time (noise >= 0
+// and floor > 0, so maxps and std::max agree).
+void inverse_floored(const float* noise, float floor, float* out, std::size_t n) {
+  std::size_t l = 0;
+#if defined(__SSE2__)
+  const __m128 one = _mm_set1_ps(1.0f), fl = _mm_set1_ps(floor);
+  for (; l + 4 <= n; l += 4) _mm_storeu_ps(out + l, _mm_div_ps(one, _mm_max_ps(_mm_loadu_ps(noise + l), fl)));
+#endif
+  for (; l < n; ++l) out[l] = 1.0f / std::max(noise[l], floor);
+}
+
+// noise <- a noise + b x, returning max(noise) from the same pass (max is exact, so the value is
+// that of a separate max_of pass; all terms are >= 0, so maxps needs no NaN or signed-zero care).
+float update_noise(float* noise, const float* x, float a, float b, std::size_t n) {
+  std::size_t l = 0;
+  float m = 0.0f;
+#if defined(__SSE2__)
+  const __m128 va = _mm_set1_ps(a), vb = _mm_set1_ps(b);
+  __m128 vm = _mm_setzero_ps();
+  for (; l + 4 <= n; l += 4) {
+    const __m128 v = _mm_add_ps(_mm_mul_ps(va, _mm_loadu_ps(noise + l)), _mm_mul_ps(vb, _mm_loadu_ps(x + l)));
+    _mm_storeu_ps(noise + l, v);
+    vm = _mm_max_ps(vm, v);
+  }
+  float lanes[4];
+  _mm_storeu_ps(lanes, vm);
+  m = std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3]));
+#endif
+  for (; l < n; ++l) {
+    noise[l] = a * noise[l] + b * x[l];
+    m = std::max(m, noise[l]);
+  }
+  return m;
+}
+
 }  // namespace
+
+// E(l, f) = max of X(l, j) over j in [f - order, f] (causal) or [f - order, f + order] (symmetric),
+// clipped to the frames: van Herk / Gil-Werman running maxima in blocks of the window length, so each
+// element costs three max operations whatever the order (max is exact: same values as a direct max).
+void SpectralFrames::envelope(std::size_t order, bool symmetric) {
+  const std::size_t k = symmetric ? 2 * order + 1 : order + 1, nb = bins_;
+  env_.reset(new float[frames_ * nb]);
+  std::unique_ptr<float[]> pre(new float[frames_ * nb]), suf(new float[frames_ * nb]);
+  for (std::size_t f = 0; f < frames_; ++f) {
+    const float* x = &x_[f * nb];
+    float* p = &pre[f * nb];
+    if (f % k == 0) {
+      std::copy(x, x + nb, p);
+    } else {
+      const float* prev = &pre[(f - 1) * nb];
+      for (std::size_t l = 0; l < nb; ++l) p[l] = std::max(prev[l], x[l]);
+    }
+  }
+  for (std::size_t f = frames_; f-- > 0;) {
+    const float* x = &x_[f * nb];
+    float* q = &suf[f * nb];
+    if (f % k == k - 1 || f == frames_ - 1) {
+      std::copy(x, x + nb, q);
+    } else {
+      const float* next = &suf[(f + 1) * nb];
+      for (std::size_t l = 0; l < nb; ++l) q[l] = std::max(next[l], x[l]);
+    }
+  }
+  for (std::size_t f = 0; f < frames_; ++f) {
+    const std::size_t lo = f >= order ? f - order : 0;
+    const std::size_t hi = symmetric ? std::min(frames_ - 1, f + order) : f;
+    float* e = &env_[f * nb];
+    const float* p = &pre[hi * nb];
+    if (lo % k == 0) {  // [lo, hi] starts a block: the prefix maximum of hi
+      std::copy(p, p + nb, e);
+    } else if (lo / k == hi / k) {  // inside one block that ends at hi (the last, partial block)
+      std::copy(&suf[lo * nb], &suf[lo * nb] + nb, e);
+    } else {
+      const float* q = &suf[lo * nb];
+      for (std::size_t l = 0; l < nb; ++l) e[l] = std::max(q[l], p[l]);
+    }
+  }
+}
 
 SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfig& c) : c_(c), len_(x.size()) {
   if (c.window < 2) throw std::invalid_argument("spectral detector: window must be >= 2");
@@ -102,22 +207,9 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
     for (std::size_t n = 0; n < w_; ++n) buf.in[n] = h[n] * x[s0 + n];
     std::fill(buf.in + w_, buf.in + c.nfft, 0.0);
     fftw_execute_dft_r2c(plan, buf.in, buf.out);
-    float* row = &x_[f * bins_];
-    for (std::size_t l = 0; l < bins_; ++l) row[l] = static_cast<float>(std::sqrt(buf.out[l][0] * buf.out[l][0] + buf.out[l][1] * buf.out[l][1]));
+    magnitudes(buf.out, &x_[f * bins_], bins_);
   }
-  if (c.order > 0) {
-    env_.reset(new float[frames_ * bins_]);
-    for (std::size_t f = 0; f < frames_; ++f) {
-      const std::size_t j0 = f >= c.order ? f - c.order : 0;
-      const std::size_t j1 = c.symmetric ? std::min(frames_ - 1, f + c.order) : f;
-      float* e = &env_[f * bins_];
-      std::copy(&x_[j0 * bins_], &x_[j0 * bins_] + bins_, e);
-      for (std::size_t j = j0 + 1; j <= j1; ++j) {
-        const float* r = &x_[j * bins_];
-        for (std::size_t l = 0; l < bins_; ++l) e[l] = std::max(e[l], r[l]);
-      }
-    }
-  }
+  if (c.order > 0) envelope(c.order, c.symmetric);
   // Frame of each sample.
   sample_frame_.assign(len_, -1);
   if (c.align == "centre") {
@@ -145,12 +237,11 @@ std::vector<double> SpectralFrames::frame_scores(double threshold) const {
   for (std::size_t l = 0; l < bins_; ++l) noise[l] /= static_cast<float>(std::max<std::size_t>(fi, 1));
   const float a = static_cast<float>(c_.alpha), b = 1.0f - a;
   bool dirty = true;
-  float nmax = 0.0f;
+  float nmax = max_of(noise.data(), bins_);
   for (std::size_t f = fi; f < frames_; ++f) {
     if (dirty) {
-      nmax = max_of(noise.data(), bins_);
       const float floor = 1e-12f * nmax + 1e-30f;
-      for (std::size_t l = 0; l < bins_; ++l) floored[l] = 1.0f / std::max(noise[l], floor);
+      inverse_floored(noise.data(), floor, floored.data(), bins_);
       dirty = false;
     }
     const float* e = env_ ? &env_[f * bins_] : &x_[f * bins_];
@@ -158,8 +249,7 @@ std::vector<double> SpectralFrames::frame_scores(double threshold) const {
     const double mean_ratio = std::max(static_cast<double>(acc) / static_cast<double>(bins_), 1e-30);
     v[f] = 10.0 * std::log10(mean_ratio);
     if (c_.gated && !(v[f] > threshold)) {
-      const float* xr = &x_[f * bins_];
-      for (std::size_t l = 0; l < bins_; ++l) noise[l] = a * noise[l] + b * xr[l];
+      nmax = update_noise(noise.data(), &x_[f * bins_], a, b, bins_);
       dirty = true;
     }
   }
@@ -215,5 +305,35 @@ std::vector<Confusion> SpectralCache::sweep(const std::vector<std::uint8_t>& ref
   }
   return out;
 }
+
+SpectralDetector::SpectralDetector(const char* name, const SpectralParams& p, int window, int hop, double threshold,
+                                   int order, bool symmetric)
+    : name_(name), input_(p.input), units_(p.units), threshold_(threshold) {
+  if (hop > window) throw ParamError(std::string(name) + ": hop must not exceed window");
+  if (p.nfft < window || p.nfft % 2 != 0) throw ParamError(std::string(name) + ": nfft must be even and >= window");
+  c_.window = static_cast<std::size_t>(window);
+  c_.hop = static_cast<std::size_t>(hop);
+  c_.nfft = static_cast<std::size_t>(p.nfft);
+  c_.init_frames = static_cast<std::size_t>(p.init_frames);
+  c_.order = static_cast<std::size_t>(order);
+  c_.symmetric = symmetric;
+  c_.gated = p.noise_update == "gated";
+  c_.alpha = p.alpha;
+  c_.align = p.align;
+}
+
+std::unique_ptr<SpectralCache> SpectralDetector::cache(const ImuSeries& series) const {
+  const auto s = to_detector_units(series, units_, name_);
+  return std::make_unique<SpectralCache>(scalar_input(s, input_), c_);
+}
+
+std::vector<double> SpectralDetector::score(const ImuSeries& series) const { return cache(series)->score_at(threshold_); }
+
+std::vector<Confusion> SpectralDetector::sweep(const ImuSeries& series, const std::vector<std::uint8_t>& reference,
+                                               const std::vector<double>& thresholds) const {
+  return cache(series)->sweep(reference, thresholds);
+}
+
+std::unique_ptr<ScoreCache> SpectralDetector::prepare(const ImuSeries& series) const { return cache(series); }
 
 }  // namespace imubench::detection

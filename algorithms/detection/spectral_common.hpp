@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "algorithms/core/detector.hpp"
+#include "algorithms/core/params.hpp"
+#include "algorithms/core/types.hpp"
 
 namespace imubench::detection {
 
@@ -41,6 +43,7 @@ class SpectralFrames {
   const std::vector<std::int64_t>& sample_frame() const { return sample_frame_; }
 
  private:
+  void envelope(std::size_t order, bool symmetric);
   SpectralConfig c_;
   std::size_t len_ = 0, w_ = 0, frames_ = 0, bins_ = 0;
   // X(l, f) and, for ltsd, E(l, f) (a direct max over <= 2 order + 1 cached frames), frame-major:
@@ -60,6 +63,58 @@ class SpectralCache final : public ScoreCache {
 
  private:
   SpectralFrames f_;
+};
+
+/// The parameters fsd and ltsd share (their window, hop and threshold defaults differ and live in
+/// each detector's Params).
+struct SpectralParams {
+  /// Scalar input: "acc" |a|, "sum" |a|+|w|, "prod" |a||w|, "gyr" |w| (detector units). Default acc.
+  std::string input = "acc";
+  /// FFT size (zero padding, even, >= W). Default 512.
+  int nfft = 512;
+  /// Frames averaged into the initial noise spectrum (scored 0 dB, inactive). Default 1.
+  int init_frames = 1;
+  /// Noise update factor alpha of N <- alpha N + (1-alpha) X. Default 0.98.
+  double alpha = 0.98;
+  /// "gated" (update on inactive frames, default, as the authors) or "frozen".
+  std::string noise_update = "gated";
+  /// Frame -> sample: "centre" (nearest frame centre, default) or "authors" (last frame covering).
+  std::string align = "centre";
+  /// "g_dps" (default) or "si": units of the input magnitudes.
+  std::string units = "g_dps";
+};
+
+/// The ParamTable fields of SpectralParams, for a Params struct P derived from it.
+#define IMUBENCH_SPECTRAL_FIELDS(P)                                                                                 \
+  choice<P>("input", &P::input, {"acc", "sum", "prod", "gyr"}, "scalar input |a|, |a|+|w|, |a||w|, |w|"),           \
+      integer<P, int>("nfft", &P::nfft, 2, 1 << 20, "bins", "FFT size, even, >= W (default 512)"),                       \
+      integer<P, int>("init_frames", &P::init_frames, 1, 1e6, "frames", "initial noise frames (default 1)"),             \
+      real<P>("alpha", &P::alpha, 0.0, 1.0, "", "noise update factor (default 0.98)"),                              \
+      choice<P>("noise_update", &P::noise_update, {"gated", "frozen"}, "noise update on inactive frames, or none"), \
+      choice<P>("align", &P::align, {"centre", "authors"}, "frame-to-sample mapping (spec-detection §2.4)"),        \
+      choice<P>("units", &P::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")
+
+/// fsd and ltsd: one engine, configured by window, hop, envelope order and the shared parameters.
+class SpectralDetector : public MotionDetector {
+ public:
+  std::vector<double> score(const ImuSeries& series) const override;
+  double threshold() const override { return threshold_; }
+  bool threshold_dependent() const override { return c_.gated; }
+  std::vector<Confusion> sweep(const ImuSeries& series, const std::vector<std::uint8_t>& reference,
+                               const std::vector<double>& thresholds) const override;
+  std::unique_ptr<ScoreCache> prepare(const ImuSeries& series) const override;
+
+ protected:
+  /// Checks hop <= window and the FFT size (ParamError naming `name`).
+  SpectralDetector(const char* name, const SpectralParams& p, int window, int hop, double threshold, int order,
+                   bool symmetric);
+
+ private:
+  std::unique_ptr<SpectralCache> cache(const ImuSeries& series) const;
+  const char* name_;
+  SpectralConfig c_;
+  std::string input_, units_;
+  double threshold_;
 };
 
 }  // namespace imubench::detection

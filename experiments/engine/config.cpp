@@ -146,44 +146,70 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
     if (pt == nullptr) c.fail(n, path + ".params", "must be a table");
     for (const auto& [k, v] : *pt) e.fixed[std::string(k.str())] = to_param(c, v, path + ".params." + std::string(k.str()));
   }
+  // grid: one table (a cartesian product), or an array of tables whose products are concatenated
+  // (e.g. the spec's fsd hops, which depend on the window).
+  std::vector<std::pair<const toml::table*, std::string>> subgrids;
   if (const toml::node* n = t.get("grid")) {
-    const toml::table* gt = n->as_table();
-    if (gt == nullptr) c.fail(n, path + ".grid", "must be a table");
-    for (const auto& [k, v] : *gt) {
-      const std::string p = path + ".grid." + std::string(k.str());
-      GridAxis axis = parse_axis(c, std::string(k.str()), v, p);
-      if (grid_stride > 1) {  // --quick: every k-th value of each axis, from the first
-        std::vector<ParamValue> kept;
-        for (std::size_t j = 0; j < axis.values.size(); j += grid_stride) kept.push_back(axis.values[j]);
-        axis.values = std::move(kept);
+    if (const toml::array* ga = n->as_array()) {
+      for (std::size_t k = 0; k < ga->size(); ++k) {
+        const toml::table* gt = (*ga)[k].as_table();
+        if (gt == nullptr) c.fail(&(*ga)[k], fmt::format("{}.grid[{}]", path, k), "must be a table");
+        subgrids.emplace_back(gt, fmt::format("{}.grid[{}]", path, k));
       }
-      e.grid.push_back(std::move(axis));
+    } else if (const toml::table* gt = n->as_table()) {
+      subgrids.emplace_back(gt, path + ".grid");
+    } else {
+      c.fail(n, path + ".grid", "must be a table or an array of tables");
     }
   }
-  // The threshold axis varies fastest: a threshold-dependent detector then reuses its cached
-  // spectra across consecutive grid points (study_detection.cpp).
-  std::stable_partition(e.grid.begin(), e.grid.end(), [](const GridAxis& g) { return g.param != "threshold"; });
   // Every grid point is validated as a whole (parameters constrain each other, e.g. hop <= window);
   // with skip_invalid = true the invalid combinations are dropped instead of being an error.
   const toml::node* skip_node = t.get("skip_invalid");
   if (skip_node && !skip_node->is_boolean()) c.fail(skip_node, path + ".skip_invalid", "must be true or false");
   const bool skip = skip_node && *skip_node->value<bool>();
-  std::size_t total = 1;
-  for (const auto& a : e.grid) total *= a.values.size();
   std::string first_error;
-  for (std::size_t i = 0; i < total; ++i) {
-    ParamSet ps = e.fixed;
-    std::size_t rest = i;
-    for (std::size_t k = e.grid.size(); k-- > 0;) {
-      ps[e.grid[k].param] = e.grid[k].values[rest % e.grid[k].values.size()];
-      rest /= e.grid[k].values.size();
+  if (subgrids.empty()) subgrids.emplace_back(nullptr, path + ".params");
+  for (const auto& [gt, gpath] : subgrids) {
+    std::vector<GridAxis> axes;
+    if (gt != nullptr)
+      for (const auto& [k, v] : *gt) {
+        GridAxis axis = parse_axis(c, std::string(k.str()), v, gpath + "." + std::string(k.str()));
+        if (grid_stride > 1) {  // --quick: every k-th value of each axis, from the first
+          std::vector<ParamValue> kept;
+          for (std::size_t j = 0; j < axis.values.size(); j += grid_stride) kept.push_back(axis.values[j]);
+          axis.values = std::move(kept);
+        }
+        axes.push_back(std::move(axis));
+      }
+    // The threshold axis varies fastest: a threshold-dependent detector then reuses its cached
+    // spectra across consecutive grid points (study_detection.cpp).
+    std::stable_partition(axes.begin(), axes.end(), [](const GridAxis& g) { return g.param != "threshold"; });
+    std::size_t total = 1;
+    for (const auto& a : axes) total *= a.values.size();
+    for (std::size_t i = 0; i < total; ++i) {
+      ParamSet ps = e.fixed;
+      std::size_t rest = i;
+      for (std::size_t k = axes.size(); k-- > 0;) {
+        ps[axes[k].param] = axes[k].values[rest % axes[k].values.size()];
+        rest /= axes[k].values.size();
+      }
+      try {
+        validate_params(e.name, ps);
+        e.points.push_back(std::move(ps));
+      } catch (const std::exception& ex) {
+        if (!skip) c.fail(gt != nullptr ? static_cast<const toml::node*>(gt) : &t, gpath, ex.what());
+        if (first_error.empty()) first_error = ex.what();
+      }
     }
-    try {
-      validate_params(e.name, ps);
-      e.points.push_back(std::move(ps));
-    } catch (const std::exception& ex) {
-      if (!skip) c.fail(t.get("grid") ? t.get("grid") : &t, path + (t.get("grid") ? ".grid" : ".params"), ex.what());
-      if (first_error.empty()) first_error = ex.what();
+    // e.grid: the union of the axes (names and values), for the tables' parameter columns.
+    for (auto& a : axes) {
+      auto it = std::find_if(e.grid.begin(), e.grid.end(), [&](const GridAxis& g) { return g.param == a.param; });
+      if (it == e.grid.end()) {
+        e.grid.push_back(std::move(a));
+        continue;
+      }
+      for (const auto& v : a.values)
+        if (std::find(it->values.begin(), it->values.end(), v) == it->values.end()) it->values.push_back(v);
     }
   }
   if (e.points.empty()) c.fail(&t, path + ".grid", "no valid grid point (first error: " + first_error + ")");

@@ -70,19 +70,28 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
     const bool maximize = study.maximize(cfg.metric);
     std::size_t best = 0;
     double best_v = NAN;
+    const bool compact = study.compact_grid_rows();
+    Evaluation best_ev;
     for (std::size_t g = 0; g < e.grid_size(); ++g) {
       const ParamSet ps = e.grid_point(g);
-      const Evaluation ev = safe_evaluate(study, it, a, e, ps);
-      append_rows(rows, it, cfg, e, "grid", g, ps, ev);
+      Evaluation ev = safe_evaluate(study, it, a, e, ps);
+      if (!compact) append_rows(rows, it, cfg, e, "grid", g, ps, ev);
       const double v = ev.status.is_failed() ? NAN : ev.value(cfg.metric);
-      if (std::isfinite(v) && (!std::isfinite(best_v) || (maximize ? v > best_v : v < best_v))) {
-        best_v = v;
-        best = g;
-      }
       const auto n = static_cast<std::uint32_t>(ev.counts.size());
       counts.append(reinterpret_cast<const char*>(&n), sizeof n);
       counts.append(reinterpret_cast<const char*>(ev.counts.data()), ev.counts.size() * sizeof(Confusion));
+      const bool better = std::isfinite(v) && (!std::isfinite(best_v) || (maximize ? v > best_v : v < best_v));
+      if (better) {
+        best_v = v;
+        best = g;
+      }
+      if (compact && (better || g == 0)) {
+        ev.counts.clear();
+        best_ev = std::move(ev);
+      }
     }
+    if (compact && e.grid_size() > 0) append_rows(rows, it, cfg, e, "grid", best, e.grid_point(best), best_ev);
+    for (const auto& x : study.extra_evaluations(it, a, e)) append_rows(rows, it, cfg, e, x.stage.c_str(), 0, x.params, x.ev);
     if (e.tuner == "grid") continue;
     // Continuous tuning from the best grid point, within the entry's bounds.
     const ParamSet start = e.grid_point(best);

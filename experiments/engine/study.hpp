@@ -29,6 +29,14 @@ struct Evaluation {
   double value(const std::string& name) const;  ///< NaN when absent
 };
 
+/// An evaluation outside the grid, written after an (item, algorithm)'s grid rows under its own
+/// stage name (detection: "transfer", the synthetic TAGP applied to a real set).
+struct ExtraEvaluation {
+  std::string stage;
+  ParamSet params;
+  Evaluation ev;
+};
+
 class Study {
  public:
   virtual ~Study() = default;
@@ -45,6 +53,13 @@ class Study {
   virtual const std::vector<double>& common_thresholds(std::size_t /*algorithm*/, std::size_t /*cell*/) const {
     static const std::vector<double> none;
     return none;
+  }
+  /// True when trials.csv keeps only each (item, algorithm)'s best grid row: the summary then takes
+  /// TAGP and held-out from the counts sidecars (detection, where the grid rows would be ~1 GB).
+  virtual bool compact_grid_rows() const { return false; }
+  virtual std::vector<ExtraEvaluation> extra_evaluations(const SourceItem& /*item*/, std::size_t /*algorithm*/,
+                                                         const AlgorithmEntry& /*entry*/) const {
+    return {};
   }
   virtual Evaluation evaluate(const SourceItem& item, std::size_t algorithm, const AlgorithmEntry& entry,
                               const ParamSet& params) const = 0;

@@ -5,11 +5,15 @@
 // every process and shard repeats) for TAGP, held-out and transfer.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
+#include <map>
 #include <numeric>
 
 #include "algorithms/core/detection_metrics.hpp"
 #include "algorithms/registry.hpp"
+#include "experiments/engine/csv.hpp"
+#include "experiments/engine/runner.hpp"
 #include "experiments/engine/study_factory.hpp"
 
 namespace imubench::engine {
@@ -21,11 +25,22 @@ class DetectionStudy final : public Study {
   explicit DetectionStudy(const ExperimentConfig& cfg) : cfg_(cfg) {
     for (const auto& [k, v] : cfg.metric_options) {
       const std::string key(k.str());
-      if (key != "name" && key != "common_trials" && key != "quantiles")
-        throw ConfigError(where(cfg.path, &v) + "metric." + key + ": unknown key (allowed: name, common_trials, quantiles)");
-      if (key != "name" && (!v.is_integer() || *v.value<std::int64_t>() < 2))
+      if (key != "name" && key != "common_trials" && key != "quantiles" && key != "transfer_from" && key != "transfer_fs_hz")
+        throw ConfigError(where(cfg.path, &v) + "metric." + key +
+                          ": unknown key (allowed: name, common_trials, quantiles, transfer_from, transfer_fs_hz)");
+      if (key == "transfer_from") {
+        if (!v.is_string()) throw ConfigError(where(cfg.path, &v) + "metric.transfer_from: must be the name of a detection config");
+        transfer_from_ = *v.value<std::string>();
+      } else if (key == "transfer_fs_hz") {
+        if (!v.is_number() || !(*v.value<double>() > 0))
+          throw ConfigError(where(cfg.path, &v) + "metric.transfer_fs_hz: must be a positive rate (Hz)");
+        transfer_fs_ = *v.value<double>();
+      } else if (key != "name" && (!v.is_integer() || *v.value<std::int64_t>() < 2)) {
         throw ConfigError(where(cfg.path, &v) + "metric." + key + ": must be an integer >= 2");
+      }
     }
+    if (!transfer_from_.empty() && !(transfer_fs_ > 0))
+      throw ConfigError(cfg.path + ": metric.transfer_from needs metric.transfer_fs_hz (the synthetic rate)");
     if (const auto* n = cfg.metric_options.get("common_trials")) common_trials_ = static_cast<std::size_t>(*n->value<std::int64_t>());
     if (const auto* n = cfg.metric_options.get("quantiles")) quantiles_ = static_cast<std::size_t>(*n->value<std::int64_t>());
     metric_ = cfg.metric.empty() ? default_metric() : cfg.metric;
@@ -38,7 +53,27 @@ class DetectionStudy final : public Study {
   Family family() const override { return Family::detector; }
 
   void prepare(const Source& source, const std::vector<AlgorithmEntry>& algos) override {
+    if (!transfer_from_.empty()) load_transfer(algos);
     thresholds_.assign(algos.size(), {});
+    // Threshold-dependent entries: the coarse thresholds of each grid point's non-threshold cell.
+    coarse_.assign(algos.size(), {});
+    cell_of_.assign(algos.size(), {});
+    for (std::size_t a = 0; a < algos.size(); ++a) {
+      std::map<ParamSet, std::size_t> ids;
+      cell_of_[a].assign(algos[a].grid_size(), SIZE_MAX);
+      for (std::size_t g = 0; g < algos[a].grid_size(); ++g) {
+        ParamSet key = algos[a].grid_point(g);
+        const auto t = key.find("threshold");
+        if (t == key.end() || !std::holds_alternative<double>(t->second)) continue;
+        const double v = std::get<double>(t->second);
+        key.erase(t);
+        const auto [it, fresh] = ids.emplace(std::move(key), coarse_[a].size());
+        if (fresh) coarse_[a].emplace_back();
+        auto& list = coarse_[a][it->second];
+        if (std::find(list.begin(), list.end(), v) == list.end()) list.push_back(v);
+        cell_of_[a][g] = it->second;
+      }
+    }
     const std::size_t n_first = std::min(common_trials_, source.trials());
     std::vector<SourceItem> items;
     for (std::size_t c = 0; c < source.cells(); ++c)
@@ -50,7 +85,10 @@ class DetectionStudy final : public Study {
 #pragma omp parallel for schedule(dynamic)
       for (std::size_t g = 0; g < e.grid_size(); ++g) {
         auto det = make_detector(e.name, e.grid_point(g));
-        if (det->threshold_dependent()) continue;  // evaluated at its own threshold grid
+        if (det->threshold_dependent()) {  // its own grid threshold is the common one (the counts hold one table)
+          per_cell[g] = {det->threshold()};
+          continue;
+        }
         std::vector<double> pooled;
         for (const auto& it : items) {
           const auto sc = det->score(it.sets.front());
@@ -71,6 +109,63 @@ class DetectionStudy final : public Study {
 
   const std::vector<double>& common_thresholds(std::size_t a, std::size_t g) const override { return thresholds_.at(a).at(g); }
 
+  bool compact_grid_rows() const override { return true; }
+
+  /// Transfer (spec §3): the synthetic run's TAGP of the same label, windows and hops scaled by
+  /// fs_real / fs_synth (rounded, >= 2 / >= 1), thresholds unchanged except mbgtd (sum) x (W'/W)^2
+  /// and mbcd x (W'/W), whose scores grow with the window.
+  std::vector<ExtraEvaluation> extra_evaluations(const SourceItem& item, std::size_t, const AlgorithmEntry& e) const override {
+    if (transfer_from_.empty()) return {};
+    ExtraEvaluation x;
+    x.stage = "transfer";
+    const auto it = transfer_.find(e.label);
+    const ImuSeries& s = item.sets.front();
+    if (it == transfer_.end()) {
+      x.ev.status = Status::failed("no_transfer", "no TAGP for '" + e.label + "' in " + transfer_from_);
+      return {x};
+    }
+    if (!s.truth || s.truth->active.size() != s.size()) {
+      x.ev.status = Status::failed("no_truth", "the source has no activity reference (truth.active)");
+      return {x};
+    }
+    const double ratio = s.fs_hz / transfer_fs_;
+    ParamSet ps = e.fixed, shown;
+    double w_ratio = 1.0;
+    for (const auto& [k, v] : it->second) {
+      if (k == "window" || k == "hop") {
+        const auto scaled = std::max<std::int64_t>(k == "window" ? 2 : 1, std::llround(v * ratio));
+        ps[k] = scaled;
+        if (k == "window") w_ratio = static_cast<double>(scaled) / v;
+      } else {
+        ps[k] = v;
+      }
+    }
+    if (ps.count("hop") && ps.count("window"))
+      ps["hop"] = std::min(std::get<std::int64_t>(ps["hop"]), std::get<std::int64_t>(ps["window"]));
+    if (ps.count("threshold")) {
+      double th = std::get<double>(ps["threshold"]);
+      const auto norm = ps.find("norm");
+      if (e.name == "mbgtd" && (norm == ps.end() || std::get<std::string>(norm->second) == "sum")) th *= w_ratio * w_ratio;
+      if (e.name == "mbcd") th *= w_ratio;
+      ps["threshold"] = th;
+    }
+    for (const auto& k : {"window", "hop", "threshold", "hp_hz", "lp_hz", "lambda"})
+      if (ps.count(k)) shown[k] = ps[k];
+    x.params = shown;
+    try {
+      const auto det = make_detector(e.name, ps);
+      const auto& ref = s.truth->active;
+      const double th = det->threshold();
+      const Confusion c = det->threshold_dependent() ? det->prepare(s)->sweep(ref, {th}).front()
+                                                      : RankedScore(det->score(s), ref).counts({th}).front();
+      const DetectionMetrics r = detection_metrics(c);
+      x.ev.metrics = {{"accuracy", r.accuracy}, {"correlation", r.correlation}, {"threshold", th}};
+    } catch (const std::exception& ex) {
+      x.ev.status = Status::failed("transfer", ex.what());
+    }
+    return {x};
+  }
+
   Evaluation evaluate(const SourceItem& item, std::size_t a, const AlgorithmEntry& e, const ParamSet& params) const override {
     Evaluation ev;
     const ImuSeries& s = item.sets.front();
@@ -83,14 +178,24 @@ class DetectionStudy final : public Study {
     Confusion best;
     double th = det->threshold(), area = NAN;
     if (det->threshold_dependent()) {  // fsd/ltsd: the threshold is a grid parameter (the fastest axis)
-      best = cached_scores(item, a, params, *det).sweep(ref, {th}).front();
+      const std::size_t g = index_of(e, params);
+      const std::size_t cell = g == SIZE_MAX ? SIZE_MAX : cell_of_.at(a).at(g);
+      static const std::vector<double> own_only;
+      const CellSweep& cs = cell_sweep(item, a, params, cell == SIZE_MAX ? own_only : coarse_[a][cell], *det);
+      const auto k = static_cast<std::size_t>(std::find(cs.coarse.begin(), cs.coarse.end(), th) - cs.coarse.begin());
+      best = cs.counts.at(k);
+      ev.counts = {best};  // the common threshold of this grid point is its own threshold
+      if (k == cs.best) {  // the cell's coarse optimum carries the refined optimum (spec §3)
+        th = cs.refined_threshold;
+        best = cs.refined;
+      }
     } else {  // exact per-signal optimum over every cut, and the counts at the common thresholds
-      const auto score = det->score(s);
-      const BestThreshold b = best_threshold(score, ref);
+      const RankedScore ranked(det->score(s), ref);
+      const BestThreshold b = ranked.best();
       th = b.threshold;
       best = b.counts;
-      area = auc_mann_whitney(score, ref);
-      ev.counts = sorted_sweep(score, ref, thresholds_for(a, e, params));
+      area = ranked.auc();
+      ev.counts = ranked.counts(thresholds_for(a, e, params));
     }
     const DetectionMetrics r = detection_metrics(best);
     ev.metrics = {{"accuracy", r.accuracy}, {"correlation", r.correlation}, {"threshold", th}, {"tpr", r.tpr},
@@ -99,43 +204,109 @@ class DetectionStudy final : public Study {
   }
 
  private:
-  const std::vector<double>& thresholds_for(std::size_t a, const AlgorithmEntry& e, const ParamSet& params) const {
-    for (std::size_t g = 0; g < e.grid_size(); ++g)
-      if (e.grid_point(g) == params) return thresholds_.at(a).at(g);
-    static const std::vector<double> none;
-    return none;
+  /// The grid index of `params` (the runner visits the grid in order, so the search starts after
+  /// the previous hit and is O(1) amortised).
+  static std::size_t index_of(const AlgorithmEntry& e, const ParamSet& params) {
+    thread_local std::size_t hint = 0;
+    const std::size_t n = e.grid_size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t g = (hint + k) % n;
+      if (e.grid_point(g) == params) {
+        hint = g + 1;
+        return g;
+      }
+    }
+    return SIZE_MAX;
   }
 
-  /// The detector's spectra of one (signal, non-threshold parameters), kept per thread across the
-  /// consecutive grid points that differ only in the threshold.
-  static const ScoreCache& cached_scores(const SourceItem& item, std::size_t a, const ParamSet& params, const MotionDetector& det) {
+  const std::vector<double>& thresholds_for(std::size_t a, const AlgorithmEntry& e, const ParamSet& params) const {
+    const std::size_t g = index_of(e, params);
+    static const std::vector<double> none;
+    return g == SIZE_MAX ? none : thresholds_.at(a).at(g);
+  }
+
+  /// One (signal, non-threshold cell) of a threshold-dependent detector: counts at the cell's coarse
+  /// thresholds (its grid points), and the ±2, ±1, ±0.5 dB refinement about the running best.
+  struct CellSweep {
+    std::vector<double> coarse;
+    std::vector<Confusion> counts;
+    std::size_t best = 0;
+    double refined_threshold = 0.0;
+    Confusion refined;
+  };
+
+  /// Kept per thread across the consecutive grid points that differ only in the threshold: the
+  /// detector's spectra are computed once per (signal, cell), one gated recursion per threshold.
+  static const CellSweep& cell_sweep(const SourceItem& item, std::size_t a, const ParamSet& params,
+                                     const std::vector<double>& coarse, const MotionDetector& det) {
     struct Slot {
       const ImuSeries* series = nullptr;
       std::string id;
       std::uint64_t seed = 0;
       std::size_t algorithm = SIZE_MAX;
       ParamSet key;
-      std::unique_ptr<ScoreCache> cache;
+      CellSweep sweep;
     };
     thread_local Slot slot;
     ParamSet key = params;
     key.erase("threshold");
     const ImuSeries& s = item.sets.front();
-    if (!slot.cache || slot.series != &s || slot.id != item.id || slot.seed != item.data_seed || slot.algorithm != a || slot.key != key) {
-      slot.cache = det.prepare(s);
-      slot.series = &s;
-      slot.id = item.id;
-      slot.seed = item.data_seed;
-      slot.algorithm = a;
-      slot.key = std::move(key);
+    if (slot.series == &s && slot.id == item.id && slot.seed == item.data_seed && slot.algorithm == a && slot.key == key)
+      return slot.sweep;
+    CellSweep cs;
+    cs.coarse = coarse;
+    if (cs.coarse.empty()) cs.coarse.push_back(det.threshold());
+    const auto cache = det.prepare(s);
+    const auto& ref = s.truth->active;
+    cs.counts = cache->sweep(ref, cs.coarse);
+    // Running best: the highest accuracy, ties to the lower threshold.
+    for (std::size_t k = 1; k < cs.coarse.size(); ++k) {
+      const double ak = accuracy(cs.counts[k]), ab = accuracy(cs.counts[cs.best]);
+      if (ak > ab || (ak == ab && cs.coarse[k] < cs.coarse[cs.best])) cs.best = k;
     }
-    return *slot.cache;
+    cs.refined_threshold = cs.coarse[cs.best];
+    cs.refined = cs.counts[cs.best];
+    for (double step : {2.0, 1.0, 0.5}) {
+      const std::vector<double> cand{cs.refined_threshold - step, cs.refined_threshold + step};
+      const auto c = cache->sweep(ref, cand);
+      double best_acc = accuracy(cs.refined);
+      for (std::size_t k = 0; k < 2; ++k)
+        if (accuracy(c[k]) > best_acc) {
+          best_acc = accuracy(c[k]);
+          cs.refined_threshold = cand[k];
+          cs.refined = c[k];
+        }
+    }
+    slot.series = &s;
+    slot.id = item.id;
+    slot.seed = item.data_seed;
+    slot.algorithm = a;
+    slot.key = std::move(key);
+    slot.sweep = std::move(cs);
+    return slot.sweep;
+  }
+
+  /// The TAGP parameters per label from the synthetic run's summary.csv (results/[quick/]runs/NAME).
+  void load_transfer(const std::vector<AlgorithmEntry>& algos) {
+    const std::filesystem::path f = std::filesystem::path(default_out_dir(transfer_from_ + ".toml", cfg_.quick)) / "summary.csv";
+    if (!std::filesystem::exists(f))
+      throw ConfigError(cfg_.path + ": metric.transfer_from: " + f.string() + " does not exist (run " + transfer_from_ + " first)");
+    const CsvTable t = read_csv_file(f.string());
+    const int c_label = t.column("label"), c_stat = t.column("stat"), c_q = t.column("quantity"), c_mean = t.column("mean");
+    for (const auto& row : t.rows)
+      if (row[c_stat] == "tagp" && row[c_q].rfind("param:", 0) == 0) transfer_[row[c_label]][row[c_q].substr(6)] = std::stod(row[c_mean]);
+    (void)algos;
   }
 
   const ExperimentConfig& cfg_;
+  std::string transfer_from_;
+  double transfer_fs_ = 0.0;
+  std::map<std::string, std::map<std::string, double>> transfer_;  // label -> TAGP parameter -> value
   std::string metric_;
   std::size_t common_trials_ = 20, quantiles_ = 201;
   std::vector<std::vector<std::vector<double>>> thresholds_;  // [algorithm][grid cell]
+  std::vector<std::vector<std::vector<double>>> coarse_;      // [algorithm][threshold cell] -> its grid thresholds
+  std::vector<std::vector<std::size_t>> cell_of_;             // [algorithm][grid cell] -> threshold cell
 };
 
 }  // namespace

@@ -29,6 +29,7 @@ struct ItemResult {
   std::size_t item = 0;
   std::vector<Point> grid;       // by grid cell
   std::optional<Point> tuned;
+  std::optional<Point> transfer;  // detection: the synthetic TAGP applied to this item
   std::vector<std::vector<Confusion>> counts;  // by grid cell
 };
 
@@ -84,7 +85,8 @@ class Summariser {
     const Point* best = nullptr;
     double bv = NAN;
     for (const auto& p : r.grid) {
-      const double v = p.failed ? NAN : p.metrics.at(cfg_.metric);
+      const auto m = p.metrics.find(cfg_.metric);  // compact trials.csv: only the best cell has rows
+      const double v = p.failed || m == p.metrics.end() ? NAN : m->second;
       if (better(v, bv)) { bv = v; best = &p; }
     }
     return best;
@@ -173,13 +175,30 @@ class Summariser {
         if (std::find(metric_names.begin(), metric_names.end(), m) == metric_names.end()) metric_names.push_back(m);
         vals[m].push_back(v);
       }
-      for (const auto& [k, v] : numeric_params(p->params, e_)) {
+      for (auto [k, v] : numeric_params(p->params, e_)) {
         if (std::find(param_names.begin(), param_names.end(), k) == param_names.end()) param_names.push_back(k);
+        // A metric named like a grid parameter is the value finally used (the refined fsd/ltsd threshold).
+        if (const auto m = p->metrics.find(k); m != p->metrics.end() && std::isfinite(m->second)) v = m->second;
         vals["param:" + k].push_back(v);
       }
     }
     for (const auto& m : metric_names) s.optimum.push_back({m, stat_of(vals[m])});
     for (const auto& k : param_names) s.optimum.push_back({"param:" + k, stat_of(vals["param:" + k])});
+    // transfer (detection): one fixed parameter set per item, its metrics over the items
+    {
+      std::map<std::string, std::vector<double>> tv;
+      std::vector<std::string> names;
+      for (const auto& r : items_) {
+        if (!r.transfer) continue;
+        if (s.transfer_params.empty()) s.transfer_params = r.transfer->params;
+        for (const auto& [m, v] : r.transfer->metrics) {
+          if (std::find(names.begin(), names.end(), m) == names.end()) names.push_back(m);
+          tv[m].push_back(r.transfer->failed ? NAN : v);
+        }
+      }
+      std::stable_partition(names.begin(), names.end(), [&](const std::string& m) { return m == cfg_.metric; });
+      for (const auto& m : names) s.transfer.push_back({m, stat_of(tv[m])});
+    }
     // TAGP over all trials
     std::vector<const ItemResult*> all;
     for (const auto& r : items_) all.push_back(&r);
@@ -244,6 +263,9 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
     if (row[c_stage] == "tuned") {
       if (!r.tuned) r.tuned = Point{};
       p = &*r.tuned;
+    } else if (row[c_stage] == "transfer") {
+      if (!r.transfer) r.transfer = Point{};
+      p = &*r.transfer;
     } else {
       if (r.grid.size() <= g) r.grid.resize(g + 1);
       p = &r.grid[g];
@@ -302,6 +324,7 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
     for (const auto& [k, v] : r.tagp_params)
       out += csv_line({std::to_string(r.cell), r.cell_label, r.algorithm, r.label, "tagp", "param:" + k, fmt_num(v), "0", "1", "0"});
     emit("heldout", r.heldout);
+    emit("transfer", r.transfer);
   }
   write_file_atomic(dir / "summary.csv", out);
   render_tables(dir, cfg, rows);

@@ -106,8 +106,11 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     if (multi_cell) header.push_back("cell");
     header.insert(header.end(), {"ours_mean", "ours_sd"});
     for (const auto& q : quantities) header.insert(header.end(), {strip(q) + "_mean", strip(q) + "_sd"});
-    header.insert(header.end(), {"tagp_mean", "tagp_sd", "tagp_params", "heldout_mean", "heldout_sd", "n_trials", "n_failed",
-                                 "thesis_mean", "thesis_sd"});
+    bool any_transfer = false;
+    for (const auto* r : sel) any_transfer = any_transfer || !r->transfer.empty();
+    header.insert(header.end(), {"tagp_mean", "tagp_sd", "tagp_params", "heldout_mean", "heldout_sd"});
+    if (any_transfer) header.insert(header.end(), {"transfer_mean", "transfer_sd", "transfer_corr_mean", "transfer_params"});
+    header.insert(header.end(), {"n_trials", "n_failed", "thesis_mean", "thesis_sd"});
     std::string csv = csv_line(header);
     std::string md = fmt::format("# {}\n\n", spec.title);
     md += fmt::format("Metric: `{}` ({}), per-trial optimum mean ± sd over trials; TAGP = one global parameter set for all "
@@ -116,8 +119,9 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
                       cfg.split == "half" ? "; held out: tuned on the first half of the trials, scored on the second"
                       : cfg.split == "loo" ? "; held out: leave one trial out" : "");
     md += "| " + fmt::format("{}", fmt::join(keys, " | ")) + (multi_cell ? " | cell" : "") +
-          (ref ? " | ours | thesis" : " | ours") + " | optimal parameters | TAGP | held out | failed/total |\n|";
-    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + (ref ? 6 : 5); ++i) md += "---|";
+          (ref ? " | ours | thesis" : " | ours") + " | optimal parameters | TAGP | held out |" +
+          (any_transfer ? " transfer (synthetic TAGP) |" : "") + " failed/total |\n|";
+    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + (ref ? 6 : 5) + (any_transfer ? 1 : 0); ++i) md += "---|";
     md += "\n";
     std::string tex = "\\begin{tabular}{l" + std::string(keys.size() + (multi_cell ? 1 : 0), 'l') + "llll}\n\\hline\n";
     tex += tex_escape(fmt::format("{}", fmt::join(keys, " & "))) + (multi_cell ? " & cell" : "") +
@@ -146,7 +150,15 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
       std::string tp;
       for (const auto& [k, v] : r->tagp_params) tp += (tp.empty() ? "" : ";") + k + "=" + fmt_num(v);
       f.insert(f.end(), {tg.n ? fmt_num(tg.mean) : "", tg.n ? fmt_num(tg.sd) : "", tp, ho.n ? fmt_num(ho.mean) : "",
-                         ho.n ? fmt_num(ho.sd) : "", std::to_string(r->n_trials), std::to_string(head.n_failed)});
+                         ho.n ? fmt_num(ho.sd) : ""});
+      Stat tr, trc;
+      for (const auto& [name, st] : r->transfer) {
+        if (name == cfg.metric) tr = st;
+        if (name == "correlation") trc = st;
+      }
+      if (any_transfer)
+        f.insert(f.end(), {tr.n ? fmt_num(tr.mean) : "", tr.n ? fmt_num(tr.sd) : "", trc.n ? fmt_num(trc.mean) : "", r->transfer_params});
+      f.insert(f.end(), {std::to_string(r->n_trials), std::to_string(head.n_failed)});
       std::string th_mean, th_sd;
       if (ref) {
         if (const auto* row = ref->find(r->reference_key)) {
@@ -160,9 +172,16 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
       const std::string thesis = th_mean.empty() ? "—" : th_mean + (th_sd.empty() ? "" : " ± " + th_sd);
       std::string key_md;
       for (std::size_t k = 0; k < keys.size(); ++k) key_md += (k ? " | " : "") + (k < r->key.size() ? r->key[k] : "");
-      md += fmt::format("| {}{} | {}{} | {} | {} | {} | {}/{} |\n", key_md, multi_cell ? " | " + r->cell_label : "", pm(head),
-                        ref ? " | " + thesis : "", params_md.empty() ? "—" : params_md, tg.n ? pm(tg) : "—", ho.n ? pm(ho) : "—", head.n_failed,
-                        r->n_trials);
+      std::string tr_md;
+      if (any_transfer) {
+        std::string trp = r->transfer_params;
+        for (auto& ch : trp)
+          if (ch == ';') ch = ' ';
+        tr_md = tr.n ? fmt::format(" {} ({}) |", pm(tr), trp) : std::string(" — |");
+      }
+      md += fmt::format("| {}{} | {}{} | {} | {} | {} |{} {}/{} |\n", key_md, multi_cell ? " | " + r->cell_label : "", pm(head),
+                        ref ? " | " + thesis : "", params_md.empty() ? "—" : params_md, tg.n ? pm(tg) : "—", ho.n ? pm(ho) : "—", tr_md,
+                        head.n_failed, r->n_trials);
       tex += tex_escape(key_md) + (multi_cell ? " & " + tex_escape(r->cell_label) : "") + " & " + pm(head) + " & " + thesis + " & " +
              (tg.n ? pm(tg) : "--") + fmt::format(" & {}/{} \\\\\n", head.n_failed, r->n_trials);
     }

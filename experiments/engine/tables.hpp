@@ -25,6 +25,8 @@ struct RowSummary {
   std::vector<std::pair<std::string, Stat>> optimum;  ///< headline metric first, then metrics, then "param:NAME"
   std::vector<std::pair<std::string, Stat>> tagp, heldout;
   std::map<std::string, double> tagp_params;
+  std::vector<std::pair<std::string, Stat>> transfer;  ///< detection: the synthetic TAGP on this set
+  std::string transfer_params;
 };
 
 void render_tables(const std::filesystem::path& run_dir, const ExperimentConfig& cfg, const std::vector<RowSummary>& rows);
