@@ -41,6 +41,8 @@ echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
 # Figures: every published table, and synthesized signals with their labels (the thesis's figures).
 /usr/bin/python3 "$here/scripts/plot_results.py" "$res"
 /usr/bin/python3 "$here/scripts/plot_calibration.py" "$bin" "$res/figures"
+# Detection: input, score and marker over time at the synthetic TAGP, one figure per detector.
+/usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_synthetic" "$res/figures" --bin "$bin" > /dev/null
 tmp=$(mktemp -d)
 for spec in "daily_activity:0" "limb_pitch:2"; do
   scen=${spec%%:*}
