@@ -90,26 +90,26 @@ void QuatEkf::normalise() {
   P = 0.5 * (P + P.transpose());
 }
 
+Vec3 DipReference::update(const Vec3& a, const Vec3& m, double dt) {
+  double dip = deg2rad(dip_deg_);
+  if (std::isnan(dip_deg_)) {
+    if (t_ < window_s_ || n_ == 0) {
+      sum_ += std::acos(std::clamp(a.dot(m), -1.0, 1.0)) - 0.5 * kPi;
+      ++n_;
+    }
+    dip = sum_ / n_;
+  }
+  t_ += dt;
+  return Vec3(0.0, std::cos(dip), -std::sin(dip));
+}
+
 EkfAttitude::EkfAttitude(const EkfCommonParams& p, Measurement meas, double a1, double a2)
-    : p_(p), meas_(meas), a1_(a1), a2_(a2) {}
+    : p_(p), meas_(meas), a1_(a1), a2_(a2), dip_(p.dip_deg, p.dip_window_s) {}
 
 void EkfAttitude::reset(const Quat* initial) {
   started_ = initial != nullptr;
   if (initial) ekf_.init(*initial, p_.p0);
-  t_ = 0.0, dip_sum_ = 0.0, dip_n_ = 0;
-}
-
-Vec3 EkfAttitude::field_reference(const Vec3& a, const Vec3& m, double dt) {
-  double dip = deg2rad(p_.dip_deg);
-  if (std::isnan(p_.dip_deg)) {
-    if (t_ < p_.dip_window_s || dip_n_ == 0) {
-      dip_sum_ += std::acos(std::clamp(a.dot(m), -1.0, 1.0)) - 0.5 * kPi;
-      ++dip_n_;
-    }
-    dip = dip_sum_ / dip_n_;
-  }
-  t_ += dt;
-  return Vec3(0.0, std::cos(dip), -std::sin(dip));
+  dip_.reset();
 }
 
 void EkfAttitude::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt, const EkfNoise& n) {
@@ -126,7 +126,7 @@ void EkfAttitude::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b
   Vec3 mu, m_e;
   if (m != nullptr) {
     mu = m->normalized();
-    m_e = field_reference(a, mu, dt);
+    m_e = dip_.update(a, mu, dt);
   }
   if (meas_ == Measurement::vectors) {
     ekf_.update_vectors(a, m ? &mu : nullptr, m_e, n.sigma_obs);

@@ -37,7 +37,7 @@ struct QuatEkf {
 
 /// Options of every EKF variant (spec §3.10).
 struct EkfCommonParams : Filter3DCommonParams {
-  /// Initial covariance P0 = p0 I4, default 0.1 (spec §3.10).
+  /// Initial covariance P0 = p0 I4 (ukf: p0 I3 in rad² of the error rotation), default 0.1 (spec §3.10, §3.11).
   double p0 = 0.1;
   /// Magnetic dip I (deg); NaN (default) = mean of angle(â, m̂) − 90° over the first dip_window_s.
   double dip_deg = std::numeric_limits<double>::quiet_NaN();
@@ -47,9 +47,24 @@ struct EkfCommonParams : Filter3DCommonParams {
 
 #define IMUBENCH_EKF_COMMON_FIELDS(P)                                                                   \
   IMUBENCH_3D_COMMON_FIELDS(P),                                                                         \
-      real<P>("p0", &P::p0, 1e-12, 1e6, "", "initial covariance P0 = p0 I4; default 0.1"),              \
+      real<P>("p0", &P::p0, 1e-12, 1e6, "", "initial covariance P0 = p0 I (I4; ukf: I3 rad^2); default 0.1"), \
       real<P>("dip_deg", &P::dip_deg, -90.0, 90.0, "deg", "magnetic dip; NaN = estimated"),            \
       real<P>("dip_window_s", &P::dip_window_s, 0.0, 1e6, "s", "dip estimation window; default 1")
+
+/// Earth-frame field reference m_e = [0, cos I, −sin I] (ENU) for the vector measurements: the dip I
+/// given, or (NaN) the running mean of angle(â, m̂) − 90° over the first window_s seconds (spec §3.9).
+class DipReference {
+ public:
+  DipReference(double dip_deg, double window_s) : dip_deg_(dip_deg), window_s_(window_s) {}
+  void reset() { t_ = 0.0, sum_ = 0.0, n_ = 0; }
+  /// a, m: unit vectors of this sample; dt its period. Returns m_e.
+  Vec3 update(const Vec3& a, const Vec3& m, double dt);
+
+ private:
+  double dip_deg_, window_s_;
+  double t_ = 0.0, sum_ = 0.0;
+  int n_ = 0;
+};
 
 /// One (σ_w, σ_obs) set.
 struct EkfNoise {
@@ -69,14 +84,12 @@ class EkfAttitude {
   double p_trace() const { return ekf_.P.trace(); }
 
  private:
-  Vec3 field_reference(const Vec3& a, const Vec3& m, double dt);
   EkfCommonParams p_;
   Measurement meas_;
   double a1_, a2_;
   QuatEkf ekf_;
+  DipReference dip_;
   bool started_ = false;
-  double t_ = 0.0, dip_sum_ = 0.0;
-  int dip_n_ = 0;
 };
 
 }  // namespace imubench

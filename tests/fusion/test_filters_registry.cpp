@@ -2,7 +2,9 @@
 // from analytic rotations: static attitudes with noise and a constant gyro bias, and a slow rotation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "algorithms/core/orientation_metrics.hpp"
 #include "algorithms/core/quaternion.hpp"
@@ -85,10 +87,10 @@ TEST(FilterRegistry, StaticLimbAngleConvergesWithin1DegAfter20s) {
   }
 }
 
-// KNOWN FAILURE, disabled so CI can land the rest (issue 5 stays open): at its defaults mahony
-// (Ki = 0 cannot cancel the 0.5 deg/s bias: 2.66 deg) misses the 1-deg bound; every other 3-D
-// filter passes. (The 1-D filters are checked by StaticLimbAngleConvergesWithin1DegAfter20s.)
-TEST(FilterRegistry, DISABLED_StaticConvergesWithin1DegAfter20s) {
+// 3-D filters under a 0.5 deg/s gyro bias on every axis (the 1-D filters are checked by
+// StaticLimbAngleConvergesWithin1DegAfter20s). Filters without a bias state hold a lag error
+// ≈ |b| τ: that is why mahony defaults to Ki > 0 and ukf/ekf use σ_obs = 0.01 (τ ≈ 0.5 s).
+TEST(FilterRegistry, StaticConvergesWithin1DegAfter20s) {
   for (double fs : {40.0, 285.714}) {
     SignalOptions o = noisy(fs);
     const std::size_t n0 = static_cast<std::size_t>(20.0 * fs);
@@ -96,6 +98,7 @@ TEST(FilterRegistry, DISABLED_StaticConvergesWithin1DegAfter20s) {
       auto f = make_filter(name);
       if (f->is_limb_angle()) continue;
       o.gyr_bias_rad_s = Vec3(deg2rad(0.5), deg2rad(0.5), deg2rad(-0.5));
+      double worst = 0.0;
       for (auto [roll, pitch] : {std::pair{0.0, 0.0}, {30.0, -20.0}, {-60.0, 45.0}, {170.0, 10.0}}) {
         const ImuSeries s = make_static_series(deg2rad(roll), deg2rad(pitch), deg2rad(40.0), o);
         const FilterOutput out = make_filter(name)->run(s);
@@ -106,8 +109,11 @@ TEST(FilterRegistry, DISABLED_StaticConvergesWithin1DegAfter20s) {
           EXPECT_NEAR(drift, expected, 0.05 * expected + 1.0) << name;
           continue;
         }
-        EXPECT_LT(max_incl_err_deg(out, s, n0), 1.0) << name << " fs=" << fs << " roll=" << roll << " pitch=" << pitch;
+        const double err = max_incl_err_deg(out, s, n0);
+        worst = std::max(worst, err);
+        EXPECT_LT(err, 1.0) << name << " fs=" << fs << " roll=" << roll << " pitch=" << pitch;
       }
+      if (name != "gyro_integration") std::printf("[ %s ] fs=%g worst inclination RMS after 20 s %.3f deg\n", name.c_str(), fs, worst);
     }
   }
 }
