@@ -70,7 +70,7 @@ void solve(benchmark::State& st, const std::string& name, std::size_t n) {
 const int registered = [] {
   for (const auto& a : algorithms()) {
     if (a.family != Family::calibrator || a.name.rfind("gyro_", 0) == 0) continue;
-    for (std::size_t n : {std::size_t{1000}, std::size_t{100000}})
+    for (std::size_t n : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}})
       benchmark::RegisterBenchmark(("calibrate/" + a.name + "/" + std::to_string(n)).c_str(),
                                    [name = a.name, n](benchmark::State& st) { solve(st, name, n); })
           ->Unit(benchmark::kMillisecond);

@@ -17,9 +17,8 @@ CalibResult Bonnet2009::calibrate(const CalibSession& s) const {
   CalibResult fail;
   if (!calib::prepare_norm(s, p_, "bonnet2009", false, 11, pr, fail)) return fail;
   const calib::Normalisation nz = calib::Normalisation::of(pr.y);
-  const Eigen::MatrixXd D = calib::quadric_design(pr.y, nz);
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr(D);
-  const Eigen::Matrix<double, 10, 10> R = qr.matrixQR().topRows(10).triangularView<Eigen::Upper>();
+  const Eigen::Matrix<double, 10, 10> R =
+      calib::streamed_r(pr.y.size(), 10, [&](std::size_t k, double* o) { calib::quadric_row(nz.apply(pr.y[k]), o); });
   Eigen::JacobiSVD<Eigen::Matrix<double, 10, 10>> svd(R, Eigen::ComputeFullV);
   const calib::Vec10 v = svd.matrixV().col(9);
   const calib::EllipsoidFit e = calib::extract_ellipsoid(v, nz, pr.ref, calib::RootForm::upper_cholesky);

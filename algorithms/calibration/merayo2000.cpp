@@ -16,11 +16,14 @@ CalibResult Merayo2000::calibrate(const CalibSession& s) const {
   CalibResult fail;
   if (!calib::prepare_norm(s, p_, "merayo2000", false, 9, pr, fail)) return fail;
   const calib::Normalisation nz = calib::Normalisation::of(pr.y);
-  const Eigen::MatrixXd D = calib::quadric_design(pr.y, nz);
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(D.leftCols(9));
+  // The design's tenth column is the right-hand side (ones): R of [D9 | 1] gives the LS solution
+  // as R11 v9 = r12 (the same as QR of D9 applied to 1).
+  const Eigen::MatrixXd R =
+      calib::streamed_r(pr.y.size(), 10, [&](std::size_t k, double* o) { calib::quadric_row(nz.apply(pr.y[k]), o); });
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(R.topLeftCorner(9, 9));
   if (qr.rank() < 9) return calib::failed("degenerate_geometry", "merayo2000: the quadric design has rank < 9");
   calib::Vec10 v;
-  v.head<9>() = qr.solve(Eigen::VectorXd::Ones(D.rows()));
+  v.head<9>() = qr.solve(Eigen::VectorXd(R.col(9).head(9)));
   v(9) = -1.0;
   const calib::EllipsoidFit e = calib::extract_ellipsoid(v, nz, pr.ref, calib::RootForm::symmetric);
   calib::MethodFit f;

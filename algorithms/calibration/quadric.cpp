@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 
 namespace imubench::calib {
@@ -29,6 +31,33 @@ Eigen::MatrixXd quadric_design(const std::vector<Vec3>& y, const Normalisation& 
     D.row(static_cast<Eigen::Index>(k)) << x * x, yy * yy, z * z, 2 * yy * z, 2 * x * z, 2 * x * yy, 2 * x, 2 * yy, 2 * z, 1.0;
   }
   return D;
+}
+
+void quadric_row(const Vec3& v, double* o) {
+  const double x = v.x(), yy = v.y(), z = v.z();
+  o[0] = x * x, o[1] = yy * yy, o[2] = z * z, o[3] = 2 * yy * z, o[4] = 2 * x * z, o[5] = 2 * x * yy;
+  o[6] = 2 * x, o[7] = 2 * yy, o[8] = 2 * z, o[9] = 1.0;
+}
+
+Eigen::MatrixXd streamed_r(std::size_t n, int cols, const std::function<void(std::size_t, double*)>& row) {
+  constexpr std::size_t kChunk = 2048;
+  Eigen::MatrixXd R(0, cols), B;
+  std::vector<double> tmp(static_cast<std::size_t>(cols));
+  for (std::size_t k0 = 0; k0 < n; k0 += kChunk) {
+    const auto m = static_cast<Eigen::Index>(std::min(kChunk, n - k0));
+    B.resize(R.rows() + m, cols);
+    B.topRows(R.rows()) = R;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      row(k0 + static_cast<std::size_t>(i), tmp.data());
+      for (int j = 0; j < cols; ++j) B(R.rows() + i, j) = tmp[static_cast<std::size_t>(j)];
+    }
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(B);
+    const Eigen::Index r = std::min<Eigen::Index>(B.rows(), cols);
+    R = qr.matrixQR().topRows(r).triangularView<Eigen::Upper>();
+  }
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(cols, cols);
+  out.topRows(R.rows()) = R;
+  return out;
 }
 
 Mat3 sym_sqrt(const Mat3& G) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "algorithms/core/status.hpp"
@@ -24,6 +25,14 @@ struct Normalisation {
 
 /// N x 10 design matrix of the normalised data.
 Eigen::MatrixXd quadric_design(const std::vector<Vec3>& y, const Normalisation& nz);
+/// One design row [x², y², z², 2yz, 2xz, 2xy, 2x, 2y, 2z, 1] of a normalised point.
+void quadric_row(const Vec3& v, double* out);
+
+/// The upper-triangular R (cols x cols) of the N x cols matrix whose row k `row(k, out)` writes:
+/// QR of 2048-row chunks stacked under the running R (TSQR). The same R as one QR of the whole
+/// matrix up to row signs, without holding it: the benchmarks showed the one-shot QR of a
+/// 100 000 x 10 design costing 11x per sample what 10 000 rows cost (it leaves the cache).
+Eigen::MatrixXd streamed_r(std::size_t n, int cols, const std::function<void(std::size_t, double*)>& row);
 
 /// u = C (y - b) with ‖u‖ = ref on the fitted ellipsoid.
 struct EllipsoidFit {

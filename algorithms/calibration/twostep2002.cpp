@@ -61,11 +61,16 @@ CalibResult Twostep2002::calibrate(const CalibSession& s) const {
   // right singular vector of the centred design, and the constant (mean of the uncentred quadric)
   // then fixes the scale so that the mean of (y - b)ᵀ(I + E)(y - b) is ref² (RECONSTRUCTION).
   const calib::Normalisation nz = calib::Normalisation::of(pr.y);
-  const Eigen::MatrixXd D = calib::quadric_design(pr.y, nz);
-  const Eigen::RowVectorXd mean9 = D.leftCols(9).colwise().mean();
-  const Eigen::MatrixXd Dc = D.leftCols(9).rowwise() - mean9;
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr(Dc);
-  const Eigen::Matrix<double, 9, 9> R = qr.matrixQR().topRows(9).triangularView<Eigen::Upper>();
+  // QR of [1 | D9] (the ones column first): its trailing 9 x 9 block is the R of the centred D9,
+  // its first row the column sums / sqrt(N), so the means come for free.
+  const Eigen::MatrixXd R1 = calib::streamed_r(pr.y.size(), 10, [&](std::size_t k, double* o) {
+    double d[10];
+    calib::quadric_row(nz.apply(pr.y[k]), d);
+    o[0] = 1.0;
+    for (int j = 0; j < 9; ++j) o[j + 1] = d[j];
+  });
+  const Eigen::Matrix<double, 9, 9> R = R1.bottomRightCorner(9, 9);
+  const Eigen::Matrix<double, 9, 1> mean9 = R1.row(0).tail(9).transpose() / R1(0, 0);
   Eigen::JacobiSVD<Eigen::Matrix<double, 9, 9>> svd(R, Eigen::ComputeFullV);
   calib::Vec10 v;
   v.head<9>() = svd.matrixV().col(8);
