@@ -38,8 +38,12 @@ for c in "${configs[@]}"; do
   done
 done
 echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
+# The Wagyromag rig's own calibration in the S T M form (no fit; spec-calibration §7 T5).
+"$bin" rig-calibration --out "$res/real"
 # Figures: every published table, and synthesized signals with their labels (the thesis's figures).
 /usr/bin/python3 "$here/scripts/plot_results.py" "$res"
+# BROAD: total/heading/inclination beside the published values, and the error per trial group.
+[ -f "$res/runs/orient_broad/trials.csv" ] && /usr/bin/python3 "$here/scripts/broad_report.py" "$res/runs/orient_broad" "$res"
 /usr/bin/python3 "$here/scripts/plot_calibration.py" "$bin" "$res/figures"
 # Detection: input, score and marker over time at the synthetic TAGP, one figure per detector.
 /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_synthetic" "$res/figures" --bin "$bin" > /dev/null

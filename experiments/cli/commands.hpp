@@ -27,4 +27,7 @@ struct CorrectArgs {
 };
 int cmd_correct(const CorrectArgs& a);
 
+/// Writes OUT_DIR/wagyromag_rig_calibration.{md,csv,tex}: the rig's own calibration in the §2 form.
+int cmd_rig_calibration(const std::string& out_dir);
+
 }  // namespace imubench::cli

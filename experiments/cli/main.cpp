@@ -137,6 +137,10 @@ int main(int argc, char** argv) {
   correct->add_option("--acc-unit", ca.acc_unit, "m_s2 | g | counts");
   correct->add_option("--mag-unit", ca.mag_unit, "ut | gauss | nt | counts");
 
+  std::string rig_out = "results/real";
+  auto* rig = app.add_subcommand("rig-calibration", "the Wagyromag rig's own calibration in the S T M form (no fit)");
+  rig->add_option("--out", rig_out, "output folder (default results/real)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*list) return cmd_list(list_what);
@@ -166,6 +170,7 @@ int main(int argc, char** argv) {
       return cli::cmd_apply(aa);
     }
     if (*correct) return cli::cmd_correct(ca);
+    if (*rig) return cli::cmd_rig_calibration(rig_out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imubench: error: %s\n", e.what());
     return 2;
