@@ -1,11 +1,15 @@
 // Orientation study (spec-orientation §2, §6.2): 1-D limb-angle RMSE in degrees after a warm-up,
 // or the BROAD errors (total / heading / inclination, RMS over the samples with movement set).
+// metric.rate_rms_above_dps / rate_rms_below_dps score only the samples whose reference-rate RMS
+// (centred 41 samples, spec-detection §4.2) is above / below the value: the rig's intense and smooth
+// segments (spec §6.1 b; 50 and 20 deg/s, so the transition band counts in neither).
 #include <cmath>
 #include <fmt/format.h>
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/quaternion.hpp"
 #include "algorithms/registry.hpp"
+#include "experiments/datasets/reference_rules.hpp"
 #include "experiments/engine/study_factory.hpp"
 
 namespace imubench::engine {
@@ -18,9 +22,16 @@ class OrientationStudy final : public Study {
     const auto& o = cfg.metric_options;
     for (const auto& [k, v] : o) {
       const std::string key(k.str());
-      if (key != "name" && key != "warmup_s" && key != "mask")
-        throw ConfigError(where(cfg.path, &v) + "metric." + key + ": unknown key (allowed: name, warmup_s, mask)");
+      if (key != "name" && key != "warmup_s" && key != "mask" && key != "rate_rms_above_dps" && key != "rate_rms_below_dps")
+        throw ConfigError(where(cfg.path, &v) + "metric." + key +
+                          ": unknown key (allowed: name, warmup_s, mask, rate_rms_above_dps, rate_rms_below_dps)");
     }
+    for (auto [key, dst] : {std::pair{"rate_rms_above_dps", &rate_above_}, {"rate_rms_below_dps", &rate_below_}})
+      if (const auto* n = o.get(key)) {
+        if (!n->is_number() || *n->value<double>() < 0)
+          throw ConfigError(where(cfg.path, n) + "metric." + key + ": must be a number >= 0 (deg/s)");
+        *dst = *n->value<double>();
+      }
     if (const auto* n = o.get("warmup_s")) {
       if (!n->is_number() || *n->value<double>() < 0) throw ConfigError(where(cfg.path, n) + "metric.warmup_s: must be a number >= 0");
       warmup_s_ = *n->value<double>();
@@ -49,11 +60,22 @@ class OrientationStudy final : public Study {
       return ev;
     }
     auto filter = make_filter(e.name, params);
-    const FilterOutput out = filter->run(s);
+    const FilterOutput out = filter->run(s, metric_ != "rmse_deg");
     const Truth& tr = *s.truth;
     const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
+    std::vector<double> rate_rms;
+    if (std::isfinite(rate_above_) || std::isfinite(rate_below_)) {
+      if (tr.angle_rate_rad_s.size() != s.size()) {
+        ev.status = Status::failed("no_truth", "rate_rms_* needs a reference angle rate (truth.angle_rate_rad_s)");
+        return ev;
+      }
+      std::vector<double> r(s.size());
+      for (std::size_t k = 0; k < s.size(); ++k) r[k] = rad2deg(tr.angle_rate_rad_s[k]);
+      rate_rms = datasets::centred_rms(r, 41);
+    }
     auto counted = [&](std::size_t k) {
       if (s.t_s[k] - t0 < warmup_s_ - 1e-9) return false;
+      if (!rate_rms.empty() && !(rate_rms[k] > rate_above_ || rate_rms[k] < rate_below_)) return false;
       return mask_ == "all" || tr.active.empty() || tr.active[k] != 0;
     };
     if (metric_ == "rmse_deg") {
@@ -106,6 +128,7 @@ class OrientationStudy final : public Study {
   std::string metric_;
   double warmup_s_ = 0.0;
   std::string mask_ = "active";
+  double rate_above_ = NAN, rate_below_ = NAN;  // deg/s; NaN = not set
 };
 
 }  // namespace
