@@ -39,12 +39,15 @@ void run_filter(benchmark::State& st, const std::string& name) {
   auto f = make_filter(name);
   const Input& in = input();
   const bool mag = f->uses_mag();
+  // Each filter's own output: the angle for the 1-D filters, q_eb for the 3-D ones (their angle() is
+  // a projection of q_eb for the 1-D studies, costing an atan2 that is not part of the filter).
+  const bool limb = f->is_limb_angle();
   f->reset(100.0, nullptr);
   std::size_t k = 0;
   double sink = 0.0;
   for (auto _ : st) {
     f->update(in.gyr[k], in.acc[k], mag ? &in.mag[k] : nullptr, 0.01);
-    sink += f->angle();
+    sink += limb ? f->angle() : f->q_eb().w();
     k = (k + 1) & 4095;
   }
   benchmark::DoNotOptimize(sink);
