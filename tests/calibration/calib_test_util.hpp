@@ -10,6 +10,7 @@
 
 #include "algorithms/core/calibrator.hpp"
 #include "algorithms/core/conventions.hpp"
+#include "algorithms/registry.hpp"
 
 namespace imubench::test {
 
@@ -26,6 +27,25 @@ inline SensorModel random_model(std::uint64_t seed, double scale_sd = 0.02, doub
                psi = deg2rad(misalign_deg * n(rng));
   const Vec3 bias(bias_sd * n(rng), bias_sd * n(rng), bias_sd * n(rng));
   return SensorModel::from_parameters(s, a, b, g, phi, th, psi, bias);
+}
+
+/// The registered norm-only calibrators (they carry the common `input` parameter), ferraris1995 aside.
+inline std::vector<std::string> norm_methods() {
+  std::vector<std::string> out;
+  for (const auto& a : algorithms())
+    if (a.family == Family::calibrator && a.name != "ferraris1995") {
+      bool has_input = false;
+      for (const auto& p : a.params) has_input |= p.name == "input";
+      if (has_input) out.push_back(a.name);
+    }
+  return out;
+}
+
+/// ‖CᵀC − C₀ᵀC₀‖_F / ‖C₀ᵀC₀‖_F, C = A⁻¹: the error a norm method can be judged by (M unobservable).
+inline double gram_error(const SensorModel& est, const SensorModel& truth) {
+  const Mat3 C = est.A.inverse(), C0 = truth.A.inverse();
+  const Mat3 G = C.transpose() * C, G0 = C0.transpose() * C0;
+  return (G - G0).norm() / G0.norm();
 }
 
 /// Uniform unit directions (seeded).

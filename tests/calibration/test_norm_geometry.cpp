@@ -13,22 +13,8 @@
 namespace imubench {
 namespace {
 
-std::vector<std::string> norm_methods() {
-  std::vector<std::string> out;
-  for (const auto& a : algorithms())
-    if (a.family == Family::calibrator && a.name != "ferraris1995") {
-      bool has_input = false;
-      for (const auto& p : a.params) has_input |= p.name == "input";
-      if (has_input) out.push_back(a.name);
-    }
-  return out;
-}
-
-double gram_error(const SensorModel& est, const SensorModel& truth) {
-  const Mat3 C = est.A.inverse(), C0 = truth.A.inverse();
-  const Mat3 G = C.transpose() * C, G0 = C0.transpose() * C0;
-  return (G - G0).norm() / G0.norm();
-}
+using test::gram_error;
+using test::norm_methods;
 
 /// Four six-position sets pooled as the study pools them (24 labelled poses), placement error
 /// 0.5 deg and 5 mg sample noise: the training data of calib_acc_6pos.

@@ -10,24 +10,10 @@
 namespace imubench {
 namespace {
 
-std::vector<std::string> norm_methods() {
-  std::vector<std::string> out;
-  for (const auto& a : algorithms())
-    if (a.family == Family::calibrator && a.name != "ferraris1995") {
-      bool has_input = false;  // norm methods carry the common `input` parameter
-      for (const auto& p : a.params) has_input |= p.name == "input";
-      if (has_input) out.push_back(a.name);
-    }
-  return out;
-}
+using test::gram_error;
+using test::norm_methods;
 
 const std::set<std::string> kAccOnly{"lotters1998", "skog2006", "fong2008", "frosio2009"};
-
-double gram_error(const SensorModel& est, const SensorModel& truth) {
-  const Mat3 C = est.A.inverse(), C0 = truth.A.inverse();
-  const Mat3 G = C.transpose() * C, G0 = C0.transpose() * C0;
-  return (G - G0).norm() / G0.norm();
-}
 
 SensorModel truth_for(const std::string& name, std::uint64_t seed, bool mag) {
   SensorModel m = mag ? test::random_model(seed, 0.05, 2.0, 2.0, 10.0) : test::random_model(seed);
