@@ -16,9 +16,11 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
   T d1 = half * (q0 * gx + q2 * gz - q3 * gy);
   T d2 = half * (q0 * gy - q1 * gz + q3 * gx);
   T d3 = half * (q0 * gz + q1 * gy - q2 * gx);
-  const T an = std::sqrt(ax * ax + ay * ay + az * az);
-  if (an > T(0)) {
-    ax /= an, ay /= an, az /= an;
+  const T an2 = ax * ax + ay * ay + az * az;
+  if (an2 > T(0)) {
+    // Reciprocal square roots times components (as the C code; a third of the divisions).
+    const T ra = T(1) / std::sqrt(an2);
+    ax *= ra, ay *= ra, az *= ra;
     // Accelerometer residual f_g = R(q)ᵀe_z − â and its Jacobian rows (spec §3.6).
     const T fg0 = two * (q1 * q3 - q0 * q2) - ax;
     const T fg1 = two * (q0 * q1 + q2 * q3) - ay;
@@ -27,10 +29,11 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
     T s1 = two * q3 * fg0 + two * q0 * fg1 - T(4) * q1 * fg2;
     T s2 = -two * q0 * fg0 + two * q3 * fg1 - T(4) * q2 * fg2;
     T s3 = two * q1 * fg0 + two * q2 * fg1;
-    T mn = T(0);
-    if (m != nullptr) mn = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-    if (mn > T(0)) {
-      const T mx = m[0] / mn, my = m[1] / mn, mz = m[2] / mn;
+    T mn2 = T(0);
+    if (m != nullptr) mn2 = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
+    if (mn2 > T(0)) {
+      const T rm = T(1) / std::sqrt(mn2);
+      const T mx = m[0] * rm, my = m[1] * rm, mz = m[2] * rm;
       // h = R(q) m̂, b = [√(h_x² + h_y²), 0, h_z] (times b_scale: 0.5 reproduces the C code).
       const T hx = two * (mx * (half - q2 * q2 - q3 * q3) + my * (q1 * q2 - q0 * q3) + mz * (q1 * q3 + q0 * q2));
       const T hy = two * (mx * (q1 * q2 + q0 * q3) + my * (half - q1 * q1 - q3 * q3) + mz * (q2 * q3 - q0 * q1));
@@ -45,14 +48,16 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
             (two * bx * q0 - T(4) * bz * q2) * fb2;
       s3 += (-T(4) * bx * q3 + two * bz * q1) * fb0 + (-two * bx * q0 + two * bz * q2) * fb1 + two * bx * q1 * fb2;
     }
-    const T sn = std::sqrt(s0 * s0 + s1 * s1 + s2 * s2 + s3 * s3);
-    if (sn > T(0)) {
-      d0 -= beta * s0 / sn, d1 -= beta * s1 / sn, d2 -= beta * s2 / sn, d3 -= beta * s3 / sn;
+    const T sn2 = s0 * s0 + s1 * s1 + s2 * s2 + s3 * s3;
+    if (sn2 > T(0)) {
+      const T rs = T(1) / std::sqrt(sn2);
+      s0 *= rs, s1 *= rs, s2 *= rs, s3 *= rs;
+      d0 -= beta * s0, d1 -= beta * s1, d2 -= beta * s2, d3 -= beta * s3;
     }
   }
   q0 += d0 * dt, q1 += d1 * dt, q2 += d2 * dt, q3 += d3 * dt;
-  const T qn = std::sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
-  q[0] = q0 / qn, q[1] = q1 / qn, q[2] = q2 / qn, q[3] = q3 / qn;
+  const T rq = T(1) / std::sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
+  q[0] = q0 * rq, q[1] = q1 * rq, q[2] = q2 * rq, q[3] = q3 * rq;
 }
 }  // namespace
 
