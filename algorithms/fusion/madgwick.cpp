@@ -77,37 +77,50 @@ const ParamTable<Madgwick::Params>& Madgwick::param_table() {
 Madgwick::Madgwick(const Params& p)
     : Filter3D(p), p_(p), b_scale_(p.mag_ref == "xio2011" ? 0.5 : 1.0), f32_(p.precision == "float32") {}
 
-void Madgwick::reset(double /*fs_hz*/, const Quat* initial) {
-  started_ = initial != nullptr;
-  const Quat q = initial ? enu_to_nwu(initial->normalized()) : Quat::Identity();
-  q_[0] = q.w(), q_[1] = q.x(), q_[2] = q.y(), q_[3] = q.z();
-  for (int i = 0; i < 4; ++i) qf_[i] = static_cast<float>(q_[i]);
+void NativeAttitude::set(const Quat& q_enu) {
+  const Quat q = enu_to_nwu(q_enu);
+  d[0] = q.w(), d[1] = q.x(), d[2] = q.y(), d[3] = q.z();
+  for (int i = 0; i < 4; ++i) f[i] = static_cast<float>(d[i]);
 }
+
+void NativeAttitude::reset(const Quat* initial_enu) {
+  started = initial_enu != nullptr;
+  if (started) {
+    set(initial_enu->normalized());
+  } else {
+    d[0] = 1, d[1] = d[2] = d[3] = 0;
+    f[0] = 1, f[1] = f[2] = f[3] = 0;
+  }
+}
+
+void NativeAttitude::start(const Vec3& a, const Vec3* m) {
+  if (started) return;
+  set(quat_from_acc_mag(a, m));
+  started = true;
+}
+
+Quat NativeAttitude::enu(bool f32) const {
+  return nwu_to_enu(f32 ? Quat(f[0], f[1], f[2], f[3]) : Quat(d[0], d[1], d[2], d[3]));
+}
+
+void Madgwick::reset(double /*fs_hz*/, const Quat* initial) { st_.reset(initial); }
 
 void Madgwick::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) {
   const Vec3* m = mag_or_null(mag_b);
-  if (!started_) {
-    const Quat q = enu_to_nwu(quat_from_acc_mag(a, m));
-    q_[0] = q.w(), q_[1] = q.x(), q_[2] = q.y(), q_[3] = q.z();
-    for (int i = 0; i < 4; ++i) qf_[i] = static_cast<float>(q_[i]);
-    started_ = true;
-  }
+  st_.start(a, m);
   if (f32_) {
     float mf[3];
     if (m) mf[0] = static_cast<float>(m->x()), mf[1] = static_cast<float>(m->y()), mf[2] = static_cast<float>(m->z());
-    madgwick_step<float>(qf_, float(g.x()), float(g.y()), float(g.z()), float(a.x()), float(a.y()), float(a.z()),
+    madgwick_step<float>(st_.f, float(g.x()), float(g.y()), float(g.z()), float(a.x()), float(a.y()), float(a.z()),
                          m ? mf : nullptr, float(p_.beta), float(b_scale_), float(dt));
   } else {
     double md[3];
     if (m) md[0] = m->x(), md[1] = m->y(), md[2] = m->z();
-    madgwick_step<double>(q_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? md : nullptr, p_.beta, b_scale_, dt);
+    madgwick_step<double>(st_.d, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? md : nullptr, p_.beta, b_scale_, dt);
   }
 }
 
-Quat Madgwick::q_eb() const {
-  const Quat q = f32_ ? Quat(qf_[0], qf_[1], qf_[2], qf_[3]) : Quat(q_[0], q_[1], q_[2], q_[3]);
-  return nwu_to_enu(q);
-}
+Quat Madgwick::q_eb() const { return st_.enu(f32_); }
 
 Eigen::Vector4d Madgwick::gradient(const Eigen::Vector4d& q, const Vec3& a, const Vec3* m, double b_scale) {
   // The same expressions as madgwick_step, unnormalised (the step only uses the direction).

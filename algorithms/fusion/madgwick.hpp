@@ -11,6 +11,23 @@
 
 namespace imubench {
 
+/// The state the x-io-style filters (madgwick, mahony) share: the native-frame quaternion in both
+/// precisions (one is used, per `precision`), initialised from reset() or the first sample's TRIAD.
+struct NativeAttitude {
+  double d[4] = {1, 0, 0, 0};
+  float f[4] = {1, 0, 0, 0};
+  bool started = false;
+  /// reset(): the given ENU attitude (normalised) or, without one, wait for the first sample.
+  void reset(const Quat* initial_enu);
+  /// First update(): start from the TRIAD of (a, m) unless reset() gave an attitude.
+  void start(const Vec3& a, const Vec3* m);
+  /// Current attitude in ENU from the double or the float state.
+  Quat enu(bool f32) const;
+
+ private:
+  void set(const Quat& q_enu);
+};
+
 class Madgwick : public Filter3D {
  public:
   struct Params : Filter3DCommonParams {
@@ -37,9 +54,7 @@ class Madgwick : public Filter3D {
   Params p_;
   double b_scale_;
   bool f32_;
-  bool started_ = false;
-  double q_[4] = {1, 0, 0, 0};   // native frame, double
-  float qf_[4] = {1, 0, 0, 0};   // native frame, float32 mode
+  NativeAttitude st_;
 };
 
 /// ENU <-> the native NWU frame of the Madgwick/Mahony filters: q_ENU = q_z(+90°) ⊗ q_NWU.

@@ -72,39 +72,29 @@ const ParamTable<Mahony::Params>& Mahony::param_table() {
 }
 
 void Mahony::reset(double fs_hz, const Quat* initial) {
-  started_ = initial != nullptr;
+  st_.reset(initial);
   // The C code's fixed period 1.0f / sampleFreq (float32 mode only; double mode uses each dt).
   dt_f32_ = fs_hz > 0.0 ? 1.0f / static_cast<float>(fs_hz) : 0.0f;
-  const Quat q = initial ? enu_to_nwu(initial->normalized()) : Quat::Identity();
-  q_[0] = q.w(), q_[1] = q.x(), q_[2] = q.y(), q_[3] = q.z();
-  for (int i = 0; i < 4; ++i) qf_[i] = static_cast<float>(q_[i]);
   for (int i = 0; i < 3; ++i) i_[i] = 0.0, if_[i] = 0.0f;
 }
 
 void Mahony::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) {
   const Vec3* m = mag_or_null(mag_b);
-  if (!started_) {
-    const Quat q = enu_to_nwu(quat_from_acc_mag(a, m));
-    q_[0] = q.w(), q_[1] = q.x(), q_[2] = q.y(), q_[3] = q.z();
-    for (int i = 0; i < 4; ++i) qf_[i] = static_cast<float>(q_[i]);
-    started_ = true;
-  }
+  st_.start(a, m);
   if (f32_) {
     float mf[3];
     if (m) mf[0] = float(m->x()), mf[1] = float(m->y()), mf[2] = float(m->z());
-    mahony_step<float>(qf_, if_, float(g.x()), float(g.y()), float(g.z()), float(a.x()), float(a.y()), float(a.z()),
+    mahony_step<float>(st_.f, if_, float(g.x()), float(g.y()), float(g.z()), float(a.x()), float(a.y()), float(a.z()),
                        m ? mf : nullptr, 2.0f * float(p_.kp), 2.0f * float(p_.ki),
                        dt_f32_ > 0.0f ? dt_f32_ : float(dt));
   } else {
     double md[3];
     if (m) md[0] = m->x(), md[1] = m->y(), md[2] = m->z();
-    mahony_step<double>(q_, i_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? md : nullptr, 2.0 * p_.kp, 2.0 * p_.ki, dt);
+    mahony_step<double>(st_.d, i_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? md : nullptr, 2.0 * p_.kp, 2.0 * p_.ki, dt);
   }
 }
 
-Quat Mahony::q_eb() const {
-  return nwu_to_enu(f32_ ? Quat(qf_[0], qf_[1], qf_[2], qf_[3]) : Quat(q_[0], q_[1], q_[2], q_[3]));
-}
+Quat Mahony::q_eb() const { return st_.enu(f32_); }
 
 Diagnostics Mahony::diagnostics() const {
   if (f32_) return {{"bias_x", if_[0]}, {"bias_y", if_[1]}, {"bias_z", if_[2]}};

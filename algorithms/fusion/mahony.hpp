@@ -5,7 +5,7 @@
 // ω ← ω + I + Kp e; q ← normalise(q + ½ q ⊗ ω dt). precision = "float32" as madgwick.
 #pragma once
 
-#include "algorithms/fusion/filter3d_common.hpp"
+#include "algorithms/fusion/madgwick.hpp"
 
 namespace imubench {
 
@@ -34,9 +34,9 @@ class Mahony : public Filter3D {
  private:
   Params p_;
   bool f32_;
-  bool started_ = false;
-  double q_[4] = {1, 0, 0, 0}, i_[3] = {0, 0, 0};
-  float qf_[4] = {1, 0, 0, 0}, if_[3] = {0, 0, 0};
+  NativeAttitude st_;
+  double i_[3] = {0, 0, 0};
+  float if_[3] = {0, 0, 0};
   float dt_f32_ = 0.0f;
 };
 
