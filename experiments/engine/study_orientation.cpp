@@ -101,12 +101,27 @@ class OrientationStudy final : public Study {
       ev.status = Status::failed("no_truth", metric_ + " needs a reference orientation (truth.q_eb)");
       return ev;
     }
+    // 6D filters have no heading reference: remove the circular-mean heading offset over the scored
+    // samples first (spec §6.2, "total (offset removed)"); 9D filters are scored as they are.
+    Quat offset = Quat::Identity();
+    if (!filter->uses_mag() && !filter->is_limb_angle()) {
+      double sc = 0, ss = 0;
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        const Quat& q = tr.q_eb[k];
+        if (!counted(k) || !std::isfinite(q.w())) continue;
+        Quat d = (out.q_eb[k].normalized() * q.normalized().conjugate()).normalized();
+        if (d.w() < 0) d.coeffs() = -d.coeffs();
+        const double h = 2.0 * std::atan2(d.z(), d.w());
+        sc += std::cos(h), ss += std::sin(h);
+      }
+      offset = Quat(Eigen::AngleAxisd(-std::atan2(ss, sc), Vec3::UnitZ()));
+    }
     double st = 0, sh = 0, si = 0;
     std::size_t n = 0;
     for (std::size_t k = 0; k < s.size(); ++k) {
       const Quat& q = tr.q_eb[k];
       if (!counted(k) || !std::isfinite(q.w())) continue;
-      const AttitudeError err = attitude_error(out.q_eb[k], q);
+      const AttitudeError err = attitude_error(offset * out.q_eb[k], q);
       st += err.total_rad * err.total_rad;
       sh += err.heading_rad * err.heading_rad;
       si += err.inclination_rad * err.inclination_rad;
