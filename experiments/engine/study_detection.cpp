@@ -94,11 +94,18 @@ class DetectionStudy final : public Study {
           const auto sc = det->score(it.sets.front());
           pooled.insert(pooled.end(), sc.begin(), sc.end());
         }
-        std::sort(pooled.begin(), pooled.end());
+        // The order statistics at the quantile ranks by successive selections on the remaining
+        // upper part (ranks ascend), the same values as a full sort at a fraction of its cost.
         std::vector<double> th;
+        std::size_t lo = 0;
         for (std::size_t q = 0; q < quantiles_ && !pooled.empty(); ++q) {
           const double p = static_cast<double>(q) / static_cast<double>(quantiles_ - 1);
-          th.push_back(pooled[static_cast<std::size_t>(std::llround(p * static_cast<double>(pooled.size() - 1)))]);
+          const auto k = static_cast<std::size_t>(std::llround(p * static_cast<double>(pooled.size() - 1)));
+          if (q == 0 || k > lo) {
+            std::nth_element(pooled.begin() + static_cast<std::ptrdiff_t>(lo), pooled.begin() + static_cast<std::ptrdiff_t>(k), pooled.end());
+            lo = k;
+          }
+          th.push_back(pooled[k]);
         }
         th.erase(std::unique(th.begin(), th.end()), th.end());
         per_cell[g] = std::move(th);
