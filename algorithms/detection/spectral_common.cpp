@@ -147,38 +147,45 @@ float update_noise(float* noise, const float* x, float a, float b, std::size_t n
 void SpectralFrames::envelope(std::size_t order, bool symmetric) {
   const std::size_t k = symmetric ? 2 * order + 1 : order + 1, nb = bins_;
   env_.reset(new float[frames_ * nb]);
-  std::unique_ptr<float[]> pre(new float[frames_ * nb]), suf(new float[frames_ * nb]);
+  // Block prefix maxima straight into env_ (row f is read, at hi >= f, before row f is overwritten
+  // below); block suffix maxima only for the block holding lo, in a small k-row buffer, because a
+  // fresh large array costs more in page faults than the maxima themselves.
   for (std::size_t f = 0; f < frames_; ++f) {
     const float* x = &x_[f * nb];
-    float* p = &pre[f * nb];
+    float* p = &env_[f * nb];
     if (f % k == 0) {
       std::copy(x, x + nb, p);
     } else {
-      const float* prev = &pre[(f - 1) * nb];
+      const float* prev = &env_[(f - 1) * nb];
       for (std::size_t l = 0; l < nb; ++l) p[l] = std::max(prev[l], x[l]);
     }
   }
-  for (std::size_t f = frames_; f-- > 0;) {
-    const float* x = &x_[f * nb];
-    float* q = &suf[f * nb];
-    if (f % k == k - 1 || f == frames_ - 1) {
-      std::copy(x, x + nb, q);
-    } else {
-      const float* next = &suf[(f + 1) * nb];
-      for (std::size_t l = 0; l < nb; ++l) q[l] = std::max(next[l], x[l]);
-    }
-  }
+  std::vector<float> suf(k * nb);
+  std::size_t block = SIZE_MAX;
   for (std::size_t f = 0; f < frames_; ++f) {
     const std::size_t lo = f >= order ? f - order : 0;
     const std::size_t hi = symmetric ? std::min(frames_ - 1, f + order) : f;
     float* e = &env_[f * nb];
-    const float* p = &pre[hi * nb];
+    const float* p = &env_[hi * nb];
     if (lo % k == 0) {  // [lo, hi] starts a block: the prefix maximum of hi
-      std::copy(p, p + nb, e);
-    } else if (lo / k == hi / k) {  // inside one block that ends at hi (the last, partial block)
-      std::copy(&suf[lo * nb], &suf[lo * nb] + nb, e);
+      if (hi != f) std::copy(p, p + nb, e);
+      continue;
+    }
+    if (lo / k != block) {  // suffix maxima of lo's block, rows [b k, min(b k + k, F) - 1]
+      block = lo / k;
+      const std::size_t b0 = block * k, b1 = std::min(b0 + k, frames_) - 1;
+      std::copy(&x_[b1 * nb], &x_[b1 * nb] + nb, &suf[(b1 - b0) * nb]);
+      for (std::size_t r = b1; r-- > b0;) {
+        const float* x = &x_[r * nb];
+        const float* next = &suf[(r + 1 - b0) * nb];
+        float* q = &suf[(r - b0) * nb];
+        for (std::size_t l = 0; l < nb; ++l) q[l] = std::max(next[l], x[l]);
+      }
+    }
+    const float* q = &suf[(lo - block * k) * nb];
+    if (lo / k == hi / k) {  // inside one block that ends at hi (the last, partial block)
+      std::copy(q, q + nb, e);
     } else {
-      const float* q = &suf[lo * nb];
       for (std::size_t l = 0; l < nb; ++l) e[l] = std::max(q[l], p[l]);
     }
   }
