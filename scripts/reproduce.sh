@@ -29,6 +29,12 @@ for c in "${configs[@]}"; do
   ts=$(date +%s)
   "$bin" run "$c" --out "$out" --progress=plain "${quick[@]}"
   echo "reproduce.sh: $name took $(( $(date +%s) - ts )) s"
+  # The ROC-tuned coverage thresholds are an input of the later configs and of `imubench apply`
+  # (spec-calibration §6): committed from a full run only.
+  if [ "$name" = calib_coverage ] && [ ${#quick[@]} -eq 0 ]; then
+    cp "$out/coverage_thresholds.toml" "$here/experiments/.coverage_thresholds.toml.tmp" &&
+      mv "$here/experiments/.coverage_thresholds.toml.tmp" "$here/experiments/coverage_thresholds.toml"
+  fi
   # publish: every table the config declares, to results/<publish>/ (atomic: copy then rename)
   tail -n +2 "$out/tables/publish.csv" | while IFS=, read -r stem publish; do
     mkdir -p "$res/$publish"

@@ -44,6 +44,35 @@ double expected_empty_bins(std::size_t n, const CoverageParams& p) {
   return e;
 }
 
+CoverageRoc coverage_roc(const std::vector<double>& empty, const std::vector<bool>& positive) {
+  CoverageRoc r;
+  std::vector<std::size_t> idx(empty.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return empty[a] > empty[b]; });
+  for (std::size_t i = 0; i < positive.size() && i < empty.size(); ++i) (positive[i] ? r.n_pos : r.n_neg)++;
+  if (r.n_pos == 0 || r.n_neg == 0) return r;
+  // Walk the thresholds from the largest score down; a tie group moves TPR and FPR together, which
+  // is the trapezoid that gives ties half credit.
+  std::size_t tp = 0, fp = 0;
+  double area = 0.0, best_j = -INFINITY;
+  for (std::size_t k = 0; k < idx.size();) {
+    const double t = empty[idx[k]];
+    const std::size_t tp0 = tp, fp0 = fp;
+    for (; k < idx.size() && empty[idx[k]] == t; ++k) (positive[idx[k]] ? tp : fp)++;
+    area += static_cast<double>(fp - fp0) * 0.5 * static_cast<double>(tp + tp0);
+    const double tpr = static_cast<double>(tp) / r.n_pos, fpr = static_cast<double>(fp) / r.n_neg;
+    r.curve.push_back({t, tpr, fpr});
+    if (tpr - fpr > best_j) {  // strict: among equal J the first (largest) t wins
+      best_j = tpr - fpr;
+      r.threshold = t;
+      r.tpr = tpr;
+      r.fpr = fpr;
+    }
+  }
+  r.auc = area / (static_cast<double>(r.n_pos) * static_cast<double>(r.n_neg));
+  return r;
+}
+
 CoverageReport coverage(const std::vector<Vec3>& y, const CoverageParams& p) {
   CoverageReport rep;
   rep.computed = true;

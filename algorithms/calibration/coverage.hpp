@@ -4,6 +4,8 @@
 // N bucket by the engine (calib_coverage) and passed in, never read from a file here.
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "algorithms/core/calibrator.hpp"
@@ -25,5 +27,17 @@ CoverageReport coverage(const std::vector<Vec3>& y, const CoverageParams& p = {}
 
 /// E_N = sum_i (1 - a_i)^N, a_i the area fraction of bin i.
 double expected_empty_bins(std::size_t n, const CoverageParams& p = {});
+
+/// ROC of the empty-bin indicator (spec §6 ROC tuning): a subset is flagged when empty >= t (the
+/// check passes iff empty < t), the positives are the subsets whose fit missed the target.
+struct CoverageRoc {
+  std::size_t n_pos = 0, n_neg = 0;
+  double auc = NAN;        ///< P(empty_pos > empty_neg) + P(tie)/2; NaN without both classes
+  double threshold = NAN;  ///< Youden-optimal t (max TPR - FPR; ties: the largest t, fewest refusals)
+  double tpr = NAN, fpr = NAN;  ///< at that threshold
+  /// (t, TPR, FPR) at every distinct score, descending t, then t = +inf (0, 0) omitted.
+  std::vector<std::array<double, 3>> curve;
+};
+CoverageRoc coverage_roc(const std::vector<double>& empty, const std::vector<bool>& positive);
 
 }  // namespace imubench

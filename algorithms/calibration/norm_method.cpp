@@ -77,7 +77,12 @@ bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, b
   // Coverage (§6): skipped for labelled six-position data, and when switched off.
   if (c.coverage_policy != "off" && !has_six_labels(s)) {
     CoverageParams cp;
-    if (c.coverage_threshold > 0.0 && !out.pose_means) cp.thresholds = {{1.0, c.coverage_threshold}};
+    // A threshold set on the method wins over the session's tuned buckets; pose means (a few dozen
+    // points, below every bucket) are reported, not judged.
+    if (!out.pose_means) {
+      if (c.coverage_threshold > 0.0) cp.thresholds = {{1.0, c.coverage_threshold}};
+      else cp.thresholds = s.coverage_thresholds;
+    }
     out.coverage = coverage(out.y, cp);
     if (!out.coverage.passed && c.coverage_policy == "refuse") {
       fail = failed("poor_coverage", w + ": " + std::to_string(out.coverage.bins_empty) + " of 8000 bins empty (threshold " +

@@ -25,7 +25,8 @@ struct NormCommon {
   std::string solver = "lm";
   /// Coverage check before fitting (§6): "warn" (default, experiments), "refuse" (imubench apply), "off".
   std::string coverage_policy = "warn";
-  /// Empty-bin threshold of the coverage check (of 8000); 0 (default): reported, not enforced.
+  /// Empty-bin threshold of the coverage check (of 8000), any N; 0 (default): the session's
+  /// ROC-tuned buckets (CalibSession::coverage_thresholds), else reported, not enforced.
   double coverage_threshold = 0.0;
 };
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "algorithms/core/sensor_model.hpp"
@@ -64,6 +65,9 @@ struct CalibSession {
   const SensorModel* aiding = nullptr;    ///< calibrated model of the aiding triad
   std::vector<double> temp_c;             ///< optional
   std::string unit_in = "si";
+  /// ROC-tuned empty-bin thresholds of the coverage check, (N, threshold) sorted by N (spec §6):
+  /// filled by the engine and the CLI from experiments/coverage_thresholds.toml; empty: none.
+  std::vector<std::pair<double, double>> coverage_thresholds;
 };
 
 struct CalibResult {

@@ -6,6 +6,7 @@
 #include "algorithms/calibration/session.hpp"
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/registry.hpp"
+#include "experiments/engine/coverage_thresholds.hpp"
 
 namespace imubench::cli {
 
@@ -24,8 +25,14 @@ nlohmann::json param_json(const ParamValue& v) {
 }  // namespace
 
 CalibrationOutput apply_calibrator(const std::string& name, const ParamSet& params, const ImuSeries& series, const std::string& origin) {
-  auto cal = make_calibrator(name, params);
-  const CalibSession session = session_from_series(series, cal->sensor());
+  // `apply` refuses a poorly covered input (spec §6) unless --param coverage_policy says otherwise.
+  ParamSet ps = params;
+  if (const AlgorithmInfo* info = find_algorithm(name); info && !ps.count("coverage_policy"))
+    for (const auto& spec : info->params)
+      if (spec.name == "coverage_policy") ps["coverage_policy"] = std::string("refuse");
+  auto cal = make_calibrator(name, ps);
+  CalibSession session = session_from_series(series, cal->sensor());
+  session.coverage_thresholds = engine::load_coverage_thresholds(engine::default_coverage_thresholds_path());
   const CalibResult r = cal->calibrate(session);
   nlohmann::json j;
   j["sensor"] = sensor_kind_name(cal->sensor());
@@ -50,7 +57,7 @@ CalibrationOutput apply_calibrator(const std::string& name, const ParamSet& para
   j["iterations"] = r.iterations;
   j["cost"] = r.cost;
   nlohmann::json p = nlohmann::json::object();
-  for (const auto& [k, v] : params) p[k] = param_json(v);
+  for (const auto& [k, v] : ps) p[k] = param_json(v);
   j["params"] = p;
   nlohmann::json extra = nlohmann::json::object();
   for (const auto& [k, v] : r.extra) {

@@ -2,6 +2,7 @@
 // summary are the same for the three studies. Metrics are computed apart from tables (evo/BROAD style).
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +64,9 @@ class Study {
   }
   virtual Evaluation evaluate(const SourceItem& item, std::size_t algorithm, const AlgorithmEntry& entry,
                               const ParamSet& params) const = 0;
+  /// After summary.csv and the tables (run, report, merge): outputs a study derives from the whole
+  /// trials.csv (calibration coverage ROC: coverage_thresholds.toml and its table).
+  virtual void finish(const std::filesystem::path& /*run_dir*/, const ExperimentConfig& /*cfg*/) const {}
 };
 
 /// "orientation", "detection", "calibration"; `options` is the config's [metric] table (validated here).

@@ -19,6 +19,7 @@
 #include "algorithms/core/calibration_metrics.hpp"
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/registry.hpp"
+#include "experiments/engine/coverage_thresholds.hpp"
 #include "experiments/engine/study_factory.hpp"
 
 namespace imubench::engine {
@@ -186,6 +187,9 @@ class CalibrationStudy final : public Study {
       if (!n->is_boolean()) throw ConfigError(where(cfg.path, n) + "metric.param_errors: must be true or false");
       param_errors_ = *n->value<bool>();
     }
+    // The committed ROC-tuned coverage thresholds (spec §6): norm methods warn (their default
+    // coverage_policy) on poorly covered training data.
+    coverage_thresholds_ = load_coverage_thresholds(default_coverage_thresholds_path());
     metric_ = cfg.metric.empty() ? default_metric() : cfg.metric;
     if (std::find(kMetricNames.begin(), kMetricNames.end(), metric_) == kMetricNames.end())
       throw ConfigError(cfg.path + ": metric: '" + metric_ +
@@ -273,7 +277,8 @@ class CalibrationStudy final : public Study {
       std::vector<const CalibSession*> train;
       for (std::size_t j = 0; j < sets.size(); ++j)
         if (in_sample_only || j != f) train.push_back(&sets[j]);
-      const CalibSession fit_on = pool(train, group);
+      CalibSession fit_on = pool(train, group);
+      fit_on.coverage_thresholds = coverage_thresholds_;
       const CalibResult res = calibrator->calibrate(fit_on);
       if (res.status.is_failed() || !res.model.valid) {
         ev.status = res.status.is_failed() ? res.status : Status::failed("invalid_model", "the calibrator returned an invalid model");
@@ -438,6 +443,7 @@ class CalibrationStudy final : public Study {
     return ev;
   }
 
+  std::vector<std::pair<double, double>> coverage_thresholds_;  ///< experiments/coverage_thresholds.toml
   std::string aiding_ = "camps2009";
   std::string metric_;
   SensorKind kind_ = SensorKind::acc;

@@ -328,6 +328,7 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
   }
   write_file_atomic(dir / "summary.csv", out);
   render_tables(dir, cfg, rows);
+  study.finish(dir, cfg);
 }
 
 }  // namespace imubench::engine
