@@ -51,6 +51,8 @@ echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
 # BROAD: total/heading/inclination beside the published values, and the error per trial group.
 [ -f "$res/runs/orient_broad/trials.csv" ] && /usr/bin/python3 "$here/scripts/broad_report.py" "$res/runs/orient_broad" "$res"
 /usr/bin/python3 "$here/scripts/plot_calibration.py" "$bin" "$res/figures"
+# F4: ROC curves of the coverage check (spec-calibration §8).
+[ -f "$res/runs/calib_coverage/roc.csv" ] && /usr/bin/python3 "$here/scripts/plot_coverage_roc.py" "$res/runs/calib_coverage" "$res/figures/calib_coverage_roc.png"
 # Detection: input, score and marker over time at the synthetic TAGP, one figure per detector.
 /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_synthetic" "$res/figures" --bin "$bin" > /dev/null
 tmp=$(mktemp -d)
