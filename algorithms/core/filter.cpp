@@ -11,7 +11,7 @@ double limb_angle_of(const Quat& q_eb) {
 
 FilterOutput OrientationFilter::run(const ImuSeries& s) { return run(s, true); }
 
-FilterOutput OrientationFilter::run(const ImuSeries& s, bool with_q) {
+FilterOutput OrientationFilter::run_streaming(const ImuSeries& s, bool with_q) {
   require_si(s, "orientation filter");
   prepare(s);
   reset(s.fs_hz, nullptr);

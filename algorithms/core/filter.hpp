@@ -44,7 +44,13 @@ class OrientationFilter {
   virtual FilterOutput run(const ImuSeries& series);
   /// As run(series); with with_q = false out.q_eb stays empty (the 1-D RMSE needs only the angle,
   /// and the attitude of a 1-D filter costs a sincos per sample).
-  FilterOutput run(const ImuSeries& series, bool with_q);
+  FilterOutput run(const ImuSeries& series, bool with_q) { return run_batch(series, with_q); }
+  /// The sample-by-sample form through update(): what run() must equal (tests, benchmarks).
+  FilterOutput run_streaming(const ImuSeries& series, bool with_q);
+
+ protected:
+  /// run()'s implementation: run_streaming unless a family has a batch path with the same numbers.
+  virtual FilterOutput run_batch(const ImuSeries& series, bool with_q) { return run_streaming(series, with_q); }
 };
 
 }  // namespace imubench

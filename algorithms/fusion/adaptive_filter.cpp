@@ -25,16 +25,17 @@ AdaptiveKernelParams kernel_params(const AdaptiveParams& p, AdaptiveKind kind) {
 AdaptiveLimbFilter::AdaptiveLimbFilter(const AdaptiveParams& p, AdaptiveKind kind, bool drift)
     : LimbFilter(parse_limb_convention(p.convention)), p_(p), drift_(drift), kernel_(kernel_params(p, kind)) {}
 
-void AdaptiveLimbFilter::prepare(const ImuSeries& s) {
+template <class Ta, class Wdt>
+void AdaptiveLimbFilter::fit_line(std::size_t size, Ta ta_of, Wdt wdt_of) {
   have_line_ = false;
-  if (!drift_ || p_.detrend != "line" || s.size() < 2) return;
+  if (!drift_ || p_.detrend != "line" || size < 2) return;
   // Least-squares line of the drift b(n) = θg(n) − θa(n) over the record (non-causal, as documented).
   double tg = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
-  const double n = static_cast<double>(s.size());
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    const double ta = limb_projection_deg(s.acc_b[k], conv_);
+  const double n = static_cast<double>(size);
+  for (std::size_t k = 0; k < size; ++k) {
+    const double ta = ta_of(k);
     if (k == 0) tg = ta;
-    tg += limb_rate_dps(s.gyr_b[k], conv_) * s.dt(k);
+    tg += wdt_of(k);
     const double x = static_cast<double>(k), y = tg - ta;
     sx += x, sy += y, sxx += x * x, sxy += x * y;
   }
@@ -42,6 +43,24 @@ void AdaptiveLimbFilter::prepare(const ImuSeries& s) {
   line_b_ = den != 0.0 ? (n * sxy - sx * sy) / den : 0.0;
   line_a_ = (sy - line_b_ * sx) / n;
   have_line_ = true;
+}
+
+void AdaptiveLimbFilter::prepare(const ImuSeries& s) {
+  fit_line(
+      s.size(), [&](std::size_t k) { return limb_projection_deg(s.acc_b[k], conv_); },
+      [&](std::size_t k) { return limb_rate_dps(s.gyr_b[k], conv_) * s.dt(k); });
+}
+
+void AdaptiveLimbFilter::prepare_limb(const ImuSeries& /*series*/, const LimbInputs& in) {
+  fit_line(
+      in.size(), [&](std::size_t k) { return in.z_deg[k]; }, [&](std::size_t k) { return in.w_dps[k] * in.dt_s[k]; });
+}
+
+void AdaptiveLimbFilter::run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) {
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    step(in.z_deg[k], in.w_dps[k], in.dt_s[k]);
+    angle_deg.push_back(angle_deg_);
+  }
 }
 
 void AdaptiveLimbFilter::reset(double /*fs_hz*/, const Quat* initial) {
@@ -54,9 +73,12 @@ void AdaptiveLimbFilter::reset(double /*fs_hz*/, const Quat* initial) {
 }
 
 void AdaptiveLimbFilter::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* /*mag_b*/, double dt) {
-  const double ta = limb_projection_deg(acc_b, conv_);
+  step(limb_projection_deg(acc_b, conv_), limb_rate_dps(gyr_b, conv_), dt);
+}
+
+void AdaptiveLimbFilter::step(double ta, double w, double dt) {
   if (!started_) theta_g_ = ta, started_ = true;
-  theta_g_ += limb_rate_dps(gyr_b, conv_) * dt;
+  theta_g_ += w * dt;
   for (std::size_t i = u_.size() - 1; i > 0; --i) u_[i] = u_[i - 1];
   u_[0] = theta_g_ + p_.offset_deg;
   double y = 0.0;

@@ -70,7 +70,17 @@ class AdaptiveLimbFilter : public LimbFilter {
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
   Diagnostics diagnostics() const override;
 
+ protected:
+  void prepare_limb(const ImuSeries& series, const LimbInputs& in) override;
+  void run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) override;
+
  private:
+  /// One sample: ta the accelerometer angle (deg), w the rate (deg/s).
+  void step(double ta, double w, double dt);
+  /// The drift line of prepare() from per-sample ta(k) and w(k) dt(k).
+  template <class Ta, class Wdt>
+  void fit_line(std::size_t n, Ta ta_of, Wdt wdt_of);
+
   AdaptiveParams p_;
   bool drift_;
   AdaptiveKernel kernel_;

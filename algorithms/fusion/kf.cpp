@@ -14,9 +14,19 @@ const ParamTable<Kf::Params>& Kf::param_table() {
 
 Kf::Kf(const Params& p) : LimbFilter(parse_limb_convention(p.convention)), common_(p) {
   var_.configure(p.variance == "causal", p.causal_s);
+  absolute_ = p.form == "absolute";
 }
 
 void Kf::prepare(const ImuSeries& s) { var_.set_record(limb_record_variances(s, conv_)); }
+
+void Kf::prepare_limb(const ImuSeries& /*series*/, const LimbInputs& in) { var_.set_record(in.record); }
+
+void Kf::run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) {
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    step(in.w_dps[k], in.z_deg[k], in.dt_s[k], common_.alpha, common_.beta);
+    angle_deg.push_back(angle_deg_);
+  }
+}
 
 void Kf::reset(double /*fs_hz*/, const Quat* initial) {
   var_.reset();
@@ -27,17 +37,17 @@ void Kf::reset(double /*fs_hz*/, const Quat* initial) {
 }
 
 void Kf::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
-  step(gyr_b, measure(acc_b, mag_b), dt, common_.alpha, common_.beta);
+  step(limb_rate_dps(gyr_b, conv_), measure(acc_b, mag_b), dt, common_.alpha, common_.beta);
 }
 
-void Kf::step(const Vec3& gyr_b, double z, double dt, double alpha, double beta) {
-  const double w = limb_rate_dps(gyr_b, conv_);
+void Kf::step(double w, double z, double dt, double alpha, double beta) {
   const LimbVariances v = var_.update(z, w, dt);
   if (!started_) {
     kf_.init(have_initial_ ? initial_deg_ : (common_.init == "zero" ? 0.0 : z));
     started_ = true;
   }
-  const KfNoise n = kf_noise(common_, alpha, beta, v);
+  const KfNoise n = absolute_ ? KfNoise{common_.var_angle, common_.var_bias, common_.sz}
+                              : KfNoise{beta * v.var_w, beta * v.var_z, alpha * v.var_z};  // = kf_noise
   kf_.step(w, z, dt, n.q_th, n.q_b, n.r, common_.joseph);
   angle_deg_ = kf_.th;
 }

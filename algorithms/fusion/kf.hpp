@@ -82,9 +82,12 @@ class Kf : public LimbFilter {
   virtual double measure(const Vec3& acc_b, const Vec3* /*mag_b*/) { return limb_projection_deg(acc_b, conv_); }
   /// One filter step on the measured angle z (deg) with the scaled-form set (alpha, beta); the
   /// gated variants (kf_dynamic, kf_quest_dynamic) call it with the set their marker selects.
-  void step(const Vec3& gyr_b, double z, double dt, double alpha, double beta);
+  void step(double w_dps, double z, double dt, double alpha, double beta);
+  void prepare_limb(const ImuSeries& series, const LimbInputs& in) override;
+  void run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) override;
 
   KfCommonParams common_;
+  bool absolute_ = false;  // form == "absolute", decided once rather than by a string compare per sample
   LimbVarianceSource var_;
   AngleKalman kf_;
   bool started_ = false;

@@ -17,11 +17,23 @@ Kf::Params kf_part(const KfCommonParams& c) {
 }
 }  // namespace
 
-KfDynamic::KfDynamic(const Params& p) : Kf(kf_part(p)), sets_(p), marker_(p) {}
+KfDynamic::KfDynamic(const Params& p) : Kf(kf_part(p)), sets_(p), marker_(p), rq_(p.switching == "RQ") {}
 
 void KfDynamic::prepare(const ImuSeries& s) {
   Kf::prepare(s);
   marker_.prepare(s);
+}
+
+void KfDynamic::prepare_limb(const ImuSeries& s, const LimbInputs& in) {
+  Kf::prepare_limb(s, in);
+  marker_.prepare(s);
+}
+
+void KfDynamic::run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) {
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    gated_step(in.w_dps[k], in.z_deg[k], in.dt_s[k]);
+    angle_deg.push_back(angle_deg_);
+  }
 }
 
 void KfDynamic::reset(double fs_hz, const Quat* initial) {
@@ -31,15 +43,15 @@ void KfDynamic::reset(double fs_hz, const Quat* initial) {
 }
 
 void KfDynamic::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
-  gated_step(gyr_b, measure(acc_b, mag_b), dt);
+  gated_step(limb_rate_dps(gyr_b, conv_), measure(acc_b, mag_b), dt);
 }
 
-void KfDynamic::gated_step(const Vec3& gyr_b, double z, double dt) {
+void KfDynamic::gated_step(double w, double z, double dt) {
   last_marker_ = marker_.next();
   const bool intense = last_marker_ != 0;
   const double alpha = intense ? sets_.alpha2 : sets_.alpha1;
-  const double beta = sets_.switching == "RQ" ? (intense ? sets_.beta2 : sets_.beta1) : 1.0;
-  step(gyr_b, z, dt, alpha, beta);
+  const double beta = rq_ ? (intense ? sets_.beta2 : sets_.beta1) : 1.0;
+  step(w, z, dt, alpha, beta);
 }
 
 Diagnostics KfDynamic::diagnostics() const {

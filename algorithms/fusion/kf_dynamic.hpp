@@ -51,11 +51,14 @@ class KfDynamic : public Kf {
 
  protected:
   /// One step on the measured angle z (deg) with the set the next marker sample selects.
-  void gated_step(const Vec3& gyr_b, double z, double dt);
+  void gated_step(double w_dps, double z, double dt);
+  void prepare_limb(const ImuSeries& series, const LimbInputs& in) override;
+  void run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) override;
 
   KfGatedSets sets_;
   GatedMarker marker_;
   int last_marker_ = 0;
+  bool rq_ = false;  // switching == "RQ", decided once
 };
 
 }  // namespace imubench

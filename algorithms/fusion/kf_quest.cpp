@@ -25,7 +25,7 @@ void KfQuest::reset(double fs_hz, const Quat* initial) {
 }
 
 void KfQuest::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
-  step(gyr_b, quest_.update(gyr_b, acc_b, mag_b, dt), dt, common_.alpha, common_.beta);
+  step(limb_rate_dps(gyr_b, conv_), quest_.update(gyr_b, acc_b, mag_b, dt), dt, common_.alpha, common_.beta);
 }
 
 }  // namespace imubench

@@ -19,7 +19,7 @@ void KfQuestDynamic::reset(double fs_hz, const Quat* initial) {
 }
 
 void KfQuestDynamic::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
-  gated_step(gyr_b, quest_.update(gyr_b, acc_b, mag_b, dt), dt);
+  gated_step(limb_rate_dps(gyr_b, conv_), quest_.update(gyr_b, acc_b, mag_b, dt), dt);
 }
 
 }  // namespace imubench

@@ -37,6 +37,46 @@ LimbVariances limb_record_variances(const ImuSeries& s, LimbConvention c) {
   return {z.variance(), w.variance()};
 }
 
+LimbInputs make_limb_inputs(const ImuSeries& s, LimbConvention c) {
+  LimbInputs in;
+  in.conv = c;
+  in.z_deg.resize(s.size());
+  in.w_dps.resize(s.size());
+  in.dt_s.resize(s.size());
+  RunningVariance z, w;  // the same sums in the same order as limb_record_variances
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    in.z_deg[k] = limb_projection_deg(s.acc_b[k], c);
+    in.w_dps[k] = limb_rate_dps(s.gyr_b[k], c);
+    in.dt_s[k] = s.dt(k);
+    z.add(in.z_deg[k]);
+    w.add(in.w_dps[k]);
+  }
+  in.record = {z.variance(), w.variance()};
+  return in;
+}
+
+FilterOutput LimbFilter::run_batch(const ImuSeries& s, bool with_q) {
+  if (!takes_limb_inputs()) return run_streaming(s, with_q);
+  return run_limb(s, make_limb_inputs(s, conv_), with_q);
+}
+
+FilterOutput LimbFilter::run_limb(const ImuSeries& s, const LimbInputs& in, bool with_q) {
+  if (!takes_limb_inputs()) throw std::logic_error("run_limb: this filter does not measure the accelerometer projection");
+  if (in.conv != conv_ || in.size() != s.size()) throw std::invalid_argument("run_limb: inputs of another series or convention");
+  require_si(s, "orientation filter");
+  prepare_limb(s, in);
+  reset(s.fs_hz, nullptr);
+  FilterOutput out;
+  out.angle_rad.reserve(s.size());
+  run_recursion(in, out.angle_rad);
+  if (with_q) out.q_eb.reserve(s.size());
+  for (double& a : out.angle_rad) {  // deg -> rad in place, as angle() and q_eb() give them
+    if (with_q) out.q_eb.push_back(limb_quat(a, conv_));
+    a = deg2rad(a);
+  }
+  return out;
+}
+
 LimbVariances LimbVarianceSource::update(double z, double w, double dt) {
   // A noise-free record has zero variances; a tiny floor keeps R and Q positive (no 0/0 gain).
   constexpr double kFloor = 1e-12;

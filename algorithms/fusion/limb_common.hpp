@@ -55,6 +55,19 @@ struct LimbVariances {
 };
 LimbVariances limb_record_variances(const ImuSeries& s, LimbConvention c);
 
+/// The per-sample inputs of the accelerometer-projection 1-D filters in one convention, computed once
+/// per series: the projection's atan2 costs more than a kf step, and a tuner runs the same signal
+/// hundreds of times. z and w are bitwise what update() computes from the same sample.
+struct LimbInputs {
+  LimbConvention conv = LimbConvention::pitch;
+  std::vector<double> z_deg;  ///< limb_projection_deg(acc_b[k], conv)
+  std::vector<double> w_dps;  ///< limb_rate_dps(gyr_b[k], conv)
+  std::vector<double> dt_s;   ///< series.dt(k)
+  LimbVariances record;       ///< limb_record_variances(series, conv)
+  std::size_t size() const { return z_deg.size(); }
+};
+LimbInputs make_limb_inputs(const ImuSeries& s, LimbConvention c);
+
 /// Variance source of the variance-scaled filters: "record" (whole record, non-causal, set by
 /// prepare) or "causal" (the first causal_s seconds, accumulated online, then frozen).
 class LimbVarianceSource {
@@ -84,8 +97,21 @@ class LimbFilter : public OrientationFilter {
   double angle() const override { return deg2rad(angle_deg_); }
   bool is_limb_angle() const override { return true; }
   double angle_deg() const { return angle_deg_; }
+  LimbConvention convention() const { return conv_; }
+  /// False for the filters whose measurement is not the accelerometer projection (kf_quest*): their
+  /// run() stays the streaming loop and run_limb() refuses them.
+  virtual bool takes_limb_inputs() const { return true; }
+  /// Batch form over precomputed inputs of `series` in convention(): the numbers of
+  /// run_streaming(series, with_q), with one virtual call per series instead of per sample.
+  FilterOutput run_limb(const ImuSeries& series, const LimbInputs& in, bool with_q);
 
  protected:
+  FilterOutput run_batch(const ImuSeries& series, bool with_q) override;
+  /// prepare() with the record statistics taken from the inputs.
+  virtual void prepare_limb(const ImuSeries& series, const LimbInputs& in) = 0;
+  /// The per-sample recursion after reset(): appends the angle (deg) after each sample to angle_deg.
+  virtual void run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) = 0;
+
   LimbConvention conv_;
   double angle_deg_ = 0.0;
 };

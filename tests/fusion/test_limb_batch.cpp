@@ -1,0 +1,106 @@
+// The 1-D filters' batch path (LimbFilter::run_limb over precomputed LimbInputs, which run() uses)
+// must give the numbers of the sample-by-sample path through update(), bitwise: the study caches the
+// inputs across tuner evaluations, so any difference would change published tables.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "algorithms/fusion/limb_common.hpp"
+#include "algorithms/registry.hpp"
+#include "fusion/fusion_test_signals.hpp"
+
+using namespace imubench;
+using namespace imubench::test;
+
+namespace {
+
+bool starts_with(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+// Parameter variants that exercise every branch of the recursions that differs between families.
+std::vector<ParamSet> variants(const std::string& name) {
+  std::vector<ParamSet> v{{}, {{"convention", std::string("rig")}}};
+  if (starts_with(name, "kf")) {
+    v.push_back({{"variance", std::string("causal")}, {"causal_s", 1.5}});
+    v.push_back({{"init", std::string("zero")}, {"joseph", true}});
+    if (name == "kf" || name == "kf_quest") v.push_back({{"form", std::string("absolute")}});
+    if (name == "kf_dynamic" || name == "kf_quest_dynamic")
+      v.push_back({{"switch", std::string("RQ")}, {"beta2", 3.0}, {"alpha2", 500.0}});
+    return v;
+  }
+  v.push_back({{"offset_deg", 300.0}});
+  v.push_back({{"offset_deg", 300.0}, {"L", 4}});
+  if (name.size() > 2 && name.substr(name.size() - 2) == "_r") v.push_back({{"detrend", std::string("line")}, {"L", 2}});
+  return v;
+}
+
+ImuSeries test_signal() {
+  SignalOptions o;
+  o.duration_s = 20.0;
+  o.gyr_noise_rad_s = 0.01;
+  o.acc_noise_m_s2 = 0.2;
+  o.mag_noise_ut = 0.5;
+  o.gyr_bias_rad_s = Vec3(0.0, 0.01, 0.0);
+  o.seed = 3;
+  return make_pitch_series(0.7, 0.4, 0.2, o);
+}
+
+}  // namespace
+
+TEST(LimbBatch, RunEqualsStreamingBitwiseForEvery1DFilter) {
+  const ImuSeries s = test_signal();
+  std::size_t batched = 0;
+  for (const auto& a : algorithms()) {
+    if (a.family != Family::filter || !make_filter(a.name)->is_limb_angle()) continue;
+    const std::vector<ParamSet> vs = variants(a.name);
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      const ParamSet& ps = vs[i];
+      SCOPED_TRACE(a.name + " variant " + std::to_string(i));
+      const FilterOutput ref = make_filter(a.name, ps)->run_streaming(s, true);
+      auto f = make_filter(a.name, ps);
+      const FilterOutput out = f->run(s, true);
+      ASSERT_EQ(out.angle_rad.size(), s.size());
+      ASSERT_EQ(out.q_eb.size(), s.size());
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        ASSERT_EQ(out.angle_rad[k], ref.angle_rad[k]) << "sample " << k;
+        ASSERT_EQ(out.q_eb[k].coeffs(), ref.q_eb[k].coeffs()) << "sample " << k;
+      }
+      auto* lf = dynamic_cast<LimbFilter*>(f.get());
+      ASSERT_NE(lf, nullptr);
+      if (!lf->takes_limb_inputs()) continue;
+      // Shared inputs, reused for a second run of the same object (the study's cache): same numbers.
+      const LimbInputs in = make_limb_inputs(s, lf->convention());
+      for (int rep = 0; rep < 2; ++rep) {
+        const FilterOutput b = lf->run_limb(s, in, false);
+        EXPECT_TRUE(b.q_eb.empty());
+        ASSERT_EQ(b.angle_rad, ref.angle_rad);
+      }
+      ++batched;
+    }
+  }
+  EXPECT_GE(batched, 14u * 3u);  // kf, kf_dynamic and the 12 adaptive filters, several variants each
+}
+
+TEST(LimbBatch, InputsMatchStreamingDefinitions) {
+  const ImuSeries s = test_signal();
+  for (const LimbConvention c : {LimbConvention::pitch, LimbConvention::rig}) {
+    const LimbInputs in = make_limb_inputs(s, c);
+    ASSERT_EQ(in.size(), s.size());
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      ASSERT_EQ(in.z_deg[k], limb_projection_deg(s.acc_b[k], c));
+      ASSERT_EQ(in.w_dps[k], limb_rate_dps(s.gyr_b[k], c));
+      ASSERT_EQ(in.dt_s[k], s.dt(k));
+    }
+    const LimbVariances v = limb_record_variances(s, c);
+    EXPECT_EQ(in.record.var_z, v.var_z);
+    EXPECT_EQ(in.record.var_w, v.var_w);
+  }
+}
+
+TEST(LimbBatch, RunLimbRefusesInputsOfAnotherConvention) {
+  const ImuSeries s = test_signal();
+  auto f = make_filter("kf");
+  auto* lf = dynamic_cast<LimbFilter*>(f.get());
+  ASSERT_NE(lf, nullptr);
+  EXPECT_THROW(lf->run_limb(s, make_limb_inputs(s, LimbConvention::rig), false), std::invalid_argument);
+}
