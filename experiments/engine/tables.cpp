@@ -80,6 +80,15 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
   std::vector<TableSpec> specs = cfg.tables;
   if (specs.empty()) specs.push_back(TableSpec{cfg.name, "beyond", "", std::nullopt, cfg.name, "", {}});
   const std::string run_id = fs::exists(dir / "manifest.json") ? manifest_id(dir) : "unknown";
+  // Calibration: evaluations the coverage check warned about (spec-calibration §6), per label.
+  std::map<std::string, std::set<std::string>> poor_coverage;
+  if (fs::exists(dir / "trials.csv")) {
+    const CsvTable t = read_csv_file((dir / "trials.csv").string());
+    const int c_label = t.column("label"), c_item = t.column("item"), c_status = t.column("status");
+    if (c_label >= 0 && c_item >= 0 && c_status >= 0)
+      for (const auto& row : t.rows)
+        if (row[c_status].rfind("warning:poor_coverage", 0) == 0) poor_coverage[row[c_label]].insert(row[c_item]);
+  }
   for (const auto& spec : specs) {
     std::optional<Reference> ref;
     if (!spec.reference.empty()) ref = load_reference(spec.reference);
@@ -191,6 +200,10 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     if (cfg.source_kind == "synth")
       md += " Signals from the imubench synthesizer — a RECONSTRUCTION: the thesis's generator was never published.";
     if (!spec.footnote.empty()) md += "\n\n" + spec.footnote;
+    if (!poor_coverage.empty()) {
+      md += "\n\nwarning{poor_coverage} (coverage check, experiments/coverage_thresholds.toml; the fit still ran), work items per row:";
+      for (const auto& [label, items] : poor_coverage) md += fmt::format(" {} {};", label, items.size());
+    }
     md += "\n";
     write_file_atomic(dir / "tables" / (spec.stem + ".csv"), csv);
     write_file_atomic(dir / "tables" / (spec.stem + ".md"), md);
