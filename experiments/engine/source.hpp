@@ -2,6 +2,7 @@
 // recording of a dataset. Everything downstream sees an ImuSeries with truth.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -10,6 +11,10 @@
 #include "algorithms/core/types.hpp"
 #include "experiments/engine/config.hpp"
 
+namespace imubench {
+struct LimbInputs;
+}
+
 namespace imubench::engine {
 
 struct SourceItem {
@@ -17,6 +22,9 @@ struct SourceItem {
   std::string id;               ///< recording id, or "trial_NNNN"
   std::uint64_t data_seed = 0;  ///< synth trials (0 for recordings)
   std::vector<ImuSeries> sets;  ///< sets[0] is the signal; calibration sessions carry every set
+  /// The 1-D filters' inputs of sets[0] per LimbConvention, filled on first use by the orientation
+  /// study and reused by every evaluation of this item. No lock: one thread owns a work item.
+  mutable std::array<std::shared_ptr<const LimbInputs>, 2> limb_inputs;
 };
 
 /// Plans the source of a run: validates every cell's synth config (or the dataset and its

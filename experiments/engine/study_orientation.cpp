@@ -8,6 +8,7 @@
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/quaternion.hpp"
+#include "algorithms/fusion/limb_common.hpp"
 #include "algorithms/registry.hpp"
 #include "experiments/datasets/reference_rules.hpp"
 #include "experiments/engine/study_factory.hpp"
@@ -15,6 +16,16 @@
 namespace imubench::engine {
 
 namespace {
+
+// The accelerometer angles of a signal are the same for every evaluation of it: compute them once.
+FilterOutput run_filter(OrientationFilter& f, const SourceItem& item, bool with_q) {
+  const ImuSeries& s = item.sets.front();
+  auto* lf = dynamic_cast<LimbFilter*>(&f);
+  if (lf == nullptr || !lf->takes_limb_inputs()) return f.run(s, with_q);
+  auto& slot = item.limb_inputs.at(static_cast<std::size_t>(lf->convention()));
+  if (!slot) slot = std::make_shared<const LimbInputs>(make_limb_inputs(s, lf->convention()));
+  return lf->run_limb(s, *slot, with_q);
+}
 
 class OrientationStudy final : public Study {
  public:
@@ -60,7 +71,7 @@ class OrientationStudy final : public Study {
       return ev;
     }
     auto filter = make_filter(e.name, params);
-    const FilterOutput out = filter->run(s, metric_ != "rmse_deg");
+    const FilterOutput out = run_filter(*filter, item, metric_ != "rmse_deg");
     const Truth& tr = *s.truth;
     const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
     std::vector<double> rate_rms;
