@@ -7,6 +7,7 @@
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/quaternion.hpp"
+#include "algorithms/fusion/limb_common.hpp"
 #include "algorithms/registry.hpp"
 
 namespace {
@@ -54,10 +55,38 @@ void run_filter(benchmark::State& st, const std::string& name) {
   st.SetLabel("ns/sample");
 }
 
+// The 1-D filters' batch path as the orientation study runs it: inputs precomputed once per series
+// (cached across tuner evaluations), one run_limb per series; time per sample.
+void run_limb_batch(benchmark::State& st, const std::string& name) {
+  auto f = make_filter(name);
+  auto* lf = dynamic_cast<LimbFilter*>(f.get());
+  const Input& in = input();
+  ImuSeries s;
+  s.fs_hz = 100.0;
+  for (std::size_t k = 0; k < in.gyr.size(); ++k) {
+    s.t_s.push_back(static_cast<double>(k) / 100.0);
+    s.gyr_b.push_back(in.gyr[k]);
+    s.acc_b.push_back(in.acc[k]);
+  }
+  const LimbInputs li = make_limb_inputs(s, lf->convention());
+  double sink = 0.0;
+  for (auto _ : st) sink += lf->run_limb(s, li, false).angle_rad.back();
+  benchmark::DoNotOptimize(sink);
+  st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(s.size()));
+  st.counters["ns/sample"] = benchmark::Counter(static_cast<double>(s.size()),
+                                                benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 const bool registered = [] {
-  for (const auto& a : algorithms())
-    if (a.family == Family::filter)
-      benchmark::RegisterBenchmark(("fusion/" + a.name).c_str(), [n = a.name](benchmark::State& st) { run_filter(st, n); });
+  for (const auto& a : algorithms()) {
+    if (a.family != Family::filter) continue;
+    // fusion/<name>: streaming, one update() per iteration (ns per iteration = ns/sample).
+    benchmark::RegisterBenchmark(("fusion/" + a.name).c_str(), [n = a.name](benchmark::State& st) { run_filter(st, n); });
+    const auto f = make_filter(a.name);
+    const auto* lf = dynamic_cast<const LimbFilter*>(f.get());
+    if (lf != nullptr && lf->takes_limb_inputs())
+      benchmark::RegisterBenchmark(("fusion_batch/" + a.name).c_str(), [n = a.name](benchmark::State& st) { run_limb_batch(st, n); });
+  }
   return true;
 }();
 }  // namespace

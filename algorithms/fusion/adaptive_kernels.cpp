@@ -4,7 +4,14 @@
 
 namespace imubench {
 
-AdaptiveKernel::AdaptiveKernel(const AdaptiveKernelParams& p) : p_(p), L_(p.L) { reset(); }
+AdaptiveKernel::AdaptiveKernel(const AdaptiveKernelParams& p)
+    : p_(p),
+      L_(p.L),
+      inv_lambda_(1.0L / static_cast<long double>(p.lambda)),
+      sl_hrls_(1.0 / std::sqrt(p.lambda)),
+      sl_qrd_(std::sqrt(p.lambda)) {
+  reset();
+}
 
 void AdaptiveKernel::reset() {
   w_.assign(L_, 0.0);
@@ -59,7 +66,9 @@ double AdaptiveKernel::step(const double* u, double d) {
   }
   const std::size_t L = L_;
   if (L == 1) {
-    v_[0] = u[0];
+    if (p_.kind == AdaptiveKind::rls) return step_rls1(u[0], d);
+    if (p_.kind == AdaptiveKind::hrls) return step_hrls1(u[0], d);
+    return step_qrdrls1(u[0], d);
   } else {
     for (std::size_t i = 0; i < L; ++i) {  // v = C u
       double s = 0.0;
@@ -101,7 +110,7 @@ double AdaptiveKernel::step_rls(const double* v, double d) {
   }
   const LD e = static_cast<LD>(d) - y;
   const LD inv = 1.0L / (static_cast<LD>(p_.lambda) + vpv);
-  const LD il = 1.0L / static_cast<LD>(p_.lambda);
+  const LD il = inv_lambda_;
   for (std::size_t i = 0; i < L; ++i) wl_[i] += pi[i] * inv * e;
   // P ← (P − k πᵀ)/λ with k = π/(λ + vᵀπ); computed on the upper triangle and mirrored (symmetric).
   for (std::size_t i = 0; i < L; ++i)
@@ -115,7 +124,7 @@ double AdaptiveKernel::step_rls(const double* v, double d) {
 
 double AdaptiveKernel::step_hrls(const double* v, double d) {
   const std::size_t L = L_, n = L + 1;
-  const double sl = 1.0 / std::sqrt(p_.lambda);
+  const double sl = sl_hrls_;
   double y = 0.0;
   for (std::size_t i = 0; i < L; ++i) y += w_[i] * v[i];
   const double e = d - y;
@@ -159,7 +168,7 @@ double AdaptiveKernel::step_qrdrls(const double* v, double d) {
   const std::size_t L = L_;
   double y = 0.0;
   for (std::size_t i = 0; i < L; ++i) y += w_[i] * v[i];
-  const double sl = std::sqrt(p_.lambda);
+  const double sl = sl_qrd_;
   double* x = work_.data();  // the appended row [vᵀ, d]
   for (std::size_t j = 0; j < L; ++j) x[j] = v[j];
   double xd = d;
@@ -186,6 +195,54 @@ double AdaptiveKernel::step_qrdrls(const double* v, double d) {
     for (std::size_t j = ii + 1; j < L; ++j) s -= M_[ii * L + j] * w_[j];
     w_[ii] = s / M_[ii * L + ii];
   }
+  return y;
+}
+
+double AdaptiveKernel::step_rls1(double v, double d) {
+  using LD = long double;
+  const LD s = 0.0L + pl_[0] * v;  // π
+  const LD vpv = 0.0L + v * s, y = 0.0L + wl_[0] * v;
+  const LD e = static_cast<LD>(d) - y;
+  const LD inv = 1.0L / (static_cast<LD>(p_.lambda) + vpv);
+  wl_[0] += s * inv * e;
+  pl_[0] = (pl_[0] - s * s * inv) * inv_lambda_;
+  return static_cast<double>(y);
+}
+
+double AdaptiveKernel::step_hrls1(double v, double d) {
+  const double sl = sl_hrls_, m = M_[0];
+  const double y = 0.0 + w_[0] * v;
+  const double e = d - y;
+  const double a1 = (0.0 + v * m) * sl;  // pre-array [[1, a1], [0, a3]]
+  double a2v = 0.0, a3 = sl * m;
+  const double a2 = a1 * a1;
+  const double rn = std::sqrt(1.0 + a2);
+  if (a2 > 0.0) {
+    const double h0 = -a2 / (1.0 + rn);
+    const double f = 2.0 / (h0 * h0 + a2);
+    double t = a2v * h0;
+    t += a3 * a1;
+    t *= f;
+    a2v -= t * h0;
+    a3 -= t * a1;
+  }
+  w_[0] += a2v / rn * e;
+  M_[0] = a3;
+  return y;
+}
+
+double AdaptiveKernel::step_qrdrls1(double v, double d) {
+  const double y = 0.0 + w_[0] * v;
+  const double sl = sl_qrd_;
+  double r00 = M_[0] * sl, p0 = p_vec_[0] * sl;
+  if (v != 0.0) {
+    const double r = std::sqrt(r00 * r00 + v * v);
+    const double c = r00 / r, s = v / r;
+    r00 = c * r00 + s * v;
+    p0 = c * p0 + s * d;
+  }
+  M_[0] = r00, p_vec_[0] = p0;
+  w_[0] = p0 / r00;
   return y;
 }
 

@@ -49,6 +49,11 @@ class AdaptiveKernel {
   double step_rls(const double* u, double d);
   double step_hrls(const double* u, double d);
   double step_qrdrls(const double* u, double d);
+  // L = 1 (the thesis optimum): the same operations in the same order on scalars, without the
+  // DCT (C = [1]), the loops and the heap indirections (tests/fusion/test_adaptive.cpp).
+  double step_rls1(double v, double d);
+  double step_hrls1(double v, double d);
+  double step_qrdrls1(double v, double d);
 
   AdaptiveKernelParams p_;
   std::size_t L_;
@@ -56,6 +61,8 @@ class AdaptiveKernel {
   std::vector<double> dct_, v_;  // rls family: C (row-major L×L) and v = C u
   std::vector<double> M_, work_, p_vec_;   // M_: S (hrls) or R (qrdrls), row-major L×L
   std::vector<long double> wl_, pl_, pi_;  // rls: w', P and π = P v in extended precision
+  long double inv_lambda_ = 1.0L;      // rls: 1/λ, once rather than per sample
+  double sl_hrls_ = 1.0, sl_qrd_ = 1.0;  // λ^{-1/2} (hrls), λ^{1/2} (qrdrls)
   double sigma2_ = 0.0;
   bool first_ = true;
 };
