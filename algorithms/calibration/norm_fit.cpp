@@ -263,7 +263,9 @@ NormFit norm_fit(const NormData& d, const Mat3& C0, const Vec3& b0, const NormFi
     problem.AddResidualBlock(new NormCostFunction(d, form, o.cost), nullptr, p.data(), b);
     if (o.fix_c) problem.SetParameterBlockConstant(p.data());
     ceres::Solver::Options so;
-    so.linear_solver_type = ceres::DENSE_QR;
+    // Normal equations: one pass over the N x 12 Jacobian per iteration (QR makes 12, and beyond the
+    // cache that grew the 100k-sample solve 40x over 10k); the 12 x 12 system is well scaled here.
+    so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
     so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
     so.function_tolerance = so.parameter_tolerance = so.gradient_tolerance = 1e-12;
     so.max_num_iterations = o.max_iterations;

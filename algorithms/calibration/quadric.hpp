@@ -23,8 +23,6 @@ struct Normalisation {
   Vec3 apply(const Vec3& y) const { return (y - centre) / scale; }
 };
 
-/// N x 10 design matrix of the normalised data.
-Eigen::MatrixXd quadric_design(const std::vector<Vec3>& y, const Normalisation& nz);
 /// One design row [x², y², z², 2yz, 2xz, 2xy, 2x, 2y, 2z, 1] of a normalised point.
 void quadric_row(const Vec3& v, double* out);
 
