@@ -3,6 +3,7 @@
 // Norm methods get raw samples (input = samples) on the sphere; ferraris1995 six labelled poses
 // of N/6 samples; the gyroscope procedures need sessions of their own and are not timed here.
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <random>
 #include <string>
@@ -68,6 +69,11 @@ void solve(benchmark::State& st, const std::string& name, std::size_t n) {
 }
 
 const int registered = [] {
+  // The allocator settings of `imubench` (experiments/cli/main.cpp): without them every 100k-sample
+  // solve faults its freshly mmap'd Jacobian in again (perf: ~40 % of the time in page faults and
+  // memset), which made 10k -> 100k look 25-40x instead of the ~10x of the arithmetic.
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
   for (const auto& a : algorithms()) {
     if (a.family != Family::calibrator || a.name.rfind("gyro_", 0) == 0) continue;
     for (std::size_t n : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}})
