@@ -38,4 +38,13 @@ std::string hash_hex(const std::string& s) {
   return fmt::format("{:016x}", h);
 }
 
+std::string display_path(const std::string& path) {
+  std::error_code ec;
+  const auto abs = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  const auto root = std::filesystem::weakly_canonical(IMUBENCH_SOURCE_DIR, ec);
+  const auto rel = abs.lexically_relative(root);
+  if (ec || rel.empty() || *rel.begin() == "..") return path;
+  return rel.generic_string();
+}
+
 }  // namespace imubench::engine

@@ -315,7 +315,7 @@ void CoverageStudy::finish(const fs::path& dir, const ExperimentConfig& cfg) con
   }
   tex += "\\hline\n\\end{tabular}\n";
   md += fmt::format("\nSource: `{}` ({} trials, master seed {}); equal-angle 80 x 100 grid; thresholds = pooled rows (the committed file).",
-                    cfg.path, cfg.trials, cfg.master_seed);
+                    display_path(cfg.path), cfg.trials, cfg.master_seed);
   if (!spec.footnote.empty()) md += "\n\n" + spec.footnote;
   md += "\n";
   write_file_atomic(dir / "coverage_thresholds.toml", toml);

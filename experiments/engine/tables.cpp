@@ -195,7 +195,7 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
              (tg.n ? pm(tg) : "--") + fmt::format(" & {}/{} \\\\\n", head.n_failed, r->n_trials);
     }
     tex += "\\hline\n\\end{tabular}\n";
-    md += fmt::format("\nSource: `{}` ({} trials per cell, master seed {}); run {}, config hash {}.", cfg.path, cfg.trials, cfg.master_seed,
+    md += fmt::format("\nSource: `{}` ({} trials per cell, master seed {}); run {}, config hash {}.", display_path(cfg.path), cfg.trials, cfg.master_seed,
                       run_id, hash_hex(cfg.text));
     if (cfg.source_kind == "synth")
       md += " Signals from the imubench synthesizer — a RECONSTRUCTION: the thesis's generator was never published.";
