@@ -92,7 +92,9 @@ def main():
         pt = pub.get("tagp", {})
         md.append(f"| {label} | {p or '—'} | " + " | ".join(fmt(tagp[m]) for m in METRICS) + " | " +
                   " | ".join(fmt(best[m]) for m in METRICS) + " | " + " | ".join(fmt(pt.get(m)) or "—" for m in METRICS) + " |")
-    md += ["", f"Source: `{run}/trials.csv` (scripts/broad_report.py). Published Madgwick/Mahony values are at the "
+    src = Path(__file__).resolve().parent.parent
+    shown = run.resolve().relative_to(src) if run.resolve().is_relative_to(src) else run
+    md += ["", f"Source: `{shown}/trials.csv` (scripts/broad_report.py). Published Madgwick/Mahony values are at the "
            "benchmark's TAGP (beta = 0.12; Kp = 0.74, Ki = 0.0012), not at our TAGP; they come from the example code's "
            "start (transposed TRIAD), ours from the first-sample TRIAD."]
     (out / "broad_orientation_components.md").write_text("\n".join(md) + "\n")
