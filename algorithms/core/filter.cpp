@@ -9,8 +9,6 @@ double limb_angle_of(const Quat& q_eb) {
   return std::atan2(-v.x(), v.z());
 }
 
-FilterOutput OrientationFilter::run(const ImuSeries& s) { return run(s, true); }
-
 FilterOutput OrientationFilter::run_streaming(const ImuSeries& s, bool with_q) {
   require_si(s, "orientation filter");
   prepare(s);

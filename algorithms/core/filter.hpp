@@ -41,7 +41,7 @@ class OrientationFilter {
   virtual Diagnostics diagnostics() const { return {}; }
 
   /// Batch form: prepare, reset(fs, nullptr), update over every sample (mag when uses_mag()).
-  virtual FilterOutput run(const ImuSeries& series);
+  FilterOutput run(const ImuSeries& series) { return run_batch(series, true); }
   /// As run(series); with with_q = false out.q_eb stays empty (the 1-D RMSE needs only the angle,
   /// and the attitude of a 1-D filter costs a sincos per sample).
   FilterOutput run(const ImuSeries& series, bool with_q) { return run_batch(series, with_q); }
