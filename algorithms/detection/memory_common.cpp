@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -115,6 +116,11 @@ struct LogProduct {
   double mant = 1.0;
   long exp2 = 0;
   void mul(double f) {
+    if (f < 1e-150) {  // a tiny factor (narrow kernel) would underflow the product before the check
+      int e = 0;
+      f = std::frexp(f, &e);
+      exp2 += e;
+    }
     mant *= f;
     if (mant < 1e-150 || mant > 1e150) {
       int e = 0;
@@ -182,6 +188,9 @@ double log_mean_lse(const KernelRing& kr, std::size_t l, std::size_t k0, std::si
   return -mn + std::log(sum) - std::log(static_cast<double>(k1 - k0 + 1));
 }
 
+// Kernel means below this are taken by log-sum-exp: their terms may be subnormal (imprecise) or zero.
+constexpr double kLseBelow = 1e-280;
+
 void check_mbcd(std::size_t n, double lambda) {
   if (n < 2) throw std::invalid_argument("mbcd: window must be >= 2");
   if (!(lambda > 0.0)) throw std::invalid_argument("mbcd: lambda must be > 0");
@@ -200,6 +209,14 @@ std::vector<double> mbgtd_normalised(const std::vector<Vec3>& x, std::size_t n, 
 
 // Kernel sums are accumulated by additions only (never as differences of prefix sums), because with
 // a small bandwidth a difference of two sums near 1 would lose the tiny kernel values.
+// mbcd, published form, in O(N^2) per buffer. The denominator of a split pair (i, j), the product
+// over l in [j, buffer end] of the before-mean B_l(i, j) = mean_{k in [i, j-1]} w(l, k), depends on
+// absolute sample indices only, not on where the buffer starts: each new sample multiplies one factor
+// into every live pair, and pairs whose i falls before the buffer start are dropped. Only the
+// numerator (its after-means end at the buffer end) is rebuilt per buffer, also in O(N^2). Every
+// sum and product is formed in the order of the direct evaluation (before-sums with k descending,
+// factors with l ascending, LogProduct renormalisation after each factor), so the values are those of
+// the O(N^3) loop; the brute-force tests (tests/detection/test_memory.cpp) check them.
 std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_req, double lambda) {
   const std::size_t len = x.size();
   if (len == 0) return {};
@@ -208,101 +225,178 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
   const std::size_t m = len - n + 1;
   std::vector<double> v(m);
   KernelRing kr(x, n, lambda);
-  std::vector<double> after(n), km, cum((n + 1) * n), inv_nb(n), prod(n);
-  std::vector<std::uint8_t> zero(n);
+  kr.fill(0);
+  // Live pairs: row slot (i mod N) holds the pairs (i, j > i) at column j - i - 1. `slow` marks a
+  // renormalised product or one with log-sum-exp terms (a before-mean that underflowed), which is
+  // compared in canonical form; a row without slow pairs is scanned as plain doubles.
+  const std::size_t nn = n * n;
+  std::vector<double> mant(nn, 1.0), extra(nn, 0.0);
+  std::vector<long> exp2(nn, 0);
+  std::vector<std::uint8_t> slow(nn, 0), lse(nn, 0);
+  std::vector<std::size_t> row_slow(n, 0);
+  std::vector<double> inv(n + 1, 0.0), c(n + 1), wrow(n), km, after(n), at(nn), num_m(n), num_x(n), log_num(n), fast_min(n);
+  std::vector<long> num_e(n);
+  std::vector<LogProduct> slow_min(n);
+  std::vector<std::uint8_t> have_slow(n);
+  for (std::size_t d = 1; d <= n; ++d) inv[d] = 1.0 / static_cast<double>(d);
+  const auto mark_slow = [&](std::size_t slot, std::size_t idx) {
+    if (slow[idx] == 0) ++row_slow[slot];
+    slow[idx] = 1;
+  };
+
+  // Multiplies the before-means of row e = s + le into every pair (i, j), s <= i < j <= e.
+  const auto add_row = [&](std::size_t s, std::size_t le) {
+    const std::size_t e = s + le;
+    for (std::size_t r = 0; r < le; ++r) wrow[r] = kr.w(e, s + r);
+    std::fill(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(le + 1), 0.0);
+    for (std::size_t i = le; i-- > 0;) {
+      const std::size_t slot = (s + i) % n, base = slot * n, cnt = le - i;
+      if (i + 1 == le) {  // a new row: its slot last held a dropped row
+        std::fill_n(&mant[base], n, 1.0);
+        std::fill_n(&exp2[base], n, 0L);
+        std::fill_n(&extra[base], n, 0.0);
+        std::fill_n(&slow[base], n, std::uint8_t{0});
+        std::fill_n(&lse[base], n, std::uint8_t{0});
+        row_slow[slot] = 0;
+      }
+      const double wi = wrow[i];
+      double* cc = &c[i + 1];
+      double* pm = &mant[base];
+      double lowest = std::numeric_limits<double>::infinity();
+      bool zero = false;
+      for (std::size_t k = 0; k < cnt; ++k) {
+        cc[k] += wi;  // c[j] = sum_{k' = j-1 down to i} w(e, k')
+        const double b = cc[k] * inv[k + 1];
+        const bool plain = b >= 1e-150;  // zero and tiny factors take the LogProduct path below
+        zero |= !plain;
+        pm[k] *= plain ? b : 1.0;
+        lowest = std::min(lowest, pm[k]);
+      }
+      if (!zero && !(lowest < 1e-150)) continue;  // factors are <= 1 (up to rounding): no overflow check
+      for (std::size_t k = 0; k < cnt; ++k) {
+        const double b = cc[k] * inv[k + 1];
+        if (!(b >= kLseBelow)) {
+          extra[base + k] += log_mean_lse(kr, e, s + i, s + i + k);
+          lse[base + k] = 1;
+          mark_slow(slot, base + k);
+          continue;
+        }
+        if (b < 1e-150) {
+          int eb = 0;
+          pm[k] *= std::frexp(b, &eb);
+          exp2[base + k] += eb;
+          mark_slow(slot, base + k);
+        }
+        if (pm[k] < 1e-150) {
+          int ex = 0;
+          pm[k] = std::frexp(pm[k], &ex);
+          exp2[base + k] += ex;
+          mark_slow(slot, base + k);
+        }
+      }
+    }
+  };
+  for (std::size_t le = 1; le + 1 < n; ++le) add_row(0, le);
+
   for (std::size_t s = 0; s < m; ++s) {
-    if (s == 0) kr.fill(0);
-    else kr.add(s + n - 1, s);
+    if (s > 0) kr.add(s + n - 1, s);
+    add_row(s, n - 1);
     kr.local(s, km);
-    auto w = [&](std::size_t l, std::size_t c) { return km[l * n + c]; };
-    double best = -std::numeric_limits<double>::infinity();
-    // 0-based: after [j, n-1], before [i, j-1], 0 <= i < j <= n-1.
+    // Numerators, 0-based: after [j, n-1]. after[l] for l >= j extends row l by column j (the kernel
+    // is symmetric, so km[j * n + l] = w(l, j)); the factor after[l] / (n - j) goes to at[l * n + j]
+    // so that the products run over every j at once with l ascending.
     std::fill(after.begin(), after.end(), 0.0);
     for (std::size_t j = n - 1; j >= 1; --j) {
-      // after[l] = sum_{k in [j, n-1]} w(l, k) for l >= j: extend every row by column j, add row j.
-      for (std::size_t l = j + 1; l < n; ++l) after[l] += w(l, j);
+      for (std::size_t l = j + 1; l < n; ++l) after[l] += km[j * n + l];
       after[j] = 0.0;
-      for (std::size_t k = j; k < n; ++k) after[j] += w(j, k);
+      for (std::size_t k = j; k < n; ++k) after[j] += km[j * n + k];
       const double na = static_cast<double>(n - j);
-      LogProduct num;
-      double num_extra = 0.0;
-      for (std::size_t l = j; l < n; ++l) {
-        const double a = after[l] / na;
-        if (a > 0.0) num.mul(a);
-        else num_extra += log_mean_lse(kr, s + l, s + j, s + n - 1);
+      for (std::size_t l = j; l < n; ++l) at[l * n + j] = after[l] / na;
+    }
+    std::fill(num_m.begin(), num_m.end(), 1.0);
+    std::fill(num_e.begin(), num_e.end(), 0L);
+    std::fill(num_x.begin(), num_x.end(), 0.0);
+    for (std::size_t l = 1; l < n; ++l) {
+      const double* a = &at[l * n];
+      double lowest = std::numeric_limits<double>::infinity();
+      bool zero = false;
+      for (std::size_t j = 1; j <= l; ++j) {
+        const bool plain = a[j] >= 1e-150;
+        zero |= !plain;
+        num_m[j] *= plain ? a[j] : 1.0;
+        lowest = std::min(lowest, num_m[j]);
       }
-      const double log_num = num.log() + num_extra;
-      // Before-sums for every i at once, i descending (each row adds w(l, i) in the order of a
-      // single running sum, so the values are those of the one-i-at-a-time loop): cum[i*n + l] =
-      // sum_{k in [i, j-1]} w(l, k), contiguous in l because the kernel is symmetric.
-      for (std::size_t l = j; l < n; ++l) cum[j * n + l] = 0.0;
-      for (std::size_t i = j; i-- > 0;) {
-        const double* wi = &km[i * n];
-        const double* up = &cum[(i + 1) * n];
-        double* row = &cum[i * n];
-        for (std::size_t l = j; l < n; ++l) row[l] = up[l] + wi[l];
-      }
-      // Denominator products for every i at once, each multiplied in l order as LogProduct::mul
-      // would: independent chains (pipelined) instead of one latency-bound chain per i. A product
-      // that stays >= 1e-149 never triggered a renormalisation (factors are <= 1 up to rounding),
-      // so it is bit for bit the LogProduct mantissa; the others take the general path below.
-      for (std::size_t i = 0; i < j; ++i) {
-        inv_nb[i] = 1.0 / static_cast<double>(j - i);
-        prod[i] = 1.0;
-        zero[i] = 0;
-      }
-      for (std::size_t l = j; l < n; ++l)
-        for (std::size_t i = 0; i < j; ++i) {
-          const double b = cum[i * n + l] * inv_nb[i];
-          prod[i] *= b;
-          zero[i] |= b > 0.0 ? 0 : 1;
+      if (!zero && !(lowest < 1e-150)) continue;
+      for (std::size_t j = 1; j <= l; ++j) {
+        if (!(a[j] >= kLseBelow)) {
+          num_x[j] += log_mean_lse(kr, s + l, s + j, s + n - 1);
+          continue;
         }
-      // max_i [log_num - log den_ij] = log_num - log(min_i den_ij): the products are compared in
-      // canonical mantissa/exponent form and only the smallest is logged (one log per j).
-      // Positive normal products order as their canonical forms do, so the fast ones are compared
-      // as plain doubles and only their minimum is put in canonical form.
-      LogProduct min_den;
-      bool have_min = false;
-      double fast_min = std::numeric_limits<double>::infinity();
-      for (std::size_t i = j; i-- > 0;) {
-        if (zero[i] == 0 && prod[i] >= 1e-149) {
-          fast_min = std::min(fast_min, prod[i]);
+        if (a[j] < 1e-150) {
+          int ea = 0;
+          num_m[j] *= std::frexp(a[j], &ea);
+          num_e[j] += ea;
+        }
+        if (num_m[j] < 1e-150) {
+          int ex = 0;
+          num_m[j] = std::frexp(num_m[j], &ex);
+          num_e[j] += ex;
+        }
+      }
+    }
+    for (std::size_t j = 1; j < n; ++j)
+      log_num[j] = std::log(num_m[j]) + static_cast<double>(num_e[j]) * std::numbers::ln2 + num_x[j];
+
+    // T = max_j [log_num(j) - log min_i den(i, j)], one log per j; pairs with log-sum-exp terms
+    // are taken one by one.
+    double best = -std::numeric_limits<double>::infinity();
+    std::fill(fast_min.begin(), fast_min.end(), std::numeric_limits<double>::infinity());
+    std::fill(have_slow.begin(), have_slow.end(), std::uint8_t{0});
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const std::size_t slot = (s + i) % n, base = slot * n, cnt = n - 1 - i;
+      const double* pm = &mant[base];
+      double* fm = &fast_min[i + 1];
+      if (row_slow[slot] == 0) {
+        for (std::size_t k = 0; k < cnt; ++k) fm[k] = std::min(fm[k], pm[k]);
+        continue;
+      }
+      for (std::size_t k = 0; k < cnt; ++k) {
+        const std::size_t j = i + 1 + k;
+        if (slow[base + k] == 0) {
+          fm[k] = std::min(fm[k], pm[k]);
           continue;
         }
         LogProduct den;
-        double den_extra = 0.0;
-        bool lse = false;
-        {
-          for (std::size_t l = j; l < n; ++l) {
-            const double b = cum[i * n + l] * inv_nb[i];
-            if (b > 0.0) {
-              den.mul(b);
-            } else {
-              den_extra += log_mean_lse(kr, s + l, s + i, s + j - 1);
-              lse = true;
-            }
-          }
+        den.mant = pm[k];
+        den.exp2 = exp2[base + k];
+        if (lse[base + k] != 0) {
+          best = std::max(best, log_num[j] - den.log() - extra[base + k]);
+          continue;
         }
-        if (lse) {
-          best = std::max(best, log_num - den.log() - den_extra);
-        } else {
-          den.canonical();
-          if (!have_min || den.less(min_den)) {
-            min_den = den;
-            have_min = true;
-          }
-        }
-      }
-      if (fast_min < std::numeric_limits<double>::infinity()) {
-        LogProduct den;
-        den.mant = fast_min;
         den.canonical();
-        if (!have_min || den.less(min_den)) {
-          min_den = den;
-          have_min = true;
+        if (have_slow[j] == 0 || den.less(slow_min[j])) {
+          slow_min[j] = den;
+          have_slow[j] = 1;
         }
       }
-      if (have_min) best = std::max(best, log_num - min_den.log());
+    }
+    for (std::size_t j = 1; j < n; ++j) {
+      LogProduct min_den;
+      bool have = false;
+      if (have_slow[j] != 0) {
+        min_den = slow_min[j];
+        have = true;
+      }
+      if (fast_min[j] < std::numeric_limits<double>::infinity()) {
+        LogProduct den;
+        den.mant = fast_min[j];
+        den.canonical();
+        if (!have || den.less(min_den)) {
+          min_den = den;
+          have = true;
+        }
+      }
+      if (have) best = std::max(best, log_num[j] - min_den.log());
     }
     v[s] = best;
   }
@@ -326,12 +420,12 @@ std::vector<double> mbcd_olivares2015(const std::vector<double>& x, std::size_t 
       double after = 0.0;
       for (std::size_t k = mm; k < n; ++k) after += km[mm * n + k];
       const double mu = after / static_cast<double>(n - mm);
-      const double log_mu = mu > 0.0 ? std::log(mu) : log_mean_lse(kr, s + mm, s + mm, s + n - 1);
+      const double log_mu = mu >= kLseBelow ? std::log(mu) : log_mean_lse(kr, s + mm, s + mm, s + n - 1);
       double before = 0.0;
       for (std::size_t i = mm; i-- > 0;) {
         before += km[mm * n + i];
         const double nu = before / static_cast<double>(mm - i);
-        const double log_nu = nu > 0.0 ? std::log(nu) : log_mean_lse(kr, s + mm, s + i, s + mm - 1);
+        const double log_nu = nu >= kLseBelow ? std::log(nu) : log_mean_lse(kr, s + mm, s + i, s + mm - 1);
         term[i * n + mm] = log_mu - log_nu;
       }
     }

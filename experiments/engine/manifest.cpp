@@ -25,7 +25,8 @@ std::string git_sha() {
 }
 
 void write_manifest(const std::filesystem::path& out, const ExperimentConfig& cfg, const std::string& config_path, bool quick,
-                    std::size_t work_items, std::size_t items_run, std::size_t shard_k, std::size_t shard_n, double wall_s) {
+                    std::size_t work_items, std::size_t items_run, std::size_t shard_k, std::size_t shard_n, double wall_s,
+                    const RunTimes& times) {
   nlohmann::json m;
   m["name"] = cfg.name;
   m["config"] = config_path;
@@ -39,6 +40,10 @@ void write_manifest(const std::filesystem::path& out, const ExperimentConfig& cf
   m["shard"] = fmt::format("{}/{}", shard_k, shard_n);
   m["threads"] = omp_get_max_threads();
   m["wall_time_s"] = wall_s;
+  m["prepare_time_s"] = times.prepare_s;
+  nlohmann::json by = nlohmann::json::object();
+  for (const auto& [label, sec] : times.algorithm_s) by[label] = by.value(label, 0.0) + sec;
+  m["algorithm_thread_time_s"] = by;
   m["git_sha"] = git_sha();
   m["compiler"] = IMUBENCH_COMPILER;
   m["flags"] = IMUBENCH_CXX_FLAGS;

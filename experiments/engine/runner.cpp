@@ -61,12 +61,20 @@ Evaluation safe_evaluate(const Study& study, const SourceItem& it, std::size_t a
   }
 }
 
-/// Evaluates every algorithm of one work item; returns the CSV fragment and the counts sidecar.
-std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const Study& study, const SourceItem& it) {
+/// Evaluates every algorithm of one work item; returns the CSV fragment and the counts sidecar and
+/// adds each entry's wall time to `seconds` (indexed like cfg.algorithms).
+std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const Study& study, const SourceItem& it,
+                                             std::vector<double>& seconds) {
   std::string rows, counts;
   for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
     const AlgorithmEntry& e = cfg.algorithms[a];
     if (!e.cells.empty() && std::find(e.cells.begin(), e.cells.end(), it.cell) == e.cells.end()) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    struct AddTime {  // on every exit of this entry's iteration, including the `continue` below
+      std::chrono::steady_clock::time_point t0;
+      double& acc;
+      ~AddTime() { acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+    } add_time{t0, seconds[a]};
     const bool maximize = study.maximize(cfg.metric);
     std::size_t best = 0;
     double best_v = NAN;
@@ -234,7 +242,12 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
   write_file_atomic(out / "config.resolved.toml",
                     "# resolved configuration of " + config_path + "\n" + cfg.text + "\n# ---- resolved source\n" + source.resolved_toml());
 
+  const auto t_prepare = std::chrono::steady_clock::now();
   study->prepare(source, cfg.algorithms);
+  RunTimes times;
+  times.prepare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_prepare).count();
+  std::vector<std::vector<double>> per_thread(static_cast<std::size_t>(omp_get_max_threads()),
+                                              std::vector<double>(cfg.algorithms.size(), 0.0));
 
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < items; ++i) {
@@ -250,7 +263,7 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
     const std::size_t i = todo[j];
     try {
       const SourceItem it = source.load(i);
-      auto [rows, counts] = run_item(cfg, *study, it);
+      auto [rows, counts] = run_item(cfg, *study, it, per_thread[static_cast<std::size_t>(omp_get_thread_num())]);
       write_file_atomic(out / "counts" / (item_name(i) + ".bin"), counts);
       write_file_atomic(out / "items" / (item_name(i) + ".csv"), rows);  // last: marks the item done
     } catch (const std::exception& e) {
@@ -261,8 +274,13 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
   }
   if (!first_error.empty()) throw std::runtime_error(first_error);
 
+  for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
+    double s = 0.0;
+    for (const auto& t : per_thread) s += t[a];
+    times.algorithm_s.emplace_back(cfg.algorithms[a].label, s);
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  write_manifest(out, cfg, config_path, o.quick, items, todo.size(), o.shard_k, o.shard_n, wall);
+  write_manifest(out, cfg, config_path, o.quick, items, todo.size(), o.shard_k, o.shard_n, wall, times);
   if (assemble_trials(out, items)) write_summary_and_tables(out, cfg, *study);
   return out.string();
 }

@@ -46,25 +46,29 @@ double brute_mbgtd(const std::vector<double>& x, std::size_t s, std::size_t n, c
   return best;
 }
 
+// In long double, whose range keeps the kernel means of small bandwidths (exp(-300)) from underflowing.
 double brute_mbcd(const std::vector<double>& x, std::size_t s, std::size_t n, double lambda, bool olivares) {
-  auto w = [&](std::size_t l, std::size_t k) {
-    const double u = (x[s + l - 1] - x[s + k - 1]) / lambda;
-    return std::exp(-0.5 * u * u);
-  };
+  std::vector<long double> kernel(n * n);  // w(l, k), 1-based
+  for (std::size_t l = 1; l <= n; ++l)
+    for (std::size_t k = 1; k <= n; ++k) {
+      const long double u = (static_cast<long double>(x[s + l - 1]) - x[s + k - 1]) / lambda;
+      kernel[(l - 1) * n + k - 1] = std::exp(-0.5L * u * u);
+    }
+  auto w = [&](std::size_t l, std::size_t k) { return kernel[(l - 1) * n + k - 1]; };
   auto mean = [&](std::size_t l, std::size_t k0, std::size_t k1) {
-    double m = 0;
+    long double m = 0;
     for (std::size_t k = k0; k <= k1; ++k) m += w(l, k);
-    return m / static_cast<double>(k1 - k0 + 1);
+    return m / static_cast<long double>(k1 - k0 + 1);
   };
-  double best = olivares ? 0.0 : -INFINITY;
+  long double best = olivares ? 0.0L : -INFINITY;
   for (std::size_t i = 1; i <= n; ++i)
     for (std::size_t j = i + 1; j <= n; ++j) {
-      double sum = 0;
+      long double sum = 0;
       for (std::size_t l = j; l <= n; ++l)
         sum += olivares ? std::log(mean(l, l, n) / mean(l, i, l - 1)) : std::log(mean(l, j, n) / mean(l, i, j - 1));
       best = std::max(best, sum);
     }
-  return best;
+  return static_cast<double>(best);
 }
 
 TEST(Memory, MbgtdStepAtBufferMiddleIs25To1e12) {
@@ -120,6 +124,30 @@ TEST(Memory, MbcdFormsEqualBruteForceTo1e9) {
       }
     }
   }
+}
+
+TEST(Memory, MbcdPublishedSlidingEqualsBruteForceOverLongSignalsTo1e9) {
+  // The published form carries every split pair's denominator across buffers (O(N^2) per buffer):
+  // thousands of slides, windows up to the transfer's 5x-scaled ones, bandwidths from underflowing
+  // (log-sum-exp pairs) to nearly flat.
+  const auto x = random_walkish(3000, 9);
+  for (double lambda : {0.02, 0.3, 30.0})
+    for (std::size_t n : {2u, 5u, 40u, 100u}) {
+      const auto p = mbcd_published(x, n, lambda);
+      ASSERT_EQ(p.size(), x.size() - n + 1);
+      for (std::size_t s = 0; s < p.size(); s += n > 40 ? 1447 : 331) {  // the brute force is O(N^4)
+        const double b = brute_mbcd(x, s, n, lambda, false);
+        ASSERT_NEAR(p[s], b, 1e-9 * (1e-6 + std::abs(b))) << "lambda " << lambda << " N " << n << " s " << s;
+      }
+      const double b = brute_mbcd(x, p.size() - 1, n, lambda, false);
+      ASSERT_NEAR(p.back(), b, 1e-9 * (1e-6 + std::abs(b))) << "last buffer, lambda " << lambda << " N " << n;
+      if (n > 40) continue;  // the 2015 form is O(N^2) logs per buffer
+      const auto o = mbcd_olivares2015(x, n, lambda);
+      for (std::size_t s = 0; s < o.size(); s += 331) {
+        const double bo = brute_mbcd(x, s, n, lambda, true);
+        ASSERT_NEAR(o[s], bo, 1e-9 * (1e-6 + std::abs(bo))) << "olivares2015, lambda " << lambda << " N " << n << " s " << s;
+      }
+    }
 }
 
 TEST(Memory, MbcdSmallLambdaStaysFiniteByLogSumExp) {
