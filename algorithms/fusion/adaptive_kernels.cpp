@@ -1,8 +1,34 @@
 #include "algorithms/fusion/adaptive_kernels.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace imubench {
+
+namespace {
+// Orthonormal DCT-II, C_ij = c_i cos(π (j + ½) i / L), row-major, computed in extended precision.
+std::vector<double> make_dct2(std::size_t L) {
+  std::vector<double> c(L * L, 0.0);
+  const long double pi_l = 3.141592653589793238462643383279502884L, Ll = static_cast<long double>(L);
+  for (std::size_t i = 0; i < L; ++i)
+    for (std::size_t j = 0; j < L; ++j)
+      c[i * L + j] = static_cast<double>(std::sqrt((i == 0 ? 1.0L : 2.0L) / Ll) *
+                                         std::cos(pi_l * (static_cast<long double>(j) + 0.5L) * static_cast<long double>(i) / Ll));
+  return c;
+}
+
+// The matrices of the grids' lengths once per process (the long-double cosines cost more than a
+// short tuner evaluation); other lengths are computed per kernel.
+std::vector<double> dct2_matrix(std::size_t L) {
+  constexpr std::size_t kCached = 16;
+  static const std::vector<std::vector<double>> table = [] {
+    std::vector<std::vector<double>> t(kCached + 1);
+    for (std::size_t n = 1; n <= kCached; ++n) t[n] = make_dct2(n);
+    return t;
+  }();
+  return L <= kCached ? table[L] : make_dct2(L);
+}
+}  // namespace
 
 AdaptiveKernel::AdaptiveKernel(const AdaptiveKernelParams& p)
     : p_(p),
@@ -11,6 +37,26 @@ AdaptiveKernel::AdaptiveKernel(const AdaptiveKernelParams& p)
       sl_hrls_(1.0 / std::sqrt(p.lambda)),
       sl_qrd_(std::sqrt(p.lambda)) {
   reset();
+  if (p_.kind == AdaptiveKind::rls || p_.kind == AdaptiveKind::hrls || p_.kind == AdaptiveKind::qrdrls)
+    step_n_ = select_step(p_.generic ? 0 : L_, p_.kind);
+}
+
+AdaptiveKernel::StepFn AdaptiveKernel::select_step(std::size_t n, AdaptiveKind kind) {
+  static_assert(kMaxFixedL == 12, "list every fixed length below");
+  switch (n) {
+    case 2: return pick_step<2>(kind);
+    case 3: return pick_step<3>(kind);
+    case 4: return pick_step<4>(kind);
+    case 5: return pick_step<5>(kind);
+    case 6: return pick_step<6>(kind);
+    case 7: return pick_step<7>(kind);
+    case 8: return pick_step<8>(kind);
+    case 9: return pick_step<9>(kind);
+    case 10: return pick_step<10>(kind);
+    case 11: return pick_step<11>(kind);
+    case 12: return pick_step<12>(kind);
+    default: return pick_step<0>(kind);
+  }
 }
 
 void AdaptiveKernel::reset() {
@@ -19,13 +65,7 @@ void AdaptiveKernel::reset() {
   sigma2_ = 0.0;
   first_ = true;
   if (p_.kind == AdaptiveKind::lms || p_.kind == AdaptiveKind::nlms || p_.kind == AdaptiveKind::mnlms) return;
-  // Orthonormal DCT-II, C_ij = c_i cos(π (j + ½) i / L); w'(0) = C e₁ = the first column of C.
-  dct_.assign(L_ * L_, 0.0);
-  const long double pi_l = 3.141592653589793238462643383279502884L, Ll = static_cast<long double>(L_);
-  for (std::size_t i = 0; i < L_; ++i)
-    for (std::size_t j = 0; j < L_; ++j)
-      dct_[i * L_ + j] = static_cast<double>(std::sqrt((i == 0 ? 1.0L : 2.0L) / Ll) *
-                                             std::cos(pi_l * (static_cast<long double>(j) + 0.5L) * static_cast<long double>(i) / Ll));
+  dct_ = dct2_matrix(L_);
   for (std::size_t i = 0; i < L_; ++i) w_[i] = dct_[i * L_];
   v_.assign(L_, 0.0);
   if (p_.kind == AdaptiveKind::rls) {
@@ -57,6 +97,26 @@ std::vector<double> AdaptiveKernel::weights() const {
   return w;
 }
 
+namespace {
+// Scratch of a kernel instance: on the stack for a fixed length N, the heap vector for N = 0.
+template <class T, std::size_t N>
+struct Scratch {
+  T buf[N];
+  T* get(std::vector<T>&) { return buf; }
+};
+template <class T>
+struct Scratch<T, 0> {
+  T* get(std::vector<T>& v) { return v.data(); }
+};
+}  // namespace
+
+template <std::size_t N>
+AdaptiveKernel::StepFn AdaptiveKernel::pick_step(AdaptiveKind kind) {
+  if (kind == AdaptiveKind::rls) return &AdaptiveKernel::step_n<AdaptiveKind::rls, N>;
+  if (kind == AdaptiveKind::hrls) return &AdaptiveKernel::step_n<AdaptiveKind::hrls, N>;
+  return &AdaptiveKernel::step_n<AdaptiveKind::qrdrls, N>;
+}
+
 double AdaptiveKernel::step(const double* u, double d) {
   switch (p_.kind) {
     case AdaptiveKind::lms:
@@ -64,21 +124,27 @@ double AdaptiveKernel::step(const double* u, double d) {
     case AdaptiveKind::mnlms: return step_lms(u, d);
     default: break;
   }
-  const std::size_t L = L_;
-  if (L == 1) {
+  if (L_ == 1) {
     if (p_.kind == AdaptiveKind::rls) return step_rls1(u[0], d);
     if (p_.kind == AdaptiveKind::hrls) return step_hrls1(u[0], d);
     return step_qrdrls1(u[0], d);
-  } else {
-    for (std::size_t i = 0; i < L; ++i) {  // v = C u
-      double s = 0.0;
-      for (std::size_t j = 0; j < L; ++j) s += dct_[i * L + j] * u[j];
-      v_[i] = s;
-    }
   }
-  if (p_.kind == AdaptiveKind::rls) return step_rls(v_.data(), d);
-  if (p_.kind == AdaptiveKind::hrls) return step_hrls(v_.data(), d);
-  return step_qrdrls(v_.data(), d);
+  return (this->*step_n_)(u, d);
+}
+
+template <AdaptiveKind K, std::size_t N>
+double AdaptiveKernel::step_n(const double* u, double d) {
+  const std::size_t L = N ? N : L_;
+  Scratch<double, N> vs;
+  double* v = vs.get(v_);
+  for (std::size_t i = 0; i < L; ++i) {  // v = C u
+    double s = 0.0;
+    for (std::size_t j = 0; j < L; ++j) s += dct_[i * L + j] * u[j];
+    v[i] = s;
+  }
+  if constexpr (K == AdaptiveKind::rls) return step_rls<N>(v, d);
+  else if constexpr (K == AdaptiveKind::hrls) return step_hrls<N>(v, d);
+  else return step_qrdrls<N>(v, d);
 }
 
 double AdaptiveKernel::step_lms(const double* u, double d) {
@@ -96,104 +162,108 @@ double AdaptiveKernel::step_lms(const double* u, double d) {
   return y;
 }
 
+template <std::size_t N>
 double AdaptiveKernel::step_rls(const double* v, double d) {
   using LD = long double;
-  const std::size_t L = L_;
-  LD* pi = pi_.data();  // π = P v
+  const std::size_t L = N ? N : L_;
+  LD* P = pl_.data();  // only the upper triangle j >= i is kept: P is symmetric
+  LD* w = wl_.data();
+  Scratch<LD, N> ps;
+  LD* pi = ps.get(pi_);  // π = P v
   LD y = 0.0L, vpv = 0.0L;
   for (std::size_t i = 0; i < L; ++i) {
     LD s = 0.0L;
-    for (std::size_t j = 0; j < L; ++j) s += pl_[i * L + j] * v[j];
+    for (std::size_t j = 0; j < L; ++j) s += (j >= i ? P[i * L + j] : P[j * L + i]) * v[j];
     pi[i] = s;
     vpv += v[i] * s;
-    y += wl_[i] * v[i];
+    y += w[i] * v[i];
   }
   const LD e = static_cast<LD>(d) - y;
   const LD inv = 1.0L / (static_cast<LD>(p_.lambda) + vpv);
   const LD il = inv_lambda_;
-  for (std::size_t i = 0; i < L; ++i) wl_[i] += pi[i] * inv * e;
-  // P ← (P − k πᵀ)/λ with k = π/(λ + vᵀπ); computed on the upper triangle and mirrored (symmetric).
+  for (std::size_t i = 0; i < L; ++i) w[i] += pi[i] * inv * e;
+  // P ← (P − k πᵀ)/λ with k = π/(λ + vᵀπ), on the upper triangle.
   for (std::size_t i = 0; i < L; ++i)
-    for (std::size_t j = i; j < L; ++j) {
-      const LD x = (pl_[i * L + j] - pi[i] * pi[j] * inv) * il;
-      pl_[i * L + j] = x;
-      pl_[j * L + i] = x;
-    }
+    for (std::size_t j = i; j < L; ++j) P[i * L + j] = (P[i * L + j] - pi[i] * pi[j] * inv) * il;
   return static_cast<double>(y);
 }
 
+template <std::size_t N>
 double AdaptiveKernel::step_hrls(const double* v, double d) {
-  const std::size_t L = L_, n = L + 1;
+  const std::size_t L = N ? N : L_;
   const double sl = sl_hrls_;
+  double* S = M_.data();
+  double* w = w_.data();
   double y = 0.0;
-  for (std::size_t i = 0; i < L; ++i) y += w_[i] * v[i];
+  for (std::size_t i = 0; i < L; ++i) y += w[i] * v[i];
   const double e = d - y;
-  // Pre-array A = [[1, λ^{-1/2} vᵀS], [0, λ^{-1/2} S]], row-major n×n in work_.
-  double* A = work_.data();
-  A[0] = 1.0;
-  for (std::size_t j = 0; j < L; ++j) A[1 + j] = 0.0;
+  // Pre-array A = [[1, aᵀ], [0, λ^{-1/2} S]] with a = λ^{-1/2} Sᵀv, kept in place: a in scratch,
+  // the lower block in S itself, the zero column implicit.
+  Scratch<double, N> as;
+  double* a = as.get(work_);
+  for (std::size_t j = 0; j < L; ++j) a[j] = 0.0;
   for (std::size_t i = 0; i < L; ++i)
-    for (std::size_t j = 0; j < L; ++j) A[1 + j] += v[i] * M_[i * L + j];
-  for (std::size_t j = 0; j < L; ++j) A[1 + j] *= sl;
-  for (std::size_t i = 0; i < L; ++i) {
-    A[(i + 1) * n] = 0.0;
-    for (std::size_t j = 0; j < L; ++j) A[(i + 1) * n + 1 + j] = sl * M_[i * L + j];
-  }
-  // Householder reflection H = I − 2hhᵀ/hᵀh mapping the first row r onto |r| e₁ (A ← A H); only
-  // rows 1..L are needed (row 0 becomes [|r|, 0ᵀ] by construction).
+    for (std::size_t j = 0; j < L; ++j) a[j] += v[i] * S[i * L + j];
+  for (std::size_t j = 0; j < L; ++j) a[j] *= sl;
+  for (std::size_t k = 0; k < L * L; ++k) S[k] = sl * S[k];
+  // Householder reflection H = I − 2hhᵀ/hᵀh mapping the first row r = [1, aᵀ] onto |r| e₁ (A ← A H);
+  // rows 1..L only (row 0 becomes [|r|, 0ᵀ] by construction). Post-array [[γ^{-1/2}, 0], [g, S_new]].
   double a2 = 0.0;
-  for (std::size_t j = 1; j < n; ++j) a2 += A[j] * A[j];
+  for (std::size_t j = 0; j < L; ++j) a2 += a[j] * a[j];
   const double rn = std::sqrt(1.0 + a2);
   if (a2 > 0.0) {
     const double h0 = -a2 / (1.0 + rn);  // = 1 − |r| without cancellation
     const double f = 2.0 / (h0 * h0 + a2);
-    for (std::size_t i = 1; i < n; ++i) {
-      double* Ai = A + i * n;
-      double t = Ai[0] * h0;
-      for (std::size_t j = 1; j < n; ++j) t += Ai[j] * A[j];
+    for (std::size_t i = 0; i < L; ++i) {
+      double* Si = S + i * L;
+      double t = 0.0 * h0;  // the implicit zero of column 0, as the full pre-array had it
+      for (std::size_t j = 0; j < L; ++j) t += Si[j] * a[j];
       t *= f;
-      Ai[0] -= t * h0;
-      for (std::size_t j = 1; j < n; ++j) Ai[j] -= t * A[j];
+      const double g = 0.0 - t * h0;
+      for (std::size_t j = 0; j < L; ++j) Si[j] -= t * a[j];
+      w[i] += g / rn * e;  // gain k = g / γ^{-1/2}
     }
-  }
-  // Post-array [[γ^{-1/2}, 0], [g, S_new]]: gain k = g / γ^{-1/2}.
-  for (std::size_t i = 0; i < L; ++i) {
-    w_[i] += A[(i + 1) * n] / rn * e;
-    for (std::size_t j = 0; j < L; ++j) M_[i * L + j] = A[(i + 1) * n + 1 + j];
+  } else {
+    for (std::size_t i = 0; i < L; ++i) w[i] += 0.0 / rn * e;
   }
   return y;
 }
 
+template <std::size_t N>
 double AdaptiveKernel::step_qrdrls(const double* v, double d) {
-  const std::size_t L = L_;
+  const std::size_t L = N ? N : L_;
+  double* R = M_.data();
+  double* p = p_vec_.data();
+  double* w = w_.data();
   double y = 0.0;
-  for (std::size_t i = 0; i < L; ++i) y += w_[i] * v[i];
+  for (std::size_t i = 0; i < L; ++i) y += w[i] * v[i];
   const double sl = sl_qrd_;
-  double* x = work_.data();  // the appended row [vᵀ, d]
+  Scratch<double, N> xs;
+  double* x = xs.get(work_);  // the appended row [vᵀ, d]
   for (std::size_t j = 0; j < L; ++j) x[j] = v[j];
   double xd = d;
   for (std::size_t i = 0; i < L; ++i) {
-    for (std::size_t j = i; j < L; ++j) M_[i * L + j] *= sl;
-    p_vec_[i] *= sl;
+    for (std::size_t j = i; j < L; ++j) R[i * L + j] *= sl;
+    p[i] *= sl;
   }
   for (std::size_t i = 0; i < L; ++i) {
-    const double a = M_[i * L + i], b = x[i];
+    const double a = R[i * L + i], b = x[i];
     if (b == 0.0) continue;
     const double r = std::sqrt(a * a + b * b);  // no over/underflow at these magnitudes; hypot is 5x slower
     const double c = a / r, s = b / r;
     for (std::size_t j = i; j < L; ++j) {
-      const double rij = M_[i * L + j];
-      M_[i * L + j] = c * rij + s * x[j];
+      const double rij = R[i * L + j];
+      R[i * L + j] = c * rij + s * x[j];
       x[j] = -s * rij + c * x[j];
     }
-    const double pi = p_vec_[i];
-    p_vec_[i] = c * pi + s * xd;
+    const double pi = p[i];
+    p[i] = c * pi + s * xd;
     xd = -s * pi + c * xd;
   }
   for (std::size_t ii = L; ii-- > 0;) {  // back substitution R w' = p
-    double s = p_vec_[ii];
-    for (std::size_t j = ii + 1; j < L; ++j) s -= M_[ii * L + j] * w_[j];
-    w_[ii] = s / M_[ii * L + ii];
+    double s = p[ii];
+    for (std::size_t j = ii + 1; j < L; ++j) s -= R[ii * L + j] * w[j];
+    w[ii] = s / R[ii * L + ii];
   }
   return y;
 }

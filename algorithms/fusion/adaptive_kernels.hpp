@@ -32,6 +32,9 @@ struct AdaptiveKernelParams {
   double lambda = 0.99;
   /// Initial covariance P(0) = p0 I (already translated from δ and its semantics).
   double p0 = 100.0;
+  /// Test hook: run the rls family on the run-time-L loops even where a fixed-length instance
+  /// exists (both are compiled from the same template, so they must agree bitwise).
+  bool generic = false;
 };
 
 class AdaptiveKernel {
@@ -46,9 +49,22 @@ class AdaptiveKernel {
 
  private:
   double step_lms(const double* u, double d);
-  double step_rls(const double* u, double d);
-  double step_hrls(const double* u, double d);
-  double step_qrdrls(const double* u, double d);
+  // The rls family at L > 1: one template per kernel, instantiated for the fixed lengths
+  // 2..kMaxFixedL (unrolled loops, registers instead of heap scratch) and N = 0 (run-time L_).
+  // Every instance performs the same operations in the same order.
+  static constexpr std::size_t kMaxFixedL = 12;
+  using StepFn = double (AdaptiveKernel::*)(const double*, double);
+  template <AdaptiveKind K, std::size_t N>
+  double step_n(const double* u, double d);  // v = C u, then kernel K
+  template <std::size_t N>
+  double step_rls(const double* v, double d);
+  template <std::size_t N>
+  double step_hrls(const double* v, double d);
+  template <std::size_t N>
+  double step_qrdrls(const double* v, double d);
+  template <std::size_t N>
+  static StepFn pick_step(AdaptiveKind kind);
+  static StepFn select_step(std::size_t n, AdaptiveKind kind);  // n = 0 or > kMaxFixedL: generic
   // L = 1 (the thesis optimum): the same operations in the same order on scalars, without the
   // DCT (C = [1]), the loops and the heap indirections (tests/fusion/test_adaptive.cpp).
   double step_rls1(double v, double d);
@@ -57,10 +73,11 @@ class AdaptiveKernel {
 
   AdaptiveKernelParams p_;
   std::size_t L_;
+  StepFn step_n_ = nullptr;  // rls family at L > 1: the instance for L_ (or the generic one)
   std::vector<double> w_;       // lms family: w; rls family: w' = C w (hrls, qrdrls)
   std::vector<double> dct_, v_;  // rls family: C (row-major L×L) and v = C u
   std::vector<double> M_, work_, p_vec_;   // M_: S (hrls) or R (qrdrls), row-major L×L
-  std::vector<long double> wl_, pl_, pi_;  // rls: w', P and π = P v in extended precision
+  std::vector<long double> wl_, pl_, pi_;  // rls: w', P (upper triangle used) and π = P v, extended
   long double inv_lambda_ = 1.0L;      // rls: 1/λ, once rather than per sample
   double sl_hrls_ = 1.0, sl_qrd_ = 1.0;  // λ^{-1/2} (hrls), λ^{1/2} (qrdrls)
   double sigma2_ = 0.0;

@@ -1,19 +1,88 @@
 // The two-state angle/bias Kalman filter shared by kf, kf_dynamic, kf_quest and kf_quest_dynamic
 // (spec-orientation §3.3): x = [θ, b] (deg, deg/s), x_k = Φ x_{k−1} + B ω_k with Φ = [[1, −dt], [0, 1]],
 // B = [dt, 0]ᵀ, z = measured angle, H = [1, 0]. Not an algorithm itself (no registry line).
+//
+// Steady state: P and the gains do not depend on the data, and with constant (dt, Q, R) the Riccati
+// recursion converges. Once a step changes every entry of P by at most kFreezeTol relative, P and
+// the gains are frozen while (dt, Q, R) stay the same, and a step is the state update alone (no
+// division, no covariance chain: the kf's batch cost halves). Without freezing, P would not settle
+// anyway: the P⁻ − K S Kᵀ form random-walks in its last bits (≈ 1e-14 relative per step, measured),
+// so the frozen P differs from the unfrozen one by about as much as round-off moves the latter
+// over a record. Any change of dt or of the noise terms (kf_dynamic's switch) unfreezes.
+// tests/fusion/test_speed_paths.cpp bounds the angle difference to a never-frozen recursion.
 #pragma once
+
+#include <cmath>
+#include <cstddef>
 
 namespace imubench {
 
 struct AngleKalman {
+  static constexpr double kFreezeTol = 1e-13;
+
   double th = 0.0, b = 0.0;                 ///< angle (deg), gyro bias (deg/s)
   double p00 = 1.0, p01 = 0.0, p11 = 1.0;   ///< covariance (symmetric)
   double k0 = 0.0, k1 = 0.0;                ///< last gain (diagnostics)
+  bool frozen = false;                      ///< P and the gains frozen (see the file comment)
+  bool allow_freeze = true;                 ///< test hook: false = the full recursion at every step
 
-  void init(double th0) { th = th0, b = 0.0, p00 = 1.0, p01 = 0.0, p11 = 1.0; }
+  void init(double th0) { th = th0, b = 0.0, p00 = 1.0, p01 = 0.0, p11 = 1.0, frozen = false; }
 
   /// One predict + update. q_th, q_b: process noise (deg², (deg/s)²); r: measurement noise (deg²).
   void step(double w, double z, double dt, double q_th, double q_b, double r, bool joseph) {
+    if (frozen && same_model(dt, q_th, q_b, r, joseph)) {
+      steady_step(w, z, dt);
+      return;
+    }
+    const double o00 = p00, o01 = p01, o11 = p11;
+    full_step(w, z, dt, q_th, q_b, r, joseph);
+    frozen = allow_freeze && settled(o00, p00) && settled(o01, p01) && settled(o11, p11);
+    if (frozen) f_dt_ = dt, f_qth_ = q_th, f_qb_ = q_b, f_r_ = r, f_joseph_ = joseph;
+  }
+
+  /// n steps with constant noise terms; th after each step to out[k]. The same numbers as n calls of
+  /// step(); the frozen stretches run as a tight loop. Returns the number of frozen steps.
+  std::size_t run(const double* w, const double* z, const double* dt, std::size_t n, double q_th, double q_b, double r,
+                  bool joseph, double* out) {
+    std::size_t fast = 0;
+    for (std::size_t k = 0; k < n;) {
+      if (frozen && same_model(dt[k], q_th, q_b, r, joseph)) {
+        const double h = f_dt_, g0 = k0, g1 = k1;
+        const std::size_t k0_ = k;
+        for (; k < n && dt[k] == h; ++k) {  // = steady_step
+          th += h * (w[k] - b);
+          const double y = z[k] - th;
+          th += g0 * y;
+          b += g1 * y;
+          out[k] = th;
+        }
+        fast += k - k0_;
+        continue;
+      }
+      step(w[k], z[k], dt[k], q_th, q_b, r, joseph);
+      out[k] = th;
+      ++k;
+    }
+    return fast;
+  }
+
+ private:
+  double f_dt_ = 0.0, f_qth_ = 0.0, f_qb_ = 0.0, f_r_ = 0.0;
+  bool f_joseph_ = false;
+
+  static bool settled(double before, double after) { return std::abs(after - before) <= kFreezeTol * std::abs(after); }
+  bool same_model(double dt, double q_th, double q_b, double r, bool joseph) const {
+    return dt == f_dt_ && q_th == f_qth_ && q_b == f_qb_ && r == f_r_ && joseph == f_joseph_;
+  }
+
+  void steady_step(double w, double z, double dt) {
+    th += dt * (w - b);
+    const double y = z - th;
+    th += k0 * y;
+    b += k1 * y;
+  }
+
+  void full_step(double w, double z, double dt, double q_th, double q_b, double r, bool joseph) {
     th += dt * (w - b);
     const double a00 = p00 - dt * (2.0 * p01 - dt * p11) + q_th;
     const double a01 = p01 - dt * p11;

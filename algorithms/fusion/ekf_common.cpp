@@ -107,12 +107,16 @@ EkfAttitude::EkfAttitude(const EkfCommonParams& p, Measurement meas, double a1, 
     : p_(p), meas_(meas), a1_(a1), a2_(a2), dip_(p.dip_deg, p.dip_window_s) {}
 
 void EkfAttitude::reset(const Quat* initial) {
+  quest_z_ = std::move(preset_);
+  preset_.reset();
+  k_ = 0;
   started_ = initial != nullptr;
   if (initial) ekf_.init(*initial, p_.p0);
   dip_.reset();
 }
 
 void EkfAttitude::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt, const EkfNoise& n) {
+  const std::size_t k = k_++;
   const double an = acc_b.norm();
   const Vec3* m = (mag_b != nullptr && mag_b->squaredNorm() > 0.0) ? mag_b : nullptr;
   if (!started_) {
@@ -122,6 +126,12 @@ void EkfAttitude::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b
   }
   ekf_.predict(gyr_b, dt, n.sigma_w);
   if (an == 0.0) return;
+  const bool cached = quest_z_ && meas_ == Measurement::quest && m != nullptr && k < quest_z_->size();
+  if (cached) {  // the same attitude the branch below would solve for (quest_measurements)
+    const Quat qp = ekf_.quat();
+    ekf_.update_quat(sign_aligned((*quest_z_)[k], qp), n.sigma_obs);
+    return;
+  }
   const Vec3 a = acc_b / an;
   Vec3 mu, m_e;
   if (m != nullptr) {
@@ -144,6 +154,27 @@ void EkfAttitude::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b
     z = Quat::FromTwoVectors(up_e, Vec3::UnitZ()) * qp;
   }
   ekf_.update_quat(sign_aligned(z, qp), n.sigma_obs);
+}
+
+std::shared_ptr<const std::vector<Quat>> EkfAttitude::quest_measurements(const ImuSeries& s, bool use_mag) const {
+  auto z = std::make_shared<std::vector<Quat>>(s.size(), Quat::Identity());
+  DipReference dip(p_.dip_deg, p_.dip_window_s);
+  const bool mag = use_mag && s.has_mag;
+  for (std::size_t k = 0; k < s.size(); ++k) {  // update()'s measurement branch, sample by sample
+    const double an = s.acc_b[k].norm();
+    const Vec3* m = mag && s.mag_b[k].squaredNorm() > 0.0 ? &s.mag_b[k] : nullptr;
+    if (an == 0.0 || m == nullptr) continue;
+    const Vec3 a = s.acc_b[k] / an;
+    const Vec3 mu = m->normalized();
+    const Vec3 m_e = dip.update(a, mu, s.dt(k));
+    (*z)[k] = quest_attitude(a, mu, Vec3::UnitZ(), m_e, a1_, a2_);
+  }
+  return z;
+}
+
+std::string EkfAttitude::quest_key() const {
+  return "ekf-quest a1=" + param_value_str(a1_) + " a2=" + param_value_str(a2_) + " dip_deg=" + param_value_str(p_.dip_deg) +
+         " dip_window_s=" + param_value_str(p_.dip_window_s);
 }
 
 }  // namespace imubench

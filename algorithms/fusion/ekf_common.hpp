@@ -6,6 +6,10 @@
 // normalised and P ← J P Jᵀ with the normalisation Jacobian J = (I − q̂q̂ᵀ)/|q|.
 #pragma once
 
+#include <memory>
+#include <string>
+#include <vector>
+
 #include <Eigen/Core>
 #include <limits>
 #include <string>
@@ -83,6 +87,16 @@ class EkfAttitude {
   Quat q_eb() const { return ekf_.quat(); }
   double p_trace() const { return ekf_.P.trace(); }
 
+  /// Quest measurement: the QUEST attitudes of a series' samples as update() computes them (with a
+  /// field; other samples hold identity and are not read), use_mag as the filter passes m. They do
+  /// not depend on the noise parameters or the state, so many parameter sets can share them.
+  std::shared_ptr<const std::vector<Quat>> quest_measurements(const ImuSeries& s, bool use_mag) const;
+  /// Names what quest_measurements depends on (weights, dip settings).
+  std::string quest_key() const;
+  /// The run after the next reset() takes its QUEST attitudes from z (of the same series) instead of
+  /// solving QUEST per sample.
+  void preset_quest(std::shared_ptr<const std::vector<Quat>> z) { preset_ = std::move(z); }
+
  private:
   EkfCommonParams p_;
   Measurement meas_;
@@ -90,6 +104,17 @@ class EkfAttitude {
   QuatEkf ekf_;
   DipReference dip_;
   bool started_ = false;
+  std::shared_ptr<const std::vector<Quat>> preset_, quest_z_;  // preset_ -> quest_z_ at reset()
+  std::size_t k_ = 0;                                           // sample index since reset()
+};
+
+/// A filter whose EKF measures the QUEST attitude exposes it (see EkfAttitude::preset_quest).
+class QuestMeasuredFilter {
+ public:
+  virtual EkfAttitude& quest_ekf() = 0;
+
+ protected:
+  ~QuestMeasuredFilter() = default;
 };
 
 }  // namespace imubench

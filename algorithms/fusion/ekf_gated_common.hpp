@@ -25,7 +25,7 @@ struct EkfGatedSets {
       real<P>("sigma_obs2", &P::sigma_obs2, 1e-9, 1e6, "", "intense-motion measurement noise")
 
 /// Base of the gated EKFs: the marker runs in prepare(); each sample uses the set it selects.
-class EkfGatedBase : public Filter3D {
+class EkfGatedBase : public Filter3D, public GatedFilter {
  public:
   EkfGatedBase(const EkfCommonParams& c, const MarkerParams& m, const EkfGatedSets& s,
                EkfAttitude::Measurement meas, double a1, double a2)
@@ -41,12 +41,16 @@ class EkfGatedBase : public Filter3D {
     ekf_.update(gyr_b, acc_b, mag_or_null(mag_b), dt, n);
   }
   Quat q_eb() const override { return ekf_.q_eb(); }
+  GatedMarker& gated_marker() override { return marker_; }
   Diagnostics diagnostics() const override {
     return {{"p_trace", ekf_.p_trace()},
             {"marker", last_},
             {"intense_fraction", marker_.intense_fraction()},
             {"marker_missing", static_cast<double>(marker_.missing())}};
   }
+
+ protected:
+  EkfAttitude& attitude() { return ekf_; }
 
  private:
   EkfGatedSets sets_;

@@ -8,7 +8,7 @@
 
 namespace imubench {
 
-class EkfQuestGated : public EkfGatedBase {
+class EkfQuestGated : public EkfGatedBase, public QuestMeasuredFilter {
  public:
   struct Params : EkfCommonParams, MarkerParams, EkfGatedSets {
     /// QUEST accelerometer weight a1, default 0.3 (INMED start).
@@ -20,6 +20,7 @@ class EkfQuestGated : public EkfGatedBase {
   static const ParamTable<Params>& param_table();
   explicit EkfQuestGated(const Params& p)
       : EkfGatedBase(p, p, p, EkfAttitude::Measurement::quest, p.a1, p.a2) {}
+  EkfAttitude& quest_ekf() override { return attitude(); }
 };
 
 }  // namespace imubench

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "algorithms/registry.hpp"
 
@@ -23,7 +24,7 @@ const std::vector<std::string>& marker_detector_choices() {
   return c;
 }
 
-GatedMarker::GatedMarker(const MarkerParams& p) : p_(p) {
+GatedMarker::GatedMarker(const MarkerParams& p) : p_(p), key_(p.detector) {
   if (p_.detector == "oracle") return;
   const AlgorithmInfo* info = find_algorithm(p_.detector);
   if (info == nullptr || info->family != Family::detector)
@@ -35,27 +36,38 @@ GatedMarker::GatedMarker(const MarkerParams& p) : p_(p) {
     if (s.name == "align") detector_params_["align"] = p_.align;
   }
   validate_params(p_.detector, detector_params_);
+  key_ = p_.detector;
+  for (const auto& [name, value] : detector_params_) key_ += " " + name + "=" + param_value_str(value);
 }
 
-void GatedMarker::prepare(const ImuSeries& s) {
-  k_ = 0, missing_ = 0;
+std::shared_ptr<const MarkerSeq> GatedMarker::compute(const ImuSeries& s) const {
   if (p_.detector == "oracle") {
     if (!s.truth || s.truth->intensity.size() != s.size())
       throw std::invalid_argument("gated filter: detector = oracle needs the synthesizer's intensity class "
                                   "(truth.intensity) for every sample of '" + s.source + "'");
-    m_ = s.truth->intensity;
-    return;
+    return std::make_shared<const MarkerSeq>(s.truth->intensity);
   }
-  m_ = make_detector(p_.detector, detector_params_)->run(s).active;
-  if (m_.size() != s.size())
+  auto m = std::make_shared<const MarkerSeq>(make_detector(p_.detector, detector_params_)->run(s).active);
+  if (m->size() != s.size())
     throw std::runtime_error("gated filter: detector '" + p_.detector + "' returned a marker of the wrong length");
+  return m;
+}
+
+void GatedMarker::prepare(const ImuSeries& s) {
+  k_ = 0, missing_ = 0;
+  if (preset_ && preset_->size() == s.size())
+    marker_ = std::move(preset_);
+  else
+    marker_ = compute(s);
+  preset_.reset();
+  m_ = marker_->data(), n_ = marker_->size();
 }
 
 double GatedMarker::intense_fraction() const {
-  if (m_.empty()) return 0.0;
+  if (n_ == 0) return 0.0;
   std::size_t n = 0;
-  for (auto v : m_) n += v != 0;
-  return static_cast<double>(n) / static_cast<double>(m_.size());
+  for (std::size_t k = 0; k < n_; ++k) n += m_[k] != 0;
+  return static_cast<double>(n) / static_cast<double>(n_);
 }
 
 }  // namespace imubench

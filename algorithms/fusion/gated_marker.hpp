@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,19 +39,30 @@ struct MarkerParams {
               "detector threshold; NaN = 6 dB for fsd, the detector's default otherwise"),                  \
       choice<P>("align", &P::align, {"authors", "centre"}, "detector frame-to-sample mapping; default authors")
 
+/// One marker sample per series sample (1 intense).
+using MarkerSeq = std::vector<std::uint8_t>;
+
 class GatedMarker {
  public:
   /// Builds the detector now, so invalid detector settings throw ParamError at construction.
   explicit GatedMarker(const MarkerParams& p);
-  /// Computes the marker of the whole record. Throws std::invalid_argument for "oracle" without
-  /// truth.intensity of the series' length.
+  /// Computes the marker of the whole record (or takes the one preset() gave). Throws
+  /// std::invalid_argument for "oracle" without truth.intensity of the series' length.
   void prepare(const ImuSeries& series);
+  /// The marker of a series as prepare() computes it, without keeping it.
+  std::shared_ptr<const MarkerSeq> compute(const ImuSeries& series) const;
+  /// Names the marker source (detector and its parameters): equal keys give equal markers of a series.
+  const std::string& key() const { return key_; }
+  /// The next prepare() takes m (from compute() of the same series by a marker of the same key)
+  /// instead of running the detector again: the marker does not depend on the filter's parameters,
+  /// so a tuner evaluating many parameter sets on one series computes it once.
+  void preset(std::shared_ptr<const MarkerSeq> m) { preset_ = std::move(m); }
   void reset() { k_ = 0; }
   /// The marker of the next sample (1 intense). Without prepare() (or past the prepared record)
   /// the smooth set is used and missing() reports it.
   int next() {
     const std::size_t k = k_++;
-    if (k < m_.size()) return m_[k];
+    if (k < n_) return m_[k];
     ++missing_;
     return 0;
   }
@@ -62,8 +74,19 @@ class GatedMarker {
  private:
   MarkerParams p_;
   ParamSet detector_params_;
-  std::vector<std::uint8_t> m_;
-  std::size_t k_ = 0, missing_ = 0;
+  std::string key_;
+  std::shared_ptr<const MarkerSeq> marker_, preset_;
+  const std::uint8_t* m_ = nullptr;  // marker_'s data and size, read per sample
+  std::size_t n_ = 0, k_ = 0, missing_ = 0;
+};
+
+/// A filter switched by a GatedMarker exposes it (see GatedMarker::preset).
+class GatedFilter {
+ public:
+  virtual GatedMarker& gated_marker() = 0;
+
+ protected:
+  ~GatedFilter() = default;
 };
 
 }  // namespace imubench

@@ -22,6 +22,19 @@ void Kf::prepare(const ImuSeries& s) { var_.set_record(limb_record_variances(s, 
 void Kf::prepare_limb(const ImuSeries& /*series*/, const LimbInputs& in) { var_.set_record(in.record); }
 
 void Kf::run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) {
+  LimbVariances v;
+  if (in.size() > 0 && var_.constant(v)) {  // step() with its per-sample constants hoisted
+    const KfNoise n = absolute_ ? KfNoise{common_.var_angle, common_.var_bias, common_.sz}
+                                : KfNoise{common_.beta * v.var_w, common_.beta * v.var_z, common_.alpha * v.var_z};
+    kf_.init(have_initial_ ? initial_deg_ : (common_.init == "zero" ? 0.0 : in.z_deg[0]));
+    started_ = true;
+    const std::size_t base = angle_deg.size();
+    angle_deg.resize(base + in.size());
+    kf_.run(in.w_dps.data(), in.z_deg.data(), in.dt_s.data(), in.size(), n.q_th, n.q_b, n.r, common_.joseph,
+            angle_deg.data() + base);
+    angle_deg_ = kf_.th;
+    return;
+  }
   for (std::size_t k = 0; k < in.size(); ++k) {
     step(in.w_dps[k], in.z_deg[k], in.dt_s[k], common_.alpha, common_.beta);
     angle_deg.push_back(angle_deg_);

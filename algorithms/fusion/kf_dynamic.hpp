@@ -38,7 +38,7 @@ struct KfGatedSets {
       real<P>("beta1", &P::beta1, 1e-12, 1e15, "", "smooth-motion Q scale (switch RQ); default 1"),          \
       real<P>("beta2", &P::beta2, 1e-12, 1e15, "", "intense-motion Q scale (switch RQ); default 1")
 
-class KfDynamic : public Kf {
+class KfDynamic : public Kf, public GatedFilter {
  public:
   struct Params : KfCommonParams, MarkerParams, KfGatedSets {};
   static const ParamTable<Params>& param_table();
@@ -48,6 +48,7 @@ class KfDynamic : public Kf {
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
   Diagnostics diagnostics() const override;
+  GatedMarker& gated_marker() override { return marker_; }
 
  protected:
   /// One step on the measured angle z (deg) with the set the next marker sample selects.

@@ -18,7 +18,8 @@ class KfQuest : public Kf {
   explicit KfQuest(const Params& p);
 
   bool uses_mag() const override { return quest_.uses_mag(); }
-  bool takes_limb_inputs() const override { return false; }
+  std::string limb_inputs_key() const override { return quest_.key(); }
+  LimbInputs make_inputs(const ImuSeries& series) const override { return quest_.inputs(series); }
   void prepare(const ImuSeries& series) override;
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;

@@ -57,29 +57,40 @@ LimbInputs make_limb_inputs(const ImuSeries& s, LimbConvention c) {
 
 FilterOutput LimbFilter::run_batch(const ImuSeries& s, bool with_q) {
   if (!takes_limb_inputs()) return run_streaming(s, with_q);
-  return run_limb(s, make_limb_inputs(s, conv_), with_q);
+  return run_limb(s, make_inputs(s), with_q);
 }
 
 FilterOutput LimbFilter::run_limb(const ImuSeries& s, const LimbInputs& in, bool with_q) {
-  if (!takes_limb_inputs()) throw std::logic_error("run_limb: this filter does not measure the accelerometer projection");
-  if (in.conv != conv_ || in.size() != s.size()) throw std::invalid_argument("run_limb: inputs of another series or convention");
+  if (!takes_limb_inputs()) throw std::logic_error("run_limb: this filter has no batch path");
+  if (in.conv != conv_ || in.size() != s.size() || in.measurement != limb_inputs_key())
+    throw std::invalid_argument("run_limb: inputs of another series, convention or measurement");
   require_si(s, "orientation filter");
   prepare_limb(s, in);
   reset(s.fs_hz, nullptr);
   FilterOutput out;
   out.angle_rad.reserve(s.size());
   run_recursion(in, out.angle_rad);
-  if (with_q) out.q_eb.reserve(s.size());
-  for (double& a : out.angle_rad) {  // deg -> rad in place, as angle() and q_eb() give them
-    if (with_q) out.q_eb.push_back(limb_quat(a, conv_));
-    a = deg2rad(a);
+  if (with_q) {
+    out.q_eb.reserve(s.size());
+    for (double a : out.angle_rad) out.q_eb.push_back(limb_quat(a, conv_));
   }
+  for (double& a : out.angle_rad) a = deg2rad(a);  // deg -> rad in place, as angle() gives it
   return out;
 }
 
+namespace {
+// A noise-free record has zero variances; a tiny floor keeps R and Q positive (no 0/0 gain).
+constexpr double kVarianceFloor = 1e-12;
+}  // namespace
+
+bool LimbVarianceSource::constant(LimbVariances& v) const {
+  if (!have_record_) return false;
+  v = {std::max(record_.var_z, kVarianceFloor), std::max(record_.var_w, kVarianceFloor)};
+  return true;
+}
+
 LimbVariances LimbVarianceSource::update(double z, double w, double dt) {
-  // A noise-free record has zero variances; a tiny floor keeps R and Q positive (no 0/0 gain).
-  constexpr double kFloor = 1e-12;
+  constexpr double kFloor = kVarianceFloor;
   if (have_record_) return {std::max(record_.var_z, kFloor), std::max(record_.var_w, kFloor)};
   if (t_ < causal_s_ || z_.n < 2) {
     z_.add(z);

@@ -60,7 +60,8 @@ LimbVariances limb_record_variances(const ImuSeries& s, LimbConvention c);
 /// hundreds of times. z and w are bitwise what update() computes from the same sample.
 struct LimbInputs {
   LimbConvention conv = LimbConvention::pitch;
-  std::vector<double> z_deg;  ///< limb_projection_deg(acc_b[k], conv)
+  std::string measurement;    ///< "" = the accelerometer projection; else LimbFilter::limb_inputs_key()
+  std::vector<double> z_deg;  ///< limb_projection_deg(acc_b[k], conv), or that measurement's angle
   std::vector<double> w_dps;  ///< limb_rate_dps(gyr_b[k], conv)
   std::vector<double> dt_s;   ///< series.dt(k)
   LimbVariances record;       ///< limb_record_variances(series, conv)
@@ -78,6 +79,9 @@ class LimbVarianceSource {
     if (!causal_) record_ = v, have_record_ = true;
   }
   void reset() { t_ = 0.0, z_ = {}, w_ = {}; }
+  /// True when update() returns the same variances for every sample (record mode after set_record):
+  /// then v holds them, so a batch loop can hoist the noise terms.
+  bool constant(LimbVariances& v) const;
   /// Feeds one sample (causal mode and record mode without prepare) and returns the variances to use.
   LimbVariances update(double z, double w, double dt);
 
@@ -98,9 +102,15 @@ class LimbFilter : public OrientationFilter {
   bool is_limb_angle() const override { return true; }
   double angle_deg() const { return angle_deg_; }
   LimbConvention convention() const { return conv_; }
-  /// False for the filters whose measurement is not the accelerometer projection (kf_quest*): their
-  /// run() stays the streaming loop and run_limb() refuses them.
+  /// False for a filter without a batch path: its run() stays the streaming loop and run_limb()
+  /// refuses it. Every 1-D filter has one now.
   virtual bool takes_limb_inputs() const { return true; }
+  /// Names the measurement z of the batch inputs: "" = the accelerometer projection (default);
+  /// kf_quest* give their QUEST settings. Inputs of a series with equal (convention, key) are
+  /// interchangeable, so a caller can compute them once for many parameter sets.
+  virtual std::string limb_inputs_key() const { return ""; }
+  /// The batch inputs of a series for this filter (make_limb_inputs unless the measurement differs).
+  virtual LimbInputs make_inputs(const ImuSeries& series) const { return make_limb_inputs(series, conv_); }
   /// Batch form over precomputed inputs of `series` in convention(): the numbers of
   /// run_streaming(series, with_q), with one virtual call per series instead of per sample.
   FilterOutput run_limb(const ImuSeries& series, const LimbInputs& in, bool with_q);

@@ -28,4 +28,32 @@ LimbVariances QuestAngle::record_variances(const ImuSeries& s) const {
   return {z.variance(), w.variance()};
 }
 
+LimbInputs QuestAngle::inputs(const ImuSeries& s) const {
+  LimbInputs in;
+  in.conv = conv_;
+  in.measurement = key();
+  in.z_deg.resize(s.size());
+  in.w_dps.resize(s.size());
+  in.dt_s.resize(s.size());
+  Quest q(qp_);
+  q.reset(s.fs_hz, nullptr);
+  const bool mag = q.uses_mag() && s.has_mag;
+  RunningVariance z, w;  // as record_variances
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    q.update(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
+    in.z_deg[k] = limb_angle_of_quat_deg(q.q_eb(), conv_);
+    in.w_dps[k] = limb_rate_dps(s.gyr_b[k], conv_);
+    in.dt_s[k] = s.dt(k);
+    z.add(in.z_deg[k]);
+    w.add(in.w_dps[k]);
+  }
+  in.record = {z.variance(), w.variance()};
+  return in;
+}
+
+std::string QuestAngle::key() const {
+  return "quest mode=" + qp_.mode + " a1=" + param_value_str(qp_.a1) + " a2=" + param_value_str(qp_.a2) +
+         " dip_deg=" + param_value_str(qp_.dip_deg) + " dip_window_s=" + param_value_str(qp_.dip_window_s);
+}
+
 }  // namespace imubench

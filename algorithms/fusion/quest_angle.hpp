@@ -37,6 +37,10 @@ class QuestAngle {
   double update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt);
   /// Record variances (spec §2) with z = this QUEST angle: a fresh QUEST over the whole series.
   LimbVariances record_variances(const ImuSeries& s) const;
+  /// The batch inputs with z = this QUEST angle (the same loop as record_variances, kept per sample).
+  LimbInputs inputs(const ImuSeries& s) const;
+  /// The measurement key of those inputs (QUEST mode, weights and dip).
+  std::string key() const;
 
  private:
   static Quest::Params quest_params(const QuestAngleParams& p);

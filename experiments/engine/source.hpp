@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,9 +23,12 @@ struct SourceItem {
   std::string id;               ///< recording id, or "trial_NNNN"
   std::uint64_t data_seed = 0;  ///< synth trials (0 for recordings)
   std::vector<ImuSeries> sets;  ///< sets[0] is the signal; calibration sessions carry every set
-  /// The 1-D filters' inputs of sets[0] per LimbConvention, filled on first use by the orientation
-  /// study and reused by every evaluation of this item. No lock: one thread owns a work item.
-  mutable std::array<std::shared_ptr<const LimbInputs>, 2> limb_inputs;
+  /// The 1-D filters' inputs of sets[0] per (convention, measurement), filled on first use by the
+  /// orientation study and reused by every evaluation of this item. No lock: one thread owns a work item.
+  mutable std::map<std::string, std::shared_ptr<const LimbInputs>> limb_inputs;
+  /// Other parameter-independent per-series data of the filters (gating markers, QUEST attitudes),
+  /// keyed by what they depend on, filled likewise; each key's owner knows its type.
+  mutable std::map<std::string, std::shared_ptr<const void>> cached;
 };
 
 /// Plans the source of a run: validates every cell's synth config (or the dataset and its

@@ -69,7 +69,7 @@ TEST(LimbBatch, RunEqualsStreamingBitwiseForEvery1DFilter) {
       ASSERT_NE(lf, nullptr);
       if (!lf->takes_limb_inputs()) continue;
       // Shared inputs, reused for a second run of the same object (the study's cache): same numbers.
-      const LimbInputs in = make_limb_inputs(s, lf->convention());
+      const LimbInputs in = lf->make_inputs(s);
       for (int rep = 0; rep < 2; ++rep) {
         const FilterOutput b = lf->run_limb(s, in, false);
         EXPECT_TRUE(b.q_eb.empty());
@@ -78,7 +78,7 @@ TEST(LimbBatch, RunEqualsStreamingBitwiseForEvery1DFilter) {
       ++batched;
     }
   }
-  EXPECT_GE(batched, 14u * 3u);  // kf, kf_dynamic and the 12 adaptive filters, several variants each
+  EXPECT_GE(batched, 16u * 3u);  // kf, kf_dynamic, kf_quest*, the 12 adaptive filters, several variants each
 }
 
 TEST(LimbBatch, InputsMatchStreamingDefinitions) {

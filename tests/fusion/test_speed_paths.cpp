@@ -1,0 +1,99 @@
+// The shortcuts of the batch paths must not change a number: the kf's steady-state loop and the
+// gated filters' preset marker.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "algorithms/fusion/angle_kalman.hpp"
+#include "algorithms/fusion/ekf_common.hpp"
+#include "algorithms/fusion/gated_marker.hpp"
+#include "algorithms/registry.hpp"
+#include "fusion/fusion_test_signals.hpp"
+
+using namespace imubench;
+using namespace imubench::test;
+
+TEST(AngleKalmanRun, BatchEqualsStepBitwiseAndFreezesWithin1e9DegOfTheFullRecursion) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const std::size_t N = 100000;  // 42 min at 40 Hz: longer than any record of the studies
+  std::vector<double> w(N), z(N), dt(N, 0.025);
+  for (std::size_t k = 0; k < N; ++k) w[k] = 10.0 * std::sin(0.01 * k) + n(rng), z[k] = 30.0 * std::cos(0.01 * k) + n(rng);
+  for (std::size_t k = 2500; k < 2510; ++k) dt[k] = 0.025 + 1e-4 * static_cast<double>(k - 2499);  // jitter
+  dt[40000] = 0.05;                                                                                   // a dropped sample
+  double worst = 0.0;
+  for (const bool joseph : {false, true})
+    for (const double r : {1e-3, 0.05, 5.0, 500.0, 1e6}) {
+      AngleKalman batch, streamed, full;
+      full.allow_freeze = false;
+      batch.init(z[0]), streamed.init(z[0]), full.init(z[0]);
+      std::vector<double> out(N);
+      const std::size_t frozen = batch.run(w.data(), z.data(), dt.data(), N, 0.3, 0.01, r, joseph, out.data());
+      EXPECT_GT(frozen, N / 2) << "r=" << r << " joseph=" << joseph;  // taken, and again after each dt change
+      double d = 0.0;
+      for (std::size_t k = 0; k < N; ++k) {
+        streamed.step(w[k], z[k], dt[k], 0.3, 0.01, r, joseph);
+        full.step(w[k], z[k], dt[k], 0.3, 0.01, r, joseph);
+        ASSERT_EQ(out[k], streamed.th) << "sample " << k << " r=" << r << " joseph=" << joseph;
+        d = std::max(d, std::abs(out[k] - full.th));
+      }
+      EXPECT_FALSE(full.frozen);
+      EXPECT_LT(d, 1e-9) << "r=" << r << " joseph=" << joseph;
+      worst = std::max(worst, d);
+    }
+  std::printf("largest |frozen - full recursion| over the cases: %.3g deg\n", worst);
+}
+
+TEST(GatedMarker, PresetMarkerGivesTheSameOutputBitwise) {
+  SignalOptions o;
+  o.fs_hz = 40.0;
+  o.duration_s = 30.0;
+  o.acc_noise_m_s2 = 0.2;
+  o.gyr_noise_rad_s = 0.01;
+  const ImuSeries s = make_pitch_series(0.7, 0.4, 0.2, o);
+  for (const char* name : {"kf_dynamic", "kf_quest_dynamic", "ekf_gated", "ekf_quest_gated"}) {
+    const FilterOutput ref = make_filter(name)->run(s);
+    auto f = make_filter(name);
+    auto* g = dynamic_cast<GatedFilter*>(f.get());
+    ASSERT_NE(g, nullptr) << name;
+    const auto m = g->gated_marker().compute(s);
+    ASSERT_EQ(m->size(), s.size());
+    for (int rep = 0; rep < 2; ++rep) {  // the preset is consumed by one prepare()
+      g->gated_marker().preset(m);
+      const FilterOutput out = f->run(s);
+      ASSERT_EQ(out.angle_rad, ref.angle_rad) << name;
+    }
+  }
+  // Different detector settings name different markers.
+  auto a = make_filter("kf_dynamic"), b = make_filter("kf_dynamic", {{"detector_threshold", 3.0}});
+  EXPECT_NE(dynamic_cast<GatedFilter*>(a.get())->gated_marker().key(), dynamic_cast<GatedFilter*>(b.get())->gated_marker().key());
+}
+
+TEST(EkfQuest, PresetQuestAttitudesGiveTheSameOutputBitwise) {
+  SignalOptions o;
+  o.fs_hz = 40.0;
+  o.duration_s = 30.0;
+  o.acc_noise_m_s2 = 0.2;
+  o.gyr_noise_rad_s = 0.01;
+  o.mag_noise_ut = 0.5;
+  const ImuSeries s = make_pitch_series(0.7, 0.4, 0.2, o);
+  for (const char* name : {"ekf_quest", "ekf_quest_gated"})
+    for (const char* mode : {"9d", "6d"}) {
+      const ParamSet ps{{"mode", std::string(mode)}};
+      const FilterOutput ref = make_filter(name, ps)->run(s, true);
+      auto f = make_filter(name, ps);
+      auto* qf = dynamic_cast<QuestMeasuredFilter*>(f.get());
+      ASSERT_NE(qf, nullptr) << name;
+      const auto z = qf->quest_ekf().quest_measurements(s, f->uses_mag());
+      for (int rep = 0; rep < 2; ++rep) {
+        qf->quest_ekf().preset_quest(z);
+        const FilterOutput out = f->run(s, true);
+        ASSERT_EQ(out.angle_rad, ref.angle_rad) << name << " " << mode;
+        for (std::size_t k = 0; k < s.size(); ++k) ASSERT_EQ(out.q_eb[k].coeffs(), ref.q_eb[k].coeffs()) << name << " " << k;
+      }
+    }
+}
