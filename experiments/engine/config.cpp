@@ -402,7 +402,7 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
       const toml::table* t = (*tables)[i].as_table();
       const std::string path = fmt::format("table[{}]", i);
       if (t == nullptr) c.fail(&(*tables)[i], path, "must be a table");
-      c.only_keys(*t, path, {"stem", "publish", "reference", "cell", "title", "footnote", "rows"});
+      c.only_keys(*t, path, {"stem", "publish", "reference", "cell", "title", "footnote", "rows", "improvement"});
       TableSpec ts;
       ts.stem = c.str(*t, "stem", path + ".", std::nullopt);
       ts.publish = c.str(*t, "publish", path + ".", "beyond");
@@ -415,6 +415,21 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
       for (const auto& r : ts.rows)
         if (std::none_of(cfg.algorithms.begin(), cfg.algorithms.end(), [&](const AlgorithmEntry& e) { return e.label == r; }))
           c.fail(t->get("rows"), path + ".rows", "no [[algorithm]] labelled '" + r + "'");
+      if (const toml::node* in = t->get("improvement")) {
+        const toml::array* a = in->as_array();
+        if (a == nullptr) c.fail(in, path + ".improvement", "must be an array of [row, baseline] label pairs");
+        for (const auto& x : *a) {
+          const toml::array* pair = x.as_array();
+          if (pair == nullptr || pair->size() != 2 || !(*pair)[0].is_string() || !(*pair)[1].is_string())
+            c.fail(&x, path + ".improvement", "each entry must be [row, baseline] (two labels)");
+          const std::string row(*(*pair)[0].value<std::string>()), base(*(*pair)[1].value<std::string>());
+          for (const auto& l : {row, base})
+            if (std::none_of(cfg.algorithms.begin(), cfg.algorithms.end(), [&](const AlgorithmEntry& e) { return e.label == l; }))
+              c.fail(&x, path + ".improvement", "no [[algorithm]] labelled '" + l + "'");
+          if (row == base) c.fail(&x, path + ".improvement", "a row cannot be its own baseline ('" + row + "')");
+          ts.improvement.emplace_back(row, base);
+        }
+      }
       if (const toml::node* cn = t->get("cell")) {
         if (cn->is_integer()) {
           const auto ci = *cn->value<std::int64_t>();

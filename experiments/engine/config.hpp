@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -57,6 +58,9 @@ struct TableSpec {
   std::optional<std::size_t> cell; ///< source cell shown (default: all cells, one block each)
   std::string title, footnote;
   std::vector<std::string> rows;   ///< labels shown, in this order (empty: every algorithm, config order)
+  /// (row, baseline row) label pairs: the row's per-trial improvement over the baseline,
+  /// 100 (m_base - m_row) / m_base at each one's per-trial optimum (INMED 2014's gating gain).
+  std::vector<std::pair<std::string, std::string>> improvement;
 };
 
 struct ExperimentConfig {

@@ -169,8 +169,11 @@ class Summariser {
       const Point* p = optimum(r);
       if (p == nullptr) {
         vals[cfg_.metric].push_back(NAN);
+        s.optimum_by_item[r.item] = NAN;
         continue;
       }
+      const auto head = p->metrics.find(cfg_.metric);
+      s.optimum_by_item[r.item] = p->failed || head == p->metrics.end() ? NAN : head->second;
       for (const auto& [m, v] : p->metrics) {
         if (std::find(metric_names.begin(), metric_names.end(), m) == metric_names.end()) metric_names.push_back(m);
         vals[m].push_back(v);

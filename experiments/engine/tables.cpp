@@ -1,5 +1,6 @@
 #include "experiments/engine/tables.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <set>
 
@@ -74,11 +75,52 @@ std::string tex_escape(const std::string& s) {
   return o;
 }
 
+/// Per-trial gain of a row over its baseline, paired by work item: 100 (m_base - m_row) / m_base
+/// (sign flipped when larger is better), so a positive value always means the row is better.
+struct Improvement {
+  Stat pct;
+  std::size_t worse = 0, paired = 0;
+};
+
+Improvement improvement_of(const RowSummary& row, const RowSummary& base, bool larger_is_better) {
+  std::vector<double> pct;
+  Improvement out;
+  for (const auto& [item, m] : row.optimum_by_item) {
+    const auto b = base.optimum_by_item.find(item);
+    if (b == base.optimum_by_item.end()) continue;
+    ++out.paired;
+    const double gain = larger_is_better ? m - b->second : b->second - m;
+    pct.push_back(100.0 * gain / b->second);  // NaN when either failed: counted as failed by the Stat
+    if (gain < 0) ++out.worse;
+  }
+  double sum = 0, ss = 0;
+  for (double x : pct)
+    if (std::isfinite(x)) {
+      sum += x;
+      ++out.pct.n;
+    }
+  out.pct.n_failed = pct.size() - out.pct.n;
+  if (out.pct.n > 0) {
+    out.pct.mean = sum / static_cast<double>(out.pct.n);
+    for (double x : pct)
+      if (std::isfinite(x)) ss += (x - out.pct.mean) * (x - out.pct.mean);
+    out.pct.sd = out.pct.n > 1 ? std::sqrt(ss / static_cast<double>(out.pct.n - 1)) : 0.0;
+  }
+  return out;
+}
+
+/// The same gain from two published means (the paper prints per-recording means we do not have).
+std::string published_gain(const std::string& row_mean, const std::string& base_mean, bool larger_is_better) {
+  if (row_mean.empty() || base_mean.empty()) return "";
+  const double r = std::stod(row_mean), b = std::stod(base_mean);
+  return fmt::format("{:.1f}", 100.0 * (larger_is_better ? r - b : b - r) / b);
+}
+
 }  // namespace
 
 void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::vector<RowSummary>& rows) {
   std::vector<TableSpec> specs = cfg.tables;
-  if (specs.empty()) specs.push_back(TableSpec{cfg.name, "beyond", "", std::nullopt, cfg.name, "", {}});
+  if (specs.empty()) specs.push_back(TableSpec{cfg.name, "beyond", "", std::nullopt, cfg.name, "", {}, {}});
   const std::string run_id = fs::exists(dir / "manifest.json") ? manifest_id(dir) : "unknown";
   // Calibration: evaluations the coverage check warned about (spec-calibration §6), per label.
   std::map<std::string, std::set<std::string>> poor_coverage;
@@ -103,6 +145,65 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
           if (shown(r) && r.label == label) sel.push_back(&r);
     }
     const bool multi_cell = !spec.cell && cfg.cells.size() > 1;
+    const bool larger_better = cfg.study == "detection";
+    auto thesis_of = [&](const RowSummary& r) {
+      std::pair<std::string, std::string> th;
+      if (ref)
+        if (const auto* row = ref->find(r.reference_key)) {
+          th.first = ref->mean_col >= 0 ? (*row)[static_cast<std::size_t>(ref->mean_col)] : "";
+          th.second = ref->sd_col >= 0 ? (*row)[static_cast<std::size_t>(ref->sd_col)] : "";
+        }
+      return th;
+    };
+    // The baseline of a row (same cell) when the table asks for its improvement.
+    auto baseline_of = [&](const RowSummary& r) -> const RowSummary* {
+      for (const auto& [row_label, base_label] : spec.improvement)
+        if (row_label == r.label)
+          for (const auto& b : rows)
+            if (b.label == base_label && b.cell == r.cell) return &b;
+      return nullptr;
+    };
+    const bool any_improvement = !spec.improvement.empty();
+    // The INMED 2014 layout: one column per baseline, rows non-gated / gated / improvement %; further
+    // rows sharing a baseline (e.g. G-KF (RQ)) listed below it.
+    auto improvement_block = [&] {
+      auto with_thesis = [&](const RowSummary& r) {
+        const auto [m, sd] = thesis_of(r);
+        return pm(r.optimum.front().second) + (m.empty() ? "" : " (" + m + (sd.empty() ? "" : " ± " + sd) + ")");
+      };
+      std::vector<std::pair<const RowSummary*, const RowSummary*>> cols, below;
+      for (const auto& [row_label, base_label] : spec.improvement)
+        for (const auto* r : sel) {
+          if (r->label != row_label) continue;
+          const RowSummary* b = baseline_of(*r);
+          if (b == nullptr) continue;
+          const bool taken = std::any_of(cols.begin(), cols.end(), [&](const auto& c) { return c.second == b; });
+          (taken ? below : cols).emplace_back(r, b);
+        }
+      if (cols.empty()) return std::string();
+      std::string h = "| |", rule = "|---|", l1 = "| non-gated |", l2 = "| gated |", l3 = "| improvement % |", l4 = "| trials worse |";
+      auto cell = [&](const RowSummary& r) { return multi_cell ? " (" + r.cell_label + ")" : std::string(); };
+      for (const auto& [r, b] : cols) {
+        const Improvement imp = improvement_of(*r, *b, larger_better);
+        const std::string pub = published_gain(thesis_of(*r).first, thesis_of(*b).first, larger_better);
+        h += " " + b->label + cell(*b) + " |";
+        rule += "---|";
+        l1 += " " + with_thesis(*b) + " |";
+        l2 += " " + r->label + ": " + with_thesis(*r) + " |";
+        l3 += " " + (imp.pct.n ? pm(imp.pct, 3) : std::string("failed")) + (pub.empty() ? "" : " (" + pub + ")") + " |";
+        l4 += fmt::format(" {}/{} |", imp.worse, imp.paired);
+      }
+      std::string out = "\nGating gain as the paper prints it: per trial 100 (m − m_G) / m of the two rows' per-trial optima, mean ± sd "
+                        "over trials; in parentheses the published values (for the improvement: computed from the published means, "
+                        "since the paper's per-recording numbers are not available).\n\n";
+      out += h + "\n" + rule + "\n" + l1 + "\n" + l2 + "\n" + l3 + "\n" + l4 + "\n";
+      for (const auto& [r, b] : below) {
+        const Improvement imp = improvement_of(*r, *b, larger_better);
+        out += fmt::format("\n{}{} vs {}: {}, improvement {} %, worse on {}/{} trials.\n", r->label, cell(*r), b->label, with_thesis(*r),
+                           imp.pct.n ? pm(imp.pct, 3) : std::string("failed"), imp.worse, imp.paired);
+      }
+      return out;
+    };
     // Columns: key columns, (cell), ours_mean, ours_sd, every other optimum quantity as NAME_mean/NAME_sd,
     // tagp, held-out, counts, thesis.
     std::vector<std::string> keys = ref ? ref->key_columns : std::vector<std::string>{"algorithm"};
@@ -120,6 +221,8 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     header.insert(header.end(), {"tagp_mean", "tagp_sd", "tagp_params", "heldout_mean", "heldout_sd"});
     if (any_transfer) header.insert(header.end(), {"transfer_mean", "transfer_sd", "transfer_corr_mean", "transfer_params"});
     header.insert(header.end(), {"n_trials", "n_failed", "thesis_mean", "thesis_sd"});
+    if (any_improvement)
+      header.insert(header.end(), {"improvement_vs", "improvement_pct_mean", "improvement_pct_sd", "n_worse", "thesis_means_improvement_pct"});
     std::string csv = csv_line(header);
     std::string md = fmt::format("# {}\n\n", spec.title);
     md += fmt::format("Metric: `{}` ({}), per-trial optimum mean ± sd over trials; TAGP = one global parameter set for all "
@@ -129,8 +232,10 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
                       : cfg.split == "loo" ? "; held out: leave one trial out" : "");
     md += "| " + fmt::format("{}", fmt::join(keys, " | ")) + (multi_cell ? " | cell" : "") +
           (ref ? " | ours | thesis" : " | ours") + " | optimal parameters | TAGP | held out |" +
-          (any_transfer ? " transfer (synthetic TAGP) |" : "") + " failed/total |\n|";
-    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + (ref ? 6 : 5) + (any_transfer ? 1 : 0); ++i) md += "---|";
+          (any_transfer ? " transfer (synthetic TAGP) |" : "") + " failed/total |" +
+          (any_improvement ? " improvement % (worse/paired) |" : "") + "\n|";
+    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + (ref ? 6 : 5) + (any_transfer ? 1 : 0) + (any_improvement ? 1 : 0); ++i)
+      md += "---|";
     md += "\n";
     std::string tex = "\\begin{tabular}{l" + std::string(keys.size() + (multi_cell ? 1 : 0), 'l') + "llll}\n\\hline\n";
     tex += tex_escape(fmt::format("{}", fmt::join(keys, " & "))) + (multi_cell ? " & cell" : "") +
@@ -168,15 +273,21 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
       if (any_transfer)
         f.insert(f.end(), {tr.n ? fmt_num(tr.mean) : "", tr.n ? fmt_num(tr.sd) : "", trc.n ? fmt_num(trc.mean) : "", r->transfer_params});
       f.insert(f.end(), {std::to_string(r->n_trials), std::to_string(head.n_failed)});
-      std::string th_mean, th_sd;
-      if (ref) {
-        if (const auto* row = ref->find(r->reference_key)) {
-          th_mean = ref->mean_col >= 0 ? (*row)[static_cast<std::size_t>(ref->mean_col)] : "";
-          th_sd = ref->sd_col >= 0 ? (*row)[static_cast<std::size_t>(ref->sd_col)] : "";
-        }
-      }
+      const auto [th_mean, th_sd] = thesis_of(*r);
       f.push_back(th_mean);
       f.push_back(th_sd);
+      std::string imp_md;
+      if (any_improvement) {
+        if (const RowSummary* base = baseline_of(*r)) {
+          const Improvement imp = improvement_of(*r, *base, larger_better);
+          f.insert(f.end(), {base->label, imp.pct.n ? fmt_num(imp.pct.mean) : "", imp.pct.n ? fmt_num(imp.pct.sd) : "",
+                             std::to_string(imp.worse), published_gain(th_mean, thesis_of(*base).first, larger_better)});
+          imp_md = fmt::format(" {} vs {} ({}/{}) |", imp.pct.n ? pm(imp.pct, 3) : "failed", base->label, imp.worse, imp.paired);
+        } else {
+          f.insert(f.end(), {"", "", "", "", ""});
+          imp_md = " — |";
+        }
+      }
       csv += csv_line(f);
       const std::string thesis = th_mean.empty() ? "—" : th_mean + (th_sd.empty() ? "" : " ± " + th_sd);
       std::string key_md;
@@ -188,13 +299,14 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
           if (ch == ';') ch = ' ';
         tr_md = tr.n ? fmt::format(" {} ({}) |", pm(tr), trp) : std::string(" — |");
       }
-      md += fmt::format("| {}{} | {}{} | {} | {} | {} |{} {}/{} |\n", key_md, multi_cell ? " | " + r->cell_label : "", pm(head),
+      md += fmt::format("| {}{} | {}{} | {} | {} | {} |{} {}/{} |{}\n", key_md, multi_cell ? " | " + r->cell_label : "", pm(head),
                         ref ? " | " + thesis : "", params_md.empty() ? "—" : params_md, tg.n ? pm(tg) : "—", ho.n ? pm(ho) : "—", tr_md,
-                        head.n_failed, r->n_trials);
+                        head.n_failed, r->n_trials, imp_md);
       tex += tex_escape(key_md) + (multi_cell ? " & " + tex_escape(r->cell_label) : "") + " & " + pm(head) + " & " + thesis + " & " +
              (tg.n ? pm(tg) : "--") + fmt::format(" & {}/{} \\\\\n", head.n_failed, r->n_trials);
     }
     tex += "\\hline\n\\end{tabular}\n";
+    if (any_improvement) md += improvement_block();
     md += fmt::format("\nSource: `{}` ({} trials per cell, master seed {}); run {}, config hash {}.", display_path(cfg.path), cfg.trials, cfg.master_seed,
                       run_id, hash_hex(cfg.text));
     if (cfg.source_kind == "synth")

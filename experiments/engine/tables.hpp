@@ -24,6 +24,7 @@ struct RowSummary {
   std::size_t cell = 0, n_trials = 0;
   std::vector<std::pair<std::string, Stat>> optimum;  ///< headline metric first, then metrics, then "param:NAME"
   std::vector<std::pair<std::string, Stat>> tagp, heldout;
+  std::map<std::size_t, double> optimum_by_item;  ///< headline metric at each work item's optimum (NaN: failed)
   std::map<std::string, double> tagp_params;
   std::vector<std::pair<std::string, Stat>> transfer;  ///< detection: the synthetic TAGP on this set
   std::string transfer_params;
