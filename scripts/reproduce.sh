@@ -55,6 +55,11 @@ echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
 [ -f "$res/runs/calib_coverage/roc.csv" ] && /usr/bin/python3 "$here/scripts/plot_coverage_roc.py" "$res/runs/calib_coverage" "$res/figures/calib_coverage_roc.png"
 # Detection: input, score and marker over time at the synthetic TAGP, one figure per detector.
 /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_synthetic" "$res/figures" --bin "$bin" > /dev/null
+# Orientation: reference vs estimates on a smooth and an intense rig segment at the per-recording
+# optimum of orient_real (full runs only).
+if [ ${#quick[@]} -eq 0 ] && [ -f "$res/runs/orient_real/trials.csv" ]; then
+  /usr/bin/python3 "$here/scripts/plot_orient_rig.py" "$res/runs/orient_real" "$res/figures" --bin "$bin" > /dev/null
+fi
 tmp=$(mktemp -d)
 for spec in "daily_activity:0" "limb_pitch:2"; do
   scen=${spec%%:*}

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 #include "algorithms/core/quaternion.hpp"
 #include "algorithms/registry.hpp"
 #include "experiments/cli/apply_calibrator.hpp"
+#include "experiments/datasets/dataset.hpp"
 #include "experiments/datasets/generic_recording.hpp"
 #include "experiments/engine/csv.hpp"
 #include "experiments/engine/files.hpp"
@@ -42,6 +44,42 @@ datasets::RecordingOptions recording_options(const ApplyArgs& a, Family f) {
   return o;
 }
 
+/// The recording of --dataset: its exact id, or the one id that ends with the given text ("01").
+datasets::Recording dataset_recording(const ApplyArgs& a) {
+  const auto ds = datasets::make_dataset(a.dataset);
+  const auto ids = ds->recordings();
+  std::vector<std::string> hits;
+  for (const auto& id : ids) {
+    if (id == a.recording) return ds->load(id);
+    if (id.size() > a.recording.size() && id.compare(id.size() - a.recording.size(), a.recording.size(), a.recording) == 0) hits.push_back(id);
+  }
+  if (hits.size() == 1) return ds->load(hits.front());
+  throw std::invalid_argument(fmt::format("--recording '{}': {} of dataset {} (recordings: {})", a.recording,
+                                          hits.empty() ? "no recording" : "ambiguous suffix", a.dataset, fmt::join(ids, ", ")));
+}
+
+/// Reference columns a dataset recording carries, appended to the output so a plot needs no second
+/// reader: the reference angle (deg) and the reference-rate RMS that selects the rig's segments.
+struct ReferenceColumns {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> cols;
+};
+
+ReferenceColumns reference_columns(const datasets::Recording& r) {
+  ReferenceColumns c;
+  const ImuSeries& s = r.series;
+  if (s.truth && s.truth->angle_rad.size() == s.size()) {
+    c.names.push_back("angle_ref_deg");
+    c.cols.emplace_back();
+    for (double x : s.truth->angle_rad) c.cols.back().push_back(rad2deg(x));
+  }
+  if (const auto it = r.channels.find("rate_rms_deg_s"); it != r.channels.end() && it->second.size() == s.size()) {
+    c.names.push_back(it->first);
+    c.cols.push_back(it->second);
+  }
+  return c;
+}
+
 }  // namespace
 
 int cmd_apply(const ApplyArgs& a) {
@@ -51,20 +89,42 @@ int cmd_apply(const ApplyArgs& a) {
                                 "; detectors: " + algorithm_names(Family::detector) + "; calibrators: " +
                                 algorithm_names(Family::calibrator) + ")");
   }
-  const auto rec = datasets::read_recording(a.input, recording_options(a, info->family));
-  for (const auto& w : rec.warnings) std::fprintf(stderr, "imubench: warning: %s\n", w.c_str());
-  const ImuSeries& s = rec.series;
+  datasets::Recording from_dataset;
+  ReferenceColumns ref;
+  ImuSeries loaded;
+  if (a.dataset.empty()) {
+    auto rec = datasets::read_recording(a.input, recording_options(a, info->family));
+    for (const auto& w : rec.warnings) std::fprintf(stderr, "imubench: warning: %s\n", w.c_str());
+    loaded = std::move(rec.series);
+  } else {
+    from_dataset = dataset_recording(a);
+    loaded = from_dataset.series;
+    ref = reference_columns(from_dataset);
+  }
+  const ImuSeries& s = loaded;
+  const std::string source = a.dataset.empty() ? a.input : a.dataset + ":" + from_dataset.id;
+  auto ref_header = [&] {
+    std::string h;
+    for (const auto& n : ref.names) (h += ',') += n;
+    return h;
+  };
+  auto ref_fields = [&](std::size_t k) {
+    std::string f;
+    for (const auto& c : ref.cols) (f += ',') += fmt_num(c[k]);  // not "," + ...: GCC 12 -Wrestrict false positive
+    return f;
+  };
 
   if (info->family == Family::filter) {
     auto f = make_filter(a.algorithm, a.params);
     const FilterOutput out = f->run(s);
-    const bool angle = f->is_limb_angle();
-    std::string text = angle ? "t,qw,qx,qy,qz,angle_deg\n" : "t,qw,qx,qy,qz\n";
+    // A dataset recording with a reference angle gets the angle the studies score, for 3-D filters too.
+    const bool angle = (f->is_limb_angle() || !ref.names.empty()) && out.angle_rad.size() == s.size();
+    std::string text = std::string(angle ? "t,qw,qx,qy,qz,angle_deg" : "t,qw,qx,qy,qz") + ref_header() + "\n";
     for (std::size_t k = 0; k < s.size(); ++k) {
       const Quat q = quat_canonical(out.q_eb[k]);
       text += fmt::format("{},{},{},{},{}", fmt_num(s.t_s[k]), fmt_num(q.w()), fmt_num(q.x()), fmt_num(q.y()), fmt_num(q.z()));
       if (angle) text += fmt::format(",{}", fmt_num(rad2deg(out.angle_rad[k])));
-      text += '\n';
+      text += ref_fields(k) + '\n';
     }
     emit(a.out, text);
     return 0;
@@ -72,12 +132,21 @@ int cmd_apply(const ApplyArgs& a) {
   if (info->family == Family::detector) {
     auto d = make_detector(a.algorithm, a.params);
     const DetectorOutput out = d->run(s);
-    std::string text = "t,score,active\n";
-    for (std::size_t k = 0; k < s.size(); ++k) text += fmt::format("{},{},{}\n", fmt_num(s.t_s[k]), fmt_num(out.score[k]), out.active[k]);
+    // --inputs: what a plot of input, score and marker needs besides the score (the thesis slides'
+    // "input and output" figures), so it reads no recording itself.
+    const bool with_ref = a.inputs && s.truth && s.truth->active.size() == s.size();
+    std::string text = "t,score,active" + ref_header() + (a.inputs ? ",acc_norm_m_s2,gyr_norm_rad_s" : "") +
+                       (with_ref ? ",active_ref" : "") + "\n";
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      text += fmt::format("{},{},{}{}", fmt_num(s.t_s[k]), fmt_num(out.score[k]), out.active[k], ref_fields(k));
+      if (a.inputs) text += fmt::format(",{},{}", fmt_num(s.acc_b[k].norm()), fmt_num(s.gyr_b[k].norm()));
+      if (with_ref) text += fmt::format(",{}", static_cast<int>(s.truth->active[k]));
+      text += '\n';
+    }
     emit(a.out, text);
     return 0;
   }
-  const CalibrationOutput out = apply_calibrator(a.algorithm, a.params, s, a.input);
+  const CalibrationOutput out = apply_calibrator(a.algorithm, a.params, s, source);
   emit(a.out, out.model_json);
   return out.ok ? 0 : 1;
 }

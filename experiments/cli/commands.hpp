@@ -15,9 +15,11 @@ int cmd_synth(const SynthArgs& a);
 
 struct ApplyArgs {
   std::string algorithm, input, out;
+  std::string dataset, recording;  ///< instead of input: one recording through a dataset adapter
   ParamSet params;
   std::string gyr_unit = "rad_s", acc_unit = "m_s2", mag_unit = "ut", mat_vars;
   double fs_hz = 0.0;
+  bool inputs = false;  ///< detectors: append |a|, |w| (SI) and the recording's reference marker
 };
 int cmd_apply(const ApplyArgs& a);
 

@@ -117,9 +117,12 @@ int main(int argc, char** argv) {
 
   cli::ApplyArgs aa;
   std::vector<std::string> params;
-  auto* apply = app.add_subcommand("apply", "run one registered algorithm on a recording (CSV or .mat)");
+  auto* apply = app.add_subcommand("apply", "run one registered algorithm on a recording (CSV, .mat or a dataset's recording)");
   apply->add_option("algorithm", aa.algorithm, "registry name (imubench list)")->required();
-  apply->add_option("input", aa.input, "recording: generic CSV t,gyr_x..z,acc_x..z[,mag_x..z] or MATLAB .mat")->required()->check(CLI::ExistingFile);
+  apply->add_option("input", aa.input, "recording: generic CSV t,gyr_x..z,acc_x..z[,mag_x..z] or MATLAB .mat")->check(CLI::ExistingFile);
+  apply->add_option("--dataset", aa.dataset, "read the recording through a dataset adapter instead (e.g. wagyromag_rig)");
+  apply->add_option("--recording", aa.recording, "recording id of --dataset, or a unique suffix of one (e.g. 01)");
+  apply->add_flag("--inputs", aa.inputs, "detectors: append |a| (m/s^2), |w| (rad/s) and the reference marker (active_ref) when the recording has one");
   apply->add_option("--param", params, "k=v parameter (repeatable)");
   apply->add_option("--out", aa.out, "output file (default stdout)");
   apply->add_option("--gyr-unit", aa.gyr_unit, "rad_s | dps | counts")->check(CLI::IsMember({"rad_s", "dps", "counts"}));
@@ -167,6 +170,9 @@ int main(int argc, char** argv) {
         if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--param '" + p + "': expected k=v");
         aa.params[p.substr(0, eq)] = parse_param_text(p.substr(eq + 1));
       }
+      if (aa.input.empty() == aa.dataset.empty()) throw std::invalid_argument("apply: give either an input file or --dataset (not both)");
+      if (!aa.dataset.empty() && aa.recording.empty()) throw std::invalid_argument("apply: --dataset needs --recording");
+      if (aa.dataset.empty() && !aa.recording.empty()) throw std::invalid_argument("apply: --recording needs --dataset");
       return cli::cmd_apply(aa);
     }
     if (*correct) return cli::cmd_correct(ca);

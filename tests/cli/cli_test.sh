@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# End-to-end test of the imubench command: list, synth, apply (filter, detector, calibrator),
-# correct, run/report, and the FILE:LINE error of a broken input. Usage: cli_test.sh IMUBENCH SRC_DIR
+# End-to-end test of the imubench command: list, synth, apply (filter, detector, calibrator, and a
+# dataset recording), correct, run/report, and the FILE:LINE error of a broken input. Usage: cli_test.sh IMUBENCH SRC_DIR
 set -euo pipefail
 bin="$1"; src="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -58,6 +58,30 @@ PY
 printf 't,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z\n0,0,0,0,0,0,9.8\n0.025,0,0,zero,0,0,9.8\n' > "$tmp/bad.csv"
 if "$bin" apply kf "$tmp/bad.csv" 2> "$tmp/err.txt"; then fail "a broken CSV was accepted"; fi
 grep -q "bad.csv:3" "$tmp/err.txt" || fail "error does not name FILE:LINE: $(cat "$tmp/err.txt")"
+
+# a dataset recording through its adapter, with the reference columns (skipped without the data root;
+# CI=true requires it, as the data tests do)
+data="${IMUBENCH_DATA:-$src/../shared/data}"
+if [ -f "$data/wagyromag-rig/pitch_fast_slow_01.csv" ]; then
+  "$bin" apply kf --dataset wagyromag_rig --recording 01 --param convention=rig --param alpha=5e5 --out "$tmp/rig_kf.csv"
+  head -1 "$tmp/rig_kf.csv" | grep -qx 't,qw,qx,qy,qz,angle_deg,angle_ref_deg,rate_rms_deg_s' || fail "rig kf header: $(head -1 "$tmp/rig_kf.csv")"
+  # the same scoring as orient_real (RMSE from sample 300 on): kf at alpha 5e5 on recording 01 is 3.19 deg there
+  python3 - "$tmp/rig_kf.csv" <<'PY'
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))[300:]
+e = [float(r["angle_deg"]) - float(r["angle_ref_deg"]) for r in rows if r["angle_ref_deg"] != "nan"]
+rmse = math.sqrt(sum(x * x for x in e) / len(e))
+assert 3.0 < rmse < 3.4, f"rig recording 01, kf alpha=5e5: RMSE {rmse} deg (orient_real: 3.19)"
+PY
+  "$bin" apply fsd --dataset wagyromag_rig --recording pitch_fast_slow_01 --param threshold=6 --param align=authors --out "$tmp/rig_fsd.csv"
+  head -1 "$tmp/rig_fsd.csv" | grep -qx 't,score,active,angle_ref_deg,rate_rms_deg_s' || fail "rig fsd header"
+  if "$bin" apply kf --dataset wagyromag_rig --recording 1 2> "$tmp/err.txt"; then fail "an ambiguous --recording was accepted"; fi
+  grep -q "ambiguous" "$tmp/err.txt" || fail "ambiguous suffix message: $(cat "$tmp/err.txt")"
+  if "$bin" apply kf "$tmp/sig.csv" --dataset wagyromag_rig --recording 01 2> /dev/null; then fail "input and --dataset together were accepted"; fi
+else
+  [ "${CI:-}" = true ] && fail "CI=true requires the data root: $data/wagyromag-rig is missing"
+  echo "cli_test: SKIP apply --dataset (no $data/wagyromag-rig; set IMUBENCH_DATA)"
+fi
 
 # run + report re-render the same tables
 "$bin" run "$src/experiments/configs/smoke.toml" --quick --out "$tmp/run" --quiet
