@@ -1,0 +1,94 @@
+// Tables: the improvement columns of a [[table]] with `improvement` pairs (INMED 2014's gating gain),
+// computed per trial from the two rows' optima and paired by work item.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "experiments/engine/config.hpp"
+#include "experiments/engine/csv.hpp"
+#include "experiments/engine/files.hpp"
+#include "experiments/engine/tables.hpp"
+
+using namespace imubench::engine;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kConfig = R"(study = "orientation"
+trials = 3
+[source]
+kind = "synth"
+scenario = "limb_pitch"
+[[algorithm]]
+name = "kf"
+label = "KF"
+[[algorithm]]
+name = "kf_dynamic"
+label = "G-KF"
+[[table]]
+stem = "gated"
+rows = ["KF", "G-KF"]
+improvement = [["G-KF", "KF"]]
+)";
+
+RowSummary row(const std::string& label, std::map<std::size_t, double> by_item) {
+  RowSummary r;
+  r.label = label;
+  r.key = {label};
+  r.reference_key = {label};
+  r.n_trials = by_item.size();
+  std::vector<double> v;
+  for (const auto& [i, x] : by_item) v.push_back(x);
+  Stat s;
+  s.n = v.size();
+  s.mean = 0;
+  for (double x : v) s.mean += x / static_cast<double>(v.size());
+  s.sd = 0;
+  r.optimum.push_back({"rmse_deg", s});
+  r.optimum_by_item = std::move(by_item);
+  return r;
+}
+
+std::string cell(const CsvTable& t, std::size_t r, const std::string& col) {
+  const int c = t.column(col);
+  EXPECT_GE(c, 0) << col;
+  return c < 0 ? "" : t.rows[r][static_cast<std::size_t>(c)];
+}
+
+}  // namespace
+
+TEST(Tables, ImprovementIsTheMeanOfPairedPerTrialGainsTo1e12) {
+  ExperimentConfig cfg = parse_config(kConfig, "gated.toml");
+  // Items paired by index; item 3 of G-KF has no KF partner and must be ignored.
+  const std::vector<RowSummary> rows{row("KF", {{0, 4.0}, {1, 2.0}, {2, 5.0}}), row("G-KF", {{0, 3.0}, {1, 2.5}, {2, 4.0}, {3, 1.0}})};
+  const fs::path dir = fs::temp_directory_path() / "imubench_test_tables";
+  fs::remove_all(dir);
+  render_tables(dir, cfg, rows);
+  const CsvTable t = read_csv_file((dir / "tables" / "gated.csv").string());
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(cell(t, 0, "improvement_vs"), "");
+  EXPECT_EQ(cell(t, 1, "improvement_vs"), "KF");
+  // gains 25 %, -25 %, 20 %
+  const double mean = (25.0 - 25.0 + 20.0) / 3.0;
+  const double sd = std::sqrt((std::pow(25.0 - mean, 2) + std::pow(-25.0 - mean, 2) + std::pow(20.0 - mean, 2)) / 2.0);
+  EXPECT_NEAR(std::stod(cell(t, 1, "improvement_pct_mean")), mean, 1e-12);
+  EXPECT_NEAR(std::stod(cell(t, 1, "improvement_pct_sd")), sd, 1e-12);
+  EXPECT_EQ(cell(t, 1, "n_worse"), "1");
+  const std::string md = read_file(dir / "tables" / "gated.md");
+  EXPECT_NE(md.find("Gating gain as the paper prints it"), std::string::npos) << md;
+  EXPECT_NE(md.find("| trials worse | 1/3 |"), std::string::npos) << md;
+  fs::remove_all(dir);
+}
+
+TEST(Tables, ImprovementWithAnUnknownLabelNamesTheKey) {
+  std::string text = kConfig;
+  text.replace(text.find("[[\"G-KF\", \"KF\"]]"), 16, "[[\"G-KF\", \"XX\"]]");
+  try {
+    parse_config(text, "gated.toml");
+    FAIL() << "accepted an unknown baseline";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("table[0].improvement"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'XX'"), std::string::npos) << e.what();
+  }
+}
