@@ -237,9 +237,10 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + (ref ? 6 : 5) + (any_transfer ? 1 : 0) + (any_improvement ? 1 : 0); ++i)
       md += "---|";
     md += "\n";
-    std::string tex = "\\begin{tabular}{l" + std::string(keys.size() + (multi_cell ? 1 : 0), 'l') + "llll}\n\\hline\n";
-    tex += tex_escape(fmt::format("{}", fmt::join(keys, " & "))) + (multi_cell ? " & cell" : "") +
-           " & ours & thesis & TAGP & failed/total \\\\\n\\hline\n";
+    std::string tex = "\\begin{tabular}{l" + std::string(keys.size() + (multi_cell ? 1 : 0), 'l') + (any_improvement ? "lllll" : "llll") +
+                      "}\n\\hline\n";
+    tex += tex_escape(fmt::format("{}", fmt::join(keys, " & "))) + (multi_cell ? " & cell" : "") + " & ours & thesis & TAGP & failed/total" +
+           (any_improvement ? " & improvement \\%" : "") + " \\\\\n\\hline\n";
     for (const auto* r : sel) {
       std::vector<std::string> f;
       for (std::size_t k = 0; k < keys.size(); ++k) f.push_back(k < r->key.size() ? r->key[k] : "");
@@ -276,16 +277,18 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
       const auto [th_mean, th_sd] = thesis_of(*r);
       f.push_back(th_mean);
       f.push_back(th_sd);
-      std::string imp_md;
+      std::string imp_md, imp_tex;
       if (any_improvement) {
         if (const RowSummary* base = baseline_of(*r)) {
           const Improvement imp = improvement_of(*r, *base, larger_better);
           f.insert(f.end(), {base->label, imp.pct.n ? fmt_num(imp.pct.mean) : "", imp.pct.n ? fmt_num(imp.pct.sd) : "",
                              std::to_string(imp.worse), published_gain(th_mean, thesis_of(*base).first, larger_better)});
           imp_md = fmt::format(" {} vs {} ({}/{}) |", imp.pct.n ? pm(imp.pct, 3) : "failed", base->label, imp.worse, imp.paired);
+          imp_tex = " & " + tex_escape(fmt::format("{} vs {}", imp.pct.n ? pm(imp.pct, 3) : "failed", base->label));
         } else {
           f.insert(f.end(), {"", "", "", "", ""});
           imp_md = " — |";
+          imp_tex = " & --";
         }
       }
       csv += csv_line(f);
@@ -303,7 +306,7 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
                         ref ? " | " + thesis : "", params_md.empty() ? "—" : params_md, tg.n ? pm(tg) : "—", ho.n ? pm(ho) : "—", tr_md,
                         head.n_failed, r->n_trials, imp_md);
       tex += tex_escape(key_md) + (multi_cell ? " & " + tex_escape(r->cell_label) : "") + " & " + pm(head) + " & " + thesis + " & " +
-             (tg.n ? pm(tg) : "--") + fmt::format(" & {}/{} \\\\\n", head.n_failed, r->n_trials);
+             (tg.n ? pm(tg) : "--") + fmt::format(" & {}/{}{} \\\\\n", head.n_failed, r->n_trials, imp_tex);
     }
     tex += "\\hline\n\\end{tabular}\n";
     if (any_improvement) md += improvement_block();
