@@ -6,9 +6,10 @@
 // recursion converges. Once a step changes every entry of P by at most kFreezeTol relative, P and
 // the gains are frozen while (dt, Q, R) stay the same, and a step is the state update alone (no
 // division, no covariance chain: the kf's batch cost halves). Without freezing, P would not settle
-// anyway: the P⁻ − K S Kᵀ form random-walks in its last bits (≈ 1e-14 relative per step, measured),
-// so the frozen P differs from the unfrozen one by about as much as round-off moves the latter
-// over a record. Any change of dt or of the noise terms (kf_dynamic's switch) unfreezes.
+// anyway: the P⁻ − K S Kᵀ form random-walks in its last bits (≈ 1e-14 relative per step, measured)
+// and follows the last-bit jitter of dt (≈ 1e-12 relative at t ≈ 1000 s, hence the tolerance). dt may differ from the frozen step's by kDtTol relative (timestamps k/fs give
+// differences that vary in their last bits; the state update always uses the sample's own dt); a
+// larger change of dt or any change of the noise terms (kf_dynamic's switch) unfreezes.
 // tests/fusion/test_speed_paths.cpp bounds the angle difference to a never-frozen recursion.
 #pragma once
 
@@ -18,7 +19,8 @@
 namespace imubench {
 
 struct AngleKalman {
-  static constexpr double kFreezeTol = 1e-13;
+  static constexpr double kFreezeTol = 1e-12;
+  static constexpr double kDtTol = 1e-9;
 
   double th = 0.0, b = 0.0;                 ///< angle (deg), gyro bias (deg/s)
   double p00 = 1.0, p01 = 0.0, p11 = 1.0;   ///< covariance (symmetric)
@@ -47,10 +49,10 @@ struct AngleKalman {
     std::size_t fast = 0;
     for (std::size_t k = 0; k < n;) {
       if (frozen && same_model(dt[k], q_th, q_b, r, joseph)) {
-        const double h = f_dt_, g0 = k0, g1 = k1;
+        const double h = f_dt_, tol = kDtTol * f_dt_, g0 = k0, g1 = k1;
         const std::size_t k0_ = k;
-        for (; k < n && dt[k] == h; ++k) {  // = steady_step
-          th += h * (w[k] - b);
+        for (; k < n && std::abs(dt[k] - h) <= tol; ++k) {  // = steady_step
+          th += dt[k] * (w[k] - b);
           const double y = z[k] - th;
           th += g0 * y;
           b += g1 * y;
@@ -72,7 +74,7 @@ struct AngleKalman {
 
   static bool settled(double before, double after) { return std::abs(after - before) <= kFreezeTol * std::abs(after); }
   bool same_model(double dt, double q_th, double q_b, double r, bool joseph) const {
-    return dt == f_dt_ && q_th == f_qth_ && q_b == f_qb_ && r == f_r_ && joseph == f_joseph_;
+    return std::abs(dt - f_dt_) <= kDtTol * f_dt_ && q_th == f_qth_ && q_b == f_qb_ && r == f_r_ && joseph == f_joseph_;
   }
 
   void steady_step(double w, double z, double dt) {
