@@ -120,6 +120,8 @@ const int registered = [] {
       add(a.name, {{"space", std::string("vec3")}});
     }
     if (a.name == "frd") add(a.name, {{"rect", std::string("square")}});
+    // The transfer to 200 Hz scales the synthetic optimum's buffer by 5 (W = 20 -> 100).
+    if (a.name == "mbcd") add(a.name, {{"window", std::int64_t{100}}});
   }
   return 0;
 }();

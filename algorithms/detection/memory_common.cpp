@@ -9,6 +9,10 @@
 
 #include "algorithms/detection/detection_input.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace imubench::detection {
 
 namespace {
@@ -138,11 +142,13 @@ struct LogProduct {
   bool less(const LogProduct& o) const { return exp2 != o.exp2 ? exp2 < o.exp2 : mant < o.mant; }
 };
 
-// Kernel ring: w(p, q) for absolute indices p, q in the current buffer, stored at [p mod N][q mod N].
+// Kernel ring: w(p, q) for absolute indices p, q in the current buffer, row p mod N. Each row is
+// stored twice over (columns q mod N and q mod N + N), so that the buffer starting at s reads row p
+// as one contiguous run: row(p, s)[c] = w(p, s + c), with no copy and no modulo in inner loops.
 class KernelRing {
  public:
   KernelRing(const std::vector<double>& x, std::size_t n, double lambda)
-      : x_(x), n_(n), inv2l2_(0.5 / (lambda * lambda)), w_(n * n), e_(n * n) {}
+      : x_(x), n_(n), inv2l2_(0.5 / (lambda * lambda)), w_(2 * n * n), e_(n * n) {}
   void fill(std::size_t s) {
     for (std::size_t p = s; p < s + n_; ++p)
       for (std::size_t q = p; q < s + n_; ++q) set(p, q);
@@ -150,17 +156,8 @@ class KernelRing {
   void add(std::size_t nw, std::size_t s) {
     for (std::size_t p = s; p <= nw; ++p) set(p, nw);
   }
-  double w(std::size_t p, std::size_t q) const { return w_[(p % n_) * n_ + q % n_]; }
-  /// Buffer-relative copy k[l * N + c] = w(s + l, s + c), so inner loops need no modulo.
-  void local(std::size_t s, std::vector<double>& k) const {
-    k.resize(n_ * n_);
-    col_.resize(n_);
-    for (std::size_t c = 0; c < n_; ++c) col_[c] = (s + c) % n_;
-    for (std::size_t l = 0; l < n_; ++l) {
-      const double* row = &w_[col_[l] * n_];
-      for (std::size_t c = 0; c < n_; ++c) k[l * n_ + c] = row[col_[c]];
-    }
-  }
+  double w(std::size_t p, std::size_t q) const { return w_[(p % n_) * 2 * n_ + q % n_]; }
+  const double* row(std::size_t p, std::size_t s) const { return &w_[(p % n_) * 2 * n_ + s % n_]; }
   /// exponent d^2 / (2 lambda^2) (for log-sum-exp when the kernel underflows)
   double e(std::size_t p, std::size_t q) const { return e_[(p % n_) * n_ + q % n_]; }
 
@@ -169,14 +166,15 @@ class KernelRing {
     const double dd = x_[p] - x_[q];
     const double ex = dd * dd * inv2l2_;
     const double val = std::exp(-ex);
-    w_[(p % n_) * n_ + q % n_] = w_[(q % n_) * n_ + p % n_] = val;
-    e_[(p % n_) * n_ + q % n_] = e_[(q % n_) * n_ + p % n_] = ex;
+    const std::size_t pm = p % n_, qm = q % n_;
+    w_[pm * 2 * n_ + qm] = w_[pm * 2 * n_ + qm + n_] = val;
+    w_[qm * 2 * n_ + pm] = w_[qm * 2 * n_ + pm + n_] = val;
+    e_[pm * n_ + qm] = e_[qm * n_ + pm] = ex;
   }
   const std::vector<double>& x_;
   std::size_t n_;
   double inv2l2_;
   std::vector<double> w_, e_;
-  mutable std::vector<std::size_t> col_;
 };
 
 // log of the kernel mean over k in [k0, k1] of row l, by log-sum-exp (used where the mean underflows).
@@ -186,6 +184,33 @@ double log_mean_lse(const KernelRing& kr, std::size_t l, std::size_t k0, std::si
   double sum = 0.0;
   for (std::size_t k = k0; k <= k1; ++k) sum += std::exp(-(kr.e(l, k) - mn));
   return -mn + std::log(sum) - std::log(static_cast<double>(k1 - k0 + 1));
+}
+
+// prod[k] *= f[k] for the factors f[k] >= 1e-150; true when some factor was smaller (zero, tiny or
+// NaN: left to the caller's exact path) or some product fell below 1e-150 (to renormalise). Two
+// lanes in SSE2 (the compiler keeps the blend and the flag reduction scalar); the same IEEE
+// products as the scalar tail.
+bool multiply_plain(double* prod, const double* f, std::size_t n) {
+  std::size_t k = 0;
+  bool flag = false;
+#if defined(__SSE2__)
+  const __m128d tiny = _mm_set1_pd(1e-150), one = _mm_set1_pd(1.0);
+  __m128d bad = _mm_setzero_pd();
+  for (; k + 2 <= n; k += 2) {
+    const __m128d b = _mm_loadu_pd(f + k);
+    const __m128d ok = _mm_cmpge_pd(b, tiny);
+    const __m128d p = _mm_mul_pd(_mm_loadu_pd(prod + k), _mm_or_pd(_mm_and_pd(ok, b), _mm_andnot_pd(ok, one)));
+    _mm_storeu_pd(prod + k, p);
+    bad = _mm_or_pd(bad, _mm_or_pd(_mm_cmpnge_pd(b, tiny), _mm_cmplt_pd(p, tiny)));
+  }
+  flag = _mm_movemask_pd(bad) != 0;
+#endif
+  for (; k < n; ++k) {
+    const bool ok = f[k] >= 1e-150;
+    prod[k] *= ok ? f[k] : 1.0;
+    flag = flag || !ok || prod[k] < 1e-150;
+  }
+  return flag;
 }
 
 // Kernel means below this are taken by log-sum-exp: their terms may be subnormal (imprecise) or zero.
@@ -214,9 +239,9 @@ std::vector<double> mbgtd_normalised(const std::vector<Vec3>& x, std::size_t n, 
 // absolute sample indices only, not on where the buffer starts: each new sample multiplies one factor
 // into every live pair, and pairs whose i falls before the buffer start are dropped. Only the
 // numerator (its after-means end at the buffer end) is rebuilt per buffer, also in O(N^2). Every
-// sum and product is formed in the order of the direct evaluation (before-sums with k descending,
-// factors with l ascending, LogProduct renormalisation after each factor), so the values are those of
-// the O(N^3) loop; the brute-force tests (tests/detection/test_memory.cpp) check them.
+// sum and product is formed in a fixed order (before-sums with k descending, factors with l
+// ascending, LogProduct renormalisation after each factor); the brute-force tests in long double
+// (tests/detection/test_memory.cpp) bound the rounding.
 std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_req, double lambda) {
   const std::size_t len = x.size();
   if (len == 0) return {};
@@ -234,7 +259,7 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
   std::vector<long> exp2(nn, 0);
   std::vector<std::uint8_t> slow(nn, 0), lse(nn, 0);
   std::vector<std::size_t> row_slow(n, 0);
-  std::vector<double> inv(n + 1, 0.0), c(n + 1), wrow(n), km, after(n), at(nn), num_m(n), num_x(n), log_num(n), fast_min(n);
+  std::vector<double> inv(n + 1, 0.0), c(n + 1), bf(n), after(n), at(nn), num_m(n), num_x(n), log_num(n), fast_min(n);
   std::vector<long> num_e(n);
   std::vector<LogProduct> slow_min(n);
   std::vector<std::uint8_t> have_slow(n);
@@ -245,9 +270,16 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
   };
 
   // Multiplies the before-means of row e = s + le into every pair (i, j), s <= i < j <= e.
+  // Row sums R(p) = sum_{k = p .. e} w(p, k) of the live rows, carried across buffers (each new
+  // sample adds its column, in the ascending k order of a direct sum): the numerator's after-sum of
+  // the split j itself, O(N) per buffer instead of a serial O(N) sum per j.
+  std::vector<double> rsum(n, 0.0);
+  rsum[0] = 0.0 + kr.w(0, 0);
   const auto add_row = [&](std::size_t s, std::size_t le) {
     const std::size_t e = s + le;
-    for (std::size_t r = 0; r < le; ++r) wrow[r] = kr.w(e, s + r);
+    const double* wrow = kr.row(e, s);
+    for (std::size_t r = 0; r < le; ++r) rsum[(s + r) % n] += wrow[r];
+    rsum[e % n] = 0.0 + wrow[le];
     std::fill(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(le + 1), 0.0);
     for (std::size_t i = le; i-- > 0;) {
       const std::size_t slot = (s + i) % n, base = slot * n, cnt = le - i;
@@ -262,19 +294,12 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
       const double wi = wrow[i];
       double* cc = &c[i + 1];
       double* pm = &mant[base];
-      double lowest = std::numeric_limits<double>::infinity();
-      bool zero = false;
+      for (std::size_t k = 0; k < cnt; ++k) cc[k] += wi;  // c[j] = sum_{k' = j-1 down to i} w(e, k')
+      for (std::size_t k = 0; k < cnt; ++k) bf[k] = cc[k] * inv[k + 1];
+      // factors are <= 1 (up to rounding): products never need the overflow check
+      if (!multiply_plain(pm, bf.data(), cnt)) continue;
       for (std::size_t k = 0; k < cnt; ++k) {
-        cc[k] += wi;  // c[j] = sum_{k' = j-1 down to i} w(e, k')
-        const double b = cc[k] * inv[k + 1];
-        const bool plain = b >= 1e-150;  // zero and tiny factors take the LogProduct path below
-        zero |= !plain;
-        pm[k] *= plain ? b : 1.0;
-        lowest = std::min(lowest, pm[k]);
-      }
-      if (!zero && !(lowest < 1e-150)) continue;  // factors are <= 1 (up to rounding): no overflow check
-      for (std::size_t k = 0; k < cnt; ++k) {
-        const double b = cc[k] * inv[k + 1];
+        const double b = bf[k];
         if (!(b >= kLseBelow)) {
           extra[base + k] += log_mean_lse(kr, e, s + i, s + i + k);
           lse[base + k] = 1;
@@ -301,32 +326,23 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
   for (std::size_t s = 0; s < m; ++s) {
     if (s > 0) kr.add(s + n - 1, s);
     add_row(s, n - 1);
-    kr.local(s, km);
     // Numerators, 0-based: after [j, n-1]. after[l] for l >= j extends row l by column j (the kernel
-    // is symmetric, so km[j * n + l] = w(l, j)); the factor after[l] / (n - j) goes to at[l * n + j]
-    // so that the products run over every j at once with l ascending.
+    // is symmetric, so row j's entry l is w(l, j)); the factor after[l] / (n - j) goes to
+    // at[l * n + j] so that the products run over every j at once with l ascending.
     std::fill(after.begin(), after.end(), 0.0);
     for (std::size_t j = n - 1; j >= 1; --j) {
-      for (std::size_t l = j + 1; l < n; ++l) after[l] += km[j * n + l];
-      after[j] = 0.0;
-      for (std::size_t k = j; k < n; ++k) after[j] += km[j * n + k];
-      const double na = static_cast<double>(n - j);
-      for (std::size_t l = j; l < n; ++l) at[l * n + j] = after[l] / na;
+      const double* wj = kr.row(s + j, s);
+      for (std::size_t l = j + 1; l < n; ++l) after[l] += wj[l];
+      after[j] = rsum[(s + j) % n];
+      const double inv_na = inv[n - j];  // a reciprocal: one rounding more than a division, no divide per factor
+      for (std::size_t l = j; l < n; ++l) at[l * n + j] = after[l] * inv_na;
     }
     std::fill(num_m.begin(), num_m.end(), 1.0);
     std::fill(num_e.begin(), num_e.end(), 0L);
     std::fill(num_x.begin(), num_x.end(), 0.0);
     for (std::size_t l = 1; l < n; ++l) {
       const double* a = &at[l * n];
-      double lowest = std::numeric_limits<double>::infinity();
-      bool zero = false;
-      for (std::size_t j = 1; j <= l; ++j) {
-        const bool plain = a[j] >= 1e-150;
-        zero |= !plain;
-        num_m[j] *= plain ? a[j] : 1.0;
-        lowest = std::min(lowest, num_m[j]);
-      }
-      if (!zero && !(lowest < 1e-150)) continue;
+      if (!multiply_plain(&num_m[1], &a[1], l)) continue;
       for (std::size_t j = 1; j <= l; ++j) {
         if (!(a[j] >= kLseBelow)) {
           num_x[j] += log_mean_lse(kr, s + l, s + j, s + n - 1);
@@ -411,19 +427,19 @@ std::vector<double> mbcd_olivares2015(const std::vector<double>& x, std::size_t 
   const std::size_t m = len - n + 1;
   std::vector<double> v(m);
   KernelRing kr(x, n, lambda);
-  std::vector<double> term(n * n), km;  // term[i*n + mm] = log mu_mm - log nu_mm(i), i < mm
+  std::vector<double> term(n * n);  // term[i*n + mm] = log mu_mm - log nu_mm(i), i < mm
   for (std::size_t s = 0; s < m; ++s) {
     if (s == 0) kr.fill(0);
     else kr.add(s + n - 1, s);
-    kr.local(s, km);
     for (std::size_t mm = 1; mm < n; ++mm) {
       double after = 0.0;
-      for (std::size_t k = mm; k < n; ++k) after += km[mm * n + k];
+      const double* wm = kr.row(s + mm, s);
+      for (std::size_t k = mm; k < n; ++k) after += wm[k];
       const double mu = after / static_cast<double>(n - mm);
       const double log_mu = mu >= kLseBelow ? std::log(mu) : log_mean_lse(kr, s + mm, s + mm, s + n - 1);
       double before = 0.0;
       for (std::size_t i = mm; i-- > 0;) {
-        before += km[mm * n + i];
+        before += wm[i];
         const double nu = before / static_cast<double>(mm - i);
         const double log_nu = nu >= kLseBelow ? std::log(nu) : log_mean_lse(kr, s + mm, s + i, s + mm - 1);
         term[i * n + mm] = log_mu - log_nu;

@@ -20,6 +20,23 @@ namespace imubench::engine {
 
 namespace {
 
+/// The order statistics at the ascending `ranks` [r0, r1) of v[lo, hi), into out[r]: the middle rank
+/// by one selection, then each side with its own ranks, O(n log q) for q ranks (a full sort costs
+/// O(n log n), one selection per rank O(n q)). The values are those of a full sort.
+void select_ranks(std::vector<double>& v, const std::vector<std::size_t>& ranks, std::size_t r0, std::size_t r1,
+                  std::size_t lo, std::size_t hi, std::vector<double>& out) {
+  if (r0 >= r1) return;
+  const std::size_t mid = r0 + (r1 - r0) / 2, k = ranks[mid];
+  std::nth_element(v.begin() + static_cast<std::ptrdiff_t>(lo), v.begin() + static_cast<std::ptrdiff_t>(k),
+                   v.begin() + static_cast<std::ptrdiff_t>(hi));
+  out[mid] = v[k];
+  std::size_t a = mid, b = mid + 1;  // equal ranks share the value
+  while (a > r0 && ranks[a - 1] == k) out[--a] = v[k];
+  while (b < r1 && ranks[b] == k) out[b++] = v[k];
+  select_ranks(v, ranks, r0, a, lo, k, out);
+  select_ranks(v, ranks, b, r1, k + 1, hi, out);
+}
+
 class DetectionStudy final : public Study {
  public:
   explicit DetectionStudy(const ExperimentConfig& cfg) : cfg_(cfg) {
@@ -78,10 +95,21 @@ class DetectionStudy final : public Study {
     std::vector<SourceItem> items;
     for (std::size_t c = 0; c < source.cells(); ++c)
       for (std::size_t t = 0; t < n_first; ++t) items.push_back(source.load(c * source.trials() + t));
+    std::size_t samples = 0;
+    for (const auto& it : items) samples += it.sets.front().size();
+    kept_.assign(algos.size(), {});
+    std::size_t kept_bytes = 0;
     for (std::size_t a = 0; a < algos.size(); ++a) {
       const auto& e = algos[a];
       thresholds_[a].resize(e.grid_size());
       std::vector<std::vector<double>> per_cell(e.grid_size());
+      // These items' scores are kept for their own evaluation (a second pass would recompute them)
+      // while they fit in the budget; kept or not, the values are the same.
+      const bool keep = kept_bytes + e.grid_size() * samples * sizeof(double) <= kKeptScoreBytes;
+      if (keep) {
+        kept_bytes += e.grid_size() * samples * sizeof(double);
+        kept_[a].assign(e.grid_size(), {});
+      }
 #pragma omp parallel for schedule(dynamic)
       for (std::size_t g = 0; g < e.grid_size(); ++g) {
         auto det = make_detector(e.name, e.grid_point(g));
@@ -91,22 +119,17 @@ class DetectionStudy final : public Study {
         }
         std::vector<double> pooled;
         for (const auto& it : items) {
-          const auto sc = det->score(it.sets.front());
+          auto sc = det->score(it.sets.front());
           pooled.insert(pooled.end(), sc.begin(), sc.end());
+          if (keep) kept_[a][g].emplace(it.item, std::move(sc));
         }
-        // The order statistics at the quantile ranks by successive selections on the remaining
-        // upper part (ranks ascend), the same values as a full sort at a fraction of its cost.
-        std::vector<double> th;
-        std::size_t lo = 0;
+        std::vector<std::size_t> ranks;
         for (std::size_t q = 0; q < quantiles_ && !pooled.empty(); ++q) {
           const double p = static_cast<double>(q) / static_cast<double>(quantiles_ - 1);
-          const auto k = static_cast<std::size_t>(std::llround(p * static_cast<double>(pooled.size() - 1)));
-          if (q == 0 || k > lo) {
-            std::nth_element(pooled.begin() + static_cast<std::ptrdiff_t>(lo), pooled.begin() + static_cast<std::ptrdiff_t>(k), pooled.end());
-            lo = k;
-          }
-          th.push_back(pooled[k]);
+          ranks.push_back(static_cast<std::size_t>(std::llround(p * static_cast<double>(pooled.size() - 1))));
         }
+        std::vector<double> th(ranks.size());
+        select_ranks(pooled, ranks, 0, ranks.size(), 0, pooled.size(), th);
         th.erase(std::unique(th.begin(), th.end()), th.end());
         per_cell[g] = std::move(th);
       }
@@ -197,12 +220,14 @@ class DetectionStudy final : public Study {
         best = cs.refined;
       }
     } else {  // exact per-signal optimum over every cut, and the counts at the common thresholds
-      const RankedScore ranked(det->score(s), ref);
+      const std::size_t g = index_of(e, params);
+      const RankedScore ranked(take_kept(a, g, item.item, [&] { return det->score(s); }), ref);
       const BestThreshold b = ranked.best();
       th = b.threshold;
       best = b.counts;
       area = ranked.auc();
-      ev.counts = ranked.counts(thresholds_for(a, e, params));
+      static const std::vector<double> none;
+      ev.counts = ranked.counts(g == SIZE_MAX ? none : thresholds_.at(a).at(g));
     }
     const DetectionMetrics r = detection_metrics(best);
     ev.metrics = {{"accuracy", r.accuracy}, {"correlation", r.correlation}, {"threshold", th}, {"tpr", r.tpr},
@@ -226,10 +251,16 @@ class DetectionStudy final : public Study {
     return SIZE_MAX;
   }
 
-  const std::vector<double>& thresholds_for(std::size_t a, const AlgorithmEntry& e, const ParamSet& params) const {
-    const std::size_t g = index_of(e, params);
-    static const std::vector<double> none;
-    return g == SIZE_MAX ? none : thresholds_.at(a).at(g);
+  /// The score prepare() kept for (algorithm, grid cell, item), moved out (each is evaluated once,
+  /// by the one thread that runs the item, so the map itself is never modified concurrently), or
+  /// `compute()` when none was kept.
+  template <class F>
+  std::vector<double> take_kept(std::size_t a, std::size_t g, std::size_t item, F&& compute) const {
+    if (g != SIZE_MAX && a < kept_.size() && !kept_[a].empty()) {
+      const auto it = kept_[a][g].find(item);
+      if (it != kept_[a][g].end() && !it->second.empty()) return std::move(it->second);
+    }
+    return compute();
   }
 
   /// One (signal, non-threshold cell) of a threshold-dependent detector: counts at the cell's coarse
@@ -314,6 +345,10 @@ class DetectionStudy final : public Study {
   std::vector<std::vector<std::vector<double>>> thresholds_;  // [algorithm][grid cell]
   std::vector<std::vector<std::vector<double>>> coarse_;      // [algorithm][threshold cell] -> its grid thresholds
   std::vector<std::vector<std::size_t>> cell_of_;             // [algorithm][grid cell] -> threshold cell
+  // [algorithm][grid cell] -> item -> score, kept by prepare() for the first items (empty per
+  // algorithm when over the budget); the item-level entries are moved out by evaluate().
+  static constexpr std::size_t kKeptScoreBytes = std::size_t{1} << 30;
+  mutable std::vector<std::vector<std::map<std::size_t, std::vector<double>>>> kept_;
 };
 
 }  // namespace
