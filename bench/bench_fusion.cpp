@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/quaternion.hpp"
@@ -57,8 +58,8 @@ void run_filter(benchmark::State& st, const std::string& name) {
 
 // The 1-D filters' batch path as the orientation study runs it: inputs precomputed once per series
 // (cached across tuner evaluations), one run_limb per series; time per sample.
-void run_limb_batch(benchmark::State& st, const std::string& name) {
-  auto f = make_filter(name);
+void run_limb_batch(benchmark::State& st, const std::string& name, const ParamSet& params = {}) {
+  auto f = make_filter(name, params);
   auto* lf = dynamic_cast<LimbFilter*>(f.get());
   const Input& in = input();
   ImuSeries s;
@@ -68,7 +69,7 @@ void run_limb_batch(benchmark::State& st, const std::string& name) {
     s.gyr_b.push_back(in.gyr[k]);
     s.acc_b.push_back(in.acc[k]);
   }
-  const LimbInputs li = make_limb_inputs(s, lf->convention());
+  const LimbInputs li = lf->make_inputs(s);
   double sink = 0.0;
   for (auto _ : st) sink += lf->run_limb(s, li, false).angle_rad.back();
   benchmark::DoNotOptimize(sink);
@@ -87,6 +88,14 @@ const bool registered = [] {
     if (lf != nullptr && lf->takes_limb_inputs())
       benchmark::RegisterBenchmark(("fusion_batch/" + a.name).c_str(), [n = a.name](benchmark::State& st) { run_limb_batch(st, n); });
   }
+  // The RLS family at the longer filters of the thesis grids (orient_synthetic's L axis), where
+  // the study spends most of its time; the authors' 300 deg offset as the configs use it.
+  for (const char* name : {"rls", "hrls", "qrdrls"})
+    for (std::int64_t L : {5, 10})
+      benchmark::RegisterBenchmark(("fusion_batch/" + std::string(name) + "/L=" + std::to_string(L)).c_str(),
+                                   [n = std::string(name), L](benchmark::State& st) {
+                                     run_limb_batch(st, n, {{"L", L}, {"offset_deg", 300.0}});
+                                   });
   return true;
 }();
 }  // namespace
