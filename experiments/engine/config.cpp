@@ -362,17 +362,21 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
       const toml::table* s = (*sweeps)[si].as_table();
       const std::string path = fmt::format("sweep[{}]", si);
       if (s == nullptr) c.fail(&(*sweeps)[si], path, "must be a table");
-      c.only_keys(*s, path, {"key", "values"});
+      c.only_keys(*s, path, {"key", "values", "labels"});
       const std::string key = c.str(*s, "key", path + ".", std::nullopt);
       const toml::array* vals = s->get("values") ? s->get("values")->as_array() : nullptr;
       if (vals == nullptr || vals->empty()) c.fail(s, path + ".values", "must be a non-empty array");
+      // labels: the cells' names when a value is a table (e.g. one noise level of both triads).
+      const std::vector<std::string> names = c.strings(*s, "labels", path + ".");
+      if (!names.empty() && names.size() != vals->size()) c.fail(s->get("labels"), path + ".labels", "needs one label per value");
       std::vector<SourceCell> next;
       for (const auto& cell : cfg.cells)
-        for (const auto& v : *vals) {
+        for (std::size_t vi = 0; vi < vals->size(); ++vi) {
+          const toml::node& v = *vals->get(vi);
           SourceCell nc = cell;
           set_dotted(c, nc, key, v, s);
           const std::string leaf = key.substr(key.rfind('.') + 1);
-          nc.label += (nc.label.empty() ? "" : ",") + leaf + "=" + value_text(v);
+          nc.label += (nc.label.empty() ? "" : ",") + (names.empty() ? leaf + "=" + value_text(v) : names[vi]);
           next.push_back(std::move(nc));
         }
       cfg.cells = std::move(next);
