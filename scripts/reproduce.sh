@@ -55,6 +55,13 @@ echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
 [ -f "$res/runs/calib_coverage/roc.csv" ] && /usr/bin/python3 "$here/scripts/plot_coverage_roc.py" "$res/runs/calib_coverage" "$res/figures/calib_coverage_roc.png"
 # Detection: input, score and marker over time at the synthetic TAGP, one figure per detector.
 /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_synthetic" "$res/figures" --bin "$bin" > /dev/null
+# The same on one PyShoe trial and one rig recording, at each real run's TAGP (full runs only).
+if [ ${#quick[@]} -eq 0 ]; then
+  [ -f "$res/runs/detect_real/summary.csv" ] && /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_real" \
+    "$res/figures" --bin "$bin" --dataset pyshoe_vicon --recording 2017-11-22-11-22-03 > /dev/null
+  [ -f "$res/runs/detect_real_rig/summary.csv" ] && /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_real_rig" \
+    "$res/figures" --bin "$bin" --dataset wagyromag_rig --recording pitch_fast_slow_01 > /dev/null
+fi
 # Orientation: reference vs estimates on a smooth and an intense rig segment at the per-recording
 # optimum of orient_real (full runs only).
 if [ ${#quick[@]} -eq 0 ] && [ -f "$res/runs/orient_real/trials.csv" ]; then
