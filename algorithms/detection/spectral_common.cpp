@@ -35,7 +35,7 @@ fftw_plan r2c_plan(std::size_t n) {
   if (it != plans.end()) return it->second.plan;
   double* in = fftw_alloc_real(n);
   fftw_complex* out = fftw_alloc_complex(n / 2 + 1);
-  fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_MEASURE);
+  fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_MEASURE | FFTW_PRESERVE_INPUT);
   fftw_free(in);
   fftw_free(out);
   if (p == nullptr) throw std::runtime_error("fftw: cannot plan a real FFT of size " + std::to_string(n));
@@ -209,10 +209,11 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
   FftBuffers buf(c.nfft);
   std::fill(buf.in, buf.in + c.nfft, 0.0);
   x_.reset(new float[frames_ * bins_]);
+  // The zero padding is written once: the plan preserves its input (FFTW_PRESERVE_INPUT), so each
+  // frame only rewrites the first W values.
   for (std::size_t f = 0; f < frames_; ++f) {
     const std::size_t s0 = f * c.hop;
     for (std::size_t n = 0; n < w_; ++n) buf.in[n] = h[n] * x[s0 + n];
-    std::fill(buf.in + w_, buf.in + c.nfft, 0.0);
     fftw_execute_dft_r2c(plan, buf.in, buf.out);
     magnitudes(buf.out, &x_[f * bins_], bins_);
   }
