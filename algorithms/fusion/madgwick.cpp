@@ -59,6 +59,63 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
   const T rq = T(1) / std::sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
   q[0] = q0 * rq, q[1] = q1 * rq, q[2] = q2 * rq, q[3] = q3 * rq;
 }
+
+// The double-precision step, the same equations arranged for a short dependency chain (the filter is
+// latency-bound: each sample's q feeds the next): the gyro part of q + q̇ dt and the accelerometer /
+// field normalisations are off the chain, shared products q_i q_j and rotation entries are formed
+// once, sums are split into independent halves, β dt / |∇| is one division, and the mode is a
+// template argument (Marg: m non-null with |m| > 0, chosen once per call). Numbers agree with the
+// generic template to round-off (tests/fusion/test_speed_paths.cpp); float32 keeps the C code's order.
+template <bool Marg>
+void madgwick_step_d(double q[4], double gx, double gy, double gz, double ax, double ay, double az, const double* m,
+                     double beta, double b_scale, double dt) {
+  const double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
+  const double hdt = 0.5 * dt;
+  double n0 = q0 + hdt * (-q1 * gx - q2 * gy - q3 * gz);
+  double n1 = q1 + hdt * (q0 * gx + q2 * gz - q3 * gy);
+  double n2 = q2 + hdt * (q0 * gy - q1 * gz + q3 * gx);
+  double n3 = q3 + hdt * (q0 * gz + q1 * gy - q2 * gx);
+  const double an2 = ax * ax + ay * ay + az * az;
+  if (an2 > 0.0) {
+    const double ra = 1.0 / std::sqrt(an2);
+    ax *= ra, ay *= ra, az *= ra;
+    const double p01 = q0 * q1, p02 = q0 * q2, p03 = q0 * q3, p11 = q1 * q1, p12 = q1 * q2, p13 = q1 * q3,
+                 p22 = q2 * q2, p23 = q2 * q3, p33 = q3 * q3;
+    // Half the rotation entries: R(q) = 2 c.
+    const double c20 = p13 - p02, c21 = p01 + p23, c22 = 0.5 - (p11 + p22);
+    const double fg0 = 2.0 * c20 - ax, fg1 = 2.0 * c21 - ay, fg2 = 2.0 * c22 - az;
+    const double t0 = 2.0 * q0, t1 = 2.0 * q1, t2 = 2.0 * q2, t3 = 2.0 * q3;
+    double s0 = t1 * fg1 - t2 * fg0;
+    double s1 = (t3 * fg0 + t0 * fg1) - 2.0 * t1 * fg2;
+    double s2 = (t3 * fg1 - t0 * fg0) - 2.0 * t2 * fg2;
+    double s3 = t1 * fg0 + t2 * fg1;
+    if constexpr (Marg) {
+      const double rm = 1.0 / std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+      const double mx = m[0] * rm, my = m[1] * rm, mz = m[2] * rm;
+      const double c00 = 0.5 - (p22 + p33), c01 = p12 - p03, c02 = p13 + p02;
+      const double c10 = p12 + p03, c11 = 0.5 - (p11 + p33), c12 = p23 - p01;
+      const double hx = mx * c00 + (my * c01 + mz * c02);  // h / 2 = R(q) m̂ / 2
+      const double hy = mx * c10 + (my * c11 + mz * c12);
+      const double hz = mx * c20 + (my * c21 + mz * c22);
+      const double X = 4.0 * b_scale * std::sqrt(hx * hx + hy * hy);  // 2 b_x
+      const double Z = 4.0 * b_scale * hz;                            // 2 b_z
+      const double fb0 = X * c00 + (Z * c20 - mx);
+      const double fb1 = X * c01 + (Z * c21 - my);
+      const double fb2 = X * c02 + (Z * c22 - mz);
+      s0 += (Z * q1 - X * q3) * fb1 + (X * q2 * fb2 - Z * q2 * fb0);
+      s1 += (Z * q3 * fb0 + (X * q2 + Z * q0) * fb1) + (X * q3 - 2.0 * Z * q1) * fb2;
+      s2 += ((-2.0 * X * q2 - Z * q0) * fb0 + (X * q1 + Z * q3) * fb1) + (X * q0 - 2.0 * Z * q2) * fb2;
+      s3 += ((-2.0 * X * q3 + Z * q1) * fb0 + (Z * q2 - X * q0) * fb1) + X * q1 * fb2;
+    }
+    const double sn2 = (s0 * s0 + s1 * s1) + (s2 * s2 + s3 * s3);
+    if (sn2 > 0.0) {
+      const double c = beta * dt / std::sqrt(sn2);
+      n0 -= c * s0, n1 -= c * s1, n2 -= c * s2, n3 -= c * s3;
+    }
+  }
+  const double rq = 1.0 / std::sqrt((n0 * n0 + n1 * n1) + (n2 * n2 + n3 * n3));
+  q[0] = n0 * rq, q[1] = n1 * rq, q[2] = n2 * rq, q[3] = n3 * rq;
+}
 }  // namespace
 
 Quat nwu_to_enu(const Quat& q) { return kZ90 * q; }
@@ -114,9 +171,12 @@ void Madgwick::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt
     madgwick_step<float>(st_.f, float(g.x()), float(g.y()), float(g.z()), float(a.x()), float(a.y()), float(a.z()),
                          m ? mf : nullptr, float(p_.beta), float(b_scale_), float(dt));
   } else {
-    double md[3];
-    if (m) md[0] = m->x(), md[1] = m->y(), md[2] = m->z();
-    madgwick_step<double>(st_.d, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? md : nullptr, p_.beta, b_scale_, dt);
+    if (m != nullptr && m->squaredNorm() > 0.0) {
+      const double md[3] = {m->x(), m->y(), m->z()};
+      madgwick_step_d<true>(st_.d, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), md, p_.beta, b_scale_, dt);
+    } else {
+      madgwick_step_d<false>(st_.d, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), nullptr, p_.beta, b_scale_, dt);
+    }
   }
 }
 

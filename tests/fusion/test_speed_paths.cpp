@@ -11,6 +11,7 @@
 #include "algorithms/fusion/angle_kalman.hpp"
 #include "algorithms/fusion/ekf_common.hpp"
 #include "algorithms/fusion/gated_marker.hpp"
+#include "algorithms/fusion/madgwick.hpp"
 #include "algorithms/registry.hpp"
 #include "fusion/fusion_test_signals.hpp"
 
@@ -97,5 +98,42 @@ TEST(EkfQuest, PresetQuestAttitudesGiveTheSameOutputBitwise) {
         ASSERT_EQ(out.angle_rad, ref.angle_rad) << name << " " << mode;
         for (std::size_t k = 0; k < s.size(); ++k) ASSERT_EQ(out.q_eb[k].coeffs(), ref.q_eb[k].coeffs()) << name << " " << k;
       }
+    }
+}
+
+// madgwick's double step is arranged for latency; the reference here is the textbook step on the
+// exposed gradient (the original expression order): q̇ = ½ q ⊗ ω − β ∇/|∇|, q ← normalise(q + q̇ dt).
+TEST(Madgwick, LatencyArrangedStepEqualsTextbookStepTo1e12) {
+  SignalOptions o;
+  o.fs_hz = 100.0;
+  o.duration_s = 120.0;
+  o.acc_noise_m_s2 = 0.3;
+  o.gyr_noise_rad_s = 0.02;
+  o.mag_noise_ut = 1.0;
+  const ImuSeries s = make_pitch_series(0.9, 0.5, 0.3, o);
+  const Quat q0 = Quat(Eigen::AngleAxisd(0.4, Vec3(0.3, -0.5, 0.8).normalized()));
+  for (const char* mag_ref : {"correct", "xio2011"})
+    for (const bool marg : {true, false}) {
+      auto f = make_filter("madgwick", {{"beta", 0.3}, {"mag_ref", std::string(mag_ref)}});
+      f->reset(s.fs_hz, &q0);
+      Eigen::Vector4d q;
+      const Quat qn = enu_to_nwu(q0);
+      q << qn.w(), qn.x(), qn.y(), qn.z();
+      const double bs = std::string(mag_ref) == "xio2011" ? 0.5 : 1.0;
+      double worst = 0.0;
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        const Vec3* m = marg ? &s.mag_b[k] : nullptr;
+        f->update(s.gyr_b[k], s.acc_b[k], m, s.dt(k));
+        const Vec3& w = s.gyr_b[k];
+        Eigen::Vector4d qd(0.5 * (-q[1] * w.x() - q[2] * w.y() - q[3] * w.z()), 0.5 * (q[0] * w.x() + q[2] * w.z() - q[3] * w.y()),
+                           0.5 * (q[0] * w.y() - q[1] * w.z() + q[3] * w.x()), 0.5 * (q[0] * w.z() + q[1] * w.y() - q[2] * w.x()));
+        const Eigen::Vector4d g = Madgwick::gradient(q, s.acc_b[k], m, bs);
+        qd -= 0.3 * g.normalized();
+        q = (q + qd * s.dt(k)).normalized();
+        const Quat ref = nwu_to_enu(Quat(q[0], q[1], q[2], q[3]));
+        worst = std::max(worst, (f->q_eb().coeffs() - ref.coeffs()).cwiseAbs().maxCoeff());
+      }
+      EXPECT_LT(worst, 1e-12) << mag_ref << " marg=" << marg;
+      std::printf("madgwick %s marg=%d: largest quaternion component difference %.3g\n", mag_ref, marg, worst);
     }
 }
