@@ -281,7 +281,7 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   write_manifest(out, cfg, config_path, o.quick, items, todo.size(), o.shard_k, o.shard_n, wall, times);
-  if (assemble_trials(out, items)) write_summary_and_tables(out, cfg, *study);
+  if (assemble_trials(out, items)) write_summary_and_tables(out, cfg, *study, &source);
   return out.string();
 }
 
@@ -320,7 +320,7 @@ void report_run(const std::string& dir) {
   if (cfg.metric.empty()) cfg.metric = study->default_metric();
   if (!assemble_trials(dir, source.items())) throw std::runtime_error(dir + ": the run is incomplete (some work items are missing)");
   study->prepare(source, cfg.algorithms);  // deterministic: the same common thresholds as the run
-  write_summary_and_tables(dir, cfg, *study);
+  write_summary_and_tables(dir, cfg, *study, &source);
 }
 
 }  // namespace imubench::engine

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,13 @@ struct ExtraEvaluation {
   Evaluation ev;
 };
 
+/// A global (TAGP) point refined after the summary chose it: its parameters and the metrics of
+/// each item (in the order asked for) at it.
+struct RefinedPoint {
+  ParamSet params;
+  std::vector<std::vector<MetricValue>> metrics;
+};
+
 class Study {
  public:
   virtual ~Study() = default;
@@ -64,6 +72,14 @@ class Study {
   }
   virtual Evaluation evaluate(const SourceItem& item, std::size_t algorithm, const AlgorithmEntry& entry,
                               const ParamSet& params) const = 0;
+  /// Refines the TAGP `point` of `algorithm` over the source items `items` (detection fsd/ltsd: the
+  /// ±2, ±1, ±0.5 dB threshold search of spec-detection §3, one more pass over the items); nullopt
+  /// when the entry has nothing to refine or the search fails.
+  virtual std::optional<RefinedPoint> refine_global(const Source& /*source*/, std::size_t /*algorithm*/,
+                                                    const AlgorithmEntry& /*entry*/, const ParamSet& /*point*/,
+                                                    const std::vector<std::size_t>& /*items*/) const {
+    return std::nullopt;
+  }
   /// After summary.csv and the tables (run, report, merge): outputs a study derives from the whole
   /// trials.csv (calibration coverage ROC: coverage_thresholds.toml and its table).
   virtual void finish(const std::filesystem::path& /*run_dir*/, const ExperimentConfig& /*cfg*/) const {}

@@ -2,7 +2,8 @@
 // the per-signal optimum threshold by an exact sweep over every cut between distinct score values
 // (midpoint of the best interval, ties to the lower threshold); confusion counts at the common
 // thresholds (201 pooled quantiles of the first 20 signals' scores, a deterministic first pass that
-// every process and shard repeats) for TAGP, held-out and transfer.
+// every process and shard repeats) for TAGP, held-out and transfer; the fsd/ltsd TAGP threshold is
+// then refined in the summary by one more pass over the items (refine_global).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -194,6 +195,58 @@ class DetectionStudy final : public Study {
       x.ev.status = Status::failed("transfer", ex.what());
     }
     return {x};
+  }
+
+  /// The TAGP threshold of a threshold-dependent detector refined like a (signal, cell)'s (spec §3):
+  /// ±2, ±1, ±0.5 dB about the running best of the mean accuracy over the items. Every candidate the
+  /// search can visit is a multiple of 0.5 dB within ±3.5 dB, so one pass over the items evaluates
+  /// all fifteen (one spectra computation per item) and the search runs on the pooled counts.
+  std::optional<RefinedPoint> refine_global(const Source& source, std::size_t, const AlgorithmEntry& e, const ParamSet& point,
+                                            const std::vector<std::size_t>& items) const override {
+    const auto det = make_detector(e.name, point);
+    if (!det->threshold_dependent() || items.empty()) return std::nullopt;
+    const double t0 = det->threshold();
+    std::vector<double> cand;
+    for (int k = -7; k <= 7; ++k) cand.push_back(t0 + 0.5 * k);
+    std::vector<std::vector<Confusion>> counts(items.size());
+    bool ok = true;
+#pragma omp parallel for schedule(dynamic)
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const SourceItem it = source.load(items[i]);
+      const ImuSeries& s = it.sets.front();
+      if (!s.truth || s.truth->active.size() != s.size()) {
+#pragma omp atomic write
+        ok = false;
+        continue;
+      }
+      counts[i] = det->prepare(s)->sweep(s.truth->active, cand);
+    }
+    if (!ok) return std::nullopt;
+    const auto mean_accuracy = [&](std::size_t c) {
+      double sum = 0.0;
+      for (const auto& ci : counts) sum += accuracy(ci[c]);
+      return sum / static_cast<double>(counts.size());
+    };
+    std::size_t best = 7;
+    double best_acc = mean_accuracy(best);
+    for (const std::size_t step : {4u, 2u, 1u}) {  // 2, 1, 0.5 dB in half-dB indices
+      const std::size_t centre = best;
+      for (const std::size_t c : {centre - step, centre + step}) {
+        const double v = mean_accuracy(c);
+        if (v > best_acc) {
+          best_acc = v;
+          best = c;
+        }
+      }
+    }
+    RefinedPoint rp;
+    rp.params = point;
+    rp.params["threshold"] = cand[best];
+    for (const auto& ci : counts) {
+      const DetectionMetrics r = detection_metrics(ci[best]);
+      rp.metrics.push_back({{"accuracy", r.accuracy}, {"correlation", r.correlation}});
+    }
+    return rp;
   }
 
   Evaluation evaluate(const SourceItem& item, std::size_t a, const AlgorithmEntry& e, const ParamSet& params) const override {

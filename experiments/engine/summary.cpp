@@ -74,9 +74,10 @@ Stat stat_of(const std::vector<double>& xs) {
 
 class Summariser {
  public:
-  Summariser(const ExperimentConfig& cfg, const Study& study, std::size_t a, std::size_t cell, std::vector<ItemResult> items)
+  Summariser(const ExperimentConfig& cfg, const Study& study, std::size_t a, std::size_t cell, std::vector<ItemResult> items,
+             const Source* source)
       : cfg_(cfg), study_(study), a_(a), e_(cfg.algorithms[a]), cell_(cell), items_(std::move(items)),
-        max_(study.maximize(cfg.metric)) {}
+        max_(study.maximize(cfg.metric)), source_(source) {}
 
   bool better(double v, double best) const { return std::isfinite(v) && (!std::isfinite(best) || (max_ ? v > best : v < best)); }
 
@@ -215,6 +216,7 @@ class Summariser {
       s.tagp.push_back({cfg_.metric, stat_of(v)});
       if (!c.empty()) s.tagp.push_back({"correlation", stat_of(c)});
       s.tagp_params = params_of(gp);
+      if (source_ != nullptr) refine(gp, s);
       // held-out
       std::vector<double> held;
       if (cfg_.split == "half" && items_.size() >= 2) {
@@ -236,6 +238,30 @@ class Summariser {
   }
 
  private:
+  /// The study's refinement of the TAGP: its metrics per item replace the grid point's.
+  void refine(const Global& gp, RowSummary& s) const {
+    std::vector<std::size_t> ids;
+    for (const auto& r : items_) ids.push_back(r.item);
+    const auto rp = study_.refine_global(*source_, a_, e_, e_.grid_point(gp.g), ids);
+    if (!rp || rp->metrics.size() != ids.size()) return;
+    std::vector<std::string> names;
+    std::map<std::string, std::vector<double>> vals;
+    for (const auto& ms : rp->metrics)
+      for (const auto& m : ms) {
+        if (!vals.count(m.name)) names.push_back(m.name);
+        vals[m.name].push_back(m.value);
+      }
+    s.tagp.clear();
+    for (const auto& n : names) s.tagp.push_back({n, stat_of(vals[n])});
+    for (const auto& [k, v] : numeric_params(params_text(rp->params), e_)) s.tagp_params[k] = v;
+  }
+
+  static std::string params_text(const ParamSet& ps) {
+    std::string text;
+    for (const auto& [k, v] : ps) text += (text.empty() ? "" : ";") + k + "=" + param_value_str(v);
+    return text;
+  }
+
   const ExperimentConfig& cfg_;
   const Study& study_;
   std::size_t a_;
@@ -243,11 +269,12 @@ class Summariser {
   std::size_t cell_;
   std::vector<ItemResult> items_;
   bool max_;
+  const Source* source_;
 };
 
 }  // namespace
 
-void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, const Study& study) {
+void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, const Study& study, const Source* source) {
   const CsvTable trials = read_csv_file((dir / "trials.csv").string());
   const int c_item = trials.column("item"), c_cell = trials.column("cell"), c_label = trials.column("label"),
             c_stage = trials.column("stage"), c_grid = trials.column("grid_cell"), c_params = trials.column("params"),
@@ -312,7 +339,7 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
       if (res[a][cell].empty()) continue;
       std::vector<ItemResult> items;
       for (auto& [i, r] : res[a][cell]) items.push_back(std::move(r));
-      rows.push_back(Summariser(cfg, study, a, cell, std::move(items)).run());
+      rows.push_back(Summariser(cfg, study, a, cell, std::move(items), source).run());
     }
   // summary.csv
   std::string out = csv_line({"cell", "cell_label", "algorithm", "label", "stat", "quantity", "mean", "sd", "n", "n_failed"});

@@ -6,10 +6,14 @@
 #include <filesystem>
 
 #include "experiments/engine/config.hpp"
+#include "experiments/engine/source.hpp"
 #include "experiments/engine/study.hpp"
 
 namespace imubench::engine {
 
-void write_summary_and_tables(const std::filesystem::path& run_dir, const ExperimentConfig& cfg, const Study& study);
+/// `source` (when given) lets the study refine a TAGP with another pass over the items
+/// (Study::refine_global); without it the TAGP is the grid's.
+void write_summary_and_tables(const std::filesystem::path& run_dir, const ExperimentConfig& cfg, const Study& study,
+                              const Source* source = nullptr);
 
 }  // namespace imubench::engine
