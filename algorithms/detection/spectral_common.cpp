@@ -23,6 +23,9 @@ namespace {
 // FFTW planning is not thread-safe: plans are created once per size under this mutex and then
 // executed with the new-array interface on per-call fftw_alloc buffers (same SIMD alignment as the
 // planning arrays, so no FFTW_UNALIGNED and its loss of SIMD codelets), which is thread-safe.
+// FFTW_ESTIMATE, not MEASURE: a measured plan is chosen by timing, so two processes may pick
+// different algorithms and round differently (same seed, different bytes); the estimated plan is
+// fixed, and measured plans were at most ~8 % faster on the 512-point transform here.
 struct Plan {
   fftw_plan plan = nullptr;
 };
@@ -35,7 +38,7 @@ fftw_plan r2c_plan(std::size_t n) {
   if (it != plans.end()) return it->second.plan;
   double* in = fftw_alloc_real(n);
   fftw_complex* out = fftw_alloc_complex(n / 2 + 1);
-  fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_MEASURE | FFTW_PRESERVE_INPUT);
+  fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_ESTIMATE | FFTW_PRESERVE_INPUT);
   fftw_free(in);
   fftw_free(out);
   if (p == nullptr) throw std::runtime_error("fftw: cannot plan a real FFT of size " + std::to_string(n));
