@@ -1,6 +1,8 @@
 #include "algorithms/core/detection_metrics.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -12,6 +14,46 @@ namespace imubench {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 double d(std::uint32_t v) { return static_cast<double>(v); }
+
+// Ascending sort of doubles by an LSD radix sort on their order-preserving 64-bit keys (sign bit
+// flipped for positives, all bits for negatives), byte by byte, skipping bytes every key shares.
+// Each (signal, grid cell) of the study sorts its score once, so this sort is a large part of a
+// threshold-free detector's cost; it is ~2-3x a comparison sort at these sizes. Same order as
+// std::sort for non-NaN values (-0 sorts before +0, which compare equal).
+void sort_scores(std::vector<double>& v) {
+  const std::size_t n = v.size();
+  if (n < 512) {
+    std::sort(v.begin(), v.end());
+    return;
+  }
+  thread_local std::vector<std::uint64_t> a, b;
+  a.resize(n);
+  b.resize(n);
+  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  std::uint32_t hist[8][256] = {};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto bits = std::bit_cast<std::uint64_t>(v[i]);
+    const std::uint64_t key = (bits & kSign) != 0 ? ~bits : bits | kSign;
+    a[i] = key;
+    for (int byte = 0; byte < 8; ++byte) ++hist[byte][(key >> (8 * byte)) & 0xff];
+  }
+  for (int byte = 0; byte < 8; ++byte) {
+    const int shift = 8 * byte;
+    if (hist[byte][(a[0] >> shift) & 0xff] == n) continue;  // every key has this byte
+    std::uint32_t offset[256];
+    std::uint32_t sum = 0;
+    for (int k = 0; k < 256; ++k) {
+      offset[k] = sum;
+      sum += hist[byte][k];
+    }
+    for (std::size_t i = 0; i < n; ++i) b[offset[(a[i] >> shift) & 0xff]++] = a[i];
+    a.swap(b);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t key = a[i];
+    v[i] = std::bit_cast<double>((key & kSign) != 0 ? key & ~kSign : ~key);
+  }
+}
 }  // namespace
 
 double accuracy(const Confusion& c) {
@@ -51,8 +93,8 @@ RankedScore::RankedScore(const std::vector<double>& score, const std::vector<std
   pos_.reserve(n_pos);
   neg_.reserve(score.size() - n_pos);
   for (std::size_t k = 0; k < score.size(); ++k) (reference[k] ? pos_ : neg_).push_back(score[k]);
-  std::sort(pos_.begin(), pos_.end());
-  std::sort(neg_.begin(), neg_.end());
+  sort_scores(pos_);
+  sort_scores(neg_);
 }
 
 template <class F>

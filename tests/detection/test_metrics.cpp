@@ -108,6 +108,54 @@ TEST(Metrics, ExactSweepEqualsBruteForce) {
   }
 }
 
+TEST(Metrics, RankedScoreOfLongSignedScoresMatchesDirectCounts) {
+  // Long enough for the radix sort (>= 512 per class): negatives, both zeros, ties, a wide range, inf.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  const std::size_t n = 5000;
+  std::vector<double> s(n);
+  std::vector<std::uint8_t> r(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double u = nd(rng);
+    switch (rng() % 6) {
+      case 0: s[k] = std::round(u * 4.0) / 4.0; break;             // ties
+      case 1: s[k] = (rng() % 2 ? -0.0 : 0.0); break;                // signed zeros
+      case 2: s[k] = u * 1e-300; break;                              // tiny
+      case 3: s[k] = u * 1e12; break;                                // large
+      case 4: s[k] = k % 997 == 0 ? -INFINITY : u; break;
+      default: s[k] = k % 991 == 0 ? INFINITY : u * 3.0;
+    }
+    r[k] = (s[k] > 0.1) != (rng() % 5 == 0) ? 1 : 0;
+  }
+  const RankedScore ranked(s, r);
+  std::vector<double> th{-INFINITY, -1e12, -1.0, -1e-300, -0.0, 0.0, 1e-300, 0.25, 0.5, 1.0, 1e12, INFINITY};
+  for (double v : s) th.push_back(v);
+  const auto out = ranked.counts(th);
+  std::size_t best_correct = 0;
+  for (std::size_t i = 0; i < th.size(); ++i) {
+    std::vector<std::uint8_t> a(n);
+    for (std::size_t k = 0; k < n; ++k) a[k] = s[k] > th[i];
+    const auto c = confusion(a, r);
+    ASSERT_EQ(out[i].tp, c.tp) << th[i];
+    ASSERT_EQ(out[i].tn, c.tn) << th[i];
+    ASSERT_EQ(out[i].fp, c.fp) << th[i];
+    ASSERT_EQ(out[i].fn, c.fn) << th[i];
+    best_correct = std::max<std::size_t>(best_correct, c.tp + c.tn);
+  }
+  // The exact sweep's best accuracy is the best over every cut (the thresholds above include one per value).
+  EXPECT_NEAR(ranked.best().accuracy, static_cast<double>(best_correct) / static_cast<double>(n), 1e-12);
+  // Mann-Whitney by brute force over every (active, rest) pair, ties counting one half.
+  double wins = 0.0, pairs = 0.0;
+  for (std::size_t p = 0; p < n; ++p)
+    if (r[p])
+      for (std::size_t q = 0; q < n; ++q)
+        if (!r[q]) {
+          wins += s[p] > s[q] ? 1.0 : s[p] == s[q] ? 0.5 : 0.0;
+          pairs += 1.0;
+        }
+  EXPECT_NEAR(ranked.auc(), wins / pairs, 1e-12);
+}
+
 TEST(Metrics, SortedSweepMatchesDirectCounts) {
   const std::vector<double> s{0.1, 0.5, 0.5, 0.9, 0.2, 0.7};
   const std::vector<std::uint8_t> r{0, 1, 0, 1, 0, 1};
