@@ -56,11 +56,6 @@ void sort_scores(std::vector<double>& v) {
 }
 }  // namespace
 
-double accuracy(const Confusion& c) {
-  const double n = d(c.tp) + d(c.tn) + d(c.fp) + d(c.fn);
-  return n > 0 ? (d(c.tp) + d(c.tn)) / n : kNaN;
-}
-
 double correlation(const Confusion& c) {
   const double a = d(c.tp) + d(c.fp), b = d(c.tp) + d(c.fn), e = d(c.tn) + d(c.fp), f = d(c.tn) + d(c.fn);
   if (a == 0 || b == 0 || e == 0 || f == 0) return kNaN;

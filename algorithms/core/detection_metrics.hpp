@@ -8,11 +8,17 @@
 #include <cstdint>
 #include <vector>
 
+#include <limits>
+
 #include "algorithms/core/detector.hpp"
 
 namespace imubench {
 
-double accuracy(const Confusion& c);
+/// (TP+TN)/n; NaN for no samples. Inline: the summary evaluates it per (cell, threshold, signal).
+inline double accuracy(const Confusion& c) {
+  const double n = static_cast<double>(c.tp) + static_cast<double>(c.tn) + static_cast<double>(c.fp) + static_cast<double>(c.fn);
+  return n > 0 ? (static_cast<double>(c.tp) + static_cast<double>(c.tn)) / n : std::numeric_limits<double>::quiet_NaN();
+}
 /// phi coefficient; NaN when a marginal is zero (marker or reference constant).
 double correlation(const Confusion& c);
 /// TP/(TP+FN); NaN without positives.
