@@ -238,9 +238,9 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
   }
 }
 
-std::vector<double> SpectralFrames::frame_scores(double threshold) const {
-  std::vector<double> v(frames_, 0.0);
-  if (frames_ == 0) return v;
+template <class Above>
+void SpectralFrames::recursion(Above&& above) const {
+  if (frames_ == 0) return;
   const std::size_t fi = std::min(c_.init_frames, frames_);
   std::vector<float> noise(bins_, 0.0f), floored(bins_);
   for (std::size_t f = 0; f < fi; ++f)
@@ -258,13 +258,33 @@ std::vector<double> SpectralFrames::frame_scores(double threshold) const {
     const float* e = env_ ? &env_[f * bins_] : &x_[f * bins_];
     const float acc = sum_sq_ratio(e, floored.data(), bins_);
     const double mean_ratio = std::max(static_cast<double>(acc) / static_cast<double>(bins_), 1e-30);
-    v[f] = 10.0 * std::log10(mean_ratio);
-    if (c_.gated && !(v[f] > threshold)) {
+    if (!above(f, mean_ratio) && c_.gated) {
       nmax = update_noise(noise.data(), &x_[f * bins_], a, b, bins_);
       dirty = true;
     }
   }
+}
+
+std::vector<double> SpectralFrames::frame_scores(double threshold) const {
+  std::vector<double> v(frames_, 0.0);
+  recursion([&](std::size_t f, double mean_ratio) {
+    v[f] = 10.0 * std::log10(mean_ratio);
+    return v[f] > threshold;
+  });
   return v;
+}
+
+std::vector<std::uint8_t> SpectralFrames::frame_decisions(double threshold) const {
+  std::vector<std::uint8_t> d(frames_, 0.0 > threshold ? 1 : 0);  // the init frames score 0 dB
+  // 10 log10(m) > t <=> m > 10^(t/10); away from the boundary by more than the roundings of log10
+  // and pow (a few ulp), the comparison of m decides, otherwise V itself as frame_scores has it.
+  const double m_t = std::pow(10.0, threshold / 10.0), hi = m_t * (1.0 + 1e-9), lo = m_t * (1.0 - 1e-9);
+  recursion([&](std::size_t f, double mean_ratio) {
+    const bool up = mean_ratio > hi || (!(mean_ratio < lo) && 10.0 * std::log10(mean_ratio) > threshold);
+    d[f] = up ? 1 : 0;
+    return up;
+  });
+  return d;
 }
 
 std::vector<double> SpectralFrames::to_samples(const std::vector<double>& v) const {
@@ -293,7 +313,7 @@ std::vector<Confusion> SpectralCache::sweep(const std::vector<std::uint8_t>& ref
   std::vector<Confusion> out;
   out.reserve(thresholds.size());
   for (double t : thresholds) {
-    const auto v = f_.frame_scores(t);
+    const auto up = f_.frame_decisions(t);
     Confusion c;
     const bool out_active = 0.0 > t;
     if (out_active) {
@@ -303,8 +323,8 @@ std::vector<Confusion> SpectralCache::sweep(const std::vector<std::uint8_t>& ref
       c.fn += pos_out;
       c.tn += n_out - pos_out;
     }
-    for (std::size_t f = 0; f < v.size(); ++f) {
-      if (v[f] > t) {
+    for (std::size_t f = 0; f < up.size(); ++f) {
+      if (up[f] != 0) {
         c.tp += pos_in[f];
         c.fp += n_in[f] - pos_in[f];
       } else {

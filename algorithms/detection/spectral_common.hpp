@@ -37,6 +37,9 @@ class SpectralFrames {
   std::size_t bins() const { return bins_; }
   /// V(f) in dB for every frame when deciding at `threshold` (0 dB for the init frames).
   std::vector<double> frame_scores(double threshold) const;
+  /// V(f) > threshold for every frame: the decisions of frame_scores, exactly, with a log only for
+  /// frames whose mean ratio lies within 1e-9 (relative) of the threshold's (a sweep needs no V).
+  std::vector<std::uint8_t> frame_decisions(double threshold) const;
   /// Per-sample score from the frame scores (alignment of the config; uncovered samples 0).
   std::vector<double> to_samples(const std::vector<double>& v) const;
   /// Frame index of each sample, or -1 when no frame covers it (authors' tail).
@@ -44,6 +47,9 @@ class SpectralFrames {
 
  private:
   void envelope(std::size_t order, bool symmetric);
+  /// The gated recursion: above(f, mean ratio) decides frame f (and may record its V).
+  template <class Above>
+  void recursion(Above&& above) const;
   SpectralConfig c_;
   std::size_t len_ = 0, w_ = 0, frames_ = 0, bins_ = 0;
   // X(l, f) and, for ltsd, E(l, f) (a direct max over <= 2 order + 1 cached frames), frame-major:
