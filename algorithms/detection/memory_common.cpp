@@ -269,12 +269,13 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
     slow[idx] = 1;
   };
 
-  // Multiplies the before-means of row e = s + le into every pair (i, j), s <= i < j <= e.
   // Row sums R(p) = sum_{k = p .. e} w(p, k) of the live rows, carried across buffers (each new
   // sample adds its column, in the ascending k order of a direct sum): the numerator's after-sum of
   // the split j itself, O(N) per buffer instead of a serial O(N) sum per j.
   std::vector<double> rsum(n, 0.0);
   rsum[0] = 0.0 + kr.w(0, 0);
+  // Multiplies the before-means of row e = s + le into every pair (i, j), s <= i < j <= e, and adds
+  // row e's column to the row sums.
   const auto add_row = [&](std::size_t s, std::size_t le) {
     const std::size_t e = s + le;
     const double* wrow = kr.row(e, s);
