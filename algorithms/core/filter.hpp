@@ -41,16 +41,19 @@ class OrientationFilter {
   virtual Diagnostics diagnostics() const { return {}; }
 
   /// Batch form: prepare, reset(fs, nullptr), update over every sample (mag when uses_mag()).
-  FilterOutput run(const ImuSeries& series) { return run_batch(series, true); }
+  FilterOutput run(const ImuSeries& series) { return run_batch(series, true, true); }
   /// As run(series); with with_q = false out.q_eb stays empty (the 1-D RMSE needs only the angle,
-  /// and the attitude of a 1-D filter costs a sincos per sample).
-  FilterOutput run(const ImuSeries& series, bool with_q) { return run_batch(series, with_q); }
+  /// and the attitude of a 1-D filter costs a sincos per sample); with with_angle = false a 3-D
+  /// filter leaves out.angle_rad empty (the quaternion metrics need no per-sample atan2).
+  FilterOutput run(const ImuSeries& series, bool with_q, bool with_angle = true) { return run_batch(series, with_q, with_angle); }
   /// The sample-by-sample form through update(): what run() must equal (tests, benchmarks).
-  FilterOutput run_streaming(const ImuSeries& series, bool with_q);
+  FilterOutput run_streaming(const ImuSeries& series, bool with_q, bool with_angle = true);
 
  protected:
   /// run()'s implementation: run_streaming unless a family has a batch path with the same numbers.
-  virtual FilterOutput run_batch(const ImuSeries& series, bool with_q) { return run_streaming(series, with_q); }
+  virtual FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) {
+    return run_streaming(series, with_q, with_angle);
+  }
 };
 
 }  // namespace imubench

@@ -55,8 +55,8 @@ LimbInputs make_limb_inputs(const ImuSeries& s, LimbConvention c) {
   return in;
 }
 
-FilterOutput LimbFilter::run_batch(const ImuSeries& s, bool with_q) {
-  if (!takes_limb_inputs()) return run_streaming(s, with_q);
+FilterOutput LimbFilter::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
+  if (!takes_limb_inputs()) return run_streaming(s, with_q, with_angle);
   return run_limb(s, make_inputs(s), with_q);
 }
 

@@ -116,7 +116,7 @@ class LimbFilter : public OrientationFilter {
   FilterOutput run_limb(const ImuSeries& series, const LimbInputs& in, bool with_q);
 
  protected:
-  FilterOutput run_batch(const ImuSeries& series, bool with_q) override;
+  FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) override;
   /// prepare() with the record statistics taken from the inputs.
   virtual void prepare_limb(const ImuSeries& series, const LimbInputs& in) = 0;
   /// The per-sample recursion after reset(): appends the angle (deg) after each sample to angle_deg.

@@ -21,7 +21,7 @@ namespace {
 
 // The accelerometer angles and the gating marker of a signal are the same for every evaluation of
 // it (neither depends on the filter's parameters): compute them once per work item.
-FilterOutput run_filter(OrientationFilter& f, const SourceItem& item, bool with_q) {
+FilterOutput run_filter(OrientationFilter& f, const SourceItem& item, bool with_q, bool with_angle) {
   const ImuSeries& s = item.sets.front();
   if (auto* g = dynamic_cast<GatedFilter*>(&f)) {
     GatedMarker& m = g->gated_marker();
@@ -36,7 +36,7 @@ FilterOutput run_filter(OrientationFilter& f, const SourceItem& item, bool with_
     e.preset_quest(std::static_pointer_cast<const std::vector<Quat>>(slot));
   }
   auto* lf = dynamic_cast<LimbFilter*>(&f);
-  if (lf == nullptr || !lf->takes_limb_inputs()) return f.run(s, with_q);
+  if (lf == nullptr || !lf->takes_limb_inputs()) return f.run(s, with_q, with_angle);
   auto& slot = item.limb_inputs[(lf->convention() == LimbConvention::rig ? "rig|" : "pitch|") + lf->limb_inputs_key()];
   if (!slot) slot = std::make_shared<const LimbInputs>(lf->make_inputs(s));
   return lf->run_limb(s, *slot, with_q);
@@ -86,7 +86,7 @@ class OrientationStudy final : public Study {
       return ev;
     }
     auto filter = make_filter(e.name, params);
-    const FilterOutput out = run_filter(*filter, item, metric_ != "rmse_deg");
+    const FilterOutput out = run_filter(*filter, item, metric_ != "rmse_deg", metric_ == "rmse_deg");
     const Truth& tr = *s.truth;
     const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
     std::vector<double> rate_rms;
