@@ -38,21 +38,7 @@ LimbVariances limb_record_variances(const ImuSeries& s, LimbConvention c) {
 }
 
 LimbInputs make_limb_inputs(const ImuSeries& s, LimbConvention c) {
-  LimbInputs in;
-  in.conv = c;
-  in.z_deg.resize(s.size());
-  in.w_dps.resize(s.size());
-  in.dt_s.resize(s.size());
-  RunningVariance z, w;  // the same sums in the same order as limb_record_variances
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    in.z_deg[k] = limb_projection_deg(s.acc_b[k], c);
-    in.w_dps[k] = limb_rate_dps(s.gyr_b[k], c);
-    in.dt_s[k] = s.dt(k);
-    z.add(in.z_deg[k]);
-    w.add(in.w_dps[k]);
-  }
-  in.record = {z.variance(), w.variance()};
-  return in;
+  return limb_inputs_with(s, c, [&](std::size_t k) { return limb_projection_deg(s.acc_b[k], c); });
 }
 
 FilterOutput LimbFilter::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {

@@ -68,6 +68,26 @@ struct LimbInputs {
   std::size_t size() const { return z_deg.size(); }
 };
 LimbInputs make_limb_inputs(const ImuSeries& s, LimbConvention c);
+/// The batch inputs with z_deg[k] = measured_deg(k) (called once per sample, k ascending), the limb
+/// rate and dt; the record variances from the same sums in the same order as the streaming prepare().
+template <class MeasuredDeg>
+LimbInputs limb_inputs_with(const ImuSeries& s, LimbConvention c, MeasuredDeg&& measured_deg) {
+  LimbInputs in;
+  in.conv = c;
+  in.z_deg.resize(s.size());
+  in.w_dps.resize(s.size());
+  in.dt_s.resize(s.size());
+  RunningVariance z, w;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    in.z_deg[k] = measured_deg(k);
+    in.w_dps[k] = limb_rate_dps(s.gyr_b[k], c);
+    in.dt_s[k] = s.dt(k);
+    z.add(in.z_deg[k]);
+    w.add(in.w_dps[k]);
+  }
+  in.record = {z.variance(), w.variance()};
+  return in;
+}
 
 /// Variance source of the variance-scaled filters: "record" (whole record, non-causal, set by
 /// prepare) or "causal" (the first causal_s seconds, accumulated online, then frozen).

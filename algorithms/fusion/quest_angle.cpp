@@ -29,25 +29,14 @@ LimbVariances QuestAngle::record_variances(const ImuSeries& s) const {
 }
 
 LimbInputs QuestAngle::inputs(const ImuSeries& s) const {
-  LimbInputs in;
-  in.conv = conv_;
-  in.measurement = key();
-  in.z_deg.resize(s.size());
-  in.w_dps.resize(s.size());
-  in.dt_s.resize(s.size());
   Quest q(qp_);
   q.reset(s.fs_hz, nullptr);
   const bool mag = q.uses_mag() && s.has_mag;
-  RunningVariance z, w;  // as record_variances
-  for (std::size_t k = 0; k < s.size(); ++k) {
+  LimbInputs in = limb_inputs_with(s, conv_, [&](std::size_t k) {
     q.update(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
-    in.z_deg[k] = limb_angle_of_quat_deg(q.q_eb(), conv_);
-    in.w_dps[k] = limb_rate_dps(s.gyr_b[k], conv_);
-    in.dt_s[k] = s.dt(k);
-    z.add(in.z_deg[k]);
-    w.add(in.w_dps[k]);
-  }
-  in.record = {z.variance(), w.variance()};
+    return limb_angle_of_quat_deg(q.q_eb(), conv_);
+  });
+  in.measurement = key();
   return in;
 }
 

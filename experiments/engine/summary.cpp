@@ -128,37 +128,21 @@ class Summariser {
     const bool counts = use_counts();
     for (std::size_t g = 0; g < G; ++g) {
       const std::size_t J = counts ? study_.common_thresholds(a_, g).size() : 1;
-      if (counts && cfg_.metric == "accuracy") {  // the same sums as below, item-major over contiguous counts
-        std::vector<double> sum(J, 0.0);
-        std::vector<std::uint8_t> ok(J, 1);
-        for (const auto* r : subset) {
-          const auto& c = r->counts[g];
-          for (std::size_t j = 0; j < J; ++j) {
-            const double v = j < c.size() ? accuracy(c[j]) : NAN;
-            if (!std::isfinite(v)) ok[j] = 0;  // a cell that fails on a signal is never global
-            sum[j] += v;
-          }
-        }
+      // Item-major over each cell's contiguous counts; per (g, j) the sum runs over the items in order.
+      std::vector<double> sum(J, 0.0);
+      std::vector<std::uint8_t> ok(J, 1);
+      for (const auto* r : subset)
         for (std::size_t j = 0; j < J; ++j) {
-          const double mean = subset.empty() ? NAN : sum[j] / static_cast<double>(subset.size());
-          if (ok[j] != 0 && better(mean, bv)) {
-            bv = mean;
-            best = {g, static_cast<long>(j)};
-          }
+          const double v = value_at(*r, Global{g, counts ? static_cast<long>(j) : -1}, cfg_.metric);
+          if (!std::isfinite(v)) ok[j] = 0;  // a cell that fails on a signal is never global
+          sum[j] += v;
         }
-        continue;
-      }
       for (std::size_t j = 0; j < J; ++j) {
-        const Global gp{g, counts ? static_cast<long>(j) : -1};
-        double sum = 0;
-        bool ok = true;
-        for (const auto* r : subset) {
-          const double v = value_at(*r, gp, cfg_.metric);
-          if (!std::isfinite(v)) { ok = false; break; }  // a cell that fails on a signal is never global
-          sum += v;
+        const double mean = subset.empty() ? NAN : sum[j] / static_cast<double>(subset.size());
+        if (ok[j] != 0 && better(mean, bv)) {
+          bv = mean;
+          best = {g, counts ? static_cast<long>(j) : -1};
         }
-        const double mean = subset.empty() ? NAN : sum / static_cast<double>(subset.size());
-        if (ok && better(mean, bv)) { bv = mean; best = gp; }
       }
     }
     return best;
