@@ -2,11 +2,6 @@
 
 #include <fftw3.h>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#include <xmmintrin.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -15,6 +10,7 @@
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/detection/detection_input.hpp"
+#include "algorithms/detection/spectral_kernels.hpp"
 
 namespace imubench::detection {
 
@@ -58,22 +54,6 @@ struct FftBuffers {
   fftw_complex* out;
 };
 
-// Eight independent lanes so that the compiler vectorises the reductions (float addition is not
-// associative, so a single accumulator would stay scalar); a fixed lane order keeps it deterministic.
-float sum_sq_ratio(const float* e, const float* inv_noise, std::size_t n) {
-  float lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  std::size_t l = 0;
-  for (; l + 8 <= n; l += 8)
-    for (std::size_t k = 0; k < 8; ++k) {
-      const float r = e[l + k] * inv_noise[l + k];
-      lane[k] += r * r;
-    }
-  float acc = 0.0f;
-  for (; l < n; ++l) acc += e[l] * inv_noise[l] * e[l] * inv_noise[l];
-  for (float v : lane) acc += v;
-  return acc;
-}
-
 float max_of(const float* x, std::size_t n) {
   float lane[8];
   for (std::size_t k = 0; k < 8; ++k) lane[k] = x[0];
@@ -83,62 +63,6 @@ float max_of(const float* x, std::size_t n) {
   float m = x[0];
   for (; l < n; ++l) m = m > x[l] ? m : x[l];
   for (float v : lane) m = m > v ? m : v;
-  return m;
-}
-
-// |X| per bin, rounded to float. sqrt is correctly rounded in every form, so the two-lane SSE2
-// square root gives the same values as std::sqrt, without the scalar errno path that stops the
-// compiler from vectorising it.
-void magnitudes(const fftw_complex* out, float* row, std::size_t bins) {
-  std::size_t l = 0;
-#if defined(__SSE2__)
-  for (; l + 2 <= bins; l += 2) {
-    const __m128d a = _mm_loadu_pd(out[l]), b = _mm_loadu_pd(out[l + 1]);
-    const __m128d sa = _mm_mul_pd(a, a), sb = _mm_mul_pd(b, b);
-    // (re0^2 + im0^2, re1^2 + im1^2): the same sums as the scalar expression
-    const __m128d p = _mm_add_pd(_mm_unpacklo_pd(sa, sb), _mm_unpackhi_pd(sa, sb));
-    double r[2];
-    _mm_storeu_pd(r, _mm_sqrt_pd(p));
-    row[l] = static_cast<float>(r[0]);
-    row[l + 1] = static_cast<float>(r[1]);
-  }
-#endif
-  for (; l < bins; ++l) row[l] = static_cast<float>(std::sqrt(out[l][0] * out[l][0] + out[l][1] * out[l][1]));
-}
-
-// out[l] = 1 / max(noise[l], floor). The compiler keeps this loop scalar (one divss per bin, most of
-// the recursion's time); the SSE form computes the same IEEE quotients four at a time (noise >= 0
-// and floor > 0, so maxps and std::max agree).
-void inverse_floored(const float* noise, float floor, float* out, std::size_t n) {
-  std::size_t l = 0;
-#if defined(__SSE2__)
-  const __m128 one = _mm_set1_ps(1.0f), fl = _mm_set1_ps(floor);
-  for (; l + 4 <= n; l += 4) _mm_storeu_ps(out + l, _mm_div_ps(one, _mm_max_ps(_mm_loadu_ps(noise + l), fl)));
-#endif
-  for (; l < n; ++l) out[l] = 1.0f / std::max(noise[l], floor);
-}
-
-// noise <- a noise + b x, returning max(noise) from the same pass (max is exact, so the value is
-// that of a separate max_of pass; all terms are >= 0, so maxps needs no NaN or signed-zero care).
-float update_noise(float* noise, const float* x, float a, float b, std::size_t n) {
-  std::size_t l = 0;
-  float m = 0.0f;
-#if defined(__SSE2__)
-  const __m128 va = _mm_set1_ps(a), vb = _mm_set1_ps(b);
-  __m128 vm = _mm_setzero_ps();
-  for (; l + 4 <= n; l += 4) {
-    const __m128 v = _mm_add_ps(_mm_mul_ps(va, _mm_loadu_ps(noise + l)), _mm_mul_ps(vb, _mm_loadu_ps(x + l)));
-    _mm_storeu_ps(noise + l, v);
-    vm = _mm_max_ps(vm, v);
-  }
-  float lanes[4];
-  _mm_storeu_ps(lanes, vm);
-  m = std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3]));
-#endif
-  for (; l < n; ++l) {
-    noise[l] = a * noise[l] + b * x[l];
-    m = std::max(m, noise[l]);
-  }
   return m;
 }
 
@@ -153,14 +77,14 @@ void SpectralFrames::envelope(std::size_t order, bool symmetric) {
   // Block prefix maxima straight into env_ (row f is read, at hi >= f, before row f is overwritten
   // below); block suffix maxima only for the block holding lo, in a small k-row buffer, because a
   // fresh large array costs more in page faults than the maxima themselves.
+  const auto max_rows = spectral_kernels().max_rows;
   for (std::size_t f = 0; f < frames_; ++f) {
     const float* x = &x_[f * nb];
     float* p = &env_[f * nb];
     if (f % k == 0) {
       std::copy(x, x + nb, p);
     } else {
-      const float* prev = &env_[(f - 1) * nb];
-      for (std::size_t l = 0; l < nb; ++l) p[l] = std::max(prev[l], x[l]);
+      max_rows(&env_[(f - 1) * nb], x, p, nb);
     }
   }
   std::vector<float> suf(k * nb);
@@ -182,14 +106,14 @@ void SpectralFrames::envelope(std::size_t order, bool symmetric) {
         const float* x = &x_[r * nb];
         const float* next = &suf[(r + 1 - b0) * nb];
         float* q = &suf[(r - b0) * nb];
-        for (std::size_t l = 0; l < nb; ++l) q[l] = std::max(next[l], x[l]);
+        max_rows(next, x, q, nb);
       }
     }
     const float* q = &suf[(lo - block * k) * nb];
     if (lo / k == hi / k) {  // inside one block that ends at hi (the last, partial block)
       std::copy(q, q + nb, e);
     } else {
-      for (std::size_t l = 0; l < nb; ++l) e[l] = std::max(q[l], p[l]);
+      max_rows(q, p, e, nb);
     }
   }
 }
@@ -209,6 +133,7 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
   for (std::size_t n = 0; n < w_; ++n)
     h[n] = w_ > 1 ? 0.54 - 0.46 * std::cos(2.0 * kPi * static_cast<double>(n) / static_cast<double>(w_ - 1)) : 1.0;
   const fftw_plan plan = r2c_plan(c.nfft);
+  const auto magnitudes = spectral_kernels().magnitudes;
   FftBuffers buf(c.nfft);
   std::fill(buf.in, buf.in + c.nfft, 0.0);
   x_.reset(new float[frames_ * bins_]);
@@ -218,7 +143,7 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
     const std::size_t s0 = f * c.hop;
     for (std::size_t n = 0; n < w_; ++n) buf.in[n] = h[n] * x[s0 + n];
     fftw_execute_dft_r2c(plan, buf.in, buf.out);
-    magnitudes(buf.out, &x_[f * bins_], bins_);
+    magnitudes(reinterpret_cast<const double*>(buf.out), &x_[f * bins_], bins_);
   }
   if (c.order > 0) envelope(c.order, c.symmetric);
   // Frame of each sample.
@@ -247,19 +172,20 @@ void SpectralFrames::recursion(Above&& above) const {
     for (std::size_t l = 0; l < bins_; ++l) noise[l] += x_[f * bins_ + l];
   for (std::size_t l = 0; l < bins_; ++l) noise[l] /= static_cast<float>(std::max<std::size_t>(fi, 1));
   const float a = static_cast<float>(c_.alpha), b = 1.0f - a;
+  const SpectralKernels& k = spectral_kernels();
   bool dirty = true;
   float nmax = max_of(noise.data(), bins_);
   for (std::size_t f = fi; f < frames_; ++f) {
     if (dirty) {
       const float floor = 1e-12f * nmax + 1e-30f;
-      inverse_floored(noise.data(), floor, floored.data(), bins_);
+      k.inverse_floored(noise.data(), floor, floored.data(), bins_);
       dirty = false;
     }
     const float* e = env_ ? &env_[f * bins_] : &x_[f * bins_];
-    const float acc = sum_sq_ratio(e, floored.data(), bins_);
+    const float acc = k.sum_sq_ratio(e, floored.data(), bins_);
     const double mean_ratio = std::max(static_cast<double>(acc) / static_cast<double>(bins_), 1e-30);
     if (!above(f, mean_ratio) && c_.gated) {
-      nmax = update_noise(noise.data(), &x_[f * bins_], a, b, bins_);
+      nmax = k.update_noise(noise.data(), &x_[f * bins_], a, b, bins_);
       dirty = true;
     }
   }
