@@ -60,61 +60,88 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
   q[0] = q0 * rq, q[1] = q1 * rq, q[2] = q2 * rq, q[3] = q3 * rq;
 }
 
-// The double-precision step, the same equations arranged for a short dependency chain (the filter is
-// latency-bound: each sample's q feeds the next): the gyro part of q + q̇ dt and the accelerometer /
-// field normalisations are off the chain, shared products q_i q_j and rotation entries are formed
-// once, sums are split into independent halves, β dt / |∇| is one division, and the mode is a
-// template argument (Marg: m non-null with |m| > 0, chosen once per call). Numbers agree with the
-// generic template to round-off (tests/fusion/test_speed_paths.cpp); float32 keeps the C code's order.
+// The double-precision step: the same equations, arranged so that one sample costs few operations
+// and a short dependency chain (each sample's q feeds the next). Exact arithmetic throughout (no
+// approximate reciprocal square root, no float); numbers agree with the textbook step to round-off
+// (tests/fusion/test_speed_paths.cpp). Three rearrangements:
+//  - Homogeneous state: st.n ∝ q is never renormalised on the chain. The rotation entries are the
+//    quadratic forms of n times w = 1/|n|² (a division without a square root); Madgwick's Jacobian
+//    is linear in q, so it is evaluated at n (the overall |n| cancels in ∇/|∇|); the next n is
+//    r (n + ½ dt n ⊗ ω) − β dt ∇/|∇| with r = 1/|n|, i.e. q + q̇ dt without the final division.
+//    w and r of the new n are formed at the end, with the unit output q = r n.
+//  - The gradient in vector form. For one reference / residual pair (d, f) of the objective
+//    (gravity: e_z, f_g; field: b, f_b) the paper's Jᵀf is, with q = [q0, v],
+//      Jᵀf = 2 [v·(f × d);  q0 (f × d) + d (v·f) + f (v·d) − 2 (d·f) v],
+//    (the −2 (d·f) v is where the paper's "½ − q_i² − q_j²" diagonal differs from the homogeneous
+//    rotation), so both pairs sum into S = Σ d·f, C = Σ f × d, P = Σ d (v·f) + f (v·d) and
+//    ∇ ∝ [v·C; q0 C + P − 2 S v]: about half the multiplications of the expanded rows.
+//  - Off the chain: the gyro part, the accelerometer / field normalisations, and the field's
+//    square root, taken of the unscaled N h so it waits for no division; 1/|∇| is formed as
+//    √(|∇|²) / |∇|², square root and division side by side.
+// The mode is a template argument (Marg: m non-null with |m| > 0, chosen once per call);
+// float32 keeps the C code's order (madgwick_step above).
 template <bool Marg>
-void madgwick_step_d(double q[4], double gx, double gy, double gz, double ax, double ay, double az, const double* m,
-                     double beta, double b_scale, double dt) {
-  const double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
+inline void madgwick_step_d(MadgwickDoubleState& st, double q_out[4], double gx, double gy, double gz, double ax,
+                            double ay, double az, const double* m, double beta, double b_scale, double dt) {
+  const double n0 = st.n[0], n1 = st.n[1], n2 = st.n[2], n3 = st.n[3], w = st.w, r = st.r;
   const double hdt = 0.5 * dt;
-  double n0 = q0 + hdt * (-q1 * gx - q2 * gy - q3 * gz);
-  double n1 = q1 + hdt * (q0 * gx + q2 * gz - q3 * gy);
-  double n2 = q2 + hdt * (q0 * gy - q1 * gz + q3 * gx);
-  double n3 = q3 + hdt * (q0 * gz + q1 * gy - q2 * gx);
+  gx *= hdt, gy *= hdt, gz *= hdt;
+  // n + ½ dt n ⊗ ω (times r: q + ½ dt q ⊗ ω).
+  double g0 = n0 - (n1 * gx + n2 * gy + n3 * gz);
+  double g1 = n1 + (n0 * gx + n2 * gz - n3 * gy);
+  double g2 = n2 + (n0 * gy - n1 * gz + n3 * gx);
+  double g3 = n3 + (n0 * gz + n1 * gy - n2 * gx);
+  g0 *= r, g1 *= r, g2 *= r, g3 *= r;
   const double an2 = ax * ax + ay * ay + az * az;
   if (an2 > 0.0) {
     const double ra = 1.0 / std::sqrt(an2);
     ax *= ra, ay *= ra, az *= ra;
-    const double p01 = q0 * q1, p02 = q0 * q2, p03 = q0 * q3, p11 = q1 * q1, p12 = q1 * q2, p13 = q1 * q3,
-                 p22 = q2 * q2, p23 = q2 * q3, p33 = q3 * q3;
-    // Half the rotation entries: R(q) = 2 c.
-    const double c20 = p13 - p02, c21 = p01 + p23, c22 = 0.5 - (p11 + p22);
-    const double fg0 = 2.0 * c20 - ax, fg1 = 2.0 * c21 - ay, fg2 = 2.0 * c22 - az;
-    const double t0 = 2.0 * q0, t1 = 2.0 * q1, t2 = 2.0 * q2, t3 = 2.0 * q3;
-    double s0 = t1 * fg1 - t2 * fg0;
-    double s1 = (t3 * fg0 + t0 * fg1) - 2.0 * t1 * fg2;
-    double s2 = (t3 * fg1 - t0 * fg0) - 2.0 * t2 * fg2;
-    double s3 = t1 * fg0 + t2 * fg1;
+    const double p00 = n0 * n0, p01 = n0 * n1, p02 = n0 * n2, p03 = n0 * n3, p11 = n1 * n1, p12 = n1 * n2,
+                 p13 = n1 * n3, p22 = n2 * n2, p23 = n2 * n3, p33 = n3 * n3;
+    // Third row of N R(q): R(q)ᵀe_z = w T.
+    const double T0 = 2.0 * (p13 - p02), T1 = 2.0 * (p01 + p23), T2 = (p00 + p33) - (p11 + p22);
+    const double t0 = w * T0, t1 = w * T1, t2 = w * T2;
+    const double fg0 = t0 - ax, fg1 = t1 - ay, fg2 = t2 - az;  // f_g = R(q)ᵀe_z − â
+    // The gravity pair (d = e_z): d·f = f_g,z, f × d = (f_g,y, −f_g,x, 0), d (v·f) + f (v·d).
+    double S = fg2, C0 = fg1, C1 = -fg0, C2 = 0.0;
+    double P0 = n3 * fg0, P1 = n3 * fg1, P2 = n3 * fg2 + (n1 * fg0 + n2 * fg1 + n3 * fg2);
     if constexpr (Marg) {
       const double rm = 1.0 / std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
       const double mx = m[0] * rm, my = m[1] * rm, mz = m[2] * rm;
-      const double c00 = 0.5 - (p22 + p33), c01 = p12 - p03, c02 = p13 + p02;
-      const double c10 = p12 + p03, c11 = 0.5 - (p11 + p33), c12 = p23 - p01;
-      const double hx = mx * c00 + (my * c01 + mz * c02);  // h / 2 = R(q) m̂ / 2
-      const double hy = mx * c10 + (my * c11 + mz * c12);
-      const double hz = mx * c20 + (my * c21 + mz * c22);
-      const double X = 4.0 * b_scale * std::sqrt(hx * hx + hy * hy);  // 2 b_x
-      const double Z = 4.0 * b_scale * hz;                            // 2 b_z
-      const double fb0 = X * c00 + (Z * c20 - mx);
-      const double fb1 = X * c01 + (Z * c21 - my);
-      const double fb2 = X * c02 + (Z * c22 - mz);
-      s0 += (Z * q1 - X * q3) * fb1 + (X * q2 * fb2 - Z * q2 * fb0);
-      s1 += (Z * q3 * fb0 + (X * q2 + Z * q0) * fb1) + (X * q3 - 2.0 * Z * q1) * fb2;
-      s2 += ((-2.0 * X * q2 - Z * q0) * fb0 + (X * q1 + Z * q3) * fb1) + (X * q0 - 2.0 * Z * q2) * fb2;
-      s3 += ((-2.0 * X * q3 + Z * q1) * fb0 + (Z * q2 - X * q0) * fb1) + X * q1 * fb2;
+      // First two rows of N R(q); N h = N R(q) m̂.
+      const double U0 = (p00 + p11) - (p22 + p33), U1 = 2.0 * (p12 - p03), U2 = 2.0 * (p13 + p02);
+      const double V0 = 2.0 * (p12 + p03), V1 = (p00 + p22) - (p11 + p33), V2 = 2.0 * (p23 - p01);
+      const double Hx = U0 * mx + (U1 * my + U2 * mz);
+      const double Hy = V0 * mx + (V1 * my + V2 * mz);
+      const double Hz = T0 * mx + (T1 * my + T2 * mz);
+      // b = [√(h_x² + h_y²), 0, h_z] (times b_scale: 0.5 reproduces the C code).
+      const double bw = b_scale * w;
+      const double bx = bw * std::sqrt(Hx * Hx + Hy * Hy), bz = bw * Hz;
+      // f_b = R(q)ᵀb − m̂ = b_x (first row of R) + b_z (third row) − m̂.
+      const double fb0 = bx * (w * U0) + (bz * t0 - mx);
+      const double fb1 = bx * (w * U1) + (bz * t1 - my);
+      const double fb2 = bx * (w * U2) + (bz * t2 - mz);
+      S += bx * fb0 + bz * fb2;
+      C0 += bz * fb1, C1 += bx * fb2 - bz * fb0, C2 -= bx * fb1;
+      const double vf = n1 * fb0 + n2 * fb1 + n3 * fb2, vb = n1 * bx + n3 * bz;
+      P0 += bx * vf + vb * fb0, P1 += vb * fb1, P2 += bz * vf + vb * fb2;
     }
+    const double S2 = 2.0 * S;
+    const double s0 = n1 * C0 + n2 * C1 + n3 * C2;
+    const double s1 = n0 * C0 + (P0 - S2 * n1);
+    const double s2 = n0 * C1 + (P1 - S2 * n2);
+    const double s3 = n0 * C2 + (P2 - S2 * n3);
     const double sn2 = (s0 * s0 + s1 * s1) + (s2 * s2 + s3 * s3);
     if (sn2 > 0.0) {
-      const double c = beta * dt / std::sqrt(sn2);
-      n0 -= c * s0, n1 -= c * s1, n2 -= c * s2, n3 -= c * s3;
+      const double k = std::sqrt(sn2) * (beta * dt / sn2);  // β dt / |∇|
+      g0 -= k * s0, g1 -= k * s1, g2 -= k * s2, g3 -= k * s3;
     }
   }
-  const double rq = 1.0 / std::sqrt((n0 * n0 + n1 * n1) + (n2 * n2 + n3 * n3));
-  q[0] = n0 * rq, q[1] = n1 * rq, q[2] = n2 * rq, q[3] = n3 * rq;
+  const double N = (g0 * g0 + g1 * g1) + (g2 * g2 + g3 * g3);
+  st.n[0] = g0, st.n[1] = g1, st.n[2] = g2, st.n[3] = g3;
+  st.w = 1.0 / N;
+  st.r = std::sqrt(N) * st.w;
+  q_out[0] = g0 * st.r, q_out[1] = g1 * st.r, q_out[2] = g2 * st.r, q_out[3] = g3 * st.r;
 }
 }  // namespace
 
@@ -160,24 +187,49 @@ Quat NativeAttitude::enu(bool f32) const {
   return nwu_to_enu(f32 ? Quat(f[0], f[1], f[2], f[3]) : Quat(d[0], d[1], d[2], d[3]));
 }
 
-void Madgwick::reset(double /*fs_hz*/, const Quat* initial) { st_.reset(initial); }
+void Madgwick::reset(double /*fs_hz*/, const Quat* initial) {
+  st_.reset(initial);
+  ds_ = {{st_.d[0], st_.d[1], st_.d[2], st_.d[3]}, 1.0, 1.0};  // a unit quaternion: w = r = 1
+}
 
-void Madgwick::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) {
+// update()'s body, inlined into run_batch's loop (no virtual call per sample).
+inline void Madgwick::step(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) {
   const Vec3* m = mag_or_null(mag_b);
-  st_.start(a, m);
+  if (!st_.started) {
+    st_.start(a, m);
+    ds_ = {{st_.d[0], st_.d[1], st_.d[2], st_.d[3]}, 1.0, 1.0};
+  }
   if (f32_) {
     float mf[3];
     if (m) mf[0] = static_cast<float>(m->x()), mf[1] = static_cast<float>(m->y()), mf[2] = static_cast<float>(m->z());
     madgwick_step<float>(st_.f, float(g.x()), float(g.y()), float(g.z()), float(a.x()), float(a.y()), float(a.z()),
                          m ? mf : nullptr, float(p_.beta), float(b_scale_), float(dt));
+  } else if (m != nullptr) {  // mag_or_null: |m| > 0
+    const double md[3] = {m->x(), m->y(), m->z()};
+    madgwick_step_d<true>(ds_, st_.d, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), md, p_.beta, b_scale_, dt);
   } else {
-    if (m != nullptr && m->squaredNorm() > 0.0) {
-      const double md[3] = {m->x(), m->y(), m->z()};
-      madgwick_step_d<true>(st_.d, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), md, p_.beta, b_scale_, dt);
-    } else {
-      madgwick_step_d<false>(st_.d, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), nullptr, p_.beta, b_scale_, dt);
-    }
+    madgwick_step_d<false>(ds_, st_.d, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), nullptr, p_.beta, b_scale_, dt);
   }
+}
+
+void Madgwick::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) { step(g, a, mag_b, dt); }
+
+FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
+  require_si(s, "orientation filter");
+  prepare(s);
+  reset(s.fs_hz, nullptr);
+  const bool mag = uses_mag() && s.has_mag;
+  FilterOutput out;
+  if (with_q) out.q_eb.reserve(s.size());
+  if (with_angle) out.angle_rad.reserve(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    step(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
+    if (!with_q && !with_angle) continue;
+    const Quat q = Madgwick::q_eb();
+    if (with_q) out.q_eb.push_back(q);
+    if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(q, conv_)));  // Filter3D::angle()
+  }
+  return out;
 }
 
 Quat Madgwick::q_eb() const { return st_.enu(f32_); }

@@ -4,7 +4,9 @@
 // R(q)ᵀb − m̂], b = [√(h_x² + h_y²), 0, h_z], h = R(q) m̂; ∇ = Jᵀf normalised; q̇ = ½ q ⊗ ω − β ∇/|∇|.
 // mag_ref = "correct" (default) follows those equations; "xio2011" reproduces the widely copied C
 // code, whose reference field is half its size (used only for the BROAD regression). precision =
-// "float32" runs every operation in single precision (default double).
+// "float32" runs every operation in single precision in the C code's order (default double: the same
+// equations rearranged for speed, see madgwick_step_d in madgwick.cpp — an unnormalised homogeneous
+// state and the gradient Jᵀf in vector form; equal to the textbook step to round-off).
 #pragma once
 
 #include "algorithms/fusion/filter3d_common.hpp"
@@ -26,6 +28,13 @@ struct NativeAttitude {
 
  private:
   void set(const Quat& q_enu);
+};
+
+/// madgwick's double state: n ∝ q_NWU, not renormalised step to step (q = r n), with w = 1/|n|² and
+/// r = 1/|n| formed when n is (the next step starts from them).
+struct MadgwickDoubleState {
+  double n[4] = {1, 0, 0, 0};
+  double w = 1.0, r = 1.0;
 };
 
 class Madgwick : public Filter3D {
@@ -50,11 +59,17 @@ class Madgwick : public Filter3D {
   /// Exposed for the Jacobian test; b_scale = 1 (correct) or 0.5 (xio2011).
   static Eigen::Vector4d gradient(const Eigen::Vector4d& q, const Vec3& a, const Vec3* m, double b_scale);
 
+ protected:
+  /// A loop over the series calling the step directly; the same numbers as run_streaming.
+  FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) override;
+
  private:
+  void step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt);
   Params p_;
   double b_scale_;
   bool f32_;
-  NativeAttitude st_;
+  NativeAttitude st_;    ///< the output attitude (double: the unit q of ds_) and the float32 state
+  MadgwickDoubleState ds_;
 };
 
 /// ENU <-> the native NWU frame of the Madgwick/Mahony filters: q_ENU = q_z(+90°) ⊗ q_NWU.
