@@ -78,6 +78,29 @@ void run_limb_batch(benchmark::State& st, const std::string& name, const ParamSe
                                                 benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// A 3-D filter's run() on the whole input (its batch path when it has one), quaternion output only
+// (with_angle = false: the per-sample 1-D projection is an atan2 outside the filter, and fusion/<name>
+// reads q_eb() too); time per sample, next to the streaming fusion/<name>.
+void run_3d_batch(benchmark::State& st, const std::string& name) {
+  auto f = make_filter(name);
+  const Input& in = input();
+  ImuSeries s;
+  s.fs_hz = 100.0;
+  s.has_mag = f->uses_mag();
+  for (std::size_t k = 0; k < in.gyr.size(); ++k) {
+    s.t_s.push_back(static_cast<double>(k) / 100.0);
+    s.gyr_b.push_back(in.gyr[k]);
+    s.acc_b.push_back(in.acc[k]);
+    if (s.has_mag) s.mag_b.push_back(in.mag[k]);
+  }
+  double sink = 0.0;
+  for (auto _ : st) sink += f->run(s, true, false).q_eb.back().w();
+  benchmark::DoNotOptimize(sink);
+  st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(s.size()));
+  st.counters["ns/sample"] = benchmark::Counter(static_cast<double>(s.size()),
+                                                benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 const bool registered = [] {
   for (const auto& a : algorithms()) {
     if (a.family != Family::filter) continue;
@@ -88,6 +111,10 @@ const bool registered = [] {
     if (lf != nullptr && lf->takes_limb_inputs())
       benchmark::RegisterBenchmark(("fusion_batch/" + a.name).c_str(), [n = a.name](benchmark::State& st) { run_limb_batch(st, n); });
   }
+  // The 3-D filters with a batch path of their own (run() without a virtual call per sample).
+  for (const char* name : {"madgwick"})
+    benchmark::RegisterBenchmark(("fusion_batch/" + std::string(name)).c_str(),
+                                 [n = std::string(name)](benchmark::State& st) { run_3d_batch(st, n); });
   // The RLS family at the longer filters of the thesis grids (orient_synthetic's L axis), where
   // the study spends most of its time; the authors' 300 deg offset as the configs use it.
   for (const char* name : {"rls", "hrls", "qrdrls"})

@@ -137,3 +137,41 @@ TEST(Madgwick, LatencyArrangedStepEqualsTextbookStepTo1e12) {
       std::printf("madgwick %s marg=%d: largest quaternion component difference %.3g\n", mag_ref, marg, worst);
     }
 }
+
+// madgwick's run() loops over the step without a virtual call per sample; every output must be the
+// one update() / q_eb() / angle() give (both modes, both field references, both precisions, a record
+// with a zero accelerometer sample and one without a magnetometer).
+TEST(Madgwick, BatchPathEqualsStreamingBitwise) {
+  SignalOptions o;
+  o.fs_hz = 100.0;
+  o.duration_s = 60.0;
+  o.acc_noise_m_s2 = 0.3;
+  o.gyr_noise_rad_s = 0.02;
+  o.mag_noise_ut = 1.0;
+  ImuSeries s = make_pitch_series(0.9, 0.5, 0.3, o);
+  s.acc_b[1000] = Vec3::Zero();
+  s.mag_b[2000] = Vec3::Zero();
+  ImuSeries no_mag = s;
+  no_mag.has_mag = false;
+  no_mag.mag_b.clear();
+  for (const ImuSeries* series : {&s, &no_mag})
+    for (const char* mode : {"9d", "6d"})
+      for (const char* mag_ref : {"correct", "xio2011"})
+        for (const char* precision : {"double", "float32"}) {
+          const ParamSet ps{{"mode", std::string(mode)}, {"mag_ref", std::string(mag_ref)}, {"precision", std::string(precision)}};
+          auto f = make_filter("madgwick", ps);
+          const FilterOutput ref = f->run_streaming(*series, true, true);
+          const FilterOutput out = f->run(*series, true, true);
+          ASSERT_EQ(out.q_eb.size(), series->size());
+          ASSERT_EQ(out.angle_rad, ref.angle_rad) << mode << " " << mag_ref << " " << precision;
+          for (std::size_t k = 0; k < series->size(); ++k)
+            ASSERT_EQ(out.q_eb[k].coeffs(), ref.q_eb[k].coeffs()) << mode << " " << mag_ref << " " << precision << " " << k;
+          const FilterOutput q_only = f->run(*series, true, false), angle_only = f->run(*series, false, true);
+          EXPECT_TRUE(q_only.angle_rad.empty());
+          EXPECT_TRUE(angle_only.q_eb.empty());
+          ASSERT_EQ(angle_only.angle_rad, ref.angle_rad);
+          for (std::size_t k = 0; k < series->size(); ++k) ASSERT_EQ(q_only.q_eb[k].coeffs(), ref.q_eb[k].coeffs());
+          // The double output is r n, unit to round-off (float32: the C code's own normalisation).
+          EXPECT_NEAR(out.q_eb.back().norm(), 1.0, std::string(precision) == "double" ? 1e-15 : 1e-6);
+        }
+}
