@@ -10,7 +10,7 @@
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/detection/detection_input.hpp"
-#include "algorithms/detection/spectral_kernels.hpp"
+#include "algorithms/detection/detection_kernels.hpp"
 
 namespace imubench::detection {
 
@@ -77,7 +77,7 @@ void SpectralFrames::envelope(std::size_t order, bool symmetric) {
   // Block prefix maxima straight into env_ (row f is read, at hi >= f, before row f is overwritten
   // below); block suffix maxima only for the block holding lo, in a small k-row buffer, because a
   // fresh large array costs more in page faults than the maxima themselves.
-  const auto max_rows = spectral_kernels().max_rows;
+  const auto max_rows = detection_kernels().max_rows;
   for (std::size_t f = 0; f < frames_; ++f) {
     const float* x = &x_[f * nb];
     float* p = &env_[f * nb];
@@ -133,7 +133,7 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
   for (std::size_t n = 0; n < w_; ++n)
     h[n] = w_ > 1 ? 0.54 - 0.46 * std::cos(2.0 * kPi * static_cast<double>(n) / static_cast<double>(w_ - 1)) : 1.0;
   const fftw_plan plan = r2c_plan(c.nfft);
-  const auto magnitudes = spectral_kernels().magnitudes;
+  const auto magnitudes = detection_kernels().magnitudes;
   FftBuffers buf(c.nfft);
   std::fill(buf.in, buf.in + c.nfft, 0.0);
   x_.reset(new float[frames_ * bins_]);
@@ -172,7 +172,7 @@ void SpectralFrames::recursion(Above&& above) const {
     for (std::size_t l = 0; l < bins_; ++l) noise[l] += x_[f * bins_ + l];
   for (std::size_t l = 0; l < bins_; ++l) noise[l] /= static_cast<float>(std::max<std::size_t>(fi, 1));
   const float a = static_cast<float>(c_.alpha), b = 1.0f - a;
-  const SpectralKernels& k = spectral_kernels();
+  const DetectionKernels& k = detection_kernels();
   bool dirty = true;
   float nmax = max_of(noise.data(), bins_);
   for (std::size_t f = fi; f < frames_; ++f) {

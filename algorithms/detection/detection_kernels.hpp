@@ -1,9 +1,10 @@
-// The inner loops of the fsd/ltsd engine (spectral_common.cpp), built once per x86-64 level
+// The inner loops of the fsd/ltsd engine (spectral_common.cpp) and of mbcd (memory_common.cpp),
+// built once per x86-64 level
 // (baseline SSE2, x86-64-v3 = AVX2, x86-64-v4 = AVX-512) and chosen once per process from the CPU.
 // Every variant computes the same bits: the arithmetic is elementwise IEEE (products, sums and
 // quotients; ISO C++ mode compiles with -ffp-contract=off, so no fused multiply-add appears) or
-// exact (max), and the one reduction keeps eight fixed lanes whatever the vector width.
-// Test: SpectralKernels.EveryIsaGivesTheSameBits.
+// exact (max, comparisons), and the one floating-point reduction keeps eight fixed lanes whatever the
+// vector width. Test: DetectionKernels.EveryIsaGivesTheSameBits.
 #pragma once
 
 #include <cstddef>
@@ -11,7 +12,7 @@
 
 namespace imubench::detection {
 
-struct SpectralKernels {
+struct DetectionKernels {
   const char* isa;
   /// Σ (e[l] inv[l])² in eight interleaved lanes (lane k: l ≡ k mod 8) summed in lane order, then
   /// the tail; a fixed order, so the value does not depend on the vector width.
@@ -24,11 +25,14 @@ struct SpectralKernels {
   void (*max_rows)(const float* a, const float* b, float* out, std::size_t n);
   /// row[l] = float(sqrt(re² + im²)) of the interleaved complex values c[2l], c[2l + 1].
   void (*magnitudes)(const double* c, float* row, std::size_t n);
+  /// prod[k] *= f[k] where f[k] >= 1e-150 (other factors are skipped); true when some factor was
+  /// smaller (zero, tiny or NaN: the caller's exact path) or some product fell below 1e-150.
+  bool (*multiply_plain)(double* prod, const double* f, std::size_t n);
 };
 
 /// The fastest variant this CPU runs (the baseline off x86).
-const SpectralKernels& spectral_kernels();
+const DetectionKernels& detection_kernels();
 /// Every variant this CPU runs, baseline first (for the equality test and the benchmark).
-std::vector<const SpectralKernels*> spectral_kernel_variants();
+std::vector<const DetectionKernels*> detection_kernel_variants();
 
 }  // namespace imubench::detection

@@ -1,5 +1,5 @@
 // The fsd/ltsd inner loops give the same bits at every instruction-set level this CPU runs
-// (spectral_kernels.hpp): what keeps a study's bytes independent of the machine it runs on.
+// (detection_kernels.hpp): what keeps a study's bytes independent of the machine it runs on.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "algorithms/detection/spectral_kernels.hpp"
+#include "algorithms/detection/detection_kernels.hpp"
 
 using namespace imubench::detection;
 
@@ -15,10 +15,10 @@ namespace {
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 }  // namespace
 
-TEST(SpectralKernels, EveryIsaGivesTheSameBits) {
-  const auto variants = spectral_kernel_variants();
+TEST(DetectionKernels, EveryIsaGivesTheSameBits) {
+  const auto variants = detection_kernel_variants();
   ASSERT_FALSE(variants.empty());
-  EXPECT_EQ(&spectral_kernels(), variants.back());
+  EXPECT_EQ(&detection_kernels(), variants.back());
   std::mt19937 rng(5);
   std::lognormal_distribution<float> pos(0.0f, 3.0f);  // spans many binades, as spectra do
   std::normal_distribution<double> z(0.0, 10.0);
@@ -28,14 +28,23 @@ TEST(SpectralKernels, EveryIsaGivesTheSameBits) {
     for (std::size_t l = 0; l < n; ++l) e[l] = pos(rng), inv[l] = pos(rng), noise[l] = pos(rng), x[l] = pos(rng);
     for (auto& v : c) v = z(rng);
     noise[n / 2] = 0.0f;  // the floor applies
-    const SpectralKernels& base = *variants.front();
+    const DetectionKernels& base = *variants.front();
     const float s0 = base.sum_sq_ratio(e.data(), inv.data(), n);
     std::vector<float> inv0(n), noise0 = noise, max0(n), mag0(n);
     base.inverse_floored(noise.data(), 1e-3f, inv0.data(), n);
     const float m0 = base.update_noise(noise0.data(), x.data(), 0.98f, 0.02f, n);
     base.max_rows(e.data(), x.data(), max0.data(), n);
     base.magnitudes(c.data(), mag0.data(), n);
-    for (const SpectralKernels* k : variants) {
+    // Products: for odd n factors down to 1e-300 (some skipped) and products about the
+    // renormalisation bound, for even n mild ones (no flag).
+    const double scale = n % 2 == 1 ? 40.0 : 1e-3;
+    std::vector<double> fac(n), prod0(n);
+    for (std::size_t l = 0; l < n; ++l)
+      fac[l] = std::exp(-std::abs(z(rng)) * scale), prod0[l] = std::exp(-std::abs(z(rng)) * scale);
+    std::vector<double> prod_in = prod0;
+    const bool flag0 = base.multiply_plain(prod0.data(), fac.data(), n);
+    EXPECT_EQ(flag0, n % 2 == 1 && n > 1) << n;
+    for (const DetectionKernels* k : variants) {
       SCOPED_TRACE(std::string(k->isa) + " n=" + std::to_string(n));
       EXPECT_TRUE(same_bits(k->sum_sq_ratio(e.data(), inv.data(), n), s0));
       std::vector<float> inv1(n), noise1 = noise, max1(n), mag1(n);
@@ -43,6 +52,9 @@ TEST(SpectralKernels, EveryIsaGivesTheSameBits) {
       EXPECT_TRUE(same_bits(k->update_noise(noise1.data(), x.data(), 0.98f, 0.02f, n), m0));
       k->max_rows(e.data(), x.data(), max1.data(), n);
       k->magnitudes(c.data(), mag1.data(), n);
+      std::vector<double> prod1 = prod_in;
+      EXPECT_EQ(k->multiply_plain(prod1.data(), fac.data(), n), flag0);
+      EXPECT_EQ(0, std::memcmp(prod1.data(), prod0.data(), n * sizeof(double)));
       EXPECT_EQ(0, std::memcmp(inv1.data(), inv0.data(), n * sizeof(float)));
       EXPECT_EQ(0, std::memcmp(noise1.data(), noise0.data(), n * sizeof(float)));
       EXPECT_EQ(0, std::memcmp(max1.data(), max0.data(), n * sizeof(float)));
@@ -52,7 +64,7 @@ TEST(SpectralKernels, EveryIsaGivesTheSameBits) {
 }
 
 // The reduction order is the documented one: eight lanes (l mod 8), the tail, then the lanes.
-TEST(SpectralKernels, SumOfSquaredRatiosFollowsItsLaneOrderExactly) {
+TEST(DetectionKernels, SumOfSquaredRatiosFollowsItsLaneOrderExactly) {
   std::mt19937 rng(9);
   std::lognormal_distribution<float> pos(0.0f, 2.0f);
   const std::size_t n = 21;
@@ -63,6 +75,6 @@ TEST(SpectralKernels, SumOfSquaredRatiosFollowsItsLaneOrderExactly) {
   float expect = 0.0f;
   for (std::size_t l = 16; l < n; ++l) expect += e[l] * inv[l] * e[l] * inv[l];
   for (float v : lane) expect += v;
-  for (const SpectralKernels* k : spectral_kernel_variants())
+  for (const DetectionKernels* k : detection_kernel_variants())
     EXPECT_TRUE(same_bits(k->sum_sq_ratio(e.data(), inv.data(), n), expect)) << k->isa;
 }
