@@ -391,6 +391,12 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
   return v;
 }
 
+// The suffix sums of log(mu_m / nu_m(i)) are taken as running products of the ratios, so a buffer
+// costs O(N^2) multiplications and a log per i (and per change of scale) instead of a log per
+// pair: max log P = log max P. The product is kept as mant * 2^e2 * exp(extra): factors or
+// products leaving [1e-150, 1e150] are renormalised, and a pair whose mean underflowed (below
+// kLseBelow) adds its log-sum-exp term to `extra`; before each change of scale the running maximum
+// is flushed as a log.
 std::vector<double> mbcd_olivares2015(const std::vector<double>& x, std::size_t n_req, double lambda) {
   const std::size_t len = x.size();
   if (len == 0) return {};
@@ -399,7 +405,9 @@ std::vector<double> mbcd_olivares2015(const std::vector<double>& x, std::size_t 
   const std::size_t m = len - n + 1;
   std::vector<double> v(m);
   KernelRing kr(x, n, lambda);
-  std::vector<double> term(n * n);  // term[i*n + mm] = log mu_mm - log nu_mm(i), i < mm
+  // term[i*n + mm], i < mm: mu_mm / nu_mm(i), or log mu_mm - log nu_mm(i) where lse[i*n + mm]
+  std::vector<double> term(n * n);
+  std::vector<std::uint8_t> lse(n * n);
   for (std::size_t s = 0; s < m; ++s) {
     if (s == 0) kr.fill(0);
     else kr.add(s + n - 1, s);
@@ -408,23 +416,55 @@ std::vector<double> mbcd_olivares2015(const std::vector<double>& x, std::size_t 
       const double* wm = kr.row(s + mm, s);
       for (std::size_t k = mm; k < n; ++k) after += wm[k];
       const double mu = after / static_cast<double>(n - mm);
-      const double log_mu = mu >= kLseBelow ? std::log(mu) : log_mean_lse(kr, s + mm, s + mm, s + n - 1);
+      double log_mu = std::numeric_limits<double>::quiet_NaN();  // only where a term needs it
       double before = 0.0;
       for (std::size_t i = mm; i-- > 0;) {
         before += wm[i];
-        const double nu = before / static_cast<double>(mm - i);
-        const double log_nu = nu >= kLseBelow ? std::log(nu) : log_mean_lse(kr, s + mm, s + i, s + mm - 1);
-        term[i * n + mm] = log_mu - log_nu;
+        const double d = static_cast<double>(mm - i);
+        const std::size_t idx = i * n + mm;
+        if (mu >= kLseBelow && before >= kLseBelow * d) {
+          term[idx] = mu * d / before;
+          lse[idx] = 0;
+          continue;
+        }
+        if (std::isnan(log_mu)) log_mu = mu >= kLseBelow ? std::log(mu) : log_mean_lse(kr, s + mm, s + mm, s + n - 1);
+        const double nu = before / d;
+        term[idx] = log_mu - (nu >= kLseBelow ? std::log(nu) : log_mean_lse(kr, s + mm, s + i, s + mm - 1));
+        lse[idx] = 1;
       }
     }
     double best = 0.0;
     for (std::size_t i = 0; i + 1 < n; ++i) {
-      // s_i(j) = sum_{m >= j} term(i, m), j > i
-      double suffix = 0.0;
+      double mant = 1.0, extra = 0.0, run = 0.0;  // run: max of mant since the last change of scale
+      long e2 = 0;
+      const auto flush = [&] {
+        if (run > 0.0) best = std::max(best, std::log(run) + static_cast<double>(e2) * std::numbers::ln2 + extra);
+        run = 0.0;
+      };
       for (std::size_t mm = n; mm-- > i + 1;) {
-        suffix += term[i * n + mm];
-        best = std::max(best, suffix);
+        const std::size_t idx = i * n + mm;
+        if (lse[idx] != 0) {
+          flush();
+          extra += term[idx];
+        } else {
+          double f = term[idx];
+          if (f < 1e-150 || f > 1e150) {
+            flush();
+            int fe = 0;
+            f = std::frexp(f, &fe);
+            e2 += fe;
+          }
+          mant *= f;
+          if (mant < 1e-150 || mant > 1e150) {
+            flush();
+            int me = 0;
+            mant = std::frexp(mant, &me);
+            e2 += me;
+          }
+        }
+        run = std::max(run, mant);
       }
+      flush();
     }
     v[s] = best;
   }

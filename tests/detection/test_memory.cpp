@@ -141,9 +141,9 @@ TEST(Memory, MbcdPublishedSlidingEqualsBruteForceOverLongSignalsTo1e9) {
       }
       const double b = brute_mbcd(x, p.size() - 1, n, lambda, false);
       ASSERT_NEAR(p.back(), b, 1e-9 * (1e-6 + std::abs(b))) << "last buffer, lambda " << lambda << " N " << n;
-      if (n > 40) continue;  // the 2015 form is O(N^2) logs per buffer
+      // The 2015 form's running products with renormalisation and log-sum-exp terms.
       const auto o = mbcd_olivares2015(x, n, lambda);
-      for (std::size_t s = 0; s < o.size(); s += 331) {
+      for (std::size_t s = 0; s < o.size(); s += n > 40 ? 1447 : 331) {
         const double bo = brute_mbcd(x, s, n, lambda, true);
         ASSERT_NEAR(o[s], bo, 1e-9 * (1e-6 + std::abs(bo))) << "olivares2015, lambda " << lambda << " N " << n << " s " << s;
       }
