@@ -68,43 +68,36 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
 //    quadratic forms of n times w = 1/|n|² (a division without a square root); Madgwick's Jacobian
 //    is linear in q, so it is evaluated at n (the overall |n| cancels in ∇/|∇|); the next n is
 //    r (n + ½ dt n ⊗ ω) − β dt ∇/|∇| with r = 1/|n|, i.e. q + q̇ dt without the final division.
-//    w and r of the new n are formed at the end, with the unit output q = r n.
 //  - The gradient in vector form. For one reference / residual pair (d, f) of the objective
 //    (gravity: e_z, f_g; field: b, f_b) the paper's Jᵀf is, with q = [q0, v],
 //      Jᵀf = 2 [v·(f × d);  q0 (f × d) + d (v·f) + f (v·d) − 2 (d·f) v],
-//    (the −2 (d·f) v is where the paper's "½ − q_i² − q_j²" diagonal differs from the homogeneous
-//    rotation), so both pairs sum into S = Σ d·f, C = Σ f × d, P = Σ d (v·f) + f (v·d) and
+//    (the gradient of dᵀR(q)f for the homogeneous rotation, minus 2 (d·f) q: the paper's diagonal
+//    entries are written "½ − q_i² − q_j²"), so both pairs sum into S = Σ d·f, C = Σ f × d, P = Σ d (v·f) + f (v·d) and
 //    ∇ ∝ [v·C; q0 C + P − 2 S v]: about half the multiplications of the expanded rows.
 //  - Off the chain: the gyro part, the accelerometer / field normalisations, and the field's
 //    square root, taken of the unscaled N h so it waits for no division; 1/|∇| is formed as
-//    √(|∇|²) / |∇|², square root and division side by side.
+//    √(|∇|²) / |∇|², square root and division side by side; w and r of the next step are formed
+//    at the end of this one, with the unit output q = r n.
 // The mode is a template argument (Marg: m non-null with |m| > 0, chosen once per call);
 // float32 keeps the C code's order (madgwick_step above).
 template <bool Marg>
 inline void madgwick_step_d(MadgwickDoubleState& st, double q_out[4], double gx, double gy, double gz, double ax,
                             double ay, double az, const double* m, double beta, double b_scale, double dt) {
-  const double n0 = st.n[0], n1 = st.n[1], n2 = st.n[2], n3 = st.n[3], w = st.w, r = st.r;
-  const double hdt = 0.5 * dt;
-  gx *= hdt, gy *= hdt, gz *= hdt;
-  // n + ½ dt n ⊗ ω (times r: q + ½ dt q ⊗ ω).
-  double g0 = n0 - (n1 * gx + n2 * gy + n3 * gz);
-  double g1 = n1 + (n0 * gx + n2 * gz - n3 * gy);
-  double g2 = n2 + (n0 * gy - n1 * gz + n3 * gx);
-  double g3 = n3 + (n0 * gz + n1 * gy - n2 * gx);
-  g0 *= r, g1 *= r, g2 *= r, g3 *= r;
+  // Source order keeps few values live at a time (SSE2 has 16 registers; spills cost more than the
+  // arithmetic): the gyro part, off the chain, comes last; the gravity pair joins the sums last.
+  const double n0 = st.n[0], n1 = st.n[1], n2 = st.n[2], n3 = st.n[3], w = st.w;
   const double an2 = ax * ax + ay * ay + az * az;
+  double k = 0.0, s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
   if (an2 > 0.0) {
     const double ra = 1.0 / std::sqrt(an2);
-    ax *= ra, ay *= ra, az *= ra;
     const double p00 = n0 * n0, p01 = n0 * n1, p02 = n0 * n2, p03 = n0 * n3, p11 = n1 * n1, p12 = n1 * n2,
                  p13 = n1 * n3, p22 = n2 * n2, p23 = n2 * n3, p33 = n3 * n3;
     // Third row of N R(q): R(q)ᵀe_z = w T.
     const double T0 = 2.0 * (p13 - p02), T1 = 2.0 * (p01 + p23), T2 = (p00 + p33) - (p11 + p22);
     const double t0 = w * T0, t1 = w * T1, t2 = w * T2;
-    const double fg0 = t0 - ax, fg1 = t1 - ay, fg2 = t2 - az;  // f_g = R(q)ᵀe_z − â
-    // The gravity pair (d = e_z): d·f = f_g,z, f × d = (f_g,y, −f_g,x, 0), d (v·f) + f (v·d).
-    double S = fg2, C0 = fg1, C1 = -fg0, C2 = 0.0;
-    double P0 = n3 * fg0, P1 = n3 * fg1, P2 = n3 * fg2 + (n1 * fg0 + n2 * fg1 + n3 * fg2);
+    const double fg0 = t0 - ax * ra, fg1 = t1 - ay * ra, fg2 = t2 - az * ra;  // f_g = R(q)ᵀe_z − â
+    // Gravity pair (d = e_z): d·f = f_g,z; f × d = (f_g,y, −f_g,x, 0); d (v·f) + f (v·d) = e_z (v·f_g) + n3 f_g.
+    double S, C0, C1, C2, P0, P1, P2;
     if constexpr (Marg) {
       const double rm = 1.0 / std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
       const double mx = m[0] * rm, my = m[1] * rm, mz = m[2] * rm;
@@ -114,29 +107,42 @@ inline void madgwick_step_d(MadgwickDoubleState& st, double q_out[4], double gx,
       const double Hx = U0 * mx + (U1 * my + U2 * mz);
       const double Hy = V0 * mx + (V1 * my + V2 * mz);
       const double Hz = T0 * mx + (T1 * my + T2 * mz);
-      // b = [√(h_x² + h_y²), 0, h_z] (times b_scale: 0.5 reproduces the C code).
+      // b = [√(h_x² + h_y²), 0, h_z] (times b_scale: 0.5 reproduces the C code);
+      // f_b = R(q)ᵀb − m̂ = b_x u + F with u the first row of R(q), F = b_z (third row) − m̂
+      // (F and u formed while the square root runs).
       const double bw = b_scale * w;
-      const double bx = bw * std::sqrt(Hx * Hx + Hy * Hy), bz = bw * Hz;
-      // f_b = R(q)ᵀb − m̂ = b_x (first row of R) + b_z (third row) − m̂.
-      const double fb0 = bx * (w * U0) + (bz * t0 - mx);
-      const double fb1 = bx * (w * U1) + (bz * t1 - my);
-      const double fb2 = bx * (w * U2) + (bz * t2 - mz);
-      S += bx * fb0 + bz * fb2;
-      C0 += bz * fb1, C1 += bx * fb2 - bz * fb0, C2 -= bx * fb1;
+      const double bz = bw * Hz;
+      const double F0 = bz * t0 - mx, F1 = bz * t1 - my, F2 = bz * t2 - mz;
+      const double u0 = w * U0, u1 = w * U1, u2 = w * U2;
+      const double bx = bw * std::sqrt(Hx * Hx + Hy * Hy);
+      const double fb0 = bx * u0 + F0, fb1 = bx * u1 + F1, fb2 = bx * u2 + F2;
+      // Field pair (d = b): d·f, f × d, d (v·f) + f (v·d), plus the gravity pair's terms.
       const double vf = n1 * fb0 + n2 * fb1 + n3 * fb2, vb = n1 * bx + n3 * bz;
-      P0 += bx * vf + vb * fb0, P1 += vb * fb1, P2 += bz * vf + vb * fb2;
+      S = fg2 + (bx * fb0 + bz * fb2);
+      C0 = fg1 + bz * fb1, C1 = (bx * fb2 - bz * fb0) - fg0, C2 = -bx * fb1;
+      P0 = n3 * fg0 + (bx * vf + vb * fb0);
+      P1 = n3 * fg1 + vb * fb1;
+      P2 = (n3 * fg2 + (n1 * fg0 + n2 * fg1 + n3 * fg2)) + (bz * vf + vb * fb2);
+    } else {
+      S = fg2, C0 = fg1, C1 = -fg0, C2 = 0.0;
+      P0 = n3 * fg0, P1 = n3 * fg1, P2 = n3 * fg2 + (n1 * fg0 + n2 * fg1 + n3 * fg2);
     }
+    // ∇ ∝ [v·C; n0 C + P − 2 S v].
     const double S2 = 2.0 * S;
-    const double s0 = n1 * C0 + n2 * C1 + n3 * C2;
-    const double s1 = n0 * C0 + (P0 - S2 * n1);
-    const double s2 = n0 * C1 + (P1 - S2 * n2);
-    const double s3 = n0 * C2 + (P2 - S2 * n3);
+    s0 = n1 * C0 + n2 * C1 + n3 * C2;
+    s1 = n0 * C0 + (P0 - S2 * n1);
+    s2 = n0 * C1 + (P1 - S2 * n2);
+    s3 = n0 * C2 + (P2 - S2 * n3);
     const double sn2 = (s0 * s0 + s1 * s1) + (s2 * s2 + s3 * s3);
-    if (sn2 > 0.0) {
-      const double k = std::sqrt(sn2) * (beta * dt / sn2);  // β dt / |∇|
-      g0 -= k * s0, g1 -= k * s1, g2 -= k * s2, g3 -= k * s3;
-    }
+    if (sn2 > 0.0) k = std::sqrt(sn2) * (beta * dt / sn2);  // β dt / |∇|
   }
+  // r (n + ½ dt n ⊗ ω) − β dt ∇/|∇| = q + q̇ dt.
+  const double r = st.r, hdt = 0.5 * dt;
+  gx *= hdt, gy *= hdt, gz *= hdt;
+  const double g0 = r * (n0 - (n1 * gx + n2 * gy + n3 * gz)) - k * s0;
+  const double g1 = r * (n1 + (n0 * gx + n2 * gz - n3 * gy)) - k * s1;
+  const double g2 = r * (n2 + (n0 * gy - n1 * gz + n3 * gx)) - k * s2;
+  const double g3 = r * (n3 + (n0 * gz + n1 * gy - n2 * gx)) - k * s3;
   const double N = (g0 * g0 + g1 * g1) + (g2 * g2 + g3 * g3);
   st.n[0] = g0, st.n[1] = g1, st.n[2] = g2, st.n[3] = g3;
   st.w = 1.0 / N;
