@@ -406,7 +406,7 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
       const toml::table* t = (*tables)[i].as_table();
       const std::string path = fmt::format("table[{}]", i);
       if (t == nullptr) c.fail(&(*tables)[i], path, "must be a table");
-      c.only_keys(*t, path, {"stem", "publish", "reference", "cell", "title", "footnote", "rows", "improvement"});
+      c.only_keys(*t, path, {"stem", "publish", "reference", "cell", "title", "footnote", "rows", "improvement", "best_variant"});
       TableSpec ts;
       ts.stem = c.str(*t, "stem", path + ".", std::nullopt);
       ts.publish = c.str(*t, "publish", path + ".", "beyond");
@@ -416,6 +416,10 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
       ts.title = c.str(*t, "title", path + ".", ts.stem);
       ts.footnote = c.str(*t, "footnote", path + ".", "");
       ts.rows = c.strings(*t, "rows", path + ".");
+      if (const toml::node* bn = t->get("best_variant")) {
+        if (!bn->is_boolean()) c.fail(bn, path + ".best_variant", "must be true or false");
+        ts.best_variant = *bn->value<bool>();
+      }
       for (const auto& r : ts.rows)
         if (std::none_of(cfg.algorithms.begin(), cfg.algorithms.end(), [&](const AlgorithmEntry& e) { return e.label == r; }))
           c.fail(t->get("rows"), path + ".rows", "no [[algorithm]] labelled '" + r + "'");

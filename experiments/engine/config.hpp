@@ -58,9 +58,20 @@ struct TableSpec {
   std::optional<std::size_t> cell; ///< source cell shown (default: all cells, one block each)
   std::string title, footnote;
   std::vector<std::string> rows;   ///< labels shown, in this order (empty: every algorithm, config order)
+  /// One row per proposal (first key column, e.g. the detector): the variant with the best
+  /// per-trial optimum mean (ties: the first in config order), spec-detection §3.
+  bool best_variant = false;
   /// (row, baseline row) label pairs: the row's per-trial improvement over the baseline,
   /// 100 (m_base - m_row) / m_base at each one's per-trial optimum (INMED 2014's gating gain).
   std::vector<std::pair<std::string, std::string>> improvement;
+
+  /// The table a config without [[table]] gets: every row, titled by the config's name.
+  static TableSpec named(const std::string& name, const std::string& publish) {
+    TableSpec t;
+    t.stem = t.title = name;
+    t.publish = publish;
+    return t;
+  }
 };
 
 struct ExperimentConfig {

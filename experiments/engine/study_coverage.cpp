@@ -284,7 +284,7 @@ void CoverageStudy::finish(const fs::path& dir, const ExperimentConfig& cfg) con
       fmt_num(target_), fmt_num(target_));
   std::string roc = csv_line({"base", "n", "threshold", "tpr", "fpr"});
   std::string csv = csv_line({"n_bucket", "base", "n_subsets", "n_invalid", "auc", "threshold", "tpr", "fpr"});
-  const TableSpec spec = cfg.tables.empty() ? TableSpec{cfg.name, "thesis", "", std::nullopt, cfg.name, "", {}, {}} : cfg.tables.front();
+  const TableSpec spec = cfg.tables.empty() ? TableSpec::named(cfg.name, "thesis") : cfg.tables.front();
   std::string md = "# " + (spec.title.empty() ? spec.stem : spec.title) +
                    "\n\n| N | base | subsets | invalid | AUC | threshold (empty bins) | TPR | FPR |\n|---|---|---|---|---|---|---|---|\n";
   std::string tex = "\\begin{tabular}{rlrrrrrr}\n\\hline\nN & base & subsets & invalid & AUC & threshold & TPR & FPR \\\\\n\\hline\n";

@@ -1,7 +1,9 @@
 #include "experiments/engine/tables.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
+#include <map>
 #include <set>
 
 #include "experiments/engine/csv.hpp"
@@ -29,6 +31,17 @@ struct Reference {
       if (eq) return &row;
     }
     return nullptr;
+  }
+  /// The one reference row of a proposal (first key column), when there is exactly one: the
+  /// thesis printed one variant per proposal, its best.
+  const std::vector<std::string>* find_proposal(const std::vector<std::string>& key) const {
+    const std::vector<std::string>* hit = nullptr;
+    for (const auto& row : table.rows)
+      if (!key.empty() && !row.empty() && row[0] == key[0]) {
+        if (hit != nullptr) return nullptr;
+        hit = &row;
+      }
+    return hit;
   }
 };
 
@@ -116,11 +129,36 @@ std::string published_gain(const std::string& row_mean, const std::string& base_
   return fmt::format("{:.1f}", 100.0 * (larger_is_better ? r - b : b - r) / b);
 }
 
+// Per (cell, first key column), the row of the best per-trial optimum mean, at the place of the
+// group's first row; rows without a number lose to any with one.
+std::vector<const RowSummary*> best_variants(const std::vector<const RowSummary*>& sel, bool larger_better) {
+  auto mean = [](const RowSummary* r) { return r->optimum.empty() ? NAN : r->optimum.front().second.mean; };
+  auto better = [&](const RowSummary* a, const RowSummary* b) {  // a strictly better than b
+    const double ma = mean(a), mb = mean(b);
+    if (std::isnan(ma)) return false;
+    if (std::isnan(mb)) return true;
+    return larger_better ? ma > mb : ma < mb;
+  };
+  std::vector<const RowSummary*> out;
+  std::map<std::pair<std::size_t, std::string>, std::size_t> slot;
+  for (const RowSummary* r : sel) {
+    const auto key = std::make_pair(r->cell, r->key.empty() ? r->label : r->key.front());
+    const auto it = slot.find(key);
+    if (it == slot.end()) {
+      slot.emplace(key, out.size());
+      out.push_back(r);
+    } else if (better(r, out[it->second])) {
+      out[it->second] = r;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::vector<RowSummary>& rows) {
   std::vector<TableSpec> specs = cfg.tables;
-  if (specs.empty()) specs.push_back(TableSpec{cfg.name, "beyond", "", std::nullopt, cfg.name, "", {}, {}});
+  if (specs.empty()) specs.push_back(TableSpec::named(cfg.name, "beyond"));
   const std::string run_id = fs::exists(dir / "manifest.json") ? manifest_id(dir) : "unknown";
   // Calibration: evaluations the coverage check warned about (spec-calibration §6), per label.
   std::map<std::string, std::set<std::string>> poor_coverage;
@@ -146,10 +184,11 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     }
     const bool multi_cell = !spec.cell && cfg.cells.size() > 1;
     const bool larger_better = cfg.study == "detection";
+    if (spec.best_variant) sel = best_variants(sel, larger_better);
     auto thesis_of = [&](const RowSummary& r) {
       std::pair<std::string, std::string> th;
       if (ref)
-        if (const auto* row = ref->find(r.reference_key)) {
+        if (const auto* row = spec.best_variant ? ref->find_proposal(r.reference_key) : ref->find(r.reference_key)) {
           th.first = ref->mean_col >= 0 ? (*row)[static_cast<std::size_t>(ref->mean_col)] : "";
           th.second = ref->sd_col >= 0 ? (*row)[static_cast<std::size_t>(ref->sd_col)] : "";
         }

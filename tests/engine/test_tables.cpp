@@ -92,3 +92,52 @@ TEST(Tables, ImprovementWithAnUnknownLabelNamesTheKey) {
     EXPECT_NE(std::string(e.what()).find("'XX'"), std::string::npos) << e.what();
   }
 }
+
+// spec-detection §3: the thesis table keeps each proposal's best variant (per-trial optimum mean),
+// the extended table every row.
+TEST(Tables, BestVariantKeepsTheBestRowPerProposalInFirstAppearanceOrder) {
+  const char* text = R"(study = "detection"
+trials = 2
+[source]
+kind = "synth"
+scenario = "daily_activity"
+[[algorithm]]
+name = "fsd"
+label = "FSD-ACC"
+key = ["FSD", "ACC"]
+[[algorithm]]
+name = "shod"
+label = "SHOD"
+key = ["SHOD", ""]
+[[algorithm]]
+name = "fsd"
+label = "FSD-PROD"
+key = ["FSD", "PROD"]
+[[table]]
+stem = "best"
+best_variant = true
+[[table]]
+stem = "all"
+)";
+  ExperimentConfig cfg = parse_config(text, "best.toml");
+  auto mk = [](const std::string& label, std::vector<std::string> key, double acc) {
+    RowSummary r = row(label, {{0, acc}, {1, acc}});
+    r.key = key;
+    r.reference_key = key;
+    r.optimum.front().first = "accuracy";
+    return r;
+  };
+  const std::vector<RowSummary> rows{mk("FSD-ACC", {"FSD", "ACC"}, 0.7), mk("SHOD", {"SHOD", ""}, 0.99),
+                                     mk("FSD-PROD", {"FSD", "PROD"}, 0.98)};
+  const fs::path dir = fs::temp_directory_path() / "imubench_test_tables_best";
+  fs::remove_all(dir);
+  render_tables(dir, cfg, rows);
+  const CsvTable best = read_csv_file((dir / "tables" / "best.csv").string());
+  ASSERT_EQ(best.rows.size(), 2u);
+  // Without a reference table the key column is "algorithm" (the first key).
+  EXPECT_EQ(cell(best, 0, "algorithm"), "FSD");
+  EXPECT_EQ(cell(best, 0, "ours_mean"), "0.98");  // PROD beats ACC's 0.7, shown at FSD's first place
+  EXPECT_EQ(cell(best, 1, "algorithm"), "SHOD");
+  EXPECT_EQ(read_csv_file((dir / "tables" / "all.csv").string()).rows.size(), 3u);
+  EXPECT_THROW(parse_config(std::string(text) + "best_variant = 1\n", "bad.toml"), ConfigError);
+}
