@@ -75,13 +75,15 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
 //    entries are written "½ − q_i² − q_j²"), so both pairs sum into S = Σ d·f, C = Σ f × d, P = Σ d (v·f) + f (v·d) and
 //    ∇ ∝ [v·C; q0 C + P − 2 S v]: about half the multiplications of the expanded rows.
 //  - Off the chain: the gyro part, the accelerometer / field normalisations, and the field's
-//    square root, taken of the unscaled N h so it waits for no division; 1/|∇| is formed as
+//    square root, taken of the unscaled N h so it waits for no division and expanded so that only
+//    one multiply-add of ∇ waits for it (see the field pair below); 1/|∇| is formed as
 //    √(|∇|²) / |∇|², square root and division side by side; w and r of the next step are formed
 //    at the end of this one, with the unit output q = r n.
 // The mode is a template argument (Marg: m non-null with |m| > 0, chosen once per call);
-// float32 keeps the C code's order (madgwick_step above).
+// float32 keeps the C code's order (madgwick_step above). Always inlined: as a call, its dozen
+// arguments and the state cross the call boundary in memory (measured 4 ns per sample slower).
 template <bool Marg>
-inline void madgwick_step_d(MadgwickDoubleState& st, double q_out[4], double gx, double gy, double gz, double ax,
+[[gnu::always_inline]] inline void madgwick_step_d(MadgwickDoubleState& st, double q_out[4], double gx, double gy, double gz, double ax,
                             double ay, double az, const double* m, double beta, double b_scale, double dt) {
   // Source order keeps few values live at a time (SSE2 has 16 registers; spills cost more than the
   // arithmetic): the gyro part, off the chain, comes last; the gravity pair joins the sums last.
@@ -108,31 +110,46 @@ inline void madgwick_step_d(MadgwickDoubleState& st, double q_out[4], double gx,
       const double Hy = V0 * mx + (V1 * my + V2 * mz);
       const double Hz = T0 * mx + (T1 * my + T2 * mz);
       // b = [√(h_x² + h_y²), 0, h_z] (times b_scale: 0.5 reproduces the C code);
-      // f_b = R(q)ᵀb − m̂ = b_x u + F with u the first row of R(q), F = b_z (third row) − m̂
-      // (F and u formed while the square root runs).
+      // f_b = R(q)ᵀb − m̂ = b_x u + F with u the first row of R(q), F = b_z (third row) − m̂.
+      // The field pair's S, C, P are quadratic in b_x: with b_x² = B2 known before the square root,
+      // ∇ = (terms of order 0 and 2) + b_x (terms of order 1), so one multiply-add waits for it.
       const double bw = b_scale * w;
       const double bz = bw * Hz;
       const double F0 = bz * t0 - mx, F1 = bz * t1 - my, F2 = bz * t2 - mz;
       const double u0 = w * U0, u1 = w * U1, u2 = w * U2;
-      const double bx = bw * std::sqrt(Hx * Hx + Hy * Hy);
-      const double fb0 = bx * u0 + F0, fb1 = bx * u1 + F1, fb2 = bx * u2 + F2;
-      // Field pair (d = b): d·f, f × d, d (v·f) + f (v·d), plus the gravity pair's terms.
-      const double vf = n1 * fb0 + n2 * fb1 + n3 * fb2, vb = n1 * bx + n3 * bz;
-      S = fg2 + (bx * fb0 + bz * fb2);
-      C0 = fg1 + bz * fb1, C1 = (bx * fb2 - bz * fb0) - fg0, C2 = -bx * fb1;
-      P0 = n3 * fg0 + (bx * vf + vb * fb0);
-      P1 = n3 * fg1 + vb * fb1;
-      P2 = (n3 * fg2 + (n1 * fg0 + n2 * fg1 + n3 * fg2)) + (bz * vf + vb * fb2);
+      const double H2 = Hx * Hx + Hy * Hy;
+      const double B2 = (bw * bw) * H2;  // b_x² without the square root
+      const double vu = n1 * u0 + n2 * u1 + n3 * u2, vF = n1 * F0 + n2 * F1 + n3 * F2, zn3 = bz * n3;
+      // Order 1 in b_x: S = F_x + b_z u_z, C = (b_z u_y, F_z − b_z u_x, −F_y), P = b (v·u)-terms.
+      const double S1 = F0 + bz * u2;
+      const double D0 = bz * u1, D1 = F2 - bz * u0, D2 = -F1;
+      const double Q0 = vF + (zn3 * u0 + n1 * F0), Q1 = zn3 * u1 + n1 * F1, Q2 = bz * vu + (zn3 * u2 + n1 * F2);
+      const double S12 = 2.0 * S1;
+      const double e0 = n1 * D0 + n2 * D1 + n3 * D2;
+      const double e1 = n0 * D0 + (Q0 - S12 * n1);
+      const double e2 = n0 * D1 + (Q1 - S12 * n2);
+      const double e3 = n0 * D2 + (Q2 - S12 * n3);
+      // Orders 0 and 2 (times B2) with the gravity pair.
+      S = fg2 + (bz * F2 + B2 * u0);
+      C0 = fg1 + bz * F1, C1 = (B2 * u2 - bz * F0) - fg0, C2 = -B2 * u1;
+      P0 = n3 * fg0 + (zn3 * F0 + B2 * (vu + n1 * u0));
+      P1 = n3 * fg1 + (zn3 * F1 + B2 * (n1 * u1));
+      P2 = (n3 * fg2 + (n1 * fg0 + n2 * fg1 + n3 * fg2)) + (bz * vF + (zn3 * F2 + B2 * (n1 * u2)));
+      const double bx = bw * std::sqrt(H2);
+      const double S2 = 2.0 * S;
+      s0 = (n1 * C0 + n2 * C1 + n3 * C2) + bx * e0;
+      s1 = (n0 * C0 + (P0 - S2 * n1)) + bx * e1;
+      s2 = (n0 * C1 + (P1 - S2 * n2)) + bx * e2;
+      s3 = (n0 * C2 + (P2 - S2 * n3)) + bx * e3;
     } else {
       S = fg2, C0 = fg1, C1 = -fg0, C2 = 0.0;
       P0 = n3 * fg0, P1 = n3 * fg1, P2 = n3 * fg2 + (n1 * fg0 + n2 * fg1 + n3 * fg2);
+      const double S2 = 2.0 * S;
+      s0 = n1 * C0 + n2 * C1 + n3 * C2;
+      s1 = n0 * C0 + (P0 - S2 * n1);
+      s2 = n0 * C1 + (P1 - S2 * n2);
+      s3 = n0 * C2 + (P2 - S2 * n3);
     }
-    // ∇ ∝ [v·C; n0 C + P − 2 S v].
-    const double S2 = 2.0 * S;
-    s0 = n1 * C0 + n2 * C1 + n3 * C2;
-    s1 = n0 * C0 + (P0 - S2 * n1);
-    s2 = n0 * C1 + (P1 - S2 * n2);
-    s3 = n0 * C2 + (P2 - S2 * n3);
     const double sn2 = (s0 * s0 + s1 * s1) + (s2 * s2 + s3 * s3);
     if (sn2 > 0.0) k = std::sqrt(sn2) * (beta * dt / sn2);  // β dt / |∇|
   }
@@ -228,13 +245,34 @@ FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angl
   FilterOutput out;
   if (with_q) out.q_eb.reserve(s.size());
   if (with_angle) out.angle_rad.reserve(s.size());
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    step(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
-    if (!with_q && !with_angle) continue;
-    const Quat q = Madgwick::q_eb();
+  const auto emit = [&](const Quat& q) {
     if (with_q) out.q_eb.push_back(q);
     if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(q, conv_)));  // Filter3D::angle()
+  };
+  std::size_t k = 0;
+  for (; k < s.size() && (f32_ || !st_.started); ++k) {  // float32, and the start (TRIAD) sample
+    step(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
+    if (with_q || with_angle) emit(Madgwick::q_eb());
   }
+  // The double path with its state in locals: through the member it would be stored and reloaded
+  // every sample (the compiler cannot rule out aliasing with the series), on the dependency chain.
+  MadgwickDoubleState ds = ds_;
+  double q[4] = {st_.d[0], st_.d[1], st_.d[2], st_.d[3]};
+  for (; k < s.size(); ++k) {
+    const Vec3& g = s.gyr_b[k];
+    const Vec3& a = s.acc_b[k];
+    const Vec3* m = mag_or_null(mag ? &s.mag_b[k] : nullptr);
+    const double dt = s.t_s[k] - s.t_s[k - 1];  // s.dt(k), k >= 1
+    if (m != nullptr) {
+      const double md[3] = {m->x(), m->y(), m->z()};
+      madgwick_step_d<true>(ds, q, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), md, p_.beta, b_scale_, dt);
+    } else {
+      madgwick_step_d<false>(ds, q, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), nullptr, p_.beta, b_scale_, dt);
+    }
+    if (with_q || with_angle) emit(nwu_to_enu(Quat(q[0], q[1], q[2], q[3])));  // st_.enu(false)
+  }
+  ds_ = ds;
+  for (int i = 0; i < 4; ++i) st_.d[i] = q[i];
   return out;
 }
 
