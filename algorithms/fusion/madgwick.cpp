@@ -83,7 +83,7 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
 // float32 keeps the C code's order (madgwick_step above). Always inlined: as a call, its dozen
 // arguments and the state cross the call boundary in memory (measured 4 ns per sample slower).
 template <bool Marg>
-[[gnu::always_inline]] inline void madgwick_step_d(MadgwickDoubleState& st, double q_out[4], double gx, double gy, double gz, double ax,
+[[gnu::always_inline]] inline void madgwick_step_d(MadgwickDoubleState& st, double q_enu[4], double gx, double gy, double gz, double ax,
                             double ay, double az, const double* m, double beta, double b_scale, double dt) {
   // Source order keeps few values live at a time (SSE2 has 16 registers; spills cost more than the
   // arithmetic): the gyro part, off the chain, comes last; the gravity pair joins the sums last.
@@ -164,7 +164,10 @@ template <bool Marg>
   st.n[0] = g0, st.n[1] = g1, st.n[2] = g2, st.n[3] = g3;
   st.w = 1.0 / N;
   st.r = std::sqrt(N) * st.w;
-  q_out[0] = g0 * st.r, q_out[1] = g1 * st.r, q_out[2] = g2 * st.r, q_out[3] = g3 * st.r;
+  // The unit output in ENU, q_z(+90°) ⊗ r n = (r/√2) [n0 − n3, n1 − n2, n2 + n1, n3 + n0], folded
+  // into the scaling (q_eb() then returns it without a quaternion product).
+  const double cr = kZ90.w() * st.r;
+  q_enu[0] = cr * (g0 - g3), q_enu[1] = cr * (g1 - g2), q_enu[2] = cr * (g2 + g1), q_enu[3] = cr * (g3 + g0);
 }
 }  // namespace
 
@@ -212,7 +215,13 @@ Quat NativeAttitude::enu(bool f32) const {
 
 void Madgwick::reset(double /*fs_hz*/, const Quat* initial) {
   st_.reset(initial);
+  start_double();
+}
+
+void Madgwick::start_double() {
   ds_ = {{st_.d[0], st_.d[1], st_.d[2], st_.d[3]}, 1.0, 1.0};  // a unit quaternion: w = r = 1
+  const Quat q = st_.enu(false);
+  qe_[0] = q.w(), qe_[1] = q.x(), qe_[2] = q.y(), qe_[3] = q.z();
 }
 
 // update()'s body, inlined into run_batch's loop (no virtual call per sample).
@@ -220,7 +229,7 @@ inline void Madgwick::step(const Vec3& g, const Vec3& a, const Vec3* mag_b, doub
   const Vec3* m = mag_or_null(mag_b);
   if (!st_.started) {
     st_.start(a, m);
-    ds_ = {{st_.d[0], st_.d[1], st_.d[2], st_.d[3]}, 1.0, 1.0};
+    start_double();
   }
   if (f32_) {
     float mf[3];
@@ -229,9 +238,9 @@ inline void Madgwick::step(const Vec3& g, const Vec3& a, const Vec3* mag_b, doub
                          m ? mf : nullptr, float(p_.beta), float(b_scale_), float(dt));
   } else if (m != nullptr) {  // mag_or_null: |m| > 0
     const double md[3] = {m->x(), m->y(), m->z()};
-    madgwick_step_d<true>(ds_, st_.d, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), md, p_.beta, b_scale_, dt);
+    madgwick_step_d<true>(ds_, qe_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), md, p_.beta, b_scale_, dt);
   } else {
-    madgwick_step_d<false>(ds_, st_.d, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), nullptr, p_.beta, b_scale_, dt);
+    madgwick_step_d<false>(ds_, qe_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), nullptr, p_.beta, b_scale_, dt);
   }
 }
 
@@ -257,7 +266,7 @@ FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angl
   // The double path with its state in locals: through the member it would be stored and reloaded
   // every sample (the compiler cannot rule out aliasing with the series), on the dependency chain.
   MadgwickDoubleState ds = ds_;
-  double q[4] = {st_.d[0], st_.d[1], st_.d[2], st_.d[3]};
+  double q[4] = {qe_[0], qe_[1], qe_[2], qe_[3]};
   for (; k < s.size(); ++k) {
     const Vec3& g = s.gyr_b[k];
     const Vec3& a = s.acc_b[k];
@@ -269,14 +278,14 @@ FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angl
     } else {
       madgwick_step_d<false>(ds, q, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), nullptr, p_.beta, b_scale_, dt);
     }
-    if (with_q || with_angle) emit(nwu_to_enu(Quat(q[0], q[1], q[2], q[3])));  // st_.enu(false)
+    if (with_q || with_angle) emit(Quat(q[0], q[1], q[2], q[3]));  // q_eb()
   }
   ds_ = ds;
-  for (int i = 0; i < 4; ++i) st_.d[i] = q[i];
+  for (int i = 0; i < 4; ++i) qe_[i] = q[i];
   return out;
 }
 
-Quat Madgwick::q_eb() const { return st_.enu(f32_); }
+Quat Madgwick::q_eb() const { return f32_ ? st_.enu(true) : Quat(qe_[0], qe_[1], qe_[2], qe_[3]); }
 
 Eigen::Vector4d Madgwick::gradient(const Eigen::Vector4d& q, const Vec3& a, const Vec3* m, double b_scale) {
   // The same expressions as madgwick_step, unnormalised (the step only uses the direction).

@@ -68,8 +68,11 @@ class Madgwick : public Filter3D {
   Params p_;
   double b_scale_;
   bool f32_;
-  NativeAttitude st_;    ///< the output attitude (double: the unit q of ds_) and the float32 state
+  /// ds_ and qe_ from the start attitude st_.d.
+  void start_double();
+  NativeAttitude st_;  ///< the start attitude (TRIAD or reset) and the float32 state
   MadgwickDoubleState ds_;
+  double qe_[4] = {1, 0, 0, 0};  ///< the double path's output, ENU [w x y z] (unit: r n rotated)
 };
 
 /// ENU <-> the native NWU frame of the Madgwick/Mahony filters: q_ENU = q_z(+90°) ⊗ q_NWU.
