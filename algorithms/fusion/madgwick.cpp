@@ -237,8 +237,7 @@ inline void Madgwick::step(const Vec3& g, const Vec3& a, const Vec3* mag_b, doub
     madgwick_step<float>(st_.f, float(g.x()), float(g.y()), float(g.z()), float(a.x()), float(a.y()), float(a.z()),
                          m ? mf : nullptr, float(p_.beta), float(b_scale_), float(dt));
   } else if (m != nullptr) {  // mag_or_null: |m| > 0
-    const double md[3] = {m->x(), m->y(), m->z()};
-    madgwick_step_d<true>(ds_, qe_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), md, p_.beta, b_scale_, dt);
+    madgwick_step_d<true>(ds_, qe_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m->data(), p_.beta, b_scale_, dt);
   } else {
     madgwick_step_d<false>(ds_, qe_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), nullptr, p_.beta, b_scale_, dt);
   }
@@ -273,8 +272,7 @@ FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angl
     const Vec3* m = mag_or_null(mag ? &s.mag_b[k] : nullptr);
     const double dt = s.t_s[k] - s.t_s[k - 1];  // s.dt(k), k >= 1
     if (m != nullptr) {
-      const double md[3] = {m->x(), m->y(), m->z()};
-      madgwick_step_d<true>(ds, q, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), md, p_.beta, b_scale_, dt);
+      madgwick_step_d<true>(ds, q, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m->data(), p_.beta, b_scale_, dt);
     } else {
       madgwick_step_d<false>(ds, q, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), nullptr, p_.beta, b_scale_, dt);
     }
