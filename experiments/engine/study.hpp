@@ -72,12 +72,17 @@ class Study {
   }
   virtual Evaluation evaluate(const SourceItem& item, std::size_t algorithm, const AlgorithmEntry& entry,
                               const ParamSet& params) const = 0;
-  /// Refines the TAGP `point` of `algorithm` over the source items `items` (detection fsd/ltsd: the
-  /// ±2, ±1, ±0.5 dB threshold search of spec-detection §3, one more pass over the items); nullopt
-  /// when the entry has nothing to refine or the search fails.
+  /// Refines a chosen grid `point` of `algorithm` (detection fsd/ltsd: the ±2, ±1, ±0.5 dB
+  /// threshold search of spec-detection §3): the refinement is chosen by the mean headline metric
+  /// over the items `tune` and its metrics are returned for the items `score`, in that order (both
+  /// subsets of `all`, the row's items: TAGP tunes and scores on all, held out on its split). One
+  /// more pass over `all` per point, cached; nullopt when the entry has nothing to refine or the
+  /// search fails.
   virtual std::optional<RefinedPoint> refine_global(const Source& /*source*/, std::size_t /*algorithm*/,
                                                     const AlgorithmEntry& /*entry*/, const ParamSet& /*point*/,
-                                                    const std::vector<std::size_t>& /*items*/) const {
+                                                    const std::vector<std::size_t>& /*all*/,
+                                                    const std::vector<std::size_t>& /*tune*/,
+                                                    const std::vector<std::size_t>& /*score*/) const {
     return std::nullopt;
   }
   /// After summary.csv and the tables (run, report, merge): outputs a study derives from the whole

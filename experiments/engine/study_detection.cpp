@@ -2,14 +2,17 @@
 // the per-signal optimum threshold by an exact sweep over every cut between distinct score values
 // (midpoint of the best interval, ties to the lower threshold); confusion counts at the common
 // thresholds (201 pooled quantiles of the first 20 signals' scores, a deterministic first pass that
-// every process and shard repeats) for TAGP, held-out and transfer; the fsd/ltsd TAGP threshold is
-// then refined in the summary by one more pass over the items (refine_global).
+// every process and shard repeats) for TAGP, held-out and transfer; the fsd/ltsd TAGP and held-out
+// thresholds are then refined in the summary by one more pass over the items per chosen grid point
+// (refine_global, on the tuning items of each).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <map>
+#include <mutex>
 #include <numeric>
+#include <optional>
 
 #include "algorithms/core/detection_metrics.hpp"
 #include "algorithms/registry.hpp"
@@ -36,6 +39,22 @@ void select_ranks(std::vector<double>& v, const std::vector<std::size_t>& ranks,
   while (b < r1 && ranks[b] == k) out[b++] = v[k];
   select_ranks(v, ranks, r0, a, lo, k, out);
   select_ranks(v, ranks, b, r1, k + 1, hi, out);
+}
+
+/// spec-detection §3's threshold refinement: from t0 (accuracy a0), t ± 2, then ± 1, then ± 0.5 dB
+/// about the running best, lower candidate first, a candidate kept only when strictly better.
+/// acc_at(t) evaluates one candidate. Returns (threshold, accuracy).
+template <class AccuracyAt>
+std::pair<double, double> refine_db(double t0, double a0, AccuracyAt&& acc_at) {
+  double t = t0, a = a0;
+  for (const double step : {2.0, 1.0, 0.5}) {
+    const double centre = t;
+    for (const double c : {centre - step, centre + step}) {
+      const double ac = acc_at(c);
+      if (ac > a) t = c, a = ac;
+    }
+  }
+  return {t, a};
 }
 
 class DetectionStudy final : public Study {
@@ -201,49 +220,25 @@ class DetectionStudy final : public Study {
   /// ±2, ±1, ±0.5 dB about the running best of the mean accuracy over the items. Every candidate the
   /// search can visit is a multiple of 0.5 dB within ±3.5 dB, so one pass over the items evaluates
   /// all fifteen (one spectra computation per item) and the search runs on the pooled counts.
-  std::optional<RefinedPoint> refine_global(const Source& source, std::size_t, const AlgorithmEntry& e, const ParamSet& point,
-                                            const std::vector<std::size_t>& items) const override {
-    const auto det = make_detector(e.name, point);
-    if (!det->threshold_dependent() || items.empty()) return std::nullopt;
-    const double t0 = det->threshold();
-    std::vector<double> cand;
-    for (int k = -7; k <= 7; ++k) cand.push_back(t0 + 0.5 * k);
-    std::vector<std::vector<Confusion>> counts(items.size());
-    bool ok = true;
-#pragma omp parallel for schedule(dynamic)
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const SourceItem it = source.load(items[i]);
-      const ImuSeries& s = it.sets.front();
-      if (!s.truth || s.truth->active.size() != s.size()) {
-#pragma omp atomic write
-        ok = false;
-        continue;
-      }
-      counts[i] = det->prepare(s)->sweep(s.truth->active, cand);
-    }
-    if (!ok) return std::nullopt;
-    const auto mean_accuracy = [&](std::size_t c) {
+  std::optional<RefinedPoint> refine_global(const Source& source, std::size_t a, const AlgorithmEntry& e, const ParamSet& point,
+                                            const std::vector<std::size_t>& all, const std::vector<std::size_t>& tune,
+                                            const std::vector<std::size_t>& score) const override {
+    const Lattice* lat = lattice(source, a, e, point, all);
+    if (lat == nullptr) return std::nullopt;
+    // Candidate t sits at index 7 + 2 (t - t0) of the half-dB lattice; every search step lands on it.
+    const auto index = [&](double t) { return static_cast<std::size_t>(std::lround(7.0 + 2.0 * (t - lat->t0))); };
+    const auto mean_accuracy = [&](double t) {
       double sum = 0.0;
-      for (const auto& ci : counts) sum += accuracy(ci[c]);
-      return sum / static_cast<double>(counts.size());
+      for (std::size_t id : tune) sum += accuracy(lat->counts.at(id)[index(t)]);
+      return sum / static_cast<double>(tune.size());
     };
-    std::size_t best = 7;
-    double best_acc = mean_accuracy(best);
-    for (const std::size_t step : {4u, 2u, 1u}) {  // 2, 1, 0.5 dB in half-dB indices
-      const std::size_t centre = best;
-      for (const std::size_t c : {centre - step, centre + step}) {
-        const double v = mean_accuracy(c);
-        if (v > best_acc) {
-          best_acc = v;
-          best = c;
-        }
-      }
-    }
+    if (tune.empty()) return std::nullopt;
+    const double t = refine_db(lat->t0, mean_accuracy(lat->t0), mean_accuracy).first;
     RefinedPoint rp;
     rp.params = point;
-    rp.params["threshold"] = cand[best];
-    for (const auto& ci : counts) {
-      const DetectionMetrics r = detection_metrics(ci[best]);
+    rp.params["threshold"] = t;
+    for (std::size_t id : score) {
+      const DetectionMetrics r = detection_metrics(lat->counts.at(id)[index(t)]);
       rp.metrics.push_back({{"accuracy", r.accuracy}, {"correlation", r.correlation}});
     }
     return rp;
@@ -355,19 +350,10 @@ class DetectionStudy final : public Study {
       const double ak = accuracy(cs.counts[k]), ab = accuracy(cs.counts[cs.best]);
       if (ak > ab || (ak == ab && cs.coarse[k] < cs.coarse[cs.best])) cs.best = k;
     }
-    cs.refined_threshold = cs.coarse[cs.best];
-    cs.refined = cs.counts[cs.best];
-    for (double step : {2.0, 1.0, 0.5}) {
-      const std::vector<double> cand{cs.refined_threshold - step, cs.refined_threshold + step};
-      const auto c = cache->sweep(ref, cand);
-      double best_acc = accuracy(cs.refined);
-      for (std::size_t k = 0; k < 2; ++k)
-        if (accuracy(c[k]) > best_acc) {
-          best_acc = accuracy(c[k]);
-          cs.refined_threshold = cand[k];
-          cs.refined = c[k];
-        }
-    }
+    std::map<double, Confusion> tried{{cs.coarse[cs.best], cs.counts[cs.best]}};
+    const auto at = [&](double t) { return accuracy(tried.emplace(t, cache->sweep(ref, {t}).front()).first->second); };
+    cs.refined_threshold = refine_db(cs.coarse[cs.best], accuracy(cs.counts[cs.best]), at).first;
+    cs.refined = tried.at(cs.refined_threshold);
     slot.series = &s;
     slot.id = item.id;
     slot.seed = item.data_seed;
@@ -402,6 +388,46 @@ class DetectionStudy final : public Study {
   // algorithm when over the budget); the item-level entries are moved out by evaluate().
   static constexpr std::size_t kKeptScoreBytes = std::size_t{1} << 30;
   mutable std::vector<std::vector<std::map<std::size_t, std::vector<double>>>> kept_;
+
+  /// Counts of every item of a row at the 15 half-dB thresholds t0 - 3.5 ... t0 + 3.5 about a grid
+  /// point's threshold t0 (the reach of the ±2, ±1, ±0.5 search): one pass per point, shared by the
+  /// TAGP and the held-out folds that choose the same point.
+  struct Lattice {
+    double t0 = 0.0;
+    std::map<std::size_t, std::vector<Confusion>> counts;
+  };
+  const Lattice* lattice(const Source& source, std::size_t a, const AlgorithmEntry& e, const ParamSet& point,
+                         const std::vector<std::size_t>& items) const {
+    std::lock_guard<std::mutex> lock(lattice_mutex_);
+    const auto key = std::make_pair(a, point);
+    if (auto it = lattices_.find(key); it != lattices_.end()) return it->second ? &*it->second : nullptr;
+    std::optional<Lattice>& slot = lattices_[key];
+    const auto det = make_detector(e.name, point);
+    if (!det->threshold_dependent() || items.empty()) return nullptr;
+    Lattice lat;
+    lat.t0 = det->threshold();
+    std::vector<double> cand;
+    for (int k = -7; k <= 7; ++k) cand.push_back(lat.t0 + 0.5 * k);
+    std::vector<std::vector<Confusion>> counts(items.size());
+    bool ok = true;
+#pragma omp parallel for schedule(dynamic)
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const SourceItem it = source.load(items[i]);
+      const ImuSeries& s = it.sets.front();
+      if (!s.truth || s.truth->active.size() != s.size()) {
+#pragma omp atomic write
+        ok = false;
+        continue;
+      }
+      counts[i] = det->prepare(s)->sweep(s.truth->active, cand);
+    }
+    if (!ok) return nullptr;
+    for (std::size_t i = 0; i < items.size(); ++i) lat.counts[items[i]] = std::move(counts[i]);
+    slot = std::move(lat);
+    return &*slot;
+  }
+  mutable std::mutex lattice_mutex_;
+  mutable std::map<std::pair<std::size_t, ParamSet>, std::optional<Lattice>> lattices_;
 };
 
 }  // namespace

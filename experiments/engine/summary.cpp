@@ -220,20 +220,33 @@ class Summariser {
       s.tagp.push_back({cfg_.metric, stat_of(v)});
       if (!c.empty()) s.tagp.push_back({"correlation", stat_of(c)});
       s.tagp_params = params_of(gp);
-      if (source_ != nullptr) refine(gp, s);
-      // held-out
+      std::vector<std::size_t> ids;
+      for (const auto& r : items_) ids.push_back(r.item);
+      if (source_ != nullptr) refine(gp, ids, s);
+      // held-out: the grid point chosen on the tuning items, refined on them when the study refines
+      const auto held_out = [&](const std::vector<const ItemResult*>& train, const std::vector<const ItemResult*>& test) {
+        const Global hp = choose(train);
+        std::vector<std::size_t> tune, score;
+        for (const auto* r : train) tune.push_back(r->item);
+        for (const auto* r : test) score.push_back(r->item);
+        const auto rp = source_ == nullptr ? std::nullopt
+                                           : study_.refine_global(*source_, a_, e_, e_.grid_point(hp.g), ids, tune, score);
+        std::vector<double> v;
+        for (std::size_t k = 0; k < test.size(); ++k) v.push_back(rp && rp->metrics.size() == test.size()
+                                                                    ? metric_of(rp->metrics[k], cfg_.metric)
+                                                                    : value_at(*test[k], hp, cfg_.metric));
+        return v;
+      };
       std::vector<double> held;
       if (cfg_.split == "half" && items_.size() >= 2) {
         const std::size_t half = items_.size() / 2;
-        std::vector<const ItemResult*> train(all.begin(), all.begin() + static_cast<long>(half)), test(all.begin() + static_cast<long>(half), all.end());
-        const Global hp = choose(train);
-        for (const auto* r : test) held.push_back(value_at(*r, hp, cfg_.metric));
+        held = held_out({all.begin(), all.begin() + static_cast<long>(half)}, {all.begin() + static_cast<long>(half), all.end()});
       } else if (cfg_.split == "loo" && items_.size() >= 2) {
         for (std::size_t i = 0; i < all.size(); ++i) {
           std::vector<const ItemResult*> train;
           for (std::size_t k = 0; k < all.size(); ++k)
             if (k != i) train.push_back(all[k]);
-          held.push_back(value_at(*all[i], choose(train), cfg_.metric));
+          held.push_back(held_out(train, {all[i]}).front());
         }
       }
       if (!held.empty()) s.heldout.push_back({cfg_.metric, stat_of(held)});
@@ -243,10 +256,8 @@ class Summariser {
 
  private:
   /// The study's refinement of the TAGP: its metrics per item replace the grid point's.
-  void refine(const Global& gp, RowSummary& s) const {
-    std::vector<std::size_t> ids;
-    for (const auto& r : items_) ids.push_back(r.item);
-    const auto rp = study_.refine_global(*source_, a_, e_, e_.grid_point(gp.g), ids);
+  void refine(const Global& gp, const std::vector<std::size_t>& ids, RowSummary& s) const {
+    const auto rp = study_.refine_global(*source_, a_, e_, e_.grid_point(gp.g), ids, ids, ids);
     if (!rp || rp->metrics.size() != ids.size()) return;
     std::vector<std::string> names;
     std::map<std::string, std::vector<double>> vals;
@@ -258,6 +269,12 @@ class Summariser {
     s.tagp.clear();
     for (const auto& n : names) s.tagp.push_back({n, stat_of(vals[n])});
     for (const auto& [k, v] : numeric_params(params_text(rp->params), e_)) s.tagp_params[k] = v;
+  }
+
+  static double metric_of(const std::vector<MetricValue>& ms, const std::string& name) {
+    for (const auto& m : ms)
+      if (m.name == name) return m.value;
+    return NAN;
   }
 
   static std::string params_text(const ParamSet& ps) {

@@ -11,6 +11,9 @@
 #include "experiments/engine/runner.hpp"
 #include "experiments/engine/study.hpp"
 #include "experiments/engine/summary.hpp"
+#include "algorithms/core/detection_metrics.hpp"
+#include "algorithms/registry.hpp"
+#include "experiments/engine/source.hpp"
 
 namespace fs = std::filesystem;
 using namespace imubench::engine;
@@ -56,6 +59,45 @@ TEST(DetectionStudy, RefinedTagpThresholdIsOnTheHalfDbLatticeAndBeatsTheGrids) {
   // A threshold-free detector's TAGP is the grid's, refined or not.
   EXPECT_EQ(refined.at("AMVD").at("accuracy"), coarse.at("AMVD").at("accuracy"));
   EXPECT_EQ(refined.at("AMVD").at("param:threshold"), coarse.at("AMVD").at("param:threshold"));
+}
+
+// Held out (split = half) refines the threshold on the tuning half and scores the other half: the
+// study's answer equals a direct evaluation of the detector at the refined threshold.
+TEST(DetectionStudy, HeldOutRefinementTunesOnOneHalfAndScoresTheOtherTo1e15) {
+  const ExperimentConfig cfg = load_config(kConfig, {});
+  auto study = make_study(cfg);
+  Source source(cfg);
+  study->prepare(source, cfg.algorithms);
+  std::size_t a = 0;
+  while (cfg.algorithms[a].label != "FSD-ACC") ++a;
+  const AlgorithmEntry& e = cfg.algorithms[a];
+  imubench::ParamSet point = e.grid_point(0);
+  const double t0 = std::get<double>(point.at("threshold"));
+  std::vector<std::size_t> all, tune, score;
+  for (std::size_t i = 0; i < source.items(); ++i) (i < source.items() / 2 ? tune : score).push_back(i), all.push_back(i);
+  const auto rp = study->refine_global(source, a, e, point, all, tune, score);
+  ASSERT_TRUE(rp.has_value());
+  ASSERT_EQ(rp->metrics.size(), score.size());
+  const double t = std::get<double>(rp->params.at("threshold"));
+  EXPECT_LE(std::abs(t - t0), 3.5);
+  EXPECT_EQ(std::fmod(t - t0, 0.5), 0.0);
+  const auto mean_acc = [&](const std::vector<std::size_t>& ids, double th) {
+    imubench::ParamSet p = point;
+    p["threshold"] = th;
+    const auto det = imubench::make_detector(e.name, p);
+    double sum = 0.0;
+    for (std::size_t id : ids) {
+      const auto item = source.load(id);
+      const auto& s = item.sets.front();
+      sum += imubench::accuracy(det->prepare(s)->sweep(s.truth->active, {th}).front());
+    }
+    return sum / static_cast<double>(ids.size());
+  };
+  EXPECT_GE(mean_acc(tune, t), mean_acc(tune, t0)) << "the search never loses on the tuning items";
+  double scored = 0.0;
+  for (const auto& m : rp->metrics) scored += m.front().value / static_cast<double>(score.size());
+  EXPECT_EQ(rp->metrics.front().front().name, "accuracy");
+  EXPECT_NEAR(scored, mean_acc(score, t), 1e-15);
 }
 
 }  // namespace
