@@ -72,19 +72,21 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
 //    (gravity: e_z, f_g; field: b, f_b) the paper's Jᵀf is, with q = [q0, v],
 //      Jᵀf = 2 [v·(f × d);  q0 (f × d) + d (v·f) + f (v·d) − 2 (d·f) v],
 //    (the gradient of dᵀR(q)f for the homogeneous rotation, minus 2 (d·f) q: the paper's diagonal
-//    entries are written "½ − q_i² − q_j²"), so both pairs sum into S = Σ d·f, C = Σ f × d, P = Σ d (v·f) + f (v·d) and
-//    ∇ ∝ [v·C; q0 C + P − 2 S v]: about half the multiplications of the expanded rows.
+//    entries are written "½ − q_i² − q_j²"), so both pairs sum into S = Σ d·f, C = Σ f × d and
+//    P = Σ d (v·f) + f (v·d), and ∇ ∝ [v·C; q0 C + P − 2 S v]: fewer multiplications than the
+//    expanded rows.
 //  - Off the chain: the gyro part, the accelerometer / field normalisations, and the field's
 //    square root, taken of the unscaled N h so it waits for no division and expanded so that only
 //    one multiply-add of ∇ waits for it (see the field pair below); 1/|∇| is formed as
 //    √(|∇|²) / |∇|², square root and division side by side; w and r of the next step are formed
-//    at the end of this one, with the unit output q = r n.
+//    at the end of this one, with the unit output q_z(+90°) ⊗ r n (ENU).
 // The mode is a template argument (Marg: m non-null with |m| > 0, chosen once per call);
 // float32 keeps the C code's order (madgwick_step above). Always inlined: as a call, its dozen
 // arguments and the state cross the call boundary in memory (measured 4 ns per sample slower).
 template <bool Marg>
-[[gnu::always_inline]] inline void madgwick_step_d(MadgwickDoubleState& st, double q_enu[4], double gx, double gy, double gz, double ax,
-                            double ay, double az, const double* m, double beta, double b_scale, double dt) {
+[[gnu::always_inline]] inline void madgwick_step_d(MadgwickDoubleState& st, double q_enu[4], double gx, double gy,
+                                                   double gz, double ax, double ay, double az, const double* m,
+                                                   double beta, double b_scale, double dt) {
   // Source order keeps few values live at a time (SSE2 has 16 registers; spills cost more than the
   // arithmetic): the gyro part, off the chain, comes last; the gravity pair joins the sums last.
   const double n0 = st.n[0], n1 = st.n[1], n2 = st.n[2], n3 = st.n[3], w = st.w;
