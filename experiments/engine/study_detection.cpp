@@ -408,12 +408,19 @@ class DetectionStudy final : public Study {
     lat.t0 = det->threshold();
     std::vector<double> cand;
     for (int k = -7; k <= 7; ++k) cand.push_back(lat.t0 + 0.5 * k);
+    // The items are loaded (synthesised) once for every lattice of the summary.
+    std::vector<std::size_t> missing;
+    for (std::size_t id : items)
+      if (!loaded_.count(id)) missing.push_back(id);
+    std::vector<SourceItem> fresh(missing.size());
+#pragma omp parallel for schedule(dynamic)
+    for (std::size_t k = 0; k < missing.size(); ++k) fresh[k] = source.load(missing[k]);
+    for (std::size_t k = 0; k < missing.size(); ++k) loaded_.emplace(missing[k], std::move(fresh[k]));
     std::vector<std::vector<Confusion>> counts(items.size());
     bool ok = true;
 #pragma omp parallel for schedule(dynamic)
     for (std::size_t i = 0; i < items.size(); ++i) {
-      const SourceItem it = source.load(items[i]);
-      const ImuSeries& s = it.sets.front();
+      const ImuSeries& s = loaded_.at(items[i]).sets.front();
       if (!s.truth || s.truth->active.size() != s.size()) {
 #pragma omp atomic write
         ok = false;
@@ -428,6 +435,7 @@ class DetectionStudy final : public Study {
   }
   mutable std::mutex lattice_mutex_;
   mutable std::map<std::pair<std::size_t, ParamSet>, std::optional<Lattice>> lattices_;
+  mutable std::map<std::size_t, SourceItem> loaded_;
 };
 
 }  // namespace
