@@ -18,9 +18,6 @@ namespace {
 typedef float v4f __attribute__((vector_size(16)));
 typedef float v8f __attribute__((vector_size(32)));
 typedef float v16f __attribute__((vector_size(64)));
-typedef double v2d __attribute__((vector_size(16)));
-typedef double v4d __attribute__((vector_size(32)));
-typedef double v8d __attribute__((vector_size(64)));
 
 // Eight lanes in V-wide pieces (V: 4 or 8 floats): each lane adds its terms in index order.
 template <class V>
@@ -80,33 +77,7 @@ IMUBENCH_INLINE void magnitudes_body(const double* c, float* row, std::size_t n)
     row[l] = static_cast<float>(std::sqrt(c[2 * l] * c[2 * l] + c[2 * l + 1] * c[2 * l + 1]));
 }
 
-template <class V>
-IMUBENCH_INLINE bool multiply_plain_body(double* prod, const double* f, std::size_t n) {
-  constexpr std::size_t W = sizeof(V) / sizeof(double);
-  using Mask = decltype(V{} < V{});
-  const V tiny = V{} + 1e-150, one = V{} + 1.0;
-  Mask bad = {};
-  std::size_t k = 0;
-  for (; k + W <= n; k += W) {
-    V b, p;
-    std::memcpy(&b, f + k, sizeof b);
-    std::memcpy(&p, prod + k, sizeof p);
-    const Mask ok = b >= tiny;
-    p *= ok ? b : one;
-    std::memcpy(prod + k, &p, sizeof p);
-    bad |= ~ok | (p < tiny);
-  }
-  bool flag = false;
-  for (std::size_t l = 0; l < W; ++l) flag = flag || bad[l] != 0;
-  for (; k < n; ++k) {
-    const bool ok = f[k] >= 1e-150;
-    prod[k] *= ok ? f[k] : 1.0;
-    flag = flag || !ok || prod[k] < 1e-150;
-  }
-  return flag;
-}
-
-#define IMUBENCH_DETECTION_KERNELS(NAME, TARGET, SUM_V, NOISE_V, PROD_V)                                                                  \
+#define IMUBENCH_DETECTION_KERNELS(NAME, TARGET, SUM_V, NOISE_V)                                                                  \
   TARGET float sum_sq_ratio_##NAME(const float* e, const float* inv, std::size_t n) {                          \
     return sum_sq_ratio_body<SUM_V>(e, inv, n);                                                                       \
   }                                                                                                            \
@@ -120,18 +91,14 @@ IMUBENCH_INLINE bool multiply_plain_body(double* prod, const double* f, std::siz
     max_rows_body(a, b, out, n);                                                                               \
   }                                                                                                            \
   TARGET void magnitudes_##NAME(const double* c, float* row, std::size_t n) { magnitudes_body(c, row, n); }    \
-  TARGET bool multiply_plain_##NAME(double* prod, const double* f, std::size_t n) {                              \
-    return multiply_plain_body<PROD_V>(prod, f, n);                                                            \
-  }                                                                                                            \
   const DetectionKernels kernels_##NAME{#NAME,           sum_sq_ratio_##NAME, inverse_floored_##NAME,          \
-                                       update_noise_##NAME, max_rows_##NAME, magnitudes_##NAME,                 \
-                                       multiply_plain_##NAME};
+                                       update_noise_##NAME, max_rows_##NAME, magnitudes_##NAME};
 
-IMUBENCH_DETECTION_KERNELS(baseline, , v4f, v4f, v2d)
+IMUBENCH_DETECTION_KERNELS(baseline, , v4f, v4f)
 #if defined(__x86_64__) && defined(__GNUC__)
 #define IMUBENCH_HAS_X86_LEVELS 1
-IMUBENCH_DETECTION_KERNELS(x86_64_v3, __attribute__((target("arch=x86-64-v3"))), v8f, v8f, v4d)
-IMUBENCH_DETECTION_KERNELS(x86_64_v4, __attribute__((target("arch=x86-64-v4"))), v8f, v16f, v8d)
+IMUBENCH_DETECTION_KERNELS(x86_64_v3, __attribute__((target("arch=x86-64-v3"))), v8f, v8f)
+IMUBENCH_DETECTION_KERNELS(x86_64_v4, __attribute__((target("arch=x86-64-v4"))), v8f, v16f)
 #endif
 
 }  // namespace

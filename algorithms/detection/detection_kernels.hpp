@@ -1,9 +1,8 @@
-// The inner loops of the fsd/ltsd engine (spectral_common.cpp) and of mbcd (memory_common.cpp),
-// built once per x86-64 level
+// The inner loops of the fsd/ltsd engine (spectral_common.cpp), built once per x86-64 level
 // (baseline SSE2, x86-64-v3 = AVX2, x86-64-v4 = AVX-512) and chosen once per process from the CPU.
 // Every variant computes the same bits: the arithmetic is elementwise IEEE (products, sums and
 // quotients; ISO C++ mode compiles with -ffp-contract=off, so no fused multiply-add appears) or
-// exact (max, comparisons), and the one floating-point reduction keeps eight fixed lanes whatever the
+// exact (max), and the one floating-point reduction keeps eight fixed lanes whatever the
 // vector width. Test: DetectionKernels.EveryIsaGivesTheSameBits.
 #pragma once
 
@@ -25,9 +24,6 @@ struct DetectionKernels {
   void (*max_rows)(const float* a, const float* b, float* out, std::size_t n);
   /// row[l] = float(sqrt(re² + im²)) of the interleaved complex values c[2l], c[2l + 1].
   void (*magnitudes)(const double* c, float* row, std::size_t n);
-  /// prod[k] *= f[k] where f[k] >= 1e-150 (other factors are skipped); true when some factor was
-  /// smaller (zero, tiny or NaN: the caller's exact path) or some product fell below 1e-150.
-  bool (*multiply_plain)(double* prod, const double* f, std::size_t n);
 };
 
 /// The fastest variant this CPU runs (the baseline off x86).

@@ -8,7 +8,10 @@
 #include <stdexcept>
 
 #include "algorithms/detection/detection_input.hpp"
-#include "algorithms/detection/detection_kernels.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace imubench::detection {
 
@@ -183,6 +186,33 @@ double log_mean_lse(const KernelRing& kr, std::size_t l, std::size_t k0, std::si
   return -mn + std::log(sum) - std::log(static_cast<double>(k1 - k0 + 1));
 }
 
+// prod[k] *= f[k] for the factors f[k] >= 1e-150; true when some factor was smaller (zero, tiny or
+// NaN: left to the caller's exact path) or some product fell below 1e-150 (to renormalise). Two
+// lanes in SSE2 (the compiler keeps the blend and the flag reduction scalar); the same IEEE
+// products as the scalar tail.
+bool multiply_plain(double* prod, const double* f, std::size_t n) {
+  std::size_t k = 0;
+  bool flag = false;
+#if defined(__SSE2__)
+  const __m128d tiny = _mm_set1_pd(1e-150), one = _mm_set1_pd(1.0);
+  __m128d bad = _mm_setzero_pd();
+  for (; k + 2 <= n; k += 2) {
+    const __m128d b = _mm_loadu_pd(f + k);
+    const __m128d ok = _mm_cmpge_pd(b, tiny);
+    const __m128d p = _mm_mul_pd(_mm_loadu_pd(prod + k), _mm_or_pd(_mm_and_pd(ok, b), _mm_andnot_pd(ok, one)));
+    _mm_storeu_pd(prod + k, p);
+    bad = _mm_or_pd(bad, _mm_or_pd(_mm_cmpnge_pd(b, tiny), _mm_cmplt_pd(p, tiny)));
+  }
+  flag = _mm_movemask_pd(bad) != 0;
+#endif
+  for (; k < n; ++k) {
+    const bool ok = f[k] >= 1e-150;
+    prod[k] *= ok ? f[k] : 1.0;
+    flag = flag || !ok || prod[k] < 1e-150;
+  }
+  return flag;
+}
+
 // Kernel means below this are taken by log-sum-exp: their terms may be subnormal (imprecise) or zero.
 constexpr double kLseBelow = 1e-280;
 
@@ -221,7 +251,6 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
   std::vector<double> v(m);
   KernelRing kr(x, n, lambda);
   kr.fill(0);
-  const auto multiply_plain = detection_kernels().multiply_plain;
   // Live pairs: row slot (i mod N) holds the pairs (i, j > i) at column j - i - 1. `slow` marks a
   // renormalised product or one with log-sum-exp terms (a before-mean that underflowed), which is
   // compared in canonical form; a row without slow pairs is scanned as plain doubles.

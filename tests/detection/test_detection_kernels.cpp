@@ -35,15 +35,6 @@ TEST(DetectionKernels, EveryIsaGivesTheSameBits) {
     const float m0 = base.update_noise(noise0.data(), x.data(), 0.98f, 0.02f, n);
     base.max_rows(e.data(), x.data(), max0.data(), n);
     base.magnitudes(c.data(), mag0.data(), n);
-    // Products: for odd n factors down to 1e-300 (some skipped) and products about the
-    // renormalisation bound, for even n mild ones (no flag).
-    const double scale = n % 2 == 1 ? 40.0 : 1e-3;
-    std::vector<double> fac(n), prod0(n);
-    for (std::size_t l = 0; l < n; ++l)
-      fac[l] = std::exp(-std::abs(z(rng)) * scale), prod0[l] = std::exp(-std::abs(z(rng)) * scale);
-    std::vector<double> prod_in = prod0;
-    const bool flag0 = base.multiply_plain(prod0.data(), fac.data(), n);
-    EXPECT_EQ(flag0, n % 2 == 1 && n > 1) << n;
     for (const DetectionKernels* k : variants) {
       SCOPED_TRACE(std::string(k->isa) + " n=" + std::to_string(n));
       EXPECT_TRUE(same_bits(k->sum_sq_ratio(e.data(), inv.data(), n), s0));
@@ -52,9 +43,6 @@ TEST(DetectionKernels, EveryIsaGivesTheSameBits) {
       EXPECT_TRUE(same_bits(k->update_noise(noise1.data(), x.data(), 0.98f, 0.02f, n), m0));
       k->max_rows(e.data(), x.data(), max1.data(), n);
       k->magnitudes(c.data(), mag1.data(), n);
-      std::vector<double> prod1 = prod_in;
-      EXPECT_EQ(k->multiply_plain(prod1.data(), fac.data(), n), flag0);
-      EXPECT_EQ(0, std::memcmp(prod1.data(), prod0.data(), n * sizeof(double)));
       EXPECT_EQ(0, std::memcmp(inv1.data(), inv0.data(), n * sizeof(float)));
       EXPECT_EQ(0, std::memcmp(noise1.data(), noise0.data(), n * sizeof(float)));
       EXPECT_EQ(0, std::memcmp(max1.data(), max0.data(), n * sizeof(float)));
