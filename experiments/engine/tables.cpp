@@ -32,17 +32,6 @@ struct Reference {
     }
     return nullptr;
   }
-  /// The one reference row of a proposal (first key column), when there is exactly one: the
-  /// thesis printed one variant per proposal, its best.
-  const std::vector<std::string>* find_proposal(const std::vector<std::string>& key) const {
-    const std::vector<std::string>* hit = nullptr;
-    for (const auto& row : table.rows)
-      if (!key.empty() && !row.empty() && row[0] == key[0]) {
-        if (hit != nullptr) return nullptr;
-        hit = &row;
-      }
-    return hit;
-  }
 };
 
 Reference load_reference(const std::string& stem) {
@@ -129,9 +118,15 @@ std::string published_gain(const std::string& row_mean, const std::string& base_
   return fmt::format("{:.1f}", 100.0 * (larger_is_better ? r - b : b - r) / b);
 }
 
-// Per (cell, first key column), the row of the best per-trial optimum mean, at the place of the
-// group's first row; rows without a number lose to any with one.
-std::vector<const RowSummary*> best_variants(const std::vector<const RowSummary*>& sel, bool larger_better) {
+// One row per (cell, proposal = first key column), at the place of the group's first row (spec-detection
+// §3/§5): the variant the reference table prints (the thesis's; the first such row in config order),
+// or without one the group's first row; `best` maps it to the group's row of the best per-trial
+// optimum mean (rows without a number lose to any with one).
+struct ProposalRows {
+  std::vector<const RowSummary*> shown;
+  std::map<const RowSummary*, const RowSummary*> best;
+};
+ProposalRows proposal_rows(const std::vector<const RowSummary*>& sel, const Reference* ref, bool larger_better) {
   auto mean = [](const RowSummary* r) { return r->optimum.empty() ? NAN : r->optimum.front().second.mean; };
   auto better = [&](const RowSummary* a, const RowSummary* b) {  // a strictly better than b
     const double ma = mean(a), mb = mean(b);
@@ -139,18 +134,23 @@ std::vector<const RowSummary*> best_variants(const std::vector<const RowSummary*
     if (std::isnan(mb)) return true;
     return larger_better ? ma > mb : ma < mb;
   };
-  std::vector<const RowSummary*> out;
+  auto printed = [&](const RowSummary* r) { return ref != nullptr && ref->find(r->reference_key) != nullptr; };
+  ProposalRows out;
+  std::vector<const RowSummary*> best;
   std::map<std::pair<std::size_t, std::string>, std::size_t> slot;
   for (const RowSummary* r : sel) {
     const auto key = std::make_pair(r->cell, r->key.empty() ? r->label : r->key.front());
     const auto it = slot.find(key);
     if (it == slot.end()) {
-      slot.emplace(key, out.size());
-      out.push_back(r);
-    } else if (better(r, out[it->second])) {
-      out[it->second] = r;
+      slot.emplace(key, out.shown.size());
+      out.shown.push_back(r);
+      best.push_back(r);
+      continue;
     }
+    if (!printed(out.shown[it->second]) && printed(r)) out.shown[it->second] = r;
+    if (better(r, best[it->second])) best[it->second] = r;
   }
+  for (std::size_t i = 0; i < out.shown.size(); ++i) out.best[out.shown[i]] = best[i];
   return out;
 }
 
@@ -184,11 +184,15 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     }
     const bool multi_cell = !spec.cell && cfg.cells.size() > 1;
     const bool larger_better = cfg.study == "detection";
-    if (spec.best_variant) sel = best_variants(sel, larger_better);
+    ProposalRows proposals;
+    if (spec.best_variant) {
+      proposals = proposal_rows(sel, ref ? &*ref : nullptr, larger_better);
+      sel = proposals.shown;
+    }
     auto thesis_of = [&](const RowSummary& r) {
       std::pair<std::string, std::string> th;
       if (ref)
-        if (const auto* row = spec.best_variant ? ref->find_proposal(r.reference_key) : ref->find(r.reference_key)) {
+        if (const auto* row = ref->find(r.reference_key)) {
           th.first = ref->mean_col >= 0 ? (*row)[static_cast<std::size_t>(ref->mean_col)] : "";
           th.second = ref->sd_col >= 0 ? (*row)[static_cast<std::size_t>(ref->sd_col)] : "";
         }
@@ -260,6 +264,7 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     header.insert(header.end(), {"tagp_mean", "tagp_sd", "tagp_params", "heldout_mean", "heldout_sd"});
     if (any_transfer) header.insert(header.end(), {"transfer_mean", "transfer_sd", "transfer_corr_mean", "transfer_params"});
     header.insert(header.end(), {"n_trials", "n_failed", "thesis_mean", "thesis_sd"});
+    if (spec.best_variant) header.insert(header.end(), {"best_variant", "best_variant_mean", "best_variant_sd"});
     if (any_improvement)
       header.insert(header.end(), {"improvement_vs", "improvement_pct_mean", "improvement_pct_sd", "n_worse", "thesis_means_improvement_pct"});
     std::string csv = csv_line(header);
@@ -272,8 +277,10 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     md += "| " + fmt::format("{}", fmt::join(keys, " | ")) + (multi_cell ? " | cell" : "") +
           (ref ? " | ours | thesis" : " | ours") + " | optimal parameters | TAGP | held out |" +
           (any_transfer ? " transfer (synthetic TAGP) |" : "") + " failed/total |" +
-          (any_improvement ? " improvement % (worse/paired) |" : "") + "\n|";
-    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + (ref ? 6 : 5) + (any_transfer ? 1 : 0) + (any_improvement ? 1 : 0); ++i)
+          (any_improvement ? " improvement % (worse/paired) |" : "") + (spec.best_variant ? " our best variant |" : "") + "\n|";
+    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + (ref ? 6 : 5) + (any_transfer ? 1 : 0) + (any_improvement ? 1 : 0) +
+                                (spec.best_variant ? 1 : 0);
+         ++i)
       md += "---|";
     md += "\n";
     std::string tex = "\\begin{tabular}{l" + std::string(keys.size() + (multi_cell ? 1 : 0), 'l') + (any_improvement ? "lllll" : "llll") +
@@ -316,6 +323,14 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
       const auto [th_mean, th_sd] = thesis_of(*r);
       f.push_back(th_mean);
       f.push_back(th_sd);
+      std::string best_md;
+      if (spec.best_variant) {
+        const RowSummary* b = proposals.best.at(r);
+        const std::string variant = b->key.size() > 1 ? b->key[1] : "";
+        const Stat& bs = b->optimum.front().second;
+        f.insert(f.end(), {variant, fmt_num(bs.mean), fmt_num(bs.sd)});
+        best_md = b == r ? " same |" : fmt::format(" {}: {} |", variant.empty() ? b->label : variant, pm(bs));
+      }
       std::string imp_md, imp_tex;
       if (any_improvement) {
         if (const RowSummary* base = baseline_of(*r)) {
@@ -341,9 +356,9 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
           if (ch == ';') ch = ' ';
         tr_md = tr.n ? fmt::format(" {} ({}) |", pm(tr), trp) : std::string(" — |");
       }
-      md += fmt::format("| {}{} | {}{} | {} | {} | {} |{} {}/{} |{}\n", key_md, multi_cell ? " | " + r->cell_label : "", pm(head),
+      md += fmt::format("| {}{} | {}{} | {} | {} | {} |{} {}/{} |{}{}\n", key_md, multi_cell ? " | " + r->cell_label : "", pm(head),
                         ref ? " | " + thesis : "", params_md.empty() ? "—" : params_md, tg.n ? pm(tg) : "—", ho.n ? pm(ho) : "—", tr_md,
-                        head.n_failed, r->n_trials, imp_md);
+                        head.n_failed, r->n_trials, imp_md, best_md);
       tex += tex_escape(key_md) + (multi_cell ? " & " + tex_escape(r->cell_label) : "") + " & " + pm(head) + " & " + thesis + " & " +
              (tg.n ? pm(tg) : "--") + fmt::format(" & {}/{}{} \\\\\n", head.n_failed, r->n_trials, imp_tex);
     }

@@ -93,9 +93,10 @@ TEST(Tables, ImprovementWithAnUnknownLabelNamesTheKey) {
   }
 }
 
-// spec-detection §3: the thesis table keeps each proposal's best variant (per-trial optimum mean),
-// the extended table every row.
-TEST(Tables, BestVariantKeepsTheBestRowPerProposalInFirstAppearanceOrder) {
+// spec-detection §3/§5: a thesis table keeps one row per proposal, the variant the thesis printed
+// (our numbers for it, beside the thesis's), and names our best variant; the extended table keeps
+// every row.
+TEST(Tables, BestVariantTablesShowTheThesisVariantAndNameOursFirstAppearanceOrder) {
   const char* text = R"(study = "detection"
 trials = 2
 [source]
@@ -113,8 +114,13 @@ key = ["SHOD", ""]
 name = "fsd"
 label = "FSD-PROD"
 key = ["FSD", "PROD"]
+[[algorithm]]
+name = "frd"
+label = "FRD-ACC"
+key = ["FRD", "ACC"]
 [[table]]
 stem = "best"
+reference = "detect_synthetic"
 best_variant = true
 [[table]]
 stem = "all"
@@ -127,17 +133,26 @@ stem = "all"
     r.optimum.front().first = "accuracy";
     return r;
   };
-  const std::vector<RowSummary> rows{mk("FSD-ACC", {"FSD", "ACC"}, 0.7), mk("SHOD", {"SHOD", ""}, 0.99),
-                                     mk("FSD-PROD", {"FSD", "PROD"}, 0.98)};
+  const std::vector<RowSummary> rows{mk("FSD-ACC", {"FSD", "ACC"}, 0.99), mk("SHOD", {"SHOD", ""}, 0.95),
+                                     mk("FSD-PROD", {"FSD", "PROD"}, 0.9), mk("FRD-ACC", {"FRD", "ACC"}, 0.8)};
   const fs::path dir = fs::temp_directory_path() / "imubench_test_tables_best";
   fs::remove_all(dir);
   render_tables(dir, cfg, rows);
   const CsvTable best = read_csv_file((dir / "tables" / "best.csv").string());
-  ASSERT_EQ(best.rows.size(), 2u);
-  // Without a reference table the key column is "algorithm" (the first key).
-  EXPECT_EQ(cell(best, 0, "algorithm"), "FSD");
-  EXPECT_EQ(cell(best, 0, "ours_mean"), "0.98");  // PROD beats ACC's 0.7, shown at FSD's first place
-  EXPECT_EQ(cell(best, 1, "algorithm"), "SHOD");
-  EXPECT_EQ(read_csv_file((dir / "tables" / "all.csv").string()).rows.size(), 3u);
+  ASSERT_EQ(best.rows.size(), 3u);
+  // FSD at its first place, as the variant the thesis printed (PROD, 0.9470 in the reference) ...
+  EXPECT_EQ(cell(best, 0, "detector"), "FSD");
+  EXPECT_EQ(cell(best, 0, "variant"), "PROD");
+  EXPECT_EQ(cell(best, 0, "ours_mean"), "0.9");
+  EXPECT_EQ(cell(best, 0, "thesis_mean"), "0.9470");
+  // ... naming our best variant
+  EXPECT_EQ(cell(best, 0, "best_variant"), "ACC");
+  EXPECT_EQ(cell(best, 0, "best_variant_mean"), "0.99");
+  EXPECT_EQ(cell(best, 1, "detector"), "SHOD");
+  EXPECT_EQ(cell(best, 1, "best_variant_mean"), "0.95");
+  // A proposal the thesis did not print keeps its first row (FRD: acc), no thesis number.
+  EXPECT_EQ(cell(best, 2, "detector"), "FRD");
+  EXPECT_EQ(cell(best, 2, "thesis_mean"), "");
+  EXPECT_EQ(read_csv_file((dir / "tables" / "all.csv").string()).rows.size(), 4u);
   EXPECT_THROW(parse_config(std::string(text) + "best_variant = 1\n", "bad.toml"), ConfigError);
 }
