@@ -9,15 +9,20 @@ double limb_angle_of(const Quat& q_eb) {
   return std::atan2(-v.x(), v.z());
 }
 
-FilterOutput OrientationFilter::run_streaming(const ImuSeries& s, bool with_q, bool with_angle) {
+FilterOutput OrientationFilter::begin_run(const ImuSeries& s, bool with_q, bool with_angle) {
   require_si(s, "orientation filter");
   prepare(s);
   reset(s.fs_hz, nullptr);
-  const bool mag = uses_mag() && s.has_mag;
   FilterOutput out;
   if (with_q) out.q_eb.reserve(s.size());
-  with_angle = with_angle || is_limb_angle();  // a 1-D filter's angle is its output
   if (with_angle) out.angle_rad.reserve(s.size());
+  return out;
+}
+
+FilterOutput OrientationFilter::run_streaming(const ImuSeries& s, bool with_q, bool with_angle) {
+  with_angle = with_angle || is_limb_angle();  // a 1-D filter's angle is its output
+  FilterOutput out = begin_run(s, with_q, with_angle);
+  const bool mag = uses_mag() && s.has_mag;
   for (std::size_t k = 0; k < s.size(); ++k) {
     update(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
     if (with_q) out.q_eb.push_back(q_eb());

@@ -50,6 +50,9 @@ class OrientationFilter {
   FilterOutput run_streaming(const ImuSeries& series, bool with_q, bool with_angle = true);
 
  protected:
+  /// The start of a run: the SI check, prepare(series), reset(fs, nullptr), and the outputs the
+  /// flags ask for reserved.
+  FilterOutput begin_run(const ImuSeries& series, bool with_q, bool with_angle);
   /// run()'s implementation: run_streaming unless a family has a batch path with the same numbers.
   virtual FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) {
     return run_streaming(series, with_q, with_angle);

@@ -248,13 +248,8 @@ inline void Madgwick::step(const Vec3& g, const Vec3& a, const Vec3* mag_b, doub
 void Madgwick::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) { step(g, a, mag_b, dt); }
 
 FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
-  require_si(s, "orientation filter");
-  prepare(s);
-  reset(s.fs_hz, nullptr);
+  FilterOutput out = begin_run(s, with_q, with_angle);
   const bool mag = uses_mag() && s.has_mag;
-  FilterOutput out;
-  if (with_q) out.q_eb.reserve(s.size());
-  if (with_angle) out.angle_rad.reserve(s.size());
   const auto emit = [&](const Quat& q) {
     if (with_q) out.q_eb.push_back(q);
     if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(q, conv_)));  // Filter3D::angle()

@@ -223,6 +223,7 @@ class DetectionStudy final : public Study {
   std::optional<RefinedPoint> refine_global(const Source& source, std::size_t a, const AlgorithmEntry& e, const ParamSet& point,
                                             const std::vector<std::size_t>& all, const std::vector<std::size_t>& tune,
                                             const std::vector<std::size_t>& score) const override {
+    if (tune.empty()) return std::nullopt;
     const Lattice* lat = lattice(source, a, e, point, all);
     if (lat == nullptr) return std::nullopt;
     // Candidate t sits at index 7 + 2 (t - t0) of the half-dB lattice; every search step lands on it.
@@ -232,7 +233,6 @@ class DetectionStudy final : public Study {
       for (std::size_t id : tune) sum += accuracy(lat->counts.at(id)[index(t)]);
       return sum / static_cast<double>(tune.size());
     };
-    if (tune.empty()) return std::nullopt;
     const double t = refine_db(lat->t0, mean_accuracy(lat->t0), mean_accuracy).first;
     RefinedPoint rp;
     rp.params = point;

@@ -348,7 +348,7 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
           pos += sizeof n;
           r.counts[g].resize(n);
           if (pos + n * sizeof(Confusion) > bin.size()) throw std::runtime_error(f.string() + ": truncated counts file");
-          std::memcpy(r.counts[g].data(), bin.data() + pos, n * sizeof(Confusion));
+          if (n > 0) std::memcpy(r.counts[g].data(), bin.data() + pos, n * sizeof(Confusion));  // data() may be null
           pos += n * sizeof(Confusion);
         }
       }

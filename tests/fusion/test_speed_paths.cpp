@@ -52,11 +52,7 @@ TEST(AngleKalmanRun, BatchEqualsStepBitwiseAndFreezesWithin1e8DegOfTheFullRecurs
 }
 
 TEST(GatedMarker, PresetMarkerGivesTheSameOutputBitwise) {
-  SignalOptions o;
-  o.fs_hz = 40.0;
-  o.duration_s = 30.0;
-  o.acc_noise_m_s2 = 0.2;
-  o.gyr_noise_rad_s = 0.01;
+  const SignalOptions o{.fs_hz = 40.0, .duration_s = 30.0, .gyr_noise_rad_s = 0.01, .acc_noise_m_s2 = 0.2};
   const ImuSeries s = make_pitch_series(0.7, 0.4, 0.2, o);
   for (const char* name : {"kf_dynamic", "kf_quest_dynamic", "ekf_gated", "ekf_quest_gated"}) {
     const FilterOutput ref = make_filter(name)->run(s);
@@ -77,12 +73,7 @@ TEST(GatedMarker, PresetMarkerGivesTheSameOutputBitwise) {
 }
 
 TEST(EkfQuest, PresetQuestAttitudesGiveTheSameOutputBitwise) {
-  SignalOptions o;
-  o.fs_hz = 40.0;
-  o.duration_s = 30.0;
-  o.acc_noise_m_s2 = 0.2;
-  o.gyr_noise_rad_s = 0.01;
-  o.mag_noise_ut = 0.5;
+  const SignalOptions o{.fs_hz = 40.0, .duration_s = 30.0, .gyr_noise_rad_s = 0.01, .acc_noise_m_s2 = 0.2, .mag_noise_ut = 0.5};
   const ImuSeries s = make_pitch_series(0.7, 0.4, 0.2, o);
   for (const char* name : {"ekf_quest", "ekf_quest_gated"})
     for (const char* mode : {"9d", "6d"}) {
@@ -104,12 +95,7 @@ TEST(EkfQuest, PresetQuestAttitudesGiveTheSameOutputBitwise) {
 // madgwick's double step is arranged for latency; the reference here is the textbook step on the
 // exposed gradient (the original expression order): q̇ = ½ q ⊗ ω − β ∇/|∇|, q ← normalise(q + q̇ dt).
 TEST(Madgwick, LatencyArrangedStepEqualsTextbookStepTo1e12) {
-  SignalOptions o;
-  o.fs_hz = 100.0;
-  o.duration_s = 120.0;
-  o.acc_noise_m_s2 = 0.3;
-  o.gyr_noise_rad_s = 0.02;
-  o.mag_noise_ut = 1.0;
+  const SignalOptions o{.fs_hz = 100.0, .duration_s = 120.0, .gyr_noise_rad_s = 0.02, .acc_noise_m_s2 = 0.3, .mag_noise_ut = 1.0};
   const ImuSeries s = make_pitch_series(0.9, 0.5, 0.3, o);
   const Quat q0 = Quat(Eigen::AngleAxisd(0.4, Vec3(0.3, -0.5, 0.8).normalized()));
   for (const char* mag_ref : {"correct", "xio2011"})
@@ -142,12 +128,7 @@ TEST(Madgwick, LatencyArrangedStepEqualsTextbookStepTo1e12) {
 // one update() / q_eb() / angle() give (both modes, both field references, both precisions, a record
 // with a zero accelerometer sample and one without a magnetometer).
 TEST(Madgwick, BatchPathEqualsStreamingBitwise) {
-  SignalOptions o;
-  o.fs_hz = 100.0;
-  o.duration_s = 60.0;
-  o.acc_noise_m_s2 = 0.3;
-  o.gyr_noise_rad_s = 0.02;
-  o.mag_noise_ut = 1.0;
+  const SignalOptions o{.fs_hz = 100.0, .duration_s = 60.0, .gyr_noise_rad_s = 0.02, .acc_noise_m_s2 = 0.3, .mag_noise_ut = 1.0};
   ImuSeries s = make_pitch_series(0.9, 0.5, 0.3, o);
   s.acc_b[1000] = Vec3::Zero();
   s.mag_b[2000] = Vec3::Zero();
