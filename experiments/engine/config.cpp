@@ -126,7 +126,7 @@ GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n,
 
 AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::string& path, std::size_t n_cells,
                                const std::vector<SourceCell>& cells, std::size_t grid_stride) {
-  c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "skip_invalid", "tuner", "tune", "bounds", "cells"});
+  c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "skip_invalid", "tuner", "tune", "bounds", "start", "cells"});
   AlgorithmEntry e;
   e.where = where(c.origin, &t);
   e.name = c.str(t, "name", path + ".", std::nullopt);
@@ -265,6 +265,64 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
   return e;
 }
 
+/// `start = { P = "L.Q" }` of entry i: tuned parameter P starts from tuned parameter Q of the
+/// earlier row labelled L, read from that row's tuned optimum on the same work item. Earlier rows
+/// only, so run_item (which evaluates the rows of an item in config order) always has the value and
+/// the result does not depend on threads or shards.
+void resolve_starts(const Ctx& c, const toml::table& t, const std::string& path, const toml::array& raw,
+                    std::size_t i, std::size_t n_cells, std::vector<AlgorithmEntry>& rows) {
+  const toml::node* sn = t.get("start");
+  if (sn == nullptr) return;
+  AlgorithmEntry& e = rows[i];
+  const toml::table* st = sn->as_table();
+  if (st == nullptr) c.fail(sn, path + ".start", "must be a table { PARAM = \"LABEL.PARAM\" }");
+  if (e.tuner == "grid") c.fail(sn, path + ".start", "a start needs a continuous tuner (tuner = \"grid\")");
+  auto label_of = [](const toml::node& n) {
+    const toml::table* at = n.as_table();
+    if (at == nullptr) return std::string();
+    const auto l = at->get("label") ? at->get("label")->value<std::string>() : std::nullopt;
+    const auto nm = at->get("name") ? at->get("name")->value<std::string>() : std::nullopt;
+    return l ? *l : nm.value_or("");
+  };
+  auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  };
+  for (const auto& [k, v] : *st) {
+    const std::string key(k.str()), kpath = path + ".start." + key;
+    const auto pk = std::find(e.tune.begin(), e.tune.end(), key);
+    if (pk == e.tune.end()) c.fail(&v, kpath, "'" + key + "' is not a tuned parameter of this row (tune = [" + join(e.tune) + "])");
+    const auto text = v.value<std::string>();
+    const auto dot = text ? text->rfind('.') : std::string::npos;
+    if (!v.is_string() || dot == std::string::npos || dot == 0 || dot + 1 == text->size())
+      c.fail(&v, kpath, "must be \"LABEL.PARAM\" (a parameter of an earlier row's tuned optimum)");
+    const std::string label = text->substr(0, dot), param = text->substr(dot + 1);
+    std::vector<std::size_t> found;
+    for (std::size_t j = 0; j < i; ++j)
+      if (rows[j].label == label) found.push_back(j);
+    if (found.empty()) {
+      for (std::size_t j = i; j < raw.size(); ++j)
+        if (label_of(raw[j]) == label)
+          c.fail(&v, kpath, fmt::format("row '{}' is algorithm[{}], not before this one: a start comes from an earlier row", label, j));
+      c.fail(&v, kpath, "no earlier [[algorithm]] labelled '" + label + "'");
+    }
+    if (found.size() > 1) c.fail(&v, kpath, "several earlier rows are labelled '" + label + "' (give them distinct labels)");
+    const AlgorithmEntry& from = rows[found[0]];
+    if (from.tuner == "grid") c.fail(&v, kpath, "row '" + label + "' has no continuous tuner (tuner = \"grid\"): it has no tuned optimum");
+    const auto pq = std::find(from.tune.begin(), from.tune.end(), param);
+    if (pq == from.tune.end())
+      c.fail(&v, kpath, "'" + param + "' is not a tuned parameter of row '" + label + "' (tune = [" + join(from.tune) + "])");
+    for (std::size_t cell = 0; cell < n_cells; ++cell) {
+      const auto runs = [cell](const AlgorithmEntry& a) {
+        return a.cells.empty() || std::find(a.cells.begin(), a.cells.end(), cell) != a.cells.end();
+      };
+      if (runs(e) && !runs(from)) c.fail(&v, kpath, fmt::format("row '{}' does not run on source cell {}, this row does", label, cell));
+    }
+    e.start.push_back(TunedStart{static_cast<std::size_t>(pk - e.tune.begin()), found[0], static_cast<std::size_t>(pq - from.tune.begin())});
+  }
+}
+
 /// Sets a dotted key ("source.intensity", "synth.limb_pitch.high_amp_deg") inside the cell tables.
 void set_dotted(const Ctx& c, SourceCell& cell, const std::string& key, const toml::node& value, const toml::node* at) {
   const auto dot = key.find('.');
@@ -397,6 +455,7 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
     for (const auto& s : e.key) k += s + "\x1f";
     if (!labels.insert(k).second) c.fail(t, path + ".label", "duplicate row '" + e.label + "' (give each entry its own label/key)");
     cfg.algorithms.push_back(std::move(e));
+    resolve_starts(c, *t, path, *algos, i, cfg.cells.size(), cfg.algorithms);
   }
 
   if (const toml::node* tn = root.get("table")) {

@@ -25,6 +25,14 @@ struct GridAxis {
   std::vector<ParamValue> values;
 };
 
+/// A tuned parameter whose start comes from an earlier row's tuned optimum on the same work item
+/// (`start = { alpha1 = "KF.alpha" }`; spec-orientation §5: G-KF starts from (α_KF, α_KF)).
+struct TunedStart {
+  std::size_t param = 0;      ///< index into this entry's `tune`
+  std::size_t row = 0;        ///< index of the earlier entry in ExperimentConfig::algorithms
+  std::size_t row_param = 0;  ///< index into that entry's `tune`
+};
+
 struct AlgorithmEntry {
   std::string name;                        ///< registry name
   std::string label;                       ///< row name in tables (e.g. "NLMS", "FSD")
@@ -36,6 +44,7 @@ struct AlgorithmEntry {
   std::string tuner = "grid";              ///< a tuner registry name
   std::vector<std::string> tune;           ///< parameters the continuous tuner moves
   std::vector<std::pair<double, double>> bounds;  ///< per tuned parameter
+  std::vector<TunedStart> start;           ///< starts from earlier rows' optima (the rest: the best grid point)
   std::vector<std::size_t> cells;          ///< source cells it runs on (empty: all)
   std::string where;                       ///< "FILE:LINE" of the entry, for messages
 

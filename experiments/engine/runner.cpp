@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "algorithms/registry.hpp"
@@ -66,6 +67,9 @@ Evaluation safe_evaluate(const Study& study, const SourceItem& it, std::size_t a
 std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const Study& study, const SourceItem& it,
                                              std::vector<double>& seconds) {
   std::string rows, counts;
+  // Each row's tuned optimum on this item (empty when it failed or did not run), for the rows
+  // whose `start` reads it; filled in config order, so only earlier rows are ever read.
+  std::vector<std::optional<std::vector<double>>> tuned(cfg.algorithms.size());
   for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
     const AlgorithmEntry& e = cfg.algorithms[a];
     if (!e.cells.empty() && std::find(e.cells.begin(), e.cells.end(), it.cell) == e.cells.end()) continue;
@@ -101,8 +105,25 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
     if (compact && e.grid_size() > 0) append_rows(rows, it, cfg, e, "grid", best, e.grid_point(best), best_ev);
     for (const auto& x : study.extra_evaluations(it, a, e)) append_rows(rows, it, cfg, e, x.stage.c_str(), 0, x.params, x.ev);
     if (e.tuner == "grid") continue;
-    // Continuous tuning from the best grid point, within the entry's bounds.
-    const ParamSet start = e.grid_point(best);
+    // Continuous tuning from the best grid point, within the entry's bounds; `start` overrides
+    // some coordinates with an earlier row's tuned optimum (spec-orientation §5).
+    ParamSet start = e.grid_point(best);
+    Status start_status;
+    for (const TunedStart& s : e.start) {
+      const AlgorithmEntry& from = cfg.algorithms[s.row];
+      const std::string& name = e.tune[s.param];
+      if (!tuned[s.row]) {
+        start_status = Status::failed("start_row_failed", fmt::format("{}: row '{}' has no tuned optimum on this item", name, from.label));
+        break;
+      }
+      const double x = (*tuned[s.row])[s.row_param];
+      start[name] = x;  // also on failure: the row's params then show the value that was refused
+      if (!(x >= e.bounds[s.param].first && x <= e.bounds[s.param].second)) {
+        start_status = Status::failed("start_out_of_bounds", fmt::format("{} = {} from row '{}' is outside [{}, {}]", name, x, from.label,
+                                                                         e.bounds[s.param].first, e.bounds[s.param].second));
+        break;
+      }
+    }
     TuneProblem p;
     for (std::size_t k = 0; k < e.tune.size(); ++k) {
       const auto it0 = start.find(e.tune[k]);
@@ -142,6 +163,11 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
     p.residuals = [&](const std::vector<double>& x) { return safe_evaluate(study, it, a, e, to_params(x)).residuals; };
     TuneResult r;
     Evaluation ev;
+    if (start_status.is_failed()) {
+      ev.status = start_status;
+      append_rows(rows, it, cfg, e, "tuned", best, start, ev);
+      continue;
+    }
     try {
       r = run_tuner(e.tuner, p);
       ev = safe_evaluate(study, it, a, e, to_params(r.x));
@@ -150,6 +176,7 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
       ev.status = Status::failed("tuner", ex.what());
       r.x = p.x0;
     }
+    if (!ev.status.is_failed()) tuned[a] = r.x;
     append_rows(rows, it, cfg, e, "tuned", best, to_params(r.x), ev);
   }
   return {rows, counts};

@@ -140,4 +140,92 @@ TEST(Config, SynthKeysAreValidatedBeforeAnyTrial) {
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(o.out) / "items" / "000000.csv"));
 }
 
+// `start`: a tuned parameter starting from an earlier row's tuned optimum (spec-orientation §5).
+const char* kStart = R"(study = "orientation"
+[source]
+kind = "synth"
+scenario = "limb_pitch"
+[[algorithm]]
+name = "kf"
+label = "KF"
+grid = { alpha = [1.0, 10.0] }
+tuner = "anms"
+tune = ["alpha"]
+bounds = { alpha = [0.01, 1e7] }
+[[algorithm]]
+name = "kf_dynamic"
+label = "G-KF"
+grid = { alpha1 = [1.0, 10.0], alpha2 = [1.0, 10.0] }
+tuner = "anms"
+tune = ["alpha1", "alpha2"]
+bounds = { alpha1 = [0.01, 1e8], alpha2 = [0.01, 1e8] }
+start = { alpha1 = "KF.alpha", alpha2 = "KF.alpha" }
+[[algorithm]]
+name = "kf"
+label = "KF grid"
+grid = { alpha = [1.0, 10.0] }
+)";
+
+TEST(ConfigStart, ResolvesEachParameterToTheEarlierRowsTunedParameter) {
+  const auto c = parse_config(kStart, "cfg.toml");
+  const auto& s = c.algorithms[1].start;
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(c.algorithms[1].tune[s[0].param], "alpha1");
+  EXPECT_EQ(c.algorithms[1].tune[s[1].param], "alpha2");
+  for (const auto& x : s) {
+    EXPECT_EQ(x.row, 0u);
+    EXPECT_EQ(c.algorithms[0].tune[x.row_param], "alpha");
+  }
+  EXPECT_TRUE(c.algorithms[0].start.empty());
+}
+
+TEST(ConfigStart, UnknownRowNamesFileLineAndKey) {
+  const auto e = error_of(replace(kStart, "alpha2 = \"KF.alpha\"", "alpha2 = \"KFX.alpha\""));
+  EXPECT_EQ(e.rfind("cfg.toml:19: algorithm[1].start.alpha2: no earlier [[algorithm]] labelled 'KFX'", 0), 0u) << e;
+}
+
+TEST(ConfigStart, RowAfterThisOneIsRejected) {
+  const auto e = error_of(replace(kStart, "alpha1 = \"KF.alpha\"", "alpha1 = \"KF grid.alpha\""));
+  EXPECT_EQ(e.rfind("cfg.toml:19: algorithm[1].start.alpha1: row 'KF grid' is algorithm[2], not before this one", 0), 0u) << e;
+}
+
+TEST(ConfigStart, OwnRowIsRejected) {
+  const auto e = error_of(replace(kStart, "alpha1 = \"KF.alpha\"", "alpha1 = \"G-KF.alpha2\""));
+  EXPECT_NE(e.find("algorithm[1].start.alpha1: row 'G-KF' is algorithm[1], not before this one"), std::string::npos) << e;
+}
+
+TEST(ConfigStart, RowWithoutAContinuousTunerIsRejected) {
+  std::string text = replace(kStart, "tuner = \"anms\"\ntune = [\"alpha\"]\nbounds = { alpha = [0.01, 1e7] }\n", "");
+  const auto e = error_of(text);
+  EXPECT_NE(e.find("cfg.toml:16: algorithm[1].start.alpha1: row 'KF' has no continuous tuner"), std::string::npos) << e;
+}
+
+TEST(ConfigStart, ParameterTheOtherRowDoesNotTuneIsRejected) {
+  const auto e = error_of(replace(kStart, "alpha1 = \"KF.alpha\"", "alpha1 = \"KF.beta\""));
+  EXPECT_NE(e.find("algorithm[1].start.alpha1: 'beta' is not a tuned parameter of row 'KF' (tune = [alpha])"), std::string::npos) << e;
+}
+
+TEST(ConfigStart, KeyThisRowDoesNotTuneIsRejected) {
+  const auto e = error_of(replace(kStart, "alpha2 = \"KF.alpha\"", "beta2 = \"KF.alpha\""));
+  EXPECT_NE(e.find("algorithm[1].start.beta2: 'beta2' is not a tuned parameter of this row (tune = [alpha1, alpha2])"), std::string::npos)
+      << e;
+}
+
+TEST(ConfigStart, ValueWithoutALabelAndAParameterIsRejected) {
+  const auto e = error_of(replace(kStart, "alpha2 = \"KF.alpha\"", "alpha2 = 3.0"));
+  EXPECT_NE(e.find("algorithm[1].start.alpha2: must be \"LABEL.PARAM\""), std::string::npos) << e;
+}
+
+TEST(ConfigStart, GridRowCannotHaveAStart) {
+  const auto e = error_of(std::string(kStart) + "start = { alpha = \"KF.alpha\" }\n");
+  EXPECT_NE(e.find("algorithm[2].start: a start needs a continuous tuner"), std::string::npos) << e;
+}
+
+TEST(ConfigStart, ReferencedRowMustRunOnThisRowsCells) {
+  std::string text = replace(kStart, "bounds = { alpha = [0.01, 1e7] }\n", "bounds = { alpha = [0.01, 1e7] }\ncells = [\"intensity=low\"]\n");
+  text += "[[sweep]]\nkey = \"synth.limb_pitch.intensity\"\nvalues = [\"low\", \"high\"]\n";
+  const auto e = error_of(text);
+  EXPECT_NE(e.find("algorithm[1].start.alpha1: row 'KF' does not run on source cell 1, this row does"), std::string::npos) << e;
+}
+
 }  // namespace
