@@ -9,6 +9,7 @@
 #include <map>
 
 #include "experiments/engine/csv.hpp"
+#include "experiments/engine/files.hpp"
 #include "experiments/engine/runner.hpp"
 
 namespace fs = std::filesystem;
@@ -70,18 +71,23 @@ struct Tuned {
   std::string status;
 };
 
-/// label -> the tuned rows in item order.
-std::map<std::string, std::vector<Tuned>> run_tuned() {
-  const fs::path dir = fs::temp_directory_path() / "imubench_tuned_start";
+/// Runs kConfig; returns the run folder.
+fs::path run(const std::string& name, int threads) {
+  const fs::path dir = fs::temp_directory_path() / ("imubench_tuned_start_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path cfg = dir / "tuned_start.toml";
   std::ofstream(cfg) << kConfig;
   RunOptions o;
   o.out = (dir / "run").string();
+  o.threads = threads;
   o.quiet = true;
-  run_experiment(cfg.string(), o);
-  const CsvTable t = read_csv_file((dir / "run" / "trials.csv").string());
+  return run_experiment(cfg.string(), o);
+}
+
+/// label -> the tuned rows in item order.
+std::map<std::string, std::vector<Tuned>> run_tuned() {
+  const CsvTable t = read_csv_file((run("rows", 2) / "trials.csv").string());
   const int c_label = t.column("label"), c_stage = t.column("stage"), c_params = t.column("params"), c_value = t.column("value"),
             c_status = t.column("status");
   std::map<std::string, std::vector<Tuned>> out;
@@ -123,6 +129,12 @@ TEST(TunedStart, StartOutsideTheBoundsFailsThatRowWithAStatus) {
     EXPECT_EQ(x.status, "failed:start_row_failed");
     EXPECT_TRUE(std::isnan(x.value));
   }
+}
+
+TEST(TunedStart, TrialsCsvIsByteIdenticalForOneAndTwoThreads) {
+  const std::string a = read_file(run("t1", 1) / "trials.csv"), b = read_file(run("t2", 2) / "trials.csv");
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
 }
 
 }  // namespace
