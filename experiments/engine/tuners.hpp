@@ -3,7 +3,8 @@
 //   nelder_mead   NLopt LN_NELDERMEAD      subplex  NLopt LN_SBPLX      bobyqa  NLopt LN_BOBYQA
 //   anms          adaptive Nelder–Mead (Gao & Han 2012 coefficients), as INMED 2014 used
 //   gauss_newton, lm   Ceres on the residual vector (numeric derivatives)
-// Continuous tuners minimise within box bounds, starting from the best grid point.
+// Continuous tuners minimise within box bounds, starting from the best grid point (coordinates named in
+// the row's `start` from an earlier row's tuned optimum instead: runner.cpp).
 #pragma once
 
 #include <functional>
