@@ -1,6 +1,9 @@
 #include "algorithms/fusion/madgwick.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+
 
 namespace imubench {
 
@@ -60,112 +63,113 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
   q[0] = q0 * rq, q[1] = q1 * rq, q[2] = q2 * rq, q[3] = q3 * rq;
 }
 
-// The double-precision step: the same equations, arranged so that one sample costs few operations
-// and a short dependency chain (each sample's q feeds the next). Exact arithmetic throughout (no
-// approximate reciprocal square root, no float); numbers agree with the textbook step to round-off
-// (tests/fusion/test_speed_paths.cpp). Three rearrangements:
-//  - Homogeneous state: st.n ∝ q is never renormalised on the chain. The rotation entries are the
-//    quadratic forms of n times w = 1/|n|² (a division without a square root); Madgwick's Jacobian
-//    is linear in q, so it is evaluated at n (the overall |n| cancels in ∇/|∇|); the next n is
-//    r (n + ½ dt n ⊗ ω) − β dt ∇/|∇| with r = 1/|n|, i.e. q + q̇ dt without the final division.
-//  - The gradient in vector form. For one reference / residual pair (d, f) of the objective
-//    (gravity: e_z, f_g; field: b, f_b) the paper's Jᵀf is, with q = [q0, v],
-//      Jᵀf = 2 [v·(f × d);  q0 (f × d) + d (v·f) + f (v·d) − 2 (d·f) v],
-//    (the gradient of dᵀR(q)f for the homogeneous rotation, minus 2 (d·f) q: the paper's diagonal
-//    entries are written "½ − q_i² − q_j²"), so both pairs sum into S = Σ d·f, C = Σ f × d and
-//    P = Σ d (v·f) + f (v·d), and ∇ ∝ [v·C; q0 C + P − 2 S v]: fewer multiplications than the
-//    expanded rows.
-//  - Off the chain: the gyro part, the accelerometer / field normalisations, and the field's
-//    square root, taken of the unscaled N h so it waits for no division and expanded so that only
-//    one multiply-add of ∇ waits for it (see the field pair below); 1/|∇| is formed as
-//    √(|∇|²) / |∇|², square root and division side by side; w and r of the next step are formed
-//    at the end of this one, with the unit output q_z(+90°) ⊗ r n (ENU).
-// The mode is a template argument (Marg: m non-null with |m| > 0, chosen once per call);
+struct Grad4 {
+  double s0, s1, s2, s3;
+};
+
+// 2^−⌊e/2⌋ for 2^e ≤ x < 2^(e+1), x normal and positive: an exact power of two within a factor
+// √2..2 of 1/√x, from the exponent bits alone (a few integer operations beside the square root).
+[[gnu::always_inline]] inline double pow2_near_inverse_sqrt(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  const std::int64_t e = static_cast<std::int64_t>((b >> 52) & 0x7ff) - 1023;
+  const std::uint64_t f = static_cast<std::uint64_t>(1023 - (e >> 1)) << 52;
+  double r;
+  std::memcpy(&r, &f, sizeof r);
+  return r;
+}
+
+// ½ Jᵀf at n for the residual pairs of both references: f_z pairs with e_z (gravity, and the field's
+// vertical part), f_x with e_x (the field's horizontal part). For a unit reference d and residual f
+// the paper's rows are ½ Jᵀf = [v·(f × d); n0 (f × d) + d (v·f) + f (v·d) − 2 (d·f) v], n = [n0, v],
+// linear in n (so evaluated at the unnormalised state) and in f (so the two field components pair
+// with the same residual: b_x e_x and b_z e_z).
+[[gnu::always_inline]] inline Grad4 gradient_pairs(const double n[4], const double fz[3], const double fx[3]) {
+  const double n0 = n[0], n1 = n[1], n2 = n[2], n3 = n[3];
+  return {(n1 * fz[1] - n2 * fz[0]) + (n2 * fx[2] - n3 * fx[1]),
+          ((n0 * fz[1] + n3 * fz[0]) - (2.0 * n1) * fz[2]) + (n2 * fx[1] + n3 * fx[2]),
+          ((n3 * fz[1] - n0 * fz[0]) - (2.0 * n2) * fz[2]) + ((n0 * fx[2] + n1 * fx[1]) - (2.0 * n2) * fx[0]),
+          (n1 * fz[0] + n2 * fz[1]) + ((n1 * fx[2] - n0 * fx[1]) - (2.0 * n3) * fx[0])};
+}
+
+// The double-precision step: the same equations, arranged so that one sample costs a short chain of
+// dependent operations (each sample's q feeds the next; the square roots and the division dominate
+// it). Exact arithmetic throughout (no approximate reciprocal square root, no float); numbers agree
+// with the textbook step to round-off (tests/fusion/test_speed_paths.cpp). The arrangement:
+//  - Homogeneous state: st.n ∝ q is never divided by its norm on the chain. With N = |n|², the
+//    rows of N R(q) are quadratic forms of n (U, V, T: first, second, third row), so the textbook
+//    residuals are f_g = T/N − â and f_b = (b'_x U + b'_z T)/N² − m̂, b' = N b.
+//  - No normalisation of a and m: with raw a, m the field reference is b = b_s [h, 0, H_z],
+//    h = √(H_x² + H_y²), H = N R(q) m (= |m| N b'), and the pairs are scaled to |a| |m|² N³:
+//    f_z = |m|² (|a| N² T − N³ a) + |a| b_z f_b and f_x = |a| b_x f_b with f_b = b_x U + b_z T − N² m.
+//    ∇/|∇| is unchanged; |a| is the only root of the inputs.
+//  - The gradient in the vector form of gradient_pairs, linear in f: split by powers of h (h² is
+//    known before its root), ∇ = A + h B with A, B formed while the root runs.
+//  - q + q̇ dt times |∇| F (F an exact power of two near 1/|∇|) instead of a division by |∇|.
+//  - The next step's N and r = 1/|n| with the unit output q_z(+90°) ⊗ r n (ENU) at the end.
+// The mode is a template argument (Marg: m non-null with |m| > 0, chosen per sample);
 // float32 keeps the C code's order (madgwick_step above). Always inlined: as a call, its dozen
 // arguments and the state cross the call boundary in memory (measured 4 ns per sample slower).
 template <bool Marg>
 [[gnu::always_inline]] inline void madgwick_step_d(MadgwickDoubleState& st, double q_enu[4], double gx, double gy,
                                                    double gz, double ax, double ay, double az, const double* m,
                                                    double beta, double b_scale, double dt) {
-  // Source order keeps few values live at a time (SSE2 has 16 registers; spills cost more than the
-  // arithmetic): the gyro part, off the chain, comes last; the gravity pair joins the sums last.
-  const double n0 = st.n[0], n1 = st.n[1], n2 = st.n[2], n3 = st.n[3], w = st.w;
+  const double* n = st.n;
+  const double n0 = n[0], n1 = n[1], n2 = n[2], n3 = n[3], N = st.N;
   const double an2 = ax * ax + ay * ay + az * az;
-  double k = 0.0, s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Grad4 s{0.0, 0.0, 0.0, 0.0};
+  double sn2 = 0.0;
   if (an2 > 0.0) {
-    const double ra = 1.0 / std::sqrt(an2);
     const double p00 = n0 * n0, p01 = n0 * n1, p02 = n0 * n2, p03 = n0 * n3, p11 = n1 * n1, p12 = n1 * n2,
                  p13 = n1 * n3, p22 = n2 * n2, p23 = n2 * n3, p33 = n3 * n3;
-    // Third row of N R(q): R(q)ᵀe_z = w T.
     const double T0 = 2.0 * (p13 - p02), T1 = 2.0 * (p01 + p23), T2 = (p00 + p33) - (p11 + p22);
-    const double t0 = w * T0, t1 = w * T1, t2 = w * T2;
-    const double fg0 = t0 - ax * ra, fg1 = t1 - ay * ra, fg2 = t2 - az * ra;  // f_g = R(q)ᵀe_z − â
-    // Gravity pair (d = e_z): d·f = f_g,z; f × d = (f_g,y, −f_g,x, 0); d (v·f) + f (v·d) = e_z (v·f_g) + n3 f_g.
-    double S, C0, C1, C2, P0, P1, P2;
     if constexpr (Marg) {
-      const double rm = 1.0 / std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-      const double mx = m[0] * rm, my = m[1] * rm, mz = m[2] * rm;
-      // First two rows of N R(q); N h = N R(q) m̂.
+      const double mx = m[0], my = m[1], mz = m[2], mn2 = mx * mx + my * my + mz * mz;
+      const double sa = std::sqrt(an2);
       const double U0 = (p00 + p11) - (p22 + p33), U1 = 2.0 * (p12 - p03), U2 = 2.0 * (p13 + p02);
       const double V0 = 2.0 * (p12 + p03), V1 = (p00 + p22) - (p11 + p33), V2 = 2.0 * (p23 - p01);
-      const double Hx = U0 * mx + (U1 * my + U2 * mz);
-      const double Hy = V0 * mx + (V1 * my + V2 * mz);
-      const double Hz = T0 * mx + (T1 * my + T2 * mz);
-      // b = [√(h_x² + h_y²), 0, h_z] (times b_scale: 0.5 reproduces the C code);
-      // f_b = R(q)ᵀb − m̂ = b_x u + F with u the first row of R(q), F = b_z (third row) − m̂.
-      // The field pair's S, C, P are quadratic in b_x: with b_x² = B2 known before the square root,
-      // ∇ = (terms of order 0 and 2) + b_x (terms of order 1), so one multiply-add waits for it.
-      const double bw = b_scale * w;
-      const double bz = bw * Hz;
-      const double F0 = bz * t0 - mx, F1 = bz * t1 - my, F2 = bz * t2 - mz;
-      const double u0 = w * U0, u1 = w * U1, u2 = w * U2;
+      const double Hx = U0 * mx + U1 * my + U2 * mz, Hy = V0 * mx + V1 * my + V2 * mz;
       const double H2 = Hx * Hx + Hy * Hy;
-      const double B2 = (bw * bw) * H2;  // b_x² without the square root
-      const double vu = n1 * u0 + n2 * u1 + n3 * u2, vF = n1 * F0 + n2 * F1 + n3 * F2, zn3 = bz * n3;
-      // Order 1 in b_x: S = F_x + b_z u_z, C = (b_z u_y, F_z − b_z u_x, −F_y), P = b (v·u)-terms.
-      const double S1 = F0 + bz * u2;
-      const double D0 = bz * u1, D1 = F2 - bz * u0, D2 = -F1;
-      const double Q0 = vF + (zn3 * u0 + n1 * F0), Q1 = zn3 * u1 + n1 * F1, Q2 = bz * vu + (zn3 * u2 + n1 * F2);
-      const double S12 = 2.0 * S1;
-      const double e0 = n1 * D0 + n2 * D1 + n3 * D2;
-      const double e1 = n0 * D0 + (Q0 - S12 * n1);
-      const double e2 = n0 * D1 + (Q1 - S12 * n2);
-      const double e3 = n0 * D2 + (Q2 - S12 * n3);
-      // Orders 0 and 2 (times B2) with the gravity pair.
-      S = fg2 + (bz * F2 + B2 * u0);
-      C0 = fg1 + bz * F1, C1 = (B2 * u2 - bz * F0) - fg0, C2 = -B2 * u1;
-      P0 = n3 * fg0 + (zn3 * F0 + B2 * (vu + n1 * u0));
-      P1 = n3 * fg1 + (zn3 * F1 + B2 * (n1 * u1));
-      P2 = (n3 * fg2 + (n1 * fg0 + n2 * fg1 + n3 * fg2)) + (bz * vF + (zn3 * F2 + B2 * (n1 * u2)));
-      const double bx = bw * std::sqrt(H2);
-      const double S2 = 2.0 * S;
-      s0 = (n1 * C0 + n2 * C1 + n3 * C2) + bx * e0;
-      s1 = (n0 * C0 + (P0 - S2 * n1)) + bx * e1;
-      s2 = (n0 * C1 + (P1 - S2 * n2)) + bx * e2;
-      s3 = (n0 * C2 + (P2 - S2 * n3)) + bx * e3;
+      const double bz = b_scale * (T0 * mx + T1 * my + T2 * mz);
+      const double N2 = N * N, N3 = N2 * N;
+      // f_b = h W + Z with W = b_s U, Z = b_z T − N² m.
+      const double W0 = b_scale * U0, W1 = b_scale * U1, W2 = b_scale * U2;
+      const double Z0 = bz * T0 - N2 * mx, Z1 = bz * T1 - N2 * my, Z2 = bz * T2 - N2 * mz;
+      const double abz = sa * bz, sbs = sa * b_scale, sbh = sbs * H2;
+      // f_z = mn2 (|a| N² T − N³ a) + |a| b_z (h W + Z) and f_x = |a| b_s h (h W + Z) as f⁰ + h f¹.
+      const double aN2 = sa * N2;
+      const double z0[3] = {mn2 * (aN2 * T0 - N3 * ax) + abz * Z0, mn2 * (aN2 * T1 - N3 * ay) + abz * Z1,
+                            mn2 * (aN2 * T2 - N3 * az) + abz * Z2};
+      const double x0[3] = {sbh * W0, sbh * W1, sbh * W2};
+      const double z1[3] = {abz * W0, abz * W1, abz * W2};
+      const double x1[3] = {sbs * Z0, sbs * Z1, sbs * Z2};
+      const Grad4 A = gradient_pairs(n, z0, x0), B = gradient_pairs(n, z1, x1);
+      const double h = std::sqrt(H2);
+      s = {A.s0 + h * B.s0, A.s1 + h * B.s1, A.s2 + h * B.s2, A.s3 + h * B.s3};
     } else {
-      S = fg2, C0 = fg1, C1 = -fg0, C2 = 0.0;
-      P0 = n3 * fg0, P1 = n3 * fg1, P2 = n3 * fg2 + (n1 * fg0 + n2 * fg1 + n3 * fg2);
-      const double S2 = 2.0 * S;
-      s0 = n1 * C0 + n2 * C1 + n3 * C2;
-      s1 = n0 * C0 + (P0 - S2 * n1);
-      s2 = n0 * C1 + (P1 - S2 * n2);
-      s3 = n0 * C2 + (P2 - S2 * n3);
+      // IMU: one pair, scaled to |a| N: |a| T − N a.
+      const double sa = std::sqrt(an2);
+      const double fz[3] = {sa * T0 - N * ax, sa * T1 - N * ay, sa * T2 - N * az}, fx[3] = {0.0, 0.0, 0.0};
+      s = gradient_pairs(n, fz, fx);
     }
-    const double sn2 = (s0 * s0 + s1 * s1) + (s2 * s2 + s3 * s3);
-    if (sn2 > 0.0) k = std::sqrt(sn2) * (beta * dt / sn2);  // β dt / |∇|
+    sn2 = (s.s0 * s.s0 + s.s1 * s.s1) + (s.s2 * s.s2 + s.s3 * s.s3);
   }
-  // r (n + ½ dt n ⊗ ω) − β dt ∇/|∇| = q + q̇ dt.
+  // q + q̇ dt, times |n|: r (n + ½ dt n ⊗ ω) − β dt ∇/|∇|.
   const double r = st.r, hdt = 0.5 * dt;
   gx *= hdt, gy *= hdt, gz *= hdt;
-  const double g0 = r * (n0 - (n1 * gx + n2 * gy + n3 * gz)) - k * s0;
-  const double g1 = r * (n1 + (n0 * gx + n2 * gz - n3 * gy)) - k * s1;
-  const double g2 = r * (n2 + (n0 * gy - n1 * gz + n3 * gx)) - k * s2;
-  const double g3 = r * (n3 + (n0 * gz + n1 * gy - n2 * gx)) - k * s3;
-  const double N = (g0 * g0 + g1 * g1) + (g2 * g2 + g3 * g3);
+  double g0 = r * (n0 - (n1 * gx + n2 * gy + n3 * gz));
+  double g1 = r * (n1 + (n0 * gx + n2 * gz - n3 * gy));
+  double g2 = r * (n2 + (n0 * gy - n1 * gz + n3 * gx));
+  double g3 = r * (n3 + (n0 * gz + n1 * gy - n2 * gx));
+  if (sn2 > 0.0) {
+    // |∇| (q + q̇ dt) scaled by an exact power of two F ≈ 1/|∇|: no division on the chain.
+    const double F = pow2_near_inverse_sqrt(sn2), l = std::sqrt(sn2), bF = beta * dt * F;
+    g0 = l * (F * g0) - bF * s.s0, g1 = l * (F * g1) - bF * s.s1, g2 = l * (F * g2) - bF * s.s2, g3 = l * (F * g3) - bF * s.s3;
+  }
+  const double Nn = (g0 * g0 + g1 * g1) + (g2 * g2 + g3 * g3);
   st.n[0] = g0, st.n[1] = g1, st.n[2] = g2, st.n[3] = g3;
-  st.w = 1.0 / N;
-  st.r = std::sqrt(N) * st.w;
+  st.N = Nn;
+  st.r = 1.0 / std::sqrt(Nn);
   // The unit output in ENU, q_z(+90°) ⊗ r n = (r/√2) [n0 − n3, n1 − n2, n2 + n1, n3 + n0], folded
   // into the scaling (q_eb() then returns it without a quaternion product).
   const double cr = kZ90.w() * st.r;
@@ -221,7 +225,7 @@ void Madgwick::reset(double /*fs_hz*/, const Quat* initial) {
 }
 
 void Madgwick::start_double() {
-  ds_ = {{st_.d[0], st_.d[1], st_.d[2], st_.d[3]}, 1.0, 1.0};  // a unit quaternion: w = r = 1
+  ds_ = {{st_.d[0], st_.d[1], st_.d[2], st_.d[3]}, 1.0, 1.0};  // a unit quaternion: N = r = 1
   const Quat q = st_.enu(false);
   qe_[0] = q.w(), qe_[1] = q.x(), qe_[2] = q.y(), qe_[3] = q.z();
 }
@@ -247,36 +251,78 @@ inline void Madgwick::step(const Vec3& g, const Vec3& a, const Vec3* mag_b, doub
 
 void Madgwick::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) { step(g, a, mag_b, dt); }
 
+namespace {
+/// What the double batch loop needs besides the series and the state.
+struct DoubleLoopArgs {
+  bool mag, with_q, with_angle;
+  double beta, b_scale;
+  LimbConvention conv;
+};
+
+// run_batch's double path from sample k on, with the state in locals: through the members it would be
+// stored and reloaded every sample (the compiler cannot rule out aliasing with the series), on the
+// dependency chain.
+[[gnu::always_inline]] inline void double_loop(MadgwickDoubleState& ds_io, double* q_io, const ImuSeries& s, std::size_t k,
+                                               const DoubleLoopArgs& a, FilterOutput& out) {
+  MadgwickDoubleState ds = ds_io;
+  double q[4] = {q_io[0], q_io[1], q_io[2], q_io[3]};
+  for (; k < s.size(); ++k) {
+    const Vec3& g = s.gyr_b[k];
+    const Vec3& acc = s.acc_b[k];
+    const double dt = s.t_s[k] - s.t_s[k - 1];  // s.dt(k), k >= 1
+    if (a.mag && s.mag_b[k].squaredNorm() > 0.0) {  // Filter3D::mag_or_null
+      madgwick_step_d<true>(ds, q, g.x(), g.y(), g.z(), acc.x(), acc.y(), acc.z(), s.mag_b[k].data(), a.beta, a.b_scale, dt);
+    } else {
+      madgwick_step_d<false>(ds, q, g.x(), g.y(), g.z(), acc.x(), acc.y(), acc.z(), nullptr, a.beta, a.b_scale, dt);
+    }
+    const Quat qk(q[0], q[1], q[2], q[3]);  // q_eb()
+    if (a.with_q) out.q_eb.push_back(qk);
+    if (a.with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(qk, a.conv)));  // Filter3D::angle()
+  }
+  ds_io = ds;
+  for (int i = 0; i < 4; ++i) q_io[i] = q[i];
+}
+
+// The loop built for each x86-64 level and chosen once per process, as detection_kernels does: the
+// VEX encoding and the larger register file cut the copies and spills of the step (measured 35 → 31
+// ns per sample, AVX-512 level). The arithmetic is scalar IEEE with -ffp-contract=off (no fused
+// multiply-add), so every level gives the bits of the baseline streaming step
+// (Madgwick.BatchPathEqualsStreamingBitwise runs the level this CPU picks).
+using DoubleLoop = void (*)(MadgwickDoubleState&, double*, const ImuSeries&, std::size_t, const DoubleLoopArgs&,
+                            FilterOutput&);
+#define IMUBENCH_MADGWICK_DOUBLE_LOOP(NAME, ATTR)                                                               \
+  ATTR void NAME(MadgwickDoubleState& ds, double* q, const ImuSeries& s, std::size_t k, const DoubleLoopArgs& a, \
+                 FilterOutput& out) {                                                                           \
+    double_loop(ds, q, s, k, a, out);                                                                           \
+  }
+IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_baseline, )
+#if defined(__x86_64__) && defined(__GNUC__)
+IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_x86_64_v3, __attribute__((target("arch=x86-64-v3"))))
+IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_x86_64_v4, __attribute__((target("arch=x86-64-v4"))))
+#endif
+#undef IMUBENCH_MADGWICK_DOUBLE_LOOP
+
+DoubleLoop pick_double_loop() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (__builtin_cpu_supports("x86-64-v4")) return double_loop_x86_64_v4;
+  if (__builtin_cpu_supports("x86-64-v3")) return double_loop_x86_64_v3;
+#endif
+  return double_loop_baseline;
+}
+}  // namespace
+
 FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
   FilterOutput out = begin_run(s, with_q, with_angle);
   const bool mag = uses_mag() && s.has_mag;
-  const auto emit = [&](const Quat& q) {
-    if (with_q) out.q_eb.push_back(q);
-    if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(q, conv_)));  // Filter3D::angle()
-  };
   std::size_t k = 0;
   for (; k < s.size() && (f32_ || !st_.started); ++k) {  // float32, and the start (TRIAD) sample
     step(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
-    if (with_q || with_angle) emit(Madgwick::q_eb());
+    const Quat q = Madgwick::q_eb();
+    if (with_q) out.q_eb.push_back(q);
+    if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(q, conv_)));  // Filter3D::angle()
   }
-  // The double path with its state in locals: through the member it would be stored and reloaded
-  // every sample (the compiler cannot rule out aliasing with the series), on the dependency chain.
-  MadgwickDoubleState ds = ds_;
-  double q[4] = {qe_[0], qe_[1], qe_[2], qe_[3]};
-  for (; k < s.size(); ++k) {
-    const Vec3& g = s.gyr_b[k];
-    const Vec3& a = s.acc_b[k];
-    const Vec3* m = mag_or_null(mag ? &s.mag_b[k] : nullptr);
-    const double dt = s.t_s[k] - s.t_s[k - 1];  // s.dt(k), k >= 1
-    if (m != nullptr) {
-      madgwick_step_d<true>(ds, q, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m->data(), p_.beta, b_scale_, dt);
-    } else {
-      madgwick_step_d<false>(ds, q, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), nullptr, p_.beta, b_scale_, dt);
-    }
-    if (with_q || with_angle) emit(Quat(q[0], q[1], q[2], q[3]));  // q_eb()
-  }
-  ds_ = ds;
-  for (int i = 0; i < 4; ++i) qe_[i] = q[i];
+  static const DoubleLoop loop = pick_double_loop();
+  if (k < s.size()) loop(ds_, qe_, s, k, {mag, with_q, with_angle, p_.beta, b_scale_, conv_}, out);
   return out;
 }
 

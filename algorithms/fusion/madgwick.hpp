@@ -30,11 +30,11 @@ struct NativeAttitude {
   void set(const Quat& q_enu);
 };
 
-/// madgwick's double state: n ∝ q_NWU, not renormalised step to step (q = r n), with w = 1/|n|² and
+/// madgwick's double state: n ∝ q_NWU, not renormalised step to step (q = r n), with N = |n|² and
 /// r = 1/|n| formed when n is (the next step starts from them).
 struct MadgwickDoubleState {
   double n[4] = {1, 0, 0, 0};
-  double w = 1.0, r = 1.0;
+  double N = 1.0, r = 1.0;
 };
 
 class Madgwick : public Filter3D {
