@@ -1,5 +1,7 @@
 #include "algorithms/fusion/adaptive_kernels.hpp"
 
+#include <cassert>
+
 #include <cmath>
 #include <vector>
 
@@ -36,7 +38,8 @@ AdaptiveKernel::AdaptiveKernel(const AdaptiveKernelParams& p)
       inv_lambda_(1.0L / static_cast<long double>(p.lambda)),
       sl_hrls_(1.0 / std::sqrt(p.lambda)),
       sl_qrd_(std::sqrt(p.lambda)) {
-  reset();
+  // No reset() here: the state (the L x L DCT and P/S/R) is built by reset(), which every run
+  // calls first; construction stays cheap for config validation (L up to 600 in orient_full).
   if (p_.kind == AdaptiveKind::rls || p_.kind == AdaptiveKind::hrls || p_.kind == AdaptiveKind::qrdrls)
     step_n_ = select_step(p_.generic ? 0 : L_, p_.kind);
 }
@@ -86,6 +89,11 @@ void AdaptiveKernel::reset() {
 }
 
 std::vector<double> AdaptiveKernel::weights() const {
+  if (w_.empty()) {  // before the first reset(): the pass-through start e₁
+    std::vector<double> e1(L_, 0.0);
+    if (L_ > 0) e1[0] = 1.0;
+    return e1;
+  }
   if (p_.kind == AdaptiveKind::lms || p_.kind == AdaptiveKind::nlms || p_.kind == AdaptiveKind::mnlms) return w_;
   std::vector<double> w(L_, 0.0);
   for (std::size_t j = 0; j < L_; ++j) {  // w = Cᵀ w'
@@ -118,6 +126,7 @@ AdaptiveKernel::StepFn AdaptiveKernel::pick_step(AdaptiveKind kind) {
 }
 
 double AdaptiveKernel::step(const double* u, double d) {
+  assert(!w_.empty() && "AdaptiveKernel: reset() before the first step");
   switch (p_.kind) {
     case AdaptiveKind::lms:
     case AdaptiveKind::nlms:

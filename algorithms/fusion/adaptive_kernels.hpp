@@ -39,6 +39,7 @@ struct AdaptiveKernelParams {
 
 class AdaptiveKernel {
  public:
+  /// Coefficients only: call reset() before the first step.
   explicit AdaptiveKernel(const AdaptiveKernelParams& p);
   /// w(0) = e₁ (pass-through) and P/S/R from p0.
   void reset();

@@ -50,11 +50,6 @@ void validate(const std::string& p, bool quick) {
   }
 }
 
-// Validating a grid point builds the algorithm, and the RLS family's constructors at L = 400..600
-// take long: the full grid of beyond/orient_full.toml took 363 s to load on the shared 2-core
-// machine. It has its own test, run when IMUBENCH_SLOW_TESTS is set; its --quick grid is checked here.
-const char* const kSlowFull = "beyond/orient_full.toml";
-
 }  // namespace
 
 TEST(AllConfigs, EveryConfigValidatesFullAndQuick) {
@@ -62,13 +57,8 @@ TEST(AllConfigs, EveryConfigValidatesFullAndQuick) {
   ASSERT_GE(paths.size(), 25u) << "expected the thesis and beyond configs under experiments/configs/";
   for (const auto& p : paths) {
     validate(p, true);
-    if (p != cfg_path(kSlowFull)) validate(p, false);
+    validate(p, false);  // beyond/orient_full's full grid included (RLS at L up to 600: constructors build no state)
   }
-}
-
-TEST(AllConfigs, OrientFullValidatesItsFullGrid) {
-  if (std::getenv("IMUBENCH_SLOW_TESTS") == nullptr) GTEST_SKIP() << "set IMUBENCH_SLOW_TESTS=1 (several minutes)";
-  validate(cfg_path(kSlowFull), false);
 }
 
 // The beyond grids are the spec's (spec-detection §3): fsd/ltsd W in 2..24, 28, 32, 40, 48, 64 x

@@ -35,6 +35,7 @@ TEST(AdaptiveKernels, FixedLengthInstancesEqualGenericBitwise) {
           AdaptiveKernel fixed(p);
           p.generic = true;
           AdaptiveKernel generic(p);
+          fixed.reset(), generic.reset();
           std::vector<double> u(L, 0.0);
           std::size_t mismatches = 0;
           for (std::size_t k = 0; k < x.size(); ++k) {
