@@ -5,7 +5,7 @@
 // Steady state: P and the gains do not depend on the data, and with constant (dt, Q, R) the Riccati
 // recursion converges. Once a step changes every entry of P by at most kFreezeTol relative, P and
 // the gains are frozen while (dt, Q, R) stay the same, and a step is the state update alone (no
-// division, no covariance chain: the kf's batch cost halves). Without freezing, P would not settle
+// division, no covariance chain: the kf's batch cost halves; written as a linear map, see steady()). Without freezing, P would not settle
 // anyway: the P⁻ − K S Kᵀ form random-walks in its last bits (≈ 1e-14 relative per step, measured)
 // and follows the last-bit jitter of dt (≈ 1e-12 relative at t ≈ 1000 s, hence the tolerance). dt may differ from the frozen step's by kDtTol relative (timestamps k/fs give
 // differences that vary in their last bits; the state update always uses the sample's own dt); a
@@ -49,15 +49,14 @@ struct AngleKalman {
     std::size_t fast = 0;
     for (std::size_t k = 0; k < n;) {
       if (frozen && same_model(dt[k], q_th, q_b, r, joseph)) {
-        const double h = f_dt_, tol = kDtTol * f_dt_, g0 = k0, g1 = k1;
+        const double h = f_dt_, tol = kDtTol * f_dt_;
         const std::size_t k0_ = k;
-        for (; k < n && std::abs(dt[k] - h) <= tol; ++k) {  // = steady_step
-          th += dt[k] * (w[k] - b);
-          const double y = z[k] - th;
-          th += g0 * y;
-          b += g1 * y;
-          out[k] = th;
+        double t = th, c = b;  // in registers: through the members, every step would store and reload them
+        for (; k < n && std::abs(dt[k] - h) <= tol; ++k) {
+          steady(t, c, w[k], z[k], dt[k]);
+          out[k] = t;
         }
+        th = t, b = c;
         fast += k - k0_;
         continue;
       }
@@ -77,11 +76,18 @@ struct AngleKalman {
     return std::abs(dt - f_dt_) <= kDtTol * f_dt_ && q_th == f_qth_ && q_b == f_qb_ && r == f_r_ && joseph == f_joseph_;
   }
 
-  void steady_step(double w, double z, double dt) {
-    th += dt * (w - b);
-    const double y = z - th;
-    th += k0 * y;
-    b += k1 * y;
+  void steady_step(double w, double z, double dt) { steady(th, b, w, z, dt); }
+
+  // The frozen step θ += dt (w − b); y = z − θ; θ += k0 y; b += k1 y as the linear map it is, with
+  // a = 1 − k0: θ' = (a θ − a dt b) + (a dt w + k0 z), b' = ((1 + k1 dt) b − k1 θ) + k1 (z − dt w).
+  // Equal to round-off; each state waits for one multiplication and two additions per sample (the
+  // sequential form waits for four of each), the input terms are formed beside.
+  void steady(double& t, double& c, double w, double z, double dt) const {
+    const double a = 1.0 - k0, ad = a * dt, e = 1.0 + k1 * dt;
+    const double u0 = ad * w + k0 * z, u1 = k1 * (z - dt * w);
+    const double t1 = (a * t - ad * c) + u0;
+    c = (e * c - k1 * t) + u1;
+    t = t1;
   }
 
   void full_step(double w, double z, double dt, double q_th, double q_b, double r, bool joseph) {
