@@ -279,34 +279,31 @@ double AdaptiveKernel::step_qrdrls(const double* v, double d) {
 
 double AdaptiveKernel::step_rls1(double v, double d) {
   using LD = long double;
-  const LD s = 0.0L + pl_[0] * v;  // π
-  const LD vpv = 0.0L + v * s, y = 0.0L + wl_[0] * v;
+  // At L = 1 the update P ← λ⁻¹ (P − π (λ + v π)⁻¹ π), π = P v, is P / (λ + v π) exactly: no
+  // cancellation, and one multiplication instead of three after the division.
+  const LD p = pl_[0], s = p * v;  // π
+  const LD y = 0.0L + wl_[0] * v;
   const LD e = static_cast<LD>(d) - y;
-  const LD inv = 1.0L / (static_cast<LD>(p_.lambda) + vpv);
+  const LD inv = 1.0L / (static_cast<LD>(p_.lambda) + (0.0L + v * s));
   wl_[0] += s * inv * e;
-  pl_[0] = (pl_[0] - s * s * inv) * inv_lambda_;
+  pl_[0] = p * inv;
   return static_cast<double>(y);
 }
 
 double AdaptiveKernel::step_hrls1(double v, double d) {
-  const double sl = sl_hrls_, m = M_[0];
-  const double y = 0.0 + w_[0] * v;
-  const double e = d - y;
-  const double a1 = (0.0 + v * m) * sl;  // pre-array [[1, a1], [0, a3]]
-  double a2v = 0.0, a3 = sl * m;
-  const double a2 = a1 * a1;
-  const double rn = std::sqrt(1.0 + a2);
-  if (a2 > 0.0) {
-    const double h0 = -a2 / (1.0 + rn);
-    const double f = 2.0 / (h0 * h0 + a2);
-    double t = a2v * h0;
-    t += a3 * a1;
-    t *= f;
-    a2v -= t * h0;
-    a3 -= t * a1;
+  // step_hrls at L = 1 in closed form. The reflection of the pre-array [[1, a1], [0, a3]]
+  // (a3 = λ^{-1/2} S, a1 = a3 v) has h0 = 1 − r and f = 1 / (r (r − 1)) with r = √(1 + a1²), so it
+  // maps a3 to −a3 / r and gives the gain (a3 a1 / r) / r: the same algebra, with one square root
+  // and one division on the chain instead of a root and three divisions in sequence.
+  const double y = 0.0 + w_[0] * v, e = d - y;
+  const double a3 = sl_hrls_ * M_[0], a1 = a3 * v;
+  if (a1 != 0.0) {
+    const double r2 = 1.0 + a1 * a1;
+    w_[0] += (a3 * a1) / r2 * e;
+    M_[0] = -a3 / std::sqrt(r2);
+  } else {
+    M_[0] = a3;
   }
-  w_[0] += a2v / rn * e;
-  M_[0] = a3;
   return y;
 }
 
