@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <cstring>
 
-
 namespace imubench {
 
 namespace {
@@ -63,12 +62,8 @@ void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T bet
   q[0] = q0 * rq, q[1] = q1 * rq, q[2] = q2 * rq, q[3] = q3 * rq;
 }
 
-struct Grad4 {
-  double s0, s1, s2, s3;
-};
-
-// 2^−⌊e/2⌋ for 2^e ≤ x < 2^(e+1), x normal and positive: an exact power of two within a factor
-// √2..2 of 1/√x, from the exponent bits alone (a few integer operations beside the square root).
+// 2^−⌊e/2⌋ for 2^e ≤ x < 2^(e+1), x normal and positive: an exact power of two F with
+// 1 ≤ F √x < 2, from the exponent bits alone (a few integer operations beside the square root).
 [[gnu::always_inline]] inline double pow2_near_inverse_sqrt(double x) {
   std::uint64_t b;
   std::memcpy(&b, &x, sizeof b);
@@ -84,6 +79,9 @@ struct Grad4 {
 // the paper's rows are ½ Jᵀf = [v·(f × d); n0 (f × d) + d (v·f) + f (v·d) − 2 (d·f) v], n = [n0, v],
 // linear in n (so evaluated at the unnormalised state) and in f (so the two field components pair
 // with the same residual: b_x e_x and b_z e_z).
+struct Grad4 {
+  double s0, s1, s2, s3;
+};
 [[gnu::always_inline]] inline Grad4 gradient_pairs(const double n[4], const double fz[3], const double fx[3]) {
   const double n0 = n[0], n1 = n[1], n2 = n[2], n3 = n[3];
   return {(n1 * fz[1] - n2 * fz[0]) + (n2 * fx[2] - n3 * fx[1]),
