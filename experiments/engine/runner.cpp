@@ -41,6 +41,35 @@ std::string params_text(const ParamSet& ps) {
 
 std::string item_name(std::size_t item) { return fmt::format("{:06d}", item); }
 
+bool is_integer_param(const AlgorithmEntry& e, const std::string& name) {
+  if (const AlgorithmInfo* info = find_algorithm(e.name))
+    for (const auto& s : info->params)
+      if (s.name == name) return s.type == ParamType::integer;
+  return false;
+}
+
+/// Which tuned coordinates the tuner searches in log10 (the one rule: tuners.hpp log10_space; an
+/// integer parameter stays linear, it is rounded at every evaluation).
+std::vector<bool> log10_coordinates(const AlgorithmEntry& e) {
+  std::vector<bool> l;
+  for (std::size_t k = 0; k < e.tune.size(); ++k)
+    l.push_back(!is_integer_param(e, e.tune[k]) && log10_space(e.bounds[k].first, e.bounds[k].second));
+  return l;
+}
+
+/// config.resolved.toml's record of each continuous tuner's search space.
+std::string tuner_space_toml(const ExperimentConfig& cfg) {
+  std::string s;
+  for (const AlgorithmEntry& e : cfg.algorithms) {
+    if (e.tuner == "grid") continue;
+    const std::vector<bool> l = log10_coordinates(e);
+    std::string line;
+    for (std::size_t k = 0; k < e.tune.size(); ++k) line += fmt::format("{}{} = \"{}\"", k ? ", " : "", e.tune[k], l[k] ? "log10" : "linear");
+    s += fmt::format("# {} ({}): {{ {} }}\n", e.label, e.tuner, line);
+  }
+  return s.empty() ? s : "\n# ---- continuous tuners' search space per tuned parameter (log10: bounds > 0 spanning >= 2 decades)\n" + s;
+}
+
 /// The rows of one evaluation.
 void append_rows(std::string& out, const SourceItem& it, const ExperimentConfig& cfg, const AlgorithmEntry& e,
                  const char* stage, std::size_t grid_cell, const ParamSet& ps, const Evaluation& ev) {
@@ -105,8 +134,9 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
     if (compact && e.grid_size() > 0) append_rows(rows, it, cfg, e, "grid", best, e.grid_point(best), best_ev);
     for (const auto& x : study.extra_evaluations(it, a, e)) append_rows(rows, it, cfg, e, x.stage.c_str(), 0, x.params, x.ev);
     if (e.tuner == "grid") continue;
-    // Continuous tuning from the best grid point, within the entry's bounds; `start` overrides
-    // some coordinates with an earlier row's tuned optimum (spec-orientation §5).
+    // Continuous tuning from the best grid point, within the entry's bounds, scales in log10
+    // (log10_coordinates); `start` overrides some coordinates with an earlier row's tuned optimum
+    // (spec-orientation §5).
     ParamSet start = e.grid_point(best);
     Status start_status;
     for (const TunedStart& s : e.start) {
@@ -142,14 +172,13 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
       p.lo.push_back(e.bounds[k].first);
       p.hi.push_back(e.bounds[k].second);
     }
-    const AlgorithmInfo* info = find_algorithm(e.name);
+    p.log10 = log10_coordinates(e);
+    std::vector<bool> integer;
+    for (const auto& name : e.tune) integer.push_back(is_integer_param(e, name));
     auto to_params = [&](const std::vector<double>& x) {
       ParamSet ps = start;
       for (std::size_t k = 0; k < x.size(); ++k) {
-        bool integer = false;
-        for (const auto& s : info->params)
-          if (s.name == e.tune[k]) integer = s.type == ParamType::integer;
-        if (integer) ps[e.tune[k]] = static_cast<std::int64_t>(std::llround(x[k]));
+        if (integer[k]) ps[e.tune[k]] = static_cast<std::int64_t>(std::llround(x[k]));
         else ps[e.tune[k]] = x[k];
       }
       return ps;
@@ -267,7 +296,7 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
   }
   write_file_atomic(out / "config.toml", cfg.text);
   write_file_atomic(out / "config.resolved.toml",
-                    "# resolved configuration of " + config_path + "\n" + cfg.text + "\n# ---- resolved source\n" + source.resolved_toml());
+                    "# resolved configuration of " + config_path + "\n" + cfg.text + "\n# ---- resolved source\n" + source.resolved_toml() + tuner_space_toml(cfg));
 
   const auto t_prepare = std::chrono::steady_clock::now();
   study->prepare(source, cfg.algorithms);

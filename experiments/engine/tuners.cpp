@@ -41,14 +41,19 @@ double nlopt_trampoline(unsigned n, const double* x, double* grad, void* data) {
   return (*c)(std::vector<double>(x, x + n));
 }
 
-TuneResult run_nlopt(nlopt_algorithm alg, const TuneProblem& p) {
+/// `tol[i]` > 0: an absolute step tolerance on coordinate i (the engine's log10 coordinates); all 0:
+/// NLopt's own xtol_rel.
+TuneResult run_nlopt(nlopt_algorithm alg, const TuneProblem& p, const std::vector<double>& tol) {
   const unsigned n = static_cast<unsigned>(p.x0.size());
   nlopt_opt opt = nlopt_create(alg, n);
   Counted c{&p};
   nlopt_set_min_objective(opt, nlopt_trampoline, &c);
   nlopt_set_lower_bounds(opt, p.lo.data());
   nlopt_set_upper_bounds(opt, p.hi.data());
-  nlopt_set_xtol_rel(opt, p.xtol_rel);
+  // NLopt's xtol_rel is relative to the coordinate, meaningless for u = log10 x near u = 0 (x = 1):
+  // a problem with log coordinates stops on absolute steps only, one tolerance per coordinate.
+  if (std::any_of(tol.begin(), tol.end(), [](double t) { return t > 0; })) nlopt_set_xtol_abs(opt, tol.data());
+  else nlopt_set_xtol_rel(opt, p.xtol_rel);
   nlopt_set_maxeval(opt, p.max_evaluations);
   std::vector<double> step(n);
   for (unsigned i = 0; i < n; ++i) step[i] = 0.1 * (p.hi[i] - p.lo[i]);
@@ -67,8 +72,11 @@ TuneResult run_nlopt(nlopt_algorithm alg, const TuneProblem& p) {
 }
 
 /// Adaptive Nelder–Mead: coefficients scaled with the dimension (Gao & Han, Comput. Optim. Appl.
-/// 51 (2012) 259–277), vertices projected on the box; stops on simplex size or evaluation budget.
-TuneResult run_anms(const TuneProblem& p) {
+/// 51 (2012) 259–277), vertices projected on the box; stops when every vertex lies within tol[k] of
+/// the best one in every coordinate k, or on the evaluation budget. The first simplex steps 0.1 of
+/// each coordinate's range from the start: in log10 coordinates about one decade on the configs'
+/// 9–10-decade alpha bounds, far enough to leave a flat start, near enough to keep its basin.
+TuneResult run_anms(const TuneProblem& p, const std::vector<double>& tol) {
   const std::size_t n = p.x0.size();
   const double dn = static_cast<double>(n);
   const double alpha = 1.0, beta = 1.0 + 2.0 / dn, gamma = 0.75 - 1.0 / (2.0 * dn), delta = 1.0 - 1.0 / dn;
@@ -89,11 +97,10 @@ TuneResult run_anms(const TuneProblem& p) {
   while (c.evals < p.max_evaluations) {
     std::iota(idx.begin(), idx.end(), std::size_t{0});
     std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return f[a] < f[b]; });
-    double size = 0.0;
-    for (std::size_t i = 1; i <= n; ++i)
-      for (std::size_t k = 0; k < n; ++k)
-        size = std::max(size, std::abs(s[idx[i]][k] - s[idx[0]][k]) / std::max(1e-12, p.hi[k] - p.lo[k]));
-    if (size < p.xtol_rel) {
+    bool small = true;
+    for (std::size_t i = 1; i <= n && small; ++i)
+      for (std::size_t k = 0; k < n && small; ++k) small = std::abs(s[idx[i]][k] - s[idx[0]][k]) < tol[k];
+    if (small) {
       r.converged = true;
       break;
     }
@@ -191,7 +198,42 @@ TuneResult run_ceres(bool lm, const TuneProblem& p) {
   return r;
 }
 
+/// x = 10^u on the log10 coordinates; the start and both bounds map back exactly (a start is a grid
+/// point or another row's optimum: one ulp off, "never worse than the start" would fail by rounding).
+struct Log10Map {
+  const TuneProblem* p;
+  std::vector<double> u0, ulo, uhi;
+  std::vector<double> x(const std::vector<double>& u) const {
+    std::vector<double> v = u;
+    for (std::size_t k = 0; k < u.size(); ++k) {
+      if (!p->log10[k]) continue;
+      if (u[k] == u0[k]) v[k] = std::clamp(p->x0[k], p->lo[k], p->hi[k]);
+      else if (u[k] <= ulo[k]) v[k] = p->lo[k];
+      else if (u[k] >= uhi[k]) v[k] = p->hi[k];
+      else v[k] = std::clamp(std::pow(10.0, u[k]), p->lo[k], p->hi[k]);
+    }
+    return v;
+  }
+};
+
+TuneResult run_in_space(const std::string& name, const TuneProblem& p) {
+  const std::size_t n = p.x0.size();
+  std::vector<double> tol(n, 0.0);  // anms: a linear coordinate's tolerance is relative to its range
+  for (std::size_t k = 0; k < n; ++k) tol[k] = p.xtol_rel * (p.log10.empty() || !p.log10[k] ? p.hi[k] - p.lo[k] : 1.0 / std::log(10.0));
+  std::vector<double> nl_tol(n, 0.0);
+  if (!p.log10.empty() && std::find(p.log10.begin(), p.log10.end(), true) != p.log10.end()) nl_tol = tol;
+  if (name == "nelder_mead") return run_nlopt(NLOPT_LN_NELDERMEAD, p, nl_tol);
+  if (name == "subplex") return run_nlopt(NLOPT_LN_SBPLX, p, nl_tol);
+  if (name == "bobyqa") return run_nlopt(NLOPT_LN_BOBYQA, p, nl_tol);
+  if (name == "anms") return run_anms(p, tol);
+  if (name == "gauss_newton") return run_ceres(false, p);
+  if (name == "lm") return run_ceres(true, p);
+  throw std::invalid_argument("'" + name + "' is not a continuous tuner (known: " + tuner_names() + ")");
+}
+
 }  // namespace
+
+bool log10_space(double lo, double hi) { return lo > 0.0 && hi >= 100.0 * lo; }
 
 bool is_tuner(const std::string& name) {
   for (const auto& [n, d] : list())
@@ -210,13 +252,25 @@ std::vector<std::pair<std::string, std::string>> tuner_list() { return list(); }
 TuneResult run_tuner(const std::string& name, const TuneProblem& p) {
   if (p.x0.empty() || p.lo.size() != p.x0.size() || p.hi.size() != p.x0.size())
     throw std::invalid_argument("tuner " + name + ": x0, lo and hi must have the same non-zero size");
-  if (name == "nelder_mead") return run_nlopt(NLOPT_LN_NELDERMEAD, p);
-  if (name == "subplex") return run_nlopt(NLOPT_LN_SBPLX, p);
-  if (name == "bobyqa") return run_nlopt(NLOPT_LN_BOBYQA, p);
-  if (name == "anms") return run_anms(p);
-  if (name == "gauss_newton") return run_ceres(false, p);
-  if (name == "lm") return run_ceres(true, p);
-  throw std::invalid_argument("'" + name + "' is not a continuous tuner (known: " + tuner_names() + ")");
+  if (!p.log10.empty() && p.log10.size() != p.x0.size())
+    throw std::invalid_argument("tuner " + name + ": log10 must be empty or have one flag per coordinate");
+  if (std::find(p.log10.begin(), p.log10.end(), true) == p.log10.end()) return run_in_space(name, p);
+  for (std::size_t k = 0; k < p.x0.size(); ++k)
+    if (p.log10[k] && !(p.lo[k] > 0.0))
+      throw std::invalid_argument("tuner " + name + ": a log10 coordinate needs a positive lower bound");
+  Log10Map map{&p, p.x0, p.lo, p.hi};
+  TuneProblem q = p;  // the same problem in u: the tolerances keep their meaning (see TuneProblem)
+  for (std::size_t k = 0; k < p.x0.size(); ++k) {
+    if (!p.log10[k]) continue;
+    map.u0[k] = q.x0[k] = std::log10(std::clamp(p.x0[k], p.lo[k], p.hi[k]));
+    map.ulo[k] = q.lo[k] = std::log10(p.lo[k]);
+    map.uhi[k] = q.hi[k] = std::log10(p.hi[k]);
+  }
+  q.objective = [&](const std::vector<double>& u) { return p.objective(map.x(u)); };
+  if (p.residuals) q.residuals = [&](const std::vector<double>& u) { return p.residuals(map.x(u)); };
+  TuneResult r = run_in_space(name, q);
+  r.x = map.x(r.x);
+  return r;
 }
 
 }  // namespace imubench::engine

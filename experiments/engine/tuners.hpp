@@ -4,7 +4,10 @@
 //   anms          adaptive Nelder–Mead (Gao & Han 2012 coefficients), as INMED 2014 used
 //   gauss_newton, lm   Ceres on the residual vector (numeric derivatives)
 // Continuous tuners minimise within box bounds, starting from the best grid point (coordinates named in
-// the row's `start` from an earlier row's tuned optimum instead: runner.cpp).
+// the row's `start` from an earlier row's tuned optimum instead: runner.cpp). A positive scale (a
+// Kalman alpha over nine decades) is searched in log10 of the parameter (spec-orientation §5):
+// run_tuner maps the coordinates flagged in TuneProblem::log10 there and back, so every tuner —
+// NLopt, anms, Ceres — sees the same transformed problem; the engine flags them by log10_space().
 #pragma once
 
 #include <functional>
@@ -17,9 +20,17 @@ struct TuneProblem {
   std::function<double(const std::vector<double>&)> objective;                  ///< minimised
   std::function<std::vector<double>(const std::vector<double>&)> residuals;     ///< optional (gauss_newton, lm)
   std::vector<double> x0, lo, hi;
-  int max_evaluations = 300;
-  double xtol_rel = 1e-4;
+  /// Per coordinate: searched in u = log10(x) (needs 0 < lo); empty = every coordinate linear.
+  std::vector<bool> log10;
+  int max_evaluations = 300;  ///< the thesis configs' maxeval (spec-orientation §5)
+  /// Stop when the step in every coordinate is below this relative to x (a log10 coordinate: an
+  /// absolute step of xtol_rel / ln 10 in u; see each tuner for its linear-coordinate form).
+  double xtol_rel = 1e-6;
 };
+
+/// The rule for a real tuned parameter: searched in log10 when both bounds are positive and span
+/// at least two decades (hi >= 100 lo). Integer parameters stay linear (the engine's choice).
+bool log10_space(double lo, double hi);
 
 struct TuneResult {
   std::vector<double> x;

@@ -47,7 +47,73 @@ TEST_P(Tuners, RespectsTheBoundsWhenTheMinimumIsOutside) {
   EXPECT_NEAR(r.x[0], 2.0, 1e-3) << r.message;
 }
 
+// A scale parameter (a Kalman alpha): minimum at 1e4 inside [0.01, 1e8], started two decades below
+// with the configs' defaults (xtol_rel, max_evaluations). r² = x/1e4 + 1e4/x - 2.
+TEST_P(Tuners, FindsAScaleMinimumAt1e4From100To1e3Relative) {
+  TuneProblem p;
+  p.residuals = [](const std::vector<double>& x) { return std::vector<double>{std::sqrt(x[0] / 1e4) - std::sqrt(1e4 / x[0])}; };
+  p.objective = [&p](const std::vector<double>& x) { const double r = p.residuals(x)[0]; return 2.0 + r * r; };
+  p.x0 = {100.0};
+  p.lo = {0.01};
+  p.hi = {1e8};
+  p.log10 = {log10_space(p.lo[0], p.hi[0])};
+  const TuneResult r = run_tuner(GetParam(), p);
+  EXPECT_NEAR(r.x[0] / 1e4, 1.0, 1e-3) << r.message << " after " << r.evaluations << " evaluations";
+  EXPECT_LE(r.evaluations, 300);
+}
+
+// The start is evaluated as given (it is a grid point or another row's optimum), bounds hold exactly.
+TEST_P(Tuners, Log10StartIsEvaluatedBitForBitAndBoundsHold) {
+  const double x0 = 0.3;
+  ASSERT_NE(std::pow(10.0, std::log10(x0)), x0);  // else this test could not fail
+  std::vector<double> first;
+  TuneProblem p;
+  p.objective = [&](const std::vector<double>& x) {
+    if (first.empty()) first = x;
+    return (x[0] - 1e-3) * (x[0] - 1e-3) + (x[1] - 5.0) * (x[1] - 5.0);
+  };
+  p.residuals = [&](const std::vector<double>& x) {
+    if (first.empty()) first = x;
+    return std::vector<double>{x[0] - 1e-3, x[1] - 5.0};
+  };
+  p.x0 = {x0, 2.0};
+  p.lo = {0.01, -10.0};  // the minimum of x[0] lies below its lower bound
+  p.hi = {100.0, 10.0};
+  p.log10 = {true, false};
+  const TuneResult r = run_tuner(GetParam(), p);
+  ASSERT_EQ(first.size(), 2u);
+  EXPECT_EQ(first[0], x0);
+  EXPECT_EQ(first[1], 2.0);
+  EXPECT_GE(r.x[0], 0.01);
+  EXPECT_NEAR(r.x[0], 0.01, 1e-5) << r.message;
+  EXPECT_NEAR(r.x[1], 5.0, 1e-3) << r.message;
+}
+
 INSTANTIATE_TEST_SUITE_P(All, Tuners, ::testing::Values("nelder_mead", "subplex", "bobyqa", "anms", "gauss_newton", "lm"));
+
+TEST(Tuners, Log10SpaceIsForPositiveBoundsSpanningTwoDecades) {
+  EXPECT_TRUE(log10_space(0.01, 1e8));   // Kalman alpha
+  EXPECT_TRUE(log10_space(1e-5, 1e3));   // EKF sigma_obs
+  EXPECT_TRUE(log10_space(0.01, 10.0));  // Madgwick beta
+  EXPECT_TRUE(log10_space(1.0, 100.0));  // exactly two decades
+  EXPECT_FALSE(log10_space(1.0, 99.0));
+  EXPECT_FALSE(log10_space(0.9, 1.0));   // RLS lambda
+  EXPECT_FALSE(log10_space(0.0, 1e8));
+  EXPECT_FALSE(log10_space(-5.0, 5.0));
+}
+
+TEST(Tuners, Log10NeedsAPositiveLowerBound) {
+  TuneProblem p;
+  p.objective = [](const std::vector<double>& x) { return x[0] * x[0]; };
+  p.x0 = {1.0};
+  p.lo = {0.0};
+  p.hi = {10.0};
+  p.log10 = {true};
+  EXPECT_THROW(run_tuner("anms", p), std::invalid_argument);
+  p.log10 = {true, false};
+  p.lo = {0.1};
+  EXPECT_THROW(run_tuner("anms", p), std::invalid_argument);
+}
 
 TEST(Tuners, GridIsNotAContinuousTuner) {
   TuneProblem p;
