@@ -181,11 +181,12 @@ TuneResult run_ceres(bool lm, const TuneProblem& p) {
   o.num_threads = 1;
   o.max_num_iterations = std::max(1, p.max_evaluations / static_cast<int>(x.size() + 1));
   o.logging_type = ceres::SILENT;
-  if (!lm) {  // Gauss–Newton: a trust region so large it never binds
-    o.trust_region_strategy_type = ceres::DOGLEG;
-    o.dogleg_type = ceres::TRADITIONAL_DOGLEG;
+  if (!lm) {  // Gauss–Newton as spec-orientation §5 defines it: LM whose damping never binds
+    o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
     o.initial_trust_region_radius = 1e12;
     o.max_trust_region_radius = 1e16;
+    o.min_lm_diagonal = 1e-32;
+    o.max_lm_diagonal = 1e-32;
   }
   ceres::Solver::Summary s;
   ceres::Solve(o, &problem, &s);
