@@ -70,6 +70,26 @@ std::string tuner_space_toml(const ExperimentConfig& cfg) {
   return s.empty() ? s : "\n# ---- continuous tuners' search space per tuned parameter (log10: bounds > 0 spanning >= 2 decades)\n" + s;
 }
 
+/// Overrides the coordinates of `start` named in the entry's `start` key with the earlier rows'
+/// tuned optima on this item (`tuned`, indexed like cfg.algorithms); a failed status when such a row
+/// has no optimum or its value lies outside this entry's bounds (the value is set either way, so the
+/// row's params show what was refused).
+Status apply_tuned_starts(const ExperimentConfig& cfg, const AlgorithmEntry& e,
+                          const std::vector<std::optional<std::vector<double>>>& tuned, ParamSet& start) {
+  for (const TunedStart& s : e.start) {
+    const AlgorithmEntry& from = cfg.algorithms[s.row];
+    const std::string& name = e.tune[s.param];
+    if (!tuned[s.row])
+      return Status::failed("start_row_failed", fmt::format("{}: row '{}' has no tuned optimum on this item", name, from.label));
+    const double x = (*tuned[s.row])[s.row_param];
+    const auto [lo, hi] = e.bounds[s.param];
+    start[name] = x;
+    if (!(x >= lo && x <= hi))
+      return Status::failed("start_out_of_bounds", fmt::format("{} = {} from row '{}' is outside [{}, {}]", name, x, from.label, lo, hi));
+  }
+  return {};
+}
+
 /// The rows of one evaluation.
 void append_rows(std::string& out, const SourceItem& it, const ExperimentConfig& cfg, const AlgorithmEntry& e,
                  const char* stage, std::size_t grid_cell, const ParamSet& ps, const Evaluation& ev) {
@@ -138,22 +158,7 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
     // (log10_coordinates); `start` overrides some coordinates with an earlier row's tuned optimum
     // (spec-orientation §5).
     ParamSet start = e.grid_point(best);
-    Status start_status;
-    for (const TunedStart& s : e.start) {
-      const AlgorithmEntry& from = cfg.algorithms[s.row];
-      const std::string& name = e.tune[s.param];
-      if (!tuned[s.row]) {
-        start_status = Status::failed("start_row_failed", fmt::format("{}: row '{}' has no tuned optimum on this item", name, from.label));
-        break;
-      }
-      const double x = (*tuned[s.row])[s.row_param];
-      start[name] = x;  // also on failure: the row's params then show the value that was refused
-      if (!(x >= e.bounds[s.param].first && x <= e.bounds[s.param].second)) {
-        start_status = Status::failed("start_out_of_bounds", fmt::format("{} = {} from row '{}' is outside [{}, {}]", name, x, from.label,
-                                                                         e.bounds[s.param].first, e.bounds[s.param].second));
-        break;
-      }
-    }
+    const Status start_status = apply_tuned_starts(cfg, e, tuned, start);
     TuneProblem p;
     for (std::size_t k = 0; k < e.tune.size(); ++k) {
       const auto it0 = start.find(e.tune[k]);

@@ -85,9 +85,11 @@ fs::path run(const std::string& name, int threads) {
   return run_experiment(cfg.string(), o);
 }
 
-/// label -> the tuned rows in item order.
+/// label -> the tuned rows in item order. Each test runs in its own folder (named after it): ctest
+/// runs the tests of this file as parallel processes.
 std::map<std::string, std::vector<Tuned>> run_tuned() {
-  const CsvTable t = read_csv_file((run("rows", 2) / "trials.csv").string());
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const CsvTable t = read_csv_file((run(test, 2) / "trials.csv").string());
   const int c_label = t.column("label"), c_stage = t.column("stage"), c_params = t.column("params"), c_value = t.column("value"),
             c_status = t.column("status");
   std::map<std::string, std::vector<Tuned>> out;
