@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Prints a Google Benchmark JSON as a table: ns per item (sample, or one solve) and the ratio to the
-baseline. Reports only; never fails on a slower number."""
+baseline; with repetitions, each benchmark's fastest one. Reports only; never fails on a slower number."""
 import json
 import os
 import sys
@@ -14,11 +14,19 @@ def per_item_ns(b):
 
 
 def load(path):
+    """name -> the fastest repetition of that benchmark (the aggregates are skipped)."""
     if not os.path.exists(path):
         return {}
     with open(path) as f:
         data = json.load(f)
-    return {b["name"]: b for b in data.get("benchmarks", []) if b.get("run_type", "iteration") == "iteration"}
+    out = {}
+    for b in data.get("benchmarks", []):
+        if b.get("run_type", "iteration") != "iteration":
+            continue
+        name = b.get("run_name", b["name"])
+        if name not in out or per_item_ns(b) < per_item_ns(out[name]):
+            out[name] = b
+    return out
 
 
 def main():
