@@ -15,7 +15,7 @@ option(IMUBENCH_BUILD_BENCH "Build the Google Benchmark executables" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Same bytes on every x86-64: no fused multiply-add contraction, even in the functions built for
-# AVX2/AVX-512 (algorithms/detection/spectral_kernels.cpp); the math functions never set errno,
+# AVX2/AVX-512 (algorithms/core/isa_levels.hpp); the math functions never set errno,
 # which lets sqrt vectorise and drops its error branch (IEEE results are unchanged).
 add_compile_options(-ffp-contract=off -fno-math-errno)
 if(IMUBENCH_WERROR)

@@ -56,26 +56,39 @@ void run_filter(benchmark::State& st, const std::string& name) {
   st.SetLabel("ns/sample");
 }
 
+// The input as a 100 Hz series (with the magnetometer when `mag`).
+ImuSeries input_series(bool mag) {
+  const Input& in = input();
+  ImuSeries s;
+  s.fs_hz = 100.0;
+  s.has_mag = mag;
+  for (std::size_t k = 0; k < in.gyr.size(); ++k) {
+    s.t_s.push_back(static_cast<double>(k) / 100.0);
+    s.gyr_b.push_back(in.gyr[k]);
+    s.acc_b.push_back(in.acc[k]);
+    if (mag) s.mag_b.push_back(in.mag[k]);
+  }
+  return s;
+}
+
+// Items and the ns/sample counter for a benchmark whose iteration runs a whole series of n samples.
+void per_sample(benchmark::State& st, std::size_t n) {
+  st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(n));
+  st.counters["ns/sample"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 // The 1-D filters' batch path as the orientation study runs it: inputs precomputed once per series
 // (cached across tuner evaluations), one run_limb per series; time per sample.
 void run_limb_batch(benchmark::State& st, const std::string& name, const ParamSet& params = {}) {
   auto f = make_filter(name, params);
   auto* lf = dynamic_cast<LimbFilter*>(f.get());
-  const Input& in = input();
-  ImuSeries s;
-  s.fs_hz = 100.0;
-  for (std::size_t k = 0; k < in.gyr.size(); ++k) {
-    s.t_s.push_back(static_cast<double>(k) / 100.0);
-    s.gyr_b.push_back(in.gyr[k]);
-    s.acc_b.push_back(in.acc[k]);
-  }
+  const ImuSeries s = input_series(false);
   const LimbInputs li = lf->make_inputs(s);
   double sink = 0.0;
   for (auto _ : st) sink += lf->run_limb(s, li, false).angle_rad.back();
   benchmark::DoNotOptimize(sink);
-  st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(s.size()));
-  st.counters["ns/sample"] = benchmark::Counter(static_cast<double>(s.size()),
-                                                benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  per_sample(st, s.size());
 }
 
 // A 3-D filter's run() on the whole input (its batch path when it has one), quaternion output only
@@ -83,22 +96,11 @@ void run_limb_batch(benchmark::State& st, const std::string& name, const ParamSe
 // reads q_eb() too); time per sample, next to the streaming fusion/<name>.
 void run_3d_batch(benchmark::State& st, const std::string& name) {
   auto f = make_filter(name);
-  const Input& in = input();
-  ImuSeries s;
-  s.fs_hz = 100.0;
-  s.has_mag = f->uses_mag();
-  for (std::size_t k = 0; k < in.gyr.size(); ++k) {
-    s.t_s.push_back(static_cast<double>(k) / 100.0);
-    s.gyr_b.push_back(in.gyr[k]);
-    s.acc_b.push_back(in.acc[k]);
-    if (s.has_mag) s.mag_b.push_back(in.mag[k]);
-  }
+  const ImuSeries s = input_series(f->uses_mag());
   double sink = 0.0;
   for (auto _ : st) sink += f->run(s, true, false).q_eb.back().w();
   benchmark::DoNotOptimize(sink);
-  st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(s.size()));
-  st.counters["ns/sample"] = benchmark::Counter(static_cast<double>(s.size()),
-                                                benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  per_sample(st, s.size());
 }
 
 const bool registered = [] {

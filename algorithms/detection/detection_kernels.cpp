@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "algorithms/core/isa_levels.hpp"
+
 namespace imubench::detection {
 
 namespace {
@@ -95,10 +97,9 @@ IMUBENCH_INLINE void magnitudes_body(const double* c, float* row, std::size_t n)
                                        update_noise_##NAME, max_rows_##NAME, magnitudes_##NAME};
 
 IMUBENCH_DETECTION_KERNELS(baseline, , v4f, v4f)
-#if defined(__x86_64__) && defined(__GNUC__)
-#define IMUBENCH_HAS_X86_LEVELS 1
-IMUBENCH_DETECTION_KERNELS(x86_64_v3, __attribute__((target("arch=x86-64-v3"))), v8f, v8f)
-IMUBENCH_DETECTION_KERNELS(x86_64_v4, __attribute__((target("arch=x86-64-v4"))), v8f, v16f)
+#if defined(IMUBENCH_HAS_X86_LEVELS)
+IMUBENCH_DETECTION_KERNELS(x86_64_v3, IMUBENCH_TARGET_X86_64_V3, v8f, v8f)
+IMUBENCH_DETECTION_KERNELS(x86_64_v4, IMUBENCH_TARGET_X86_64_V4, v8f, v16f)
 #endif
 
 }  // namespace
@@ -106,9 +107,8 @@ IMUBENCH_DETECTION_KERNELS(x86_64_v4, __attribute__((target("arch=x86-64-v4"))),
 std::vector<const DetectionKernels*> detection_kernel_variants() {
   std::vector<const DetectionKernels*> v{&kernels_baseline};
 #if defined(IMUBENCH_HAS_X86_LEVELS)
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("x86-64-v3")) v.push_back(&kernels_x86_64_v3);
-  if (__builtin_cpu_supports("x86-64-v4")) v.push_back(&kernels_x86_64_v4);
+  if (cpu_runs(IsaLevel::x86_64_v3)) v.push_back(&kernels_x86_64_v3);
+  if (cpu_runs(IsaLevel::x86_64_v4)) v.push_back(&kernels_x86_64_v4);
 #endif
   return v;
 }

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "algorithms/core/isa_levels.hpp"
+
 namespace imubench {
 
 namespace {
@@ -281,7 +283,7 @@ struct DoubleLoopArgs {
   for (int i = 0; i < 4; ++i) q_io[i] = q[i];
 }
 
-// The loop built for each x86-64 level and chosen once per process, as detection_kernels does: the
+// The loop built for each x86-64 level (core/isa_levels.hpp) and chosen once per process: the
 // VEX encoding and the larger register file cut the copies and spills of the step (measured 35 → 31
 // ns per sample, AVX-512 level). The arithmetic is scalar IEEE with -ffp-contract=off (no fused
 // multiply-add), so every level gives the bits of the baseline streaming step
@@ -294,16 +296,16 @@ using DoubleLoop = void (*)(MadgwickDoubleState&, double*, const ImuSeries&, std
     double_loop(ds, q, s, k, a, out);                                                                           \
   }
 IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_baseline, )
-#if defined(__x86_64__) && defined(__GNUC__)
-IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_x86_64_v3, __attribute__((target("arch=x86-64-v3"))))
-IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_x86_64_v4, __attribute__((target("arch=x86-64-v4"))))
+#if defined(IMUBENCH_HAS_X86_LEVELS)
+IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
+IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
 #endif
 #undef IMUBENCH_MADGWICK_DOUBLE_LOOP
 
 DoubleLoop pick_double_loop() {
-#if defined(__x86_64__) && defined(__GNUC__)
-  if (__builtin_cpu_supports("x86-64-v4")) return double_loop_x86_64_v4;
-  if (__builtin_cpu_supports("x86-64-v3")) return double_loop_x86_64_v3;
+#if defined(IMUBENCH_HAS_X86_LEVELS)
+  if (cpu_runs(IsaLevel::x86_64_v4)) return double_loop_x86_64_v4;
+  if (cpu_runs(IsaLevel::x86_64_v3)) return double_loop_x86_64_v3;
 #endif
   return double_loop_baseline;
 }

@@ -41,11 +41,17 @@ std::string params_text(const ParamSet& ps) {
 
 std::string item_name(std::size_t item) { return fmt::format("{:06d}", item); }
 
-bool is_integer_param(const AlgorithmEntry& e, const std::string& name) {
+/// The registry's description of parameter `name` of the entry's algorithm (nullptr if unknown).
+const ParamSpec* spec_of(const AlgorithmEntry& e, const std::string& name) {
   if (const AlgorithmInfo* info = find_algorithm(e.name))
     for (const auto& s : info->params)
-      if (s.name == name) return s.type == ParamType::integer;
-  return false;
+      if (s.name == name) return &s;
+  return nullptr;
+}
+
+bool is_integer_param(const AlgorithmEntry& e, const std::string& name) {
+  const ParamSpec* s = spec_of(e, name);
+  return s != nullptr && s->type == ParamType::integer;
 }
 
 /// Which tuned coordinates the tuner searches in log10 (the one rule: tuners.hpp log10_space; an
@@ -160,19 +166,15 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
     ParamSet start = e.grid_point(best);
     const Status start_status = apply_tuned_starts(cfg, e, tuned, start);
     TuneProblem p;
+    // A tuned parameter starts at its start point's value, else at its default, else mid-bounds.
+    const auto numeric = [](const ParamValue& v, double& x) {
+      if (const auto* d = std::get_if<double>(&v)) x = *d;
+      else if (const auto* i = std::get_if<std::int64_t>(&v)) x = static_cast<double>(*i);
+    };
     for (std::size_t k = 0; k < e.tune.size(); ++k) {
-      const auto it0 = start.find(e.tune[k]);
       double x0 = 0.5 * (e.bounds[k].first + e.bounds[k].second);
-      if (it0 != start.end()) {
-        if (const auto* d = std::get_if<double>(&it0->second)) x0 = *d;
-        else if (const auto* i = std::get_if<std::int64_t>(&it0->second)) x0 = static_cast<double>(*i);
-      } else if (const AlgorithmInfo* info = find_algorithm(e.name)) {
-        for (const auto& s : info->params)
-          if (s.name == e.tune[k]) {
-            if (const auto* d = std::get_if<double>(&s.default_value)) x0 = *d;
-            else if (const auto* i = std::get_if<std::int64_t>(&s.default_value)) x0 = static_cast<double>(*i);
-          }
-      }
+      if (const auto it0 = start.find(e.tune[k]); it0 != start.end()) numeric(it0->second, x0);
+      else if (const ParamSpec* spec = spec_of(e, e.tune[k])) numeric(spec->default_value, x0);
       p.x0.push_back(x0);
       p.lo.push_back(e.bounds[k].first);
       p.hi.push_back(e.bounds[k].second);

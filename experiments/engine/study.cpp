@@ -6,11 +6,13 @@
 
 namespace imubench::engine {
 
-double Evaluation::value(const std::string& name) const {
+double metric_value(const std::vector<MetricValue>& metrics, const std::string& name) {
   for (const auto& m : metrics)
     if (m.name == name) return m.value;
   return NAN;
 }
+
+double Evaluation::value(const std::string& name) const { return metric_value(metrics, name); }
 
 void Study::check(const AlgorithmEntry& e) const {
   const AlgorithmInfo* info = find_algorithm(e.name);

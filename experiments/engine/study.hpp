@@ -22,6 +22,8 @@ struct MetricValue {
   std::string name;
   double value;
 };
+/// The value of metric `name` in `metrics`; NaN when absent.
+double metric_value(const std::vector<MetricValue>& metrics, const std::string& name);
 
 struct Evaluation {
   std::vector<MetricValue> metrics;  ///< the headline metric first; optimal inner parameters (e.g. threshold) too

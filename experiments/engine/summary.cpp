@@ -233,7 +233,7 @@ class Summariser {
                                            : study_.refine_global(*source_, a_, e_, e_.grid_point(hp.g), ids, tune, score);
         std::vector<double> v;
         for (std::size_t k = 0; k < test.size(); ++k) v.push_back(rp && rp->metrics.size() == test.size()
-                                                                    ? metric_of(rp->metrics[k], cfg_.metric)
+                                                                    ? metric_value(rp->metrics[k], cfg_.metric)
                                                                     : value_at(*test[k], hp, cfg_.metric));
         return v;
       };
@@ -269,12 +269,6 @@ class Summariser {
     s.tagp.clear();
     for (const auto& n : names) s.tagp.push_back({n, stat_of(vals[n])});
     for (const auto& [k, v] : numeric_params(params_text(rp->params), e_)) s.tagp_params[k] = v;
-  }
-
-  static double metric_of(const std::vector<MetricValue>& ms, const std::string& name) {
-    for (const auto& m : ms)
-      if (m.name == name) return m.value;
-    return NAN;
   }
 
   static std::string params_text(const ParamSet& ps) {
