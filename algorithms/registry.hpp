@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/detector.hpp"
 #include "algorithms/core/filter.hpp"
 #include "algorithms/core/params.hpp"
@@ -20,6 +21,7 @@ struct AlgorithmInfo {
   Family family;
   std::string description;
   std::vector<ParamSpec> params;
+  Descriptor descriptor;  ///< the class's describe(), its kind set from the interface it implements
 };
 
 /// Every registered algorithm, in registry.def order.
@@ -33,6 +35,9 @@ std::string algorithm_names(Family f);
 std::unique_ptr<OrientationFilter> make_filter(const std::string& name, const ParamSet& params = {});
 std::unique_ptr<MotionDetector> make_detector(const std::string& name, const ParamSet& params = {});
 std::unique_ptr<Calibrator> make_calibrator(const std::string& name, const ParamSet& params = {});
+/// The registered algorithms of one family / one kind, in registry order.
+std::vector<const AlgorithmInfo*> algorithms_of(Family f);
+std::vector<const AlgorithmInfo*> algorithms_of(AlgorithmKind k);
 /// Validates a parameter set against an algorithm's specs without building it.
 void validate_params(const std::string& name, const ParamSet& params);
 

@@ -1,7 +1,8 @@
-// Solve time of every registered calibrator on 1,000 and 100,000 samples (spec-calibration,
-// issue "Benchmarks"): clean synthetic data built from a known SensorModel, so every fit succeeds.
-// Norm methods get raw samples (input = samples) on the sphere; ferraris1995 six labelled poses
-// of N/6 samples; the gyroscope procedures need sessions of their own and are not timed here.
+// Solve time of every registered calibrator on 1,000, 10,000 and 100,000 samples: clean synthetic
+// data built from a known SensorModel, so every fit succeeds. Norm methods get raw samples
+// (input = samples, coverage check off) on the sphere; a calibrator that needs six labelled poses
+// (its descriptor) gets them, N/6 samples each. The gyroscope procedures need rotation sessions
+// with aiding triads and are not timed here (docs/performance.md).
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
@@ -50,10 +51,14 @@ CalibSession six_session(std::size_t n) {
 }
 
 void solve(benchmark::State& st, const std::string& name, std::size_t n) {
-  const bool six = name == "ferraris1995";
+  const AlgorithmInfo& info = *find_algorithm(name);
+  const bool six = info.descriptor.needs.six_labelled_poses;
   const CalibSession s = six ? six_session(n) : sphere_session(n);
   ParamSet ps;
-  if (!six) ps = {{"input", std::string("samples")}, {"coverage_policy", std::string("off")}};
+  for (const auto& p : info.params) {
+    if (!six && p.name == "input") ps["input"] = std::string("samples");
+    if (!six && p.name == "coverage_policy") ps["coverage_policy"] = std::string("off");
+  }
   const auto cal = make_calibrator(name, ps);
   for (auto _ : st) {
     CalibResult r = cal->calibrate(s);
@@ -74,11 +79,11 @@ const int registered = [] {
   // memset), which made 10k -> 100k look 25-40x instead of the ~10x of the arithmetic.
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  for (const auto& a : algorithms()) {
-    if (a.family != Family::calibrator || a.name.rfind("gyro_", 0) == 0) continue;
+  for (const AlgorithmInfo* a : algorithms_of(Family::calibrator)) {
+    if (make_calibrator(a->name)->sensor() == SensorKind::gyr) continue;
     for (std::size_t n : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}})
-      benchmark::RegisterBenchmark(("calibrate/" + a.name + "/" + std::to_string(n)).c_str(),
-                                   [name = a.name, n](benchmark::State& st) { solve(st, name, n); })
+      benchmark::RegisterBenchmark(("calibrate/" + a->name + "/" + std::to_string(n)).c_str(),
+                                   [name = a->name, n](benchmark::State& st) { solve(st, name, n); })
           ->Unit(benchmark::kMillisecond);
   }
   return 0;

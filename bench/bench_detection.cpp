@@ -1,8 +1,8 @@
-// Cost of every registered detector (spec-detection §5 benchmark report): ns per sample
-// (items_per_second) on a 40 Hz, 60 s signal, at the thesis-optimal window (the defaults: the
-// thesis's real-data optima = the authors' 2015 operating points), for every variant the spec names
-// (inputs, forms, norms, envelope, noise update), plus the magnitude detectors at W = 5 and W = 150
-// (the O(1) sliding update makes the ratio about 1).
+// Cost of every registered detector: ns per sample (items_per_second) on a 40 Hz, 60 s signal, at
+// the defaults (the thesis's real-data optima = the authors' 2015 operating points), for every
+// input and form the detector has and the variants its descriptor names (norms, envelope, noise
+// update; the magnitude detectors at W = 5 and W = 150, where the O(1) sliding update makes the
+// ratio about 1).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -88,40 +88,23 @@ void add(const std::string& name, const ParamSet& p) {
 }
 
 const int registered = [] {
-  for (const auto& a : imubench::algorithms()) {
-    if (a.family != imubench::Family::detector) continue;
+  for (const imubench::AlgorithmInfo* a : imubench::algorithms_of(imubench::Family::detector)) {
     std::vector<std::string> inputs{""}, forms{""};
-    bool has_window = false;
-    for (const auto& p : a.params) {
+    for (const auto& p : a->params) {
       if (p.name == "input") inputs = {"acc", "sum", "prod", "gyr"};
       if (p.name == "form") forms = p.choices;
-      if (p.name == "window") has_window = true;
     }
     for (const auto& in : inputs)
       for (const auto& f : forms) {
         ParamSet p;
         if (!in.empty()) p["input"] = in;
         if (!f.empty()) p["form"] = f;
-        add(a.name, p);
+        add(a->name, p);
       }
-    const bool magnitude = a.name == "amvd" || a.name == "amd" || a.name == "ared" || a.name == "shod";
-    if (magnitude && has_window) {
-      for (std::int64_t w : {5, 150}) add(a.name, {{"window", w}});
-    }
-    if (a.name == "fsd" || a.name == "ltsd") {
-      add(a.name, {{"noise_update", std::string("frozen")}});
-      benchmark::RegisterBenchmark(("detect_sweep8/" + a.name).c_str(),
-                                   [n = a.name](benchmark::State& st) { run_sweep(st, n, {}); });
-    }
-    if (a.name == "ltsd") add(a.name, {{"envelope", std::string("symmetric")}});
-    if (a.name == "mbgtd") {
-      add(a.name, {{"norm", std::string("mean")}});
-      add(a.name, {{"norm", std::string("pyshoe")}, {"space", std::string("vec3")}});
-      add(a.name, {{"space", std::string("vec3")}});
-    }
-    if (a.name == "frd") add(a.name, {{"rect", std::string("square")}});
-    // The transfer to 200 Hz scales the synthetic optimum's buffer by 5 (W = 20 -> 100).
-    if (a.name == "mbcd") add(a.name, {{"window", std::int64_t{100}}});
+    for (const auto& v : a->descriptor.bench) add(a->name, v.params);
+    // The threshold-dependent detectors (gated noise spectrum): the sweep of 8 thresholds.
+    if (imubench::make_detector(a->name)->threshold_dependent())
+      benchmark::RegisterBenchmark(("detect_sweep8/" + a->name).c_str(), [n = a->name](benchmark::State& st) { run_sweep(st, n, {}); });
   }
   return 0;
 }();

@@ -1,5 +1,5 @@
 // Cost of every registered orientation filter: ns per sample, one thread, double precision
-// (spec-orientation §10; targets kf < 10, madgwick MARG < 40, RLS family at L = 1 < 30, vqf <= 362).
+// (targets in docs/performance.md: kf < 10, madgwick MARG < 40, RLS family at L = 1 < 30, vqf <= 362).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -8,7 +8,6 @@
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/quaternion.hpp"
-#include "algorithms/fusion/limb_common.hpp"
 #include "algorithms/registry.hpp"
 
 namespace {
@@ -37,13 +36,13 @@ const Input& input() {
   return in;
 }
 
-void run_filter(benchmark::State& st, const std::string& name) {
-  auto f = make_filter(name);
+void run_filter(benchmark::State& st, const std::string& name, const ParamSet& params) {
+  auto f = make_filter(name, params);
   const Input& in = input();
   const bool mag = f->uses_mag();
   // Each filter's own output: the angle for the 1-D filters, q_eb for the 3-D ones (their angle() is
   // a projection of q_eb for the 1-D studies, costing an atan2 that is not part of the filter).
-  const bool limb = f->is_limb_angle();
+  const bool limb = find_algorithm(name)->descriptor.kind == AlgorithmKind::limb_angle_filter;
   f->reset(100.0, nullptr);
   std::size_t k = 0;
   double sink = 0.0;
@@ -78,53 +77,44 @@ void per_sample(benchmark::State& st, std::size_t n) {
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-// The 1-D filters' batch path as the orientation study runs it: inputs precomputed once per series
-// (cached across tuner evaluations), one run_limb per series; time per sample.
-void run_limb_batch(benchmark::State& st, const std::string& name, const ParamSet& params = {}) {
+// A filter's run() on the whole input as the studies run it: its shared inputs (the 1-D filters'
+// inputs, a marker, QUEST attitudes) computed once per series and handed over before every run,
+// then the batch path; the 1-D filters' angle, the 3-D filters' quaternion (with_angle = false:
+// the per-sample 1-D projection is an atan2 outside the filter); time per sample, next to the
+// streaming fusion/<name>.
+void run_batch(benchmark::State& st, const std::string& name, const ParamSet& params, bool limb) {
   auto f = make_filter(name, params);
-  auto* lf = dynamic_cast<LimbFilter*>(f.get());
-  const ImuSeries s = input_series(false);
-  const LimbInputs li = lf->make_inputs(s);
+  const ImuSeries s = input_series(!limb && f->uses_mag());
+  std::vector<std::pair<SharedInput, std::shared_ptr<const void>>> shared;
+  for (SharedInput& in : f->shared_inputs()) shared.emplace_back(in, in.compute(s));
   double sink = 0.0;
-  for (auto _ : st) sink += lf->run_limb(s, li, false).angle_rad.back();
-  benchmark::DoNotOptimize(sink);
-  per_sample(st, s.size());
-}
-
-// A 3-D filter's run() on the whole input (its batch path when it has one), quaternion output only
-// (with_angle = false: the per-sample 1-D projection is an atan2 outside the filter, and fusion/<name>
-// reads q_eb() too); time per sample, next to the streaming fusion/<name>.
-void run_3d_batch(benchmark::State& st, const std::string& name) {
-  auto f = make_filter(name);
-  const ImuSeries s = input_series(f->uses_mag());
-  double sink = 0.0;
-  for (auto _ : st) sink += f->run(s, true, false).q_eb.back().w();
+  for (auto _ : st) {
+    for (auto& [in, value] : shared) in.use(value);
+    const FilterOutput out = f->run(s, !limb, limb);
+    sink += limb ? out.angle_rad.back() : out.q_eb.back().w();
+  }
   benchmark::DoNotOptimize(sink);
   per_sample(st, s.size());
 }
 
 const bool registered = [] {
-  for (const auto& a : algorithms()) {
-    if (a.family != Family::filter) continue;
+  for (const AlgorithmInfo* a : algorithms_of(Family::filter)) {
+    const Descriptor& d = a->descriptor;
+    const bool limb = d.kind == AlgorithmKind::limb_angle_filter;
     // fusion/<name>: streaming, one update() per iteration (ns per iteration = ns/sample).
-    benchmark::RegisterBenchmark(("fusion/" + a.name).c_str(), [n = a.name](benchmark::State& st) { run_filter(st, n); });
-    const auto f = make_filter(a.name);
-    const auto* lf = dynamic_cast<const LimbFilter*>(f.get());
-    if (lf != nullptr && lf->takes_limb_inputs())
-      benchmark::RegisterBenchmark(("fusion_batch/" + a.name).c_str(), [n = a.name](benchmark::State& st) { run_limb_batch(st, n); });
+    benchmark::RegisterBenchmark(("fusion/" + a->name).c_str(), [n = a->name](benchmark::State& st) { run_filter(st, n, {}); });
+    if (d.bench_batch)
+      benchmark::RegisterBenchmark(("fusion_batch/" + a->name).c_str(),
+                                   [n = a->name, limb](benchmark::State& st) { run_batch(st, n, {}, limb); });
+    // The descriptor's variants (e.g. the RLS family at the thesis grids' longer L).
+    for (const BenchVariant& v : d.bench) {
+      const std::string kind = d.bench_batch && d.bench_batch_variants ? "fusion_batch/" : "fusion/";
+      benchmark::RegisterBenchmark((kind + a->name + "/" + v.name).c_str(), [n = a->name, v, limb, kind](benchmark::State& st) {
+        if (kind == "fusion/") run_filter(st, n, v.params);
+        else run_batch(st, n, v.params, limb);
+      });
+    }
   }
-  // The 3-D filters with a batch path of their own (run() without a virtual call per sample).
-  for (const char* name : {"madgwick"})
-    benchmark::RegisterBenchmark(("fusion_batch/" + std::string(name)).c_str(),
-                                 [n = std::string(name)](benchmark::State& st) { run_3d_batch(st, n); });
-  // The RLS family at the longer filters of the thesis grids (orient_synthetic's L axis), where
-  // the study spends most of its time; the authors' 300 deg offset as the configs use it.
-  for (const char* name : {"rls", "hrls", "qrdrls"})
-    for (std::int64_t L : {5, 10})
-      benchmark::RegisterBenchmark(("fusion_batch/" + std::string(name) + "/L=" + std::to_string(L)).c_str(),
-                                   [n = std::string(name), L](benchmark::State& st) {
-                                     run_limb_batch(st, n, {{"L", L}, {"offset_deg", 300.0}});
-                                   });
   return true;
 }();
 }  // namespace

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Set-up, build, run every config in experiments/configs/thesis/ (calib_coverage first), and
-# publish the tables to results/<publish>/STEM.{md,csv,tex} and figures to results/figures/.
+# Set-up, build, run every config in experiments/configs/thesis/ (each after the runs it needs),
+# and publish the tables to results/<publish>/STEM.{md,csv,tex} and figures to results/figures/.
 #   scripts/reproduce.sh [--quick]   (--quick: the configs' [quick] overrides, into results/quick/)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,13 +15,9 @@ tb=$(date +%s)
 "$here/scripts/build.sh" release imubench
 echo "reproduce.sh: build took $(( $(date +%s) - tb )) s"
 bin="$here/build/release/imubench"
-configs=()
-[ -f "$here/experiments/configs/thesis/calib_coverage.toml" ] && configs+=("$here/experiments/configs/thesis/calib_coverage.toml")
-# detect_synthetic before detect_real*: the real configs transfer its TAGP (metric.transfer_from).
-configs+=("$here/experiments/configs/thesis/detect_synthetic.toml")
-for c in "$here"/experiments/configs/thesis/*.toml; do
-  case "$(basename "$c")" in calib_coverage.toml | detect_synthetic.toml) ;; *) configs+=("$c") ;; esac
-done
+# Every thesis config, each after the configs it needs (`needs`: calib_coverage before the
+# calibration configs, detect_synthetic before the real detection configs).
+mapfile -t configs < <("$bin" order "$here"/experiments/configs/thesis/*.toml)
 t0=$(date +%s)
 for c in "${configs[@]}"; do
   name=$(basename "$c" .toml)
@@ -29,29 +25,21 @@ for c in "${configs[@]}"; do
   ts=$(date +%s)
   "$bin" run "$c" --out "$out" --progress=plain "${quick[@]}"
   echo "reproduce.sh: $name took $(( $(date +%s) - ts )) s"
-  # The ROC-tuned coverage thresholds are an input of the later configs and of `imubench apply`
-  # (spec-calibration §6): committed from a full run only.
-  if [ "$name" = calib_coverage ] && [ ${#quick[@]} -eq 0 ]; then
-    cp "$out/coverage_thresholds.toml" "$here/experiments/.coverage_thresholds.toml.tmp" &&
-      mv "$here/experiments/.coverage_thresholds.toml.tmp" "$here/experiments/coverage_thresholds.toml"
-  fi
-  # publish: every table the config declares, to results/<publish>/ (atomic: copy then rename)
-  tail -n +2 "$out/tables/publish.csv" | while IFS=, read -r stem publish; do
+  # publish every file the run lists in tables/publish.csv to results/<publish>/ (copy, then rename)
+  tail -n +2 "$out/tables/publish.csv" | while IFS=, read -r file publish; do
     mkdir -p "$res/$publish"
-    for ext in md csv tex; do
-      cp "$out/tables/$stem.$ext" "$res/$publish/.$stem.$ext.tmp" && mv "$res/$publish/.$stem.$ext.tmp" "$res/$publish/$stem.$ext"
-    done
+    cp "$out/tables/$file" "$res/$publish/.$file.tmp" && mv "$res/$publish/.$file.tmp" "$res/$publish/$file"
   done
 done
 echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
-# The Wagyromag rig's own calibration in the S T M form (no fit; spec-calibration §7 T5).
+# The Wagyromag rig's own calibration in the S T M form (no fit; table T5).
 "$bin" rig-calibration --out "$res/real"
 # Figures: every published table, and synthesized signals with their labels (the thesis's figures).
 /usr/bin/python3 "$here/scripts/plot_results.py" "$res"
 # BROAD: total/heading/inclination beside the published values, and the error per trial group.
 [ -f "$res/runs/orient_broad/trials.csv" ] && /usr/bin/python3 "$here/scripts/broad_report.py" "$res/runs/orient_broad" "$res"
 /usr/bin/python3 "$here/scripts/plot_calibration.py" "$bin" "$res/figures"
-# F4: ROC curves of the coverage check (spec-calibration §8).
+# F4: ROC curves of the coverage check.
 [ -f "$res/runs/calib_coverage/roc.csv" ] && /usr/bin/python3 "$here/scripts/plot_coverage_roc.py" "$res/runs/calib_coverage" "$res/figures/calib_coverage_roc.png"
 # Detection: input, score and marker over time at the synthetic TAGP, one figure per detector.
 /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_synthetic" "$res/figures" --bin "$bin" > /dev/null

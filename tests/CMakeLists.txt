@@ -39,8 +39,15 @@ imubench_test_dir(detection imubench_algorithms imubench_synth imubench_datasets
 imubench_test_dir(fusion imubench_algorithms imubench_synth imubench_datasets)
 imubench_test_dir(calibration imubench_algorithms imubench_synth imubench_datasets)
 imubench_test_dir(datasets imubench_datasets)
-imubench_test_dir(engine imubench_engine)
+imubench_test_dir(engine imubench_engine imubench_algorithms)
 
 # The command end to end (label cli: it needs the imubench binary, so the asan unit run skips it).
 add_test(NAME cli_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
 set_tests_properties(cli_end_to_end PROPERTIES LABELS "cli")
+# An algorithm is one .hpp/.cpp pair plus one registry line: tests/extra_algorithms' three reach
+# `list`, a config's table and the benchmarks of the binaries built on their registry.
+if(IMUBENCH_BUILD_BENCH)
+  add_test(NAME extra_algorithms_proof COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/extra_algorithms/proof_test.sh
+           $<TARGET_FILE:imubench_extra> $<TARGET_FILE:imubench_bench_extra>)
+  set_tests_properties(extra_algorithms_proof PROPERTIES LABELS "cli")
+endif()

@@ -9,6 +9,12 @@
 
 namespace imubench {
 
+Descriptor Ferraris1995::describe() {
+  Descriptor d;
+  d.needs.six_labelled_poses = true;  // closed form on one pose per label
+  return d;
+}
+
 const ParamTable<Ferraris1995::Params>& Ferraris1995::param_table() {
   static const ParamTable<Params> t{
       choice("sensor", &Params::sensor, {"acc", "gyr"}, "triad: acc (six poses) or gyr (+ three rotations)"),

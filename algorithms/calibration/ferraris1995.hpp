@@ -9,6 +9,7 @@
 #include <string>
 
 #include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/params.hpp"
 
 namespace imubench {
@@ -41,6 +42,7 @@ class Ferraris1995 final : public Calibrator {
   };
   static const ParamTable<Params>& param_table();
   explicit Ferraris1995(const Params& p) : p_(p) {}
+  static Descriptor describe();
   CalibResult calibrate(const CalibSession& session) const override;
   SensorKind sensor() const override { return p_.sensor == "gyr" ? SensorKind::gyr : SensorKind::acc; }
 

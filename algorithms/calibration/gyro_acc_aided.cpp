@@ -2,6 +2,12 @@
 
 namespace imubench {
 
+Descriptor GyroAccAided::describe() {
+  Descriptor d;
+  d.needs.aiding = {SensorKind::acc};
+  return d;
+}
+
 const ParamTable<GyroAccAided::Params>& GyroAccAided::param_table() {
   static const ParamTable<Params> t{IMUBENCH_AIDED_FIELDS(Params)};
   return t;

@@ -6,6 +6,7 @@
 
 #include "algorithms/calibration/gyro_aided.hpp"
 #include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/params.hpp"
 
 namespace imubench {
@@ -16,6 +17,7 @@ class GyroAccAided final : public Calibrator {
   struct Params : calib::AidedParams {};
   static const ParamTable<Params>& param_table();
   explicit GyroAccAided(const Params& p) : p_(p) {}
+  static Descriptor describe();
   CalibResult calibrate(const CalibSession& session) const override;
   SensorKind sensor() const override { return SensorKind::gyr; }
 

@@ -8,6 +8,13 @@
 
 namespace imubench {
 
+Descriptor GyroKnownAngle::describe() {
+  Descriptor d;
+  d.needs.body_axis_turns = true;
+  d.needs.aiding = {SensorKind::acc};
+  return d;
+}
+
 const ParamTable<GyroKnownAngle::Params>& GyroKnownAngle::param_table() {
   static const ParamTable<Params> t{
       integer<Params, int>("min_turns", &Params::min_turns, 1, 1000, "", "fewest turns in total"),

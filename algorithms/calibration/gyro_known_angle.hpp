@@ -6,6 +6,7 @@
 #include <string>
 
 #include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/params.hpp"
 
 namespace imubench {
@@ -20,6 +21,7 @@ class GyroKnownAngle final : public Calibrator {
   };
   static const ParamTable<Params>& param_table();
   explicit GyroKnownAngle(const Params& p) : p_(p) {}
+  static Descriptor describe();
   CalibResult calibrate(const CalibSession& session) const override;
   SensorKind sensor() const override { return SensorKind::gyr; }
 

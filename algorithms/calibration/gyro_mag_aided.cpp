@@ -2,6 +2,12 @@
 
 namespace imubench {
 
+Descriptor GyroMagAided::describe() {
+  Descriptor d;
+  d.needs.aiding = {SensorKind::acc, SensorKind::mag};  // the field's direction from a calibrated magnetometer
+  return d;
+}
+
 const ParamTable<GyroMagAided::Params>& GyroMagAided::param_table() {
   static const ParamTable<Params> t{IMUBENCH_AIDED_FIELDS(Params)};
   return t;

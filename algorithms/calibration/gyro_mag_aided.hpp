@@ -5,6 +5,7 @@
 
 #include "algorithms/calibration/gyro_aided.hpp"
 #include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/params.hpp"
 
 namespace imubench {
@@ -17,6 +18,7 @@ class GyroMagAided final : public Calibrator {
   };
   static const ParamTable<Params>& param_table();
   explicit GyroMagAided(const Params& p) : p_(p) {}
+  static Descriptor describe();
   CalibResult calibrate(const CalibSession& session) const override;
   SensorKind sensor() const override { return SensorKind::gyr; }
 

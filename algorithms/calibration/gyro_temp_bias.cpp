@@ -7,6 +7,12 @@
 
 namespace imubench {
 
+Descriptor GyroTempBias::describe() {
+  Descriptor d;
+  d.needs.aiding = {SensorKind::acc};
+  return d;
+}
+
 const ParamTable<GyroTempBias::Params>& GyroTempBias::param_table() {
   static const ParamTable<Params> t{
       integer<Params, int>("order", &Params::order, 1, 2, "", "polynomial order of b(T)"),

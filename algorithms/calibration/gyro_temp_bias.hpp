@@ -4,6 +4,7 @@
 #pragma once
 
 #include "algorithms/core/calibrator.hpp"
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/params.hpp"
 
 namespace imubench {
@@ -18,6 +19,7 @@ class GyroTempBias final : public Calibrator {
   };
   static const ParamTable<Params>& param_table();
   explicit GyroTempBias(const Params& p) : p_(p) {}
+  static Descriptor describe();
   CalibResult calibrate(const CalibSession& session) const override;
   SensorKind sensor() const override { return SensorKind::gyr; }
 

@@ -3,9 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "algorithms/core/params.hpp"
 #include "algorithms/core/types.hpp"
 
 namespace imubench {
@@ -43,6 +46,10 @@ class MotionDetector {
   virtual double threshold() const = 0;
   /// True when the score itself depends on the threshold (fsd/ltsd with gated noise update).
   virtual bool threshold_dependent() const { return false; }
+  /// The threshold that keeps this detector's decision when its window is scaled by `ratio` (the
+  /// transfer of a tuned operating point to another sampling rate): threshold() unless the score
+  /// grows with the window.
+  virtual double window_scaled_threshold(double /*ratio*/) const { return threshold(); }
   /// Score and marker at the configured threshold.
   virtual DetectorOutput run(const ImuSeries& series) const;
   /// Confusion counts per threshold; default: one score() and a sorted sweep.
@@ -51,6 +58,15 @@ class MotionDetector {
   /// Per-signal cache for repeated sweeps (e.g. the coarse-then-refined fsd/ltsd thresholds).
   /// Default: holds score(series), sweeps with sorted_sweep.
   virtual std::unique_ptr<ScoreCache> prepare(const ImuSeries& series) const;
+};
+
+/// The registered detectors, for the algorithms that run one (the gated filters' marker): the
+/// registry hands this to their constructor, so no algorithm includes the registry.
+struct DetectorFactory {
+  /// Builds a detector by name and parameters; throws ParamError for an unknown name or parameter.
+  std::function<std::unique_ptr<MotionDetector>(const std::string& name, const ParamSet& params)> make;
+  /// A detector's parameters; nullptr when no detector has that name.
+  std::function<const std::vector<ParamSpec>*(const std::string& name)> params;
 };
 
 /// Confusion counts of (score > threshold) against the reference for each threshold:

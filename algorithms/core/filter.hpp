@@ -5,6 +5,8 @@
 //   q_eb()           ENU, body -> earth;  angle() for the 1-D limb-angle filters (rad)
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +21,16 @@ using Diagnostics = std::vector<std::pair<std::string, double>>;
 struct FilterOutput {
   std::vector<Quat> q_eb;         ///< one per input sample
   std::vector<double> angle_rad;  ///< 1-D limb angle per sample (every filter: projection of its gravity axis)
+};
+
+/// A per-series precomputation a filter shares with every other evaluation of the same series that
+/// asks for the same key (the gating marker, QUEST attitudes, the 1-D filters' inputs: none depends
+/// on the parameters being tuned). Whoever evaluates many parameter sets on one series computes each
+/// key once and hands the value to `use` before run(); a filter given nothing computes it itself.
+struct SharedInput {
+  std::string key;  ///< equal keys give equal values for a series
+  std::function<std::shared_ptr<const void>(const ImuSeries&)> compute;
+  std::function<void(std::shared_ptr<const void>)> use;  ///< the next run() takes this value
 };
 
 /// The 1-D angle convention of every filter: the accelerometer projection atan2(-v_x, v_z) applied to
@@ -39,6 +51,8 @@ class OrientationFilter {
   /// True when update() uses the magnetometer (9D mode) — the caller passes mag_b only then.
   virtual bool uses_mag() const { return false; }
   virtual Diagnostics diagnostics() const { return {}; }
+  /// The shareable precomputations of this filter's next run (see SharedInput); none by default.
+  virtual std::vector<SharedInput> shared_inputs() { return {}; }
 
   /// Batch form: prepare, reset(fs, nullptr), update over every sample (mag when uses_mag()).
   FilterOutput run(const ImuSeries& series) { return run_batch(series, true, true); }

@@ -5,6 +5,10 @@
 
 namespace imubench {
 
+Descriptor Amd::describe() {
+  return detection::magnitude_descriptor();
+}
+
 const ParamTable<Amd::Params>& Amd::param_table() {
   static const ParamTable<Params> t{
       integer("window", &Params::window, 2, 1e6, "samples", "moving-window length W (default 86, thesis real optimum)"),

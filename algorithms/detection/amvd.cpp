@@ -4,6 +4,10 @@
 
 namespace imubench {
 
+Descriptor Amvd::describe() {
+  return detection::magnitude_descriptor();
+}
+
 const ParamTable<Amvd::Params>& Amvd::param_table() {
   static const ParamTable<Params> t{
       integer("window", &Params::window, 2, 1e6, "samples", "moving-window length W (default 16, thesis real optimum)"),

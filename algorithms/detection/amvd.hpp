@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/detector.hpp"
 #include "algorithms/core/params.hpp"
 
@@ -31,6 +32,7 @@ class Amvd final : public MotionDetector {
   };
   static const ParamTable<Params>& param_table();
   explicit Amvd(const Params& p);
+  static Descriptor describe();
 
   std::vector<double> score(const ImuSeries& series) const override;
   double threshold() const override { return p_.threshold; }

@@ -4,6 +4,10 @@
 
 namespace imubench {
 
+Descriptor Ared::describe() {
+  return detection::magnitude_descriptor();
+}
+
 const ParamTable<Ared::Params>& Ared::param_table() {
   static const ParamTable<Params> t{
       integer("window", &Params::window, 2, 1e6, "samples", "moving-window length W (default 8, thesis real optimum)"),

@@ -7,6 +7,14 @@
 
 namespace imubench {
 
+Descriptor Frd::describe() {
+  Descriptor d;
+  d.bench = {{"rect=square", {{"rect", std::string("square")}}}};
+  // Filter-rectify-detect has no window to align with the bouts: its edges lag by the filters' delay.
+  d.tests.min_accuracy = 0.85;
+  return d;
+}
+
 const ParamTable<Frd::Params>& Frd::param_table() {
   static const ParamTable<Params> t{
       integer("hp_order", &Params::hp_order, 1, 20, "", "high-pass Butterworth order (default 4)"),

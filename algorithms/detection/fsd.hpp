@@ -5,6 +5,7 @@
 // threshold, see prepare()/sweep()) or frozen. The engine is shared with ltsd (spectral_common).
 #pragma once
 
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/params.hpp"
 #include "algorithms/detection/spectral_common.hpp"
 
@@ -21,6 +22,7 @@ class Fsd final : public detection::SpectralDetector {
     double threshold = 3.24;
   };
   static const ParamTable<Params>& param_table();
+  static Descriptor describe();
   explicit Fsd(const Params& p) : SpectralDetector("fsd", p, p.window, p.hop, p.threshold, 0, false) {}
 };
 

@@ -2,6 +2,14 @@
 
 namespace imubench {
 
+Descriptor Ltsd::describe() {
+  Descriptor d;
+  d.bench = {{"noise_update=frozen", {{"noise_update", std::string("frozen")}}},
+             {"envelope=symmetric", {{"envelope", std::string("symmetric")}}}};
+  d.tests.min_daily_accuracy = 0.93;  // a proposal's best input sees the rotation-only bouts
+  return d;
+}
+
 const ParamTable<Ltsd::Params>& Ltsd::param_table() {
   static const ParamTable<Params> t{
       integer("window", &Params::window, 2, 1e6, "samples", "frame length W (default 14)"),

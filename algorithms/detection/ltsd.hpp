@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/params.hpp"
 #include "algorithms/detection/spectral_common.hpp"
 
@@ -28,6 +29,7 @@ class Ltsd final : public detection::SpectralDetector {
     std::string envelope = "causal";
   };
   static const ParamTable<Params>& param_table();
+  static Descriptor describe();
   explicit Ltsd(const Params& p)
       : SpectralDetector("ltsd", p, p.window, p.hop, p.threshold, p.order, p.envelope == "symmetric") {}
 };

@@ -6,6 +6,12 @@
 
 namespace imubench::detection {
 
+Descriptor magnitude_descriptor() {
+  Descriptor d;
+  for (std::int64_t w : {5, 150}) d.bench.push_back({"window=" + std::to_string(w), {{"window", w}}});
+  return d;
+}
+
 namespace {
 
 constexpr std::size_t kRestart = 4096;

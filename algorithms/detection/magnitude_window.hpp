@@ -6,9 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/detection/detection_input.hpp"
 
 namespace imubench::detection {
+
+/// The magnitude detectors (AMVD, AMD, ARED, SHOD) are benchmarked at the short and long ends of the
+/// thesis grids' windows beside their defaults.
+Descriptor magnitude_descriptor();
 
 enum class MagnitudeKind { amvd, amd, ared, shod };
 

@@ -5,6 +5,14 @@
 
 namespace imubench {
 
+Descriptor Mbcd::describe() {
+  Descriptor d;
+  // The transfer to 200 Hz scales the synthetic optimum's buffer by 5 (W = 20 -> 100).
+  d.bench = {{"window=100", {{"window", std::int64_t{100}}}}};
+  d.tests.min_daily_accuracy = 0.93;  // a proposal's best input sees the rotation-only bouts
+  return d;
+}
+
 const ParamTable<Mbcd::Params>& Mbcd::param_table() {
   static const ParamTable<Params> t{
       integer("window", &Params::window, 2, 1e5, "samples", "buffer length N (default 13)"),

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/detector.hpp"
 #include "algorithms/core/params.hpp"
 
@@ -34,9 +35,12 @@ class Mbcd final : public MotionDetector {
   };
   static const ParamTable<Params>& param_table();
   explicit Mbcd(const Params& p);
+  static Descriptor describe();
 
   std::vector<double> score(const ImuSeries& series) const override;
   double threshold() const override { return p_.threshold; }
+  /// The CUSUM of the window's kernel sums grows with the window.
+  double window_scaled_threshold(double ratio) const override { return p_.threshold * ratio; }
 
  private:
   Params p_;

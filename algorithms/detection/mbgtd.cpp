@@ -5,6 +5,15 @@
 
 namespace imubench {
 
+Descriptor Mbgtd::describe() {
+  Descriptor d;
+  d.bench = {{"norm=mean", {{"norm", std::string("mean")}}},
+             {"norm=pyshoe,space=vec3", {{"norm", std::string("pyshoe")}, {"space", std::string("vec3")}}},
+             {"space=vec3", {{"space", std::string("vec3")}}}};
+  d.tests.min_daily_accuracy = 0.93;  // a proposal's best input sees the rotation-only bouts
+  return d;
+}
+
 const ParamTable<Mbgtd::Params>& Mbgtd::param_table() {
   static const ParamTable<Params> t{
       integer("window", &Params::window, 2, 1e5, "samples", "buffer length N (default 13)"),

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/detector.hpp"
 #include "algorithms/core/params.hpp"
 
@@ -34,9 +35,14 @@ class Mbgtd final : public MotionDetector {
   };
   static const ParamTable<Params>& param_table();
   explicit Mbgtd(const Params& p);
+  static Descriptor describe();
 
   std::vector<double> score(const ImuSeries& series) const override;
   double threshold() const override { return p_.threshold; }
+  /// The summed norm grows with the square of the window (pairs of samples).
+  double window_scaled_threshold(double ratio) const override {
+    return p_.norm == "sum" ? p_.threshold * (ratio * ratio) : p_.threshold;
+  }
 
  private:
   Params p_;

@@ -5,6 +5,12 @@
 
 namespace imubench {
 
+Descriptor Shod::describe() {
+  Descriptor d = detection::magnitude_descriptor();
+  d.tests.min_daily_accuracy = 0.95;  // acc and gyro: the stance hypothesis sees every bout
+  return d;
+}
+
 const ParamTable<Shod::Params>& Shod::param_table() {
   static const ParamTable<Params> t{
       integer("window", &Params::window, 2, 1e6, "samples", "moving-window length W (default 19, thesis real optimum)"),

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/detector.hpp"
 #include "algorithms/core/params.hpp"
 
@@ -34,6 +35,7 @@ class Shod final : public MotionDetector {
   };
   static const ParamTable<Params>& param_table();
   explicit Shod(const Params& p);
+  static Descriptor describe();
 
   std::vector<double> score(const ImuSeries& series) const override;
   double threshold() const override { return p_.threshold; }

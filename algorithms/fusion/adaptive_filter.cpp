@@ -22,6 +22,21 @@ AdaptiveKernelParams kernel_params(const AdaptiveParams& p, AdaptiveKind kind) {
 }
 }  // namespace
 
+Descriptor AdaptiveLimbFilter::describe() {
+  Descriptor d = LimbFilter::describe();
+  d.tests.params = {{"offset_deg", 300.0}};
+  return d;
+}
+
+Descriptor AdaptiveLimbFilter::describe_rls(bool long_filters) {
+  Descriptor d = describe();
+  d.tests.ramp_lag_samples = 0.99 / (1.0 - 0.99);
+  if (long_filters)
+    for (std::int64_t L : {5, 10}) d.bench.push_back({"L=" + std::to_string(L), {{"L", L}, {"offset_deg", 300.0}}});
+  d.bench_batch_variants = true;
+  return d;
+}
+
 AdaptiveLimbFilter::AdaptiveLimbFilter(const AdaptiveParams& p, AdaptiveKind kind, bool drift)
     : LimbFilter(parse_limb_convention(p.convention)), p_(p), drift_(drift), kernel_(kernel_params(p, kind)) {}
 

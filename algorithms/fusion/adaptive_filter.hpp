@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/params.hpp"
 #include "algorithms/fusion/adaptive_kernels.hpp"
 #include "algorithms/fusion/limb_common.hpp"
@@ -64,6 +65,12 @@ class AdaptiveLimbFilter : public LimbFilter {
  public:
   /// drift: the (R) variant.
   AdaptiveLimbFilter(const AdaptiveParams& p, AdaptiveKind kind, bool drift);
+  /// The behavioural tests run the family on the authors' 300 deg input offset (an L = 1 gain
+  /// cannot remove an additive drift near 0 deg).
+  static Descriptor describe();
+  /// The RLS family: as describe(), plus its ramp lag λ / (1 − λ) samples at the default λ = 0.99,
+  /// and with `long_filters` the benchmarks at the thesis grids' longer L (5, 10).
+  static Descriptor describe_rls(bool long_filters);
 
   void prepare(const ImuSeries& series) override;
   void reset(double fs_hz, const Quat* initial) override;

@@ -172,6 +172,12 @@ std::shared_ptr<const std::vector<Quat>> EkfAttitude::quest_measurements(const I
   return z;
 }
 
+SharedInput EkfAttitude::quest_input(bool use_mag) {
+  return {"quest|" + quest_key() + (use_mag ? "|9d" : "|6d"),
+          [this, use_mag](const ImuSeries& s) -> std::shared_ptr<const void> { return quest_measurements(s, use_mag); },
+          [this](std::shared_ptr<const void> z) { preset_quest(std::static_pointer_cast<const std::vector<Quat>>(std::move(z))); }};
+}
+
 std::string EkfAttitude::quest_key() const {
   return "ekf-quest a1=" + param_value_str(a1_) + " a2=" + param_value_str(a2_) + " dip_deg=" + param_value_str(p_.dip_deg) +
          " dip_window_s=" + param_value_str(p_.dip_window_s);

@@ -96,6 +96,8 @@ class EkfAttitude {
   /// The run after the next reset() takes its QUEST attitudes from z (of the same series) instead of
   /// solving QUEST per sample.
   void preset_quest(std::shared_ptr<const std::vector<Quat>> z) { preset_ = std::move(z); }
+  /// The QUEST attitudes as a filter's shared input (OrientationFilter::shared_inputs).
+  SharedInput quest_input(bool use_mag);
 
  private:
   EkfCommonParams p_;
@@ -106,15 +108,6 @@ class EkfAttitude {
   bool started_ = false;
   std::shared_ptr<const std::vector<Quat>> preset_, quest_z_;  // preset_ -> quest_z_ at reset()
   std::size_t k_ = 0;                                           // sample index since reset()
-};
-
-/// A filter whose EKF measures the QUEST attitude exposes it (see EkfAttitude::preset_quest).
-class QuestMeasuredFilter {
- public:
-  virtual EkfAttitude& quest_ekf() = 0;
-
- protected:
-  ~QuestMeasuredFilter() = default;
 };
 
 }  // namespace imubench

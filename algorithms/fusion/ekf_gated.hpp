@@ -13,7 +13,8 @@ class EkfGated : public EkfGatedBase {
  public:
   struct Params : EkfCommonParams, MarkerParams, EkfGatedSets {};
   static const ParamTable<Params>& param_table();
-  explicit EkfGated(const Params& p) : EkfGatedBase(p, p, p, EkfAttitude::Measurement::vectors, 0.3, 0.9) {}
+  EkfGated(const Params& p, const DetectorFactory& detectors)
+      : EkfGatedBase(p, p, p, EkfAttitude::Measurement::vectors, 0.3, 0.9, detectors) {}
 };
 
 }  // namespace imubench

@@ -25,11 +25,11 @@ struct EkfGatedSets {
       real<P>("sigma_obs2", &P::sigma_obs2, 1e-9, 1e6, "", "intense-motion measurement noise")
 
 /// Base of the gated EKFs: the marker runs in prepare(); each sample uses the set it selects.
-class EkfGatedBase : public Filter3D, public GatedFilter {
+class EkfGatedBase : public Filter3D {
  public:
   EkfGatedBase(const EkfCommonParams& c, const MarkerParams& m, const EkfGatedSets& s,
-               EkfAttitude::Measurement meas, double a1, double a2)
-      : Filter3D(c), sets_(s), marker_(m), ekf_(c, meas, a1, a2) {}
+               EkfAttitude::Measurement meas, double a1, double a2, const DetectorFactory& detectors)
+      : Filter3D(c), sets_(s), marker_(m, detectors), ekf_(c, meas, a1, a2) {}
   void prepare(const ImuSeries& series) override { marker_.prepare(series); }
   void reset(double /*fs_hz*/, const Quat* initial) override {
     ekf_.reset(initial);
@@ -41,7 +41,7 @@ class EkfGatedBase : public Filter3D, public GatedFilter {
     ekf_.update(gyr_b, acc_b, mag_or_null(mag_b), dt, n);
   }
   Quat q_eb() const override { return ekf_.q_eb(); }
-  GatedMarker& gated_marker() override { return marker_; }
+  std::vector<SharedInput> shared_inputs() override { return {marker_.shared_input()}; }
   Diagnostics diagnostics() const override {
     return {{"p_trace", ekf_.p_trace()},
             {"marker", last_},

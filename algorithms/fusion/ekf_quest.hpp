@@ -9,7 +9,7 @@
 
 namespace imubench {
 
-class EkfQuest : public Filter3D, public QuestMeasuredFilter {
+class EkfQuest : public Filter3D {
  public:
   struct Params : EkfCommonParams {
     /// Gyro noise σ_w (rad/s), default 0.1 (INMED's start).
@@ -29,7 +29,7 @@ class EkfQuest : public Filter3D, public QuestMeasuredFilter {
     ekf_.update(gyr_b, acc_b, mag_or_null(mag_b), dt, {p_.sigma_w, p_.sigma_obs});
   }
   Quat q_eb() const override { return ekf_.q_eb(); }
-  EkfAttitude& quest_ekf() override { return ekf_; }
+  std::vector<SharedInput> shared_inputs() override { return {ekf_.quest_input(uses_mag())}; }
   Diagnostics diagnostics() const override { return {{"p_trace", ekf_.p_trace()}}; }
 
  private:

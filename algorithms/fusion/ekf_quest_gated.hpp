@@ -8,7 +8,7 @@
 
 namespace imubench {
 
-class EkfQuestGated : public EkfGatedBase, public QuestMeasuredFilter {
+class EkfQuestGated : public EkfGatedBase {
  public:
   struct Params : EkfCommonParams, MarkerParams, EkfGatedSets {
     /// QUEST accelerometer weight a1, default 0.3 (INMED start).
@@ -18,9 +18,11 @@ class EkfQuestGated : public EkfGatedBase, public QuestMeasuredFilter {
     Params() { sigma_w1 = 0.1, sigma_obs1 = 0.01, sigma_w2 = 0.1, sigma_obs2 = 0.1; }
   };
   static const ParamTable<Params>& param_table();
-  explicit EkfQuestGated(const Params& p)
-      : EkfGatedBase(p, p, p, EkfAttitude::Measurement::quest, p.a1, p.a2) {}
-  EkfAttitude& quest_ekf() override { return attitude(); }
+  EkfQuestGated(const Params& p, const DetectorFactory& detectors)
+      : EkfGatedBase(p, p, p, EkfAttitude::Measurement::quest, p.a1, p.a2, detectors) {}
+  std::vector<SharedInput> shared_inputs() override {
+    return {EkfGatedBase::shared_inputs().front(), attitude().quest_input(uses_mag())};
+  }
 };
 
 }  // namespace imubench

@@ -4,38 +4,21 @@
 #include <stdexcept>
 #include <utility>
 
-#include "algorithms/registry.hpp"
 
 namespace imubench {
 
-const std::vector<std::string>& marker_detector_choices() {
-  static const std::vector<std::string> c = [] {
-    std::vector<std::string> v;
-#define IMUBENCH_CALIBRATOR(NAME, CLS, DESC)
-#define IMUBENCH_FILTER(NAME, CLS, DESC)
-#define IMUBENCH_DETECTOR(NAME, CLS, DESC) v.emplace_back(#NAME);
-#include "algorithms/registry.def"
-#undef IMUBENCH_CALIBRATOR
-#undef IMUBENCH_FILTER
-#undef IMUBENCH_DETECTOR
-    v.emplace_back("oracle");
-    return v;
-  }();
-  return c;
-}
-
-GatedMarker::GatedMarker(const MarkerParams& p) : p_(p), key_(p.detector) {
+GatedMarker::GatedMarker(const MarkerParams& p, DetectorFactory detectors)
+    : p_(p), detectors_(std::move(detectors)), key_(p.detector) {
   if (p_.detector == "oracle") return;
-  const AlgorithmInfo* info = find_algorithm(p_.detector);
-  if (info == nullptr || info->family != Family::detector)
-    throw ParamError("marker: unknown detector '" + p_.detector + "'");
+  const std::vector<ParamSpec>* specs = detectors_.params(p_.detector);
+  if (specs == nullptr) throw ParamError("marker: '" + p_.detector + "' is neither a registered detector nor oracle");
   double th = p_.detector_threshold;
   if (std::isnan(th) && p_.detector == "fsd") th = 6.0;
-  for (const auto& s : info->params) {
+  for (const auto& s : *specs) {
     if (s.name == "threshold" && !std::isnan(th)) detector_params_["threshold"] = th;
     if (s.name == "align") detector_params_["align"] = p_.align;
   }
-  validate_params(p_.detector, detector_params_);
+  (void)detectors_.make(p_.detector, detector_params_);  // validates the settings
   key_ = p_.detector;
   for (const auto& [name, value] : detector_params_) key_ += " " + name + "=" + param_value_str(value);
 }
@@ -47,7 +30,7 @@ std::shared_ptr<const MarkerSeq> GatedMarker::compute(const ImuSeries& s) const 
                                   "(truth.intensity) for every sample of '" + s.source + "'");
     return std::make_shared<const MarkerSeq>(s.truth->intensity);
   }
-  auto m = std::make_shared<const MarkerSeq>(make_detector(p_.detector, detector_params_)->run(s).active);
+  auto m = std::make_shared<const MarkerSeq>(detectors_.make(p_.detector, detector_params_)->run(s).active);
   if (m->size() != s.size())
     throw std::runtime_error("gated filter: detector '" + p_.detector + "' returned a marker of the wrong length");
   return m;
@@ -61,6 +44,11 @@ void GatedMarker::prepare(const ImuSeries& s) {
     marker_ = compute(s);
   preset_.reset();
   m_ = marker_->data(), n_ = marker_->size();
+}
+
+SharedInput GatedMarker::shared_input() {
+  return {"marker|" + key_, [this](const ImuSeries& s) -> std::shared_ptr<const void> { return compute(s); },
+          [this](std::shared_ptr<const void> m) { preset(std::static_pointer_cast<const MarkerSeq>(std::move(m))); }};
 }
 
 double GatedMarker::intense_fraction() const {

@@ -1,7 +1,8 @@
 // The smooth/intense marker of the gated (dynamic) filters kf_dynamic, kf_quest_dynamic, ekf_gated
 // and ekf_quest_gated (spec-orientation §3.4, §3.10): m(n) ∈ {0 smooth, 1 intense} per sample, from
-// any registered MotionDetector run over the whole record in prepare() (the detectors' windows are
-// non-causal anyway), or the synthesizer's intensity class ("oracle", synthetic data only).
+// any registered MotionDetector (built through the DetectorFactory the registry hands the filter)
+// run over the whole record in prepare() (the detectors' windows are non-causal anyway), or the
+// synthesizer's intensity class ("oracle", synthetic data only).
 // Not an algorithm itself (no registry line).
 #pragma once
 
@@ -12,13 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/detector.hpp"
+#include "algorithms/core/filter.hpp"
 #include "algorithms/core/params.hpp"
 #include "algorithms/core/types.hpp"
 
 namespace imubench {
-
-/// Every registered detector name plus "oracle" (taken from registry.def, so new detectors appear).
-const std::vector<std::string>& marker_detector_choices();
 
 struct MarkerParams {
   /// Marker source: a registered detector (default "fsd", the thesis/INMED gating) or "oracle"
@@ -33,7 +33,7 @@ struct MarkerParams {
 };
 
 #define IMUBENCH_MARKER_FIELDS(P)                                                                            \
-  choice<P>("detector", &P::detector, marker_detector_choices(),                                            \
+  choice<P>("detector", &P::detector, {},                                                                  \
             "marker source: a registered detector (default fsd) or oracle (synthetic intensity class)"),    \
       real<P>("detector_threshold", &P::detector_threshold, -1e12, 1e12, "detector units",                  \
               "detector threshold; NaN = 6 dB for fsd, the detector's default otherwise"),                  \
@@ -44,8 +44,8 @@ using MarkerSeq = std::vector<std::uint8_t>;
 
 class GatedMarker {
  public:
-  /// Builds the detector now, so invalid detector settings throw ParamError at construction.
-  explicit GatedMarker(const MarkerParams& p);
+  /// Checks the detector and its settings now (ParamError at construction, naming them).
+  GatedMarker(const MarkerParams& p, DetectorFactory detectors);
   /// Computes the marker of the whole record (or takes the one preset() gave). Throws
   /// std::invalid_argument for "oracle" without truth.intensity of the series' length.
   void prepare(const ImuSeries& series);
@@ -70,23 +70,18 @@ class GatedMarker {
   std::size_t missing() const { return missing_; }
   /// Fraction of the prepared samples marked intense.
   double intense_fraction() const;
+  /// The marker as a filter's shared input (OrientationFilter::shared_inputs): computed once per
+  /// series by whoever evaluates many parameter sets on it, then preset here.
+  SharedInput shared_input();
 
  private:
   MarkerParams p_;
+  DetectorFactory detectors_;
   ParamSet detector_params_;
   std::string key_;
   std::shared_ptr<const MarkerSeq> marker_, preset_;
   const std::uint8_t* m_ = nullptr;  // marker_'s data and size, read per sample
   std::size_t n_ = 0, k_ = 0, missing_ = 0;
-};
-
-/// A filter switched by a GatedMarker exposes it (see GatedMarker::preset).
-class GatedFilter {
- public:
-  virtual GatedMarker& gated_marker() = 0;
-
- protected:
-  ~GatedFilter() = default;
 };
 
 }  // namespace imubench

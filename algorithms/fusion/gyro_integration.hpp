@@ -17,6 +17,12 @@ class GyroIntegration : public Filter3D {
   };
   static const ParamTable<Params>& param_table();
   explicit GyroIntegration(const Params& p) : Filter3D(p), p_(p) {}
+  /// An uncorrected integrator: the behavioural tests check its drift, not its convergence.
+  static Descriptor describe() {
+    Descriptor d;
+    d.tests.converges = false;
+    return d;
+  }
 
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;

@@ -15,6 +15,7 @@ class Hrls : public AdaptiveLimbFilter {
   };
   static const ParamTable<Params>& param_table();
   explicit Hrls(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::hrls, false) {}
+  static Descriptor describe() { return describe_rls(true); }
 };
 
 class HrlsR : public AdaptiveLimbFilter {
@@ -22,6 +23,7 @@ class HrlsR : public AdaptiveLimbFilter {
   using Params = Hrls::Params;
   static const ParamTable<Params>& param_table();
   explicit HrlsR(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::hrls, true) {}
+  static Descriptor describe() { return describe_rls(false); }
 };
 
 }  // namespace imubench

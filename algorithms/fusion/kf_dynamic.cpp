@@ -17,7 +17,14 @@ Kf::Params kf_part(const KfCommonParams& c) {
 }
 }  // namespace
 
-KfDynamic::KfDynamic(const Params& p) : Kf(kf_part(p)), sets_(p), marker_(p), rq_(p.switching == "RQ") {}
+KfDynamic::KfDynamic(const Params& p, const DetectorFactory& detectors)
+    : Kf(kf_part(p)), sets_(p), marker_(p, detectors), rq_(p.switching == "RQ") {}
+
+std::vector<SharedInput> KfDynamic::shared_inputs() {
+  std::vector<SharedInput> in = Kf::shared_inputs();
+  in.insert(in.begin(), marker_.shared_input());
+  return in;
+}
 
 void KfDynamic::prepare(const ImuSeries& s) {
   Kf::prepare(s);

@@ -38,17 +38,17 @@ struct KfGatedSets {
       real<P>("beta1", &P::beta1, 1e-12, 1e15, "", "smooth-motion Q scale (switch RQ); default 1"),          \
       real<P>("beta2", &P::beta2, 1e-12, 1e15, "", "intense-motion Q scale (switch RQ); default 1")
 
-class KfDynamic : public Kf, public GatedFilter {
+class KfDynamic : public Kf {
  public:
   struct Params : KfCommonParams, MarkerParams, KfGatedSets {};
   static const ParamTable<Params>& param_table();
-  explicit KfDynamic(const Params& p);
+  KfDynamic(const Params& p, const DetectorFactory& detectors);
 
   void prepare(const ImuSeries& series) override;
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
   Diagnostics diagnostics() const override;
-  GatedMarker& gated_marker() override { return marker_; }
+  std::vector<SharedInput> shared_inputs() override;
 
  protected:
   /// One step on the measured angle z (deg) with the set the next marker sample selects.

@@ -13,7 +13,7 @@ class KfQuestDynamic : public KfDynamic {
  public:
   struct Params : KfDynamic::Params, QuestAngleParams {};
   static const ParamTable<Params>& param_table();
-  explicit KfQuestDynamic(const Params& p) : KfDynamic(p), quest_(p, conv_) {}
+  KfQuestDynamic(const Params& p, const DetectorFactory& detectors) : KfDynamic(p, detectors), quest_(p, conv_) {}
 
   bool uses_mag() const override { return quest_.uses_mag(); }
   std::string limb_inputs_key() const override { return quest_.key(); }

@@ -43,7 +43,17 @@ LimbInputs make_limb_inputs(const ImuSeries& s, LimbConvention c) {
 
 FilterOutput LimbFilter::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
   if (!takes_limb_inputs()) return run_streaming(s, with_q, with_angle);
+  const std::shared_ptr<const LimbInputs> preset = std::move(preset_inputs_);
+  preset_inputs_.reset();
+  if (preset && preset->size() == s.size()) return run_limb(s, *preset, with_q);
   return run_limb(s, make_inputs(s), with_q);
+}
+
+std::vector<SharedInput> LimbFilter::shared_inputs() {
+  if (!takes_limb_inputs()) return {};
+  return {{std::string(conv_ == LimbConvention::rig ? "limb|rig|" : "limb|pitch|") + limb_inputs_key(),
+           [this](const ImuSeries& s) -> std::shared_ptr<const void> { return std::make_shared<const LimbInputs>(make_inputs(s)); },
+           [this](std::shared_ptr<const void> in) { preset_inputs_ = std::static_pointer_cast<const LimbInputs>(std::move(in)); }}};
 }
 
 FilterOutput LimbFilter::run_limb(const ImuSeries& s, const LimbInputs& in, bool with_q) {

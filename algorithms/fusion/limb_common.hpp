@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "algorithms/core/conventions.hpp"
+#include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/filter.hpp"
 #include "algorithms/core/types.hpp"
 
@@ -117,6 +118,12 @@ class LimbVarianceSource {
 class LimbFilter : public OrientationFilter {
  public:
   explicit LimbFilter(LimbConvention c) : conv_(c) {}
+  /// Every 1-D filter has the batch path (run_limb): the benchmarks time it beside streaming.
+  static Descriptor describe() {
+    Descriptor d;
+    d.bench_batch = true;
+    return d;
+  }
   Quat q_eb() const override { return limb_quat(angle_deg_, conv_); }
   double angle() const override { return deg2rad(angle_deg_); }
   bool is_limb_angle() const override { return true; }
@@ -134,6 +141,9 @@ class LimbFilter : public OrientationFilter {
   /// Batch form over precomputed inputs of `series` in convention(): the numbers of
   /// run_streaming(series, with_q), with one virtual call per series instead of per sample.
   FilterOutput run_limb(const ImuSeries& series, const LimbInputs& in, bool with_q);
+  /// The batch inputs as a shared input: inputs of a series with equal (convention, measurement key)
+  /// are interchangeable, so the next run() takes the preset ones instead of computing them.
+  std::vector<SharedInput> shared_inputs() override;
 
  protected:
   FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) override;
@@ -144,6 +154,9 @@ class LimbFilter : public OrientationFilter {
 
   LimbConvention conv_;
   double angle_deg_ = 0.0;
+
+ private:
+  std::shared_ptr<const LimbInputs> preset_inputs_;  // consumed by the next run()
 };
 
 }  // namespace imubench

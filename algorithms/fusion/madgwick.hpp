@@ -49,6 +49,12 @@ class Madgwick : public Filter3D {
   };
   static const ParamTable<Params>& param_table();
   explicit Madgwick(const Params& p);
+  /// Its batch loop (run() without a virtual call per sample) is benchmarked beside streaming.
+  static Descriptor describe() {
+    Descriptor d;
+    d.bench_batch = true;
+    return d;
+  }
 
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;

@@ -15,6 +15,7 @@ class QrdRls : public AdaptiveLimbFilter {
   };
   static const ParamTable<Params>& param_table();
   explicit QrdRls(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::qrdrls, false) {}
+  static Descriptor describe() { return describe_rls(true); }
 };
 
 class QrdRlsR : public AdaptiveLimbFilter {
@@ -22,6 +23,7 @@ class QrdRlsR : public AdaptiveLimbFilter {
   using Params = QrdRls::Params;
   static const ParamTable<Params>& param_table();
   explicit QrdRlsR(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::qrdrls, true) {}
+  static Descriptor describe() { return describe_rls(false); }
 };
 
 }  // namespace imubench

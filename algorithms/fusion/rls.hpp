@@ -15,6 +15,7 @@ class Rls : public AdaptiveLimbFilter {
   };
   static const ParamTable<Params>& param_table();
   explicit Rls(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::rls, false) {}
+  static Descriptor describe() { return describe_rls(true); }
 };
 
 class RlsR : public AdaptiveLimbFilter {
@@ -22,6 +23,7 @@ class RlsR : public AdaptiveLimbFilter {
   using Params = Rls::Params;
   static const ParamTable<Params>& param_table();
   explicit RlsR(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::rls, true) {}
+  static Descriptor describe() { return describe_rls(false); }
 };
 
 }  // namespace imubench

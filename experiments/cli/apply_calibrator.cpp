@@ -32,7 +32,7 @@ CalibrationOutput apply_calibrator(const std::string& name, const ParamSet& para
       if (spec.name == "coverage_policy") ps["coverage_policy"] = std::string("refuse");
   auto cal = make_calibrator(name, ps);
   CalibSession session = session_from_series(series, cal->sensor());
-  session.coverage_thresholds = engine::load_coverage_thresholds(engine::default_coverage_thresholds_path());
+  session.coverage_thresholds = engine::load_coverage_thresholds(engine::published_coverage_thresholds_path(Workspace::current()));
   const CalibResult r = cal->calibrate(session);
   nlohmann::json j;
   j["sensor"] = sensor_kind_name(cal->sensor());

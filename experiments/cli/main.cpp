@@ -13,6 +13,7 @@
 #include "experiments/cli/commands.hpp"
 #include "experiments/engine/config.hpp"
 #include "experiments/engine/runner.hpp"
+#include "experiments/workspace/workspace.hpp"
 #include "experiments/engine/tuners.hpp"
 #include "synth/synth.hpp"
 
@@ -104,6 +105,10 @@ int main(int argc, char** argv) {
   merge->add_option("dirs", merge_dirs, "shard output folders")->required()->check(CLI::ExistingDirectory);
   merge->add_option("--out", merge_out, "merged output folder")->required();
 
+  std::vector<std::string> order_configs;
+  auto* order = app.add_subcommand("order", "print config files so that each follows the configs it needs (`needs`)");
+  order->add_option("configs", order_configs, "config files")->required()->check(CLI::ExistingFile);
+
   std::string report_dir;
   auto* report = app.add_subcommand("report", "re-render the summary and tables of a run folder");
   report->add_option("dir", report_dir, "run folder")->required()->check(CLI::ExistingDirectory);
@@ -147,6 +152,14 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*list) return cmd_list(list_what);
+    if (*order) {
+      for (const auto& c : engine::dependency_order(order_configs)) std::printf("%s\n", c.c_str());
+      return 0;
+    }
+    // The workspace (reference tables, runs, data root) of what a command works on.
+    if (*run) Workspace::install(Workspace::discover(run_config));
+    if (*merge) Workspace::install(Workspace::discover(merge_dirs.front()));
+    if (*report) Workspace::install(Workspace::discover(report_dir));
     if (*run) {
       std::tie(ro.shard_k, ro.shard_n) = parse_shard(shard);
       ro.progress = progress;

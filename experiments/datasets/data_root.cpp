@@ -1,18 +1,19 @@
 #include "experiments/datasets/data_root.hpp"
 
-#include <cstdlib>
 #include <stdexcept>
+
+#include "experiments/workspace/workspace.hpp"
 
 namespace imubench::datasets {
 
-std::filesystem::path data_root() {
-  if (const char* env = std::getenv("IMUBENCH_DATA"); env != nullptr && *env != '\0') return env;
-  return std::filesystem::path(IMUBENCH_SOURCE_DIR).parent_path() / "shared" / "data";
-}
+std::filesystem::path data_root() { return Workspace::current().data_root.value_or(std::filesystem::path()); }
 
 std::filesystem::path require_data_root(const std::string& what) {
   const auto root = data_root();
   std::error_code ec;
+  if (root.empty())
+    throw std::runtime_error(what + " needs a data root: set IMUBENCH_DATA to the folder holding the shared recordings (or data_root in " +
+                             (Workspace::current().root / kWorkspaceFile).string() + ")");
   if (!std::filesystem::is_directory(root, ec))
     throw std::runtime_error(what + " needs the data root " + root.string() +
                              ", which does not exist (set IMUBENCH_DATA to the folder holding the shared recordings)");

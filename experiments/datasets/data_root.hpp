@@ -1,5 +1,5 @@
-// Where the real recordings live: $IMUBENCH_DATA, else <source dir>/../shared/data, with the
-// source directory compiled in (never relative to the working directory).
+// Where the real recordings live: the workspace's data root ($IMUBENCH_DATA, else the workspace
+// file's `data_root`; experiments/workspace/workspace.hpp).
 #pragma once
 
 #include <filesystem>

@@ -124,30 +124,11 @@ GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n,
   return axis;
 }
 
-AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::string& path, std::size_t n_cells,
-                               const std::vector<SourceCell>& cells, std::size_t grid_stride) {
-  c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "skip_invalid", "tuner", "tune", "bounds", "start", "cells"});
-  AlgorithmEntry e;
-  e.where = where(c.origin, &t);
-  e.name = c.str(t, "name", path + ".", std::nullopt);
-  const AlgorithmInfo* info = find_algorithm(e.name);
-  if (info == nullptr) {
-    std::string known;
-    for (const auto& a : algorithms()) known += (known.empty() ? "" : ", ") + a.name;
-    c.fail(t.get("name"), path + ".name", "unknown algorithm '" + e.name + "' (registered: " + known + ")");
-  }
-  e.label = c.str(t, "label", path + ".", e.name);
-  e.key = c.strings(t, "key", path + ".");
-  if (e.key.empty()) e.key = {e.label};
-  e.reference_key = c.strings(t, "reference_key", path + ".");
-  if (e.reference_key.empty()) e.reference_key = e.key;
-  if (const toml::node* n = t.get("params")) {
-    const toml::table* pt = n->as_table();
-    if (pt == nullptr) c.fail(n, path + ".params", "must be a table");
-    for (const auto& [k, v] : *pt) e.fixed[std::string(k.str())] = to_param(c, v, path + ".params." + std::string(k.str()));
-  }
-  // grid: one table (a cartesian product), or an array of tables whose products are concatenated
-  // (e.g. the spec's fsd hops, which depend on the window).
+/// grid: one table (a cartesian product), or an array of tables whose products are concatenated
+/// (e.g. the fsd hops, which depend on the window). Every grid point is validated as a whole
+/// (parameters constrain each other, e.g. hop <= window); with skip_invalid = true the invalid
+/// combinations are dropped instead of being an error.
+void parse_grid(const Ctx& c, const toml::table& t, const std::string& path, std::size_t grid_stride, AlgorithmEntry& e) {
   std::vector<std::pair<const toml::table*, std::string>> subgrids;
   if (const toml::node* n = t.get("grid")) {
     if (const toml::array* ga = n->as_array()) {
@@ -162,8 +143,6 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
       c.fail(n, path + ".grid", "must be a table or an array of tables");
     }
   }
-  // Every grid point is validated as a whole (parameters constrain each other, e.g. hop <= window);
-  // with skip_invalid = true the invalid combinations are dropped instead of being an error.
   const toml::node* skip_node = t.get("skip_invalid");
   if (skip_node && !skip_node->is_boolean()) c.fail(skip_node, path + ".skip_invalid", "must be true or false");
   const bool skip = skip_node && *skip_node->value<bool>();
@@ -185,7 +164,7 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
     // spectra across consecutive grid points (study_detection.cpp).
     std::stable_partition(axes.begin(), axes.end(), [](const GridAxis& g) { return g.param != "threshold"; });
     std::size_t total = 1;
-    for (const auto& a : axes) total *= a.values.size();
+    for (const auto& ax : axes) total *= ax.values.size();
     for (std::size_t i = 0; i < total; ++i) {
       ParamSet ps = e.fixed;
       std::size_t rest = i;
@@ -202,17 +181,22 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
       }
     }
     // e.grid: the union of the axes (names and values), for the tables' parameter columns.
-    for (auto& a : axes) {
-      auto it = std::find_if(e.grid.begin(), e.grid.end(), [&](const GridAxis& g) { return g.param == a.param; });
+    for (auto& ax : axes) {
+      auto it = std::find_if(e.grid.begin(), e.grid.end(), [&](const GridAxis& g) { return g.param == ax.param; });
       if (it == e.grid.end()) {
-        e.grid.push_back(std::move(a));
+        e.grid.push_back(std::move(ax));
         continue;
       }
-      for (const auto& v : a.values)
+      for (const auto& v : ax.values)
         if (std::find(it->values.begin(), it->values.end(), v) == it->values.end()) it->values.push_back(v);
     }
   }
   if (e.points.empty()) c.fail(&t, path + ".grid", "no valid grid point (first error: " + first_error + ")");
+}
+
+/// tuner, tune and bounds: a continuous tuner moves numeric parameters within finite bounds (the
+/// parameter's own range unless narrowed).
+void parse_tuning(const Ctx& c, const toml::table& t, const std::string& path, const AlgorithmInfo& info, AlgorithmEntry& e) {
   e.tuner = c.str(t, "tuner", path + ".", "grid");
   if (!is_tuner(e.tuner)) c.fail(t.get("tuner"), path + ".tuner", "unknown tuner '" + e.tuner + "' (known: " + tuner_names() + ")");
   e.tune = c.strings(t, "tune", path + ".");
@@ -221,7 +205,7 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
   if (t.get("bounds") && bt == nullptr) c.fail(t.get("bounds"), path + ".bounds", "must be a table of [lo, hi]");
   for (const auto& p : e.tune) {
     const ParamSpec* spec = nullptr;
-    for (const auto& s : info->params)
+    for (const auto& s : info.params)
       if (s.name == p) spec = &s;
     if (spec == nullptr || (spec->type != ParamType::real && spec->type != ParamType::integer))
       c.fail(t.get("tune"), path + ".tune", "'" + p + "' is not a numeric parameter of " + e.name);
@@ -243,24 +227,51 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
     for (const auto& [k, v] : *bt)
       if (std::find(e.tune.begin(), e.tune.end(), std::string(k.str())) == e.tune.end())
         c.fail(&v, path + ".bounds." + std::string(k.str()), "bounds for a parameter that is not tuned");
+}
+
+/// A source cell named by its label or index (an entry's `cells`, a table's `cell`).
+std::size_t cell_index(const Ctx& c, const toml::node& x, const std::string& path, const std::vector<SourceCell>& cells) {
+  if (x.is_integer()) {
+    const auto i = *x.value<std::int64_t>();
+    if (i < 0 || static_cast<std::size_t>(i) >= cells.size()) c.fail(&x, path, fmt::format("cell {} does not exist", i));
+    return static_cast<std::size_t>(i);
+  }
+  if (!x.is_string()) c.fail(&x, path, "must be a source cell label or index");
+  const std::string want(*x.value<std::string>());
+  std::size_t i = 0;
+  while (i < cells.size() && cells[i].label != want) ++i;
+  if (i == cells.size()) c.fail(&x, path, "no source cell labelled '" + want + "'");
+  return i;
+}
+
+AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::string& path, const std::vector<SourceCell>& cells,
+                               std::size_t grid_stride) {
+  c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "skip_invalid", "tuner", "tune", "bounds", "start", "cells"});
+  AlgorithmEntry e;
+  e.where = where(c.origin, &t);
+  e.name = c.str(t, "name", path + ".", std::nullopt);
+  const AlgorithmInfo* info = find_algorithm(e.name);
+  if (info == nullptr) {
+    std::string known;
+    for (const auto& a : algorithms()) known += (known.empty() ? "" : ", ") + a.name;
+    c.fail(t.get("name"), path + ".name", "unknown algorithm '" + e.name + "' (registered: " + known + ")");
+  }
+  e.label = c.str(t, "label", path + ".", e.name);
+  e.key = c.strings(t, "key", path + ".");
+  if (e.key.empty()) e.key = {e.label};
+  e.reference_key = c.strings(t, "reference_key", path + ".");
+  if (e.reference_key.empty()) e.reference_key = e.key;
+  if (const toml::node* n = t.get("params")) {
+    const toml::table* pt = n->as_table();
+    if (pt == nullptr) c.fail(n, path + ".params", "must be a table");
+    for (const auto& [k, v] : *pt) e.fixed[std::string(k.str())] = to_param(c, v, path + ".params." + std::string(k.str()));
+  }
+  parse_grid(c, t, path, grid_stride, e);
+  parse_tuning(c, t, path, *info, e);
   if (const toml::node* n = t.get("cells")) {
     const toml::array* a = n->as_array();
     if (a == nullptr) c.fail(n, path + ".cells", "must be an array of cell labels or indices");
-    for (const auto& x : *a) {
-      if (x.is_integer()) {
-        const auto i = *x.value<std::int64_t>();
-        if (i < 0 || static_cast<std::size_t>(i) >= n_cells) c.fail(&x, path + ".cells", fmt::format("cell {} does not exist", i));
-        e.cells.push_back(static_cast<std::size_t>(i));
-      } else if (x.is_string()) {
-        const std::string want(*x.value<std::string>());
-        std::size_t i = 0;
-        while (i < cells.size() && cells[i].label != want) ++i;
-        if (i == cells.size()) c.fail(&x, path + ".cells", "no source cell labelled '" + want + "'");
-        e.cells.push_back(i);
-      } else {
-        c.fail(&x, path + ".cells", "must be an array of cell labels or indices");
-      }
-    }
+    for (const auto& x : *a) e.cells.push_back(cell_index(c, x, path + ".cells", cells));
   }
   return e;
 }
@@ -348,30 +359,18 @@ std::string value_text(const toml::node& n) {
   return ss.str();
 }
 
-}  // namespace
 
-ExperimentConfig parse_config(const std::string& text, const std::string& origin, const LoadOptions& opt) {
-  Ctx c{origin};
-  toml::table root;
-  try {
-    root = toml::parse(text, origin);
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", origin, e.source().begin.line, e.description()));
-  }
-  c.only_keys(root, "", {"name", "study", "description", "trials", "master_seed", "metric", "split", "source", "synth",
-                         "sweep", "algorithm", "table", "quick"});
-  ExperimentConfig cfg;
-  cfg.path = origin;
-  cfg.text = text;
-  cfg.quick = opt.quick;
-  {
-    std::string stem = std::filesystem::path(origin).stem().string();
-    cfg.name = c.str(root, "name", "", stem);
-  }
+void parse_header(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) {
+  cfg.name = c.str(root, "name", "", std::filesystem::path(c.origin).stem().string());
   cfg.study = c.str(root, "study", "", std::nullopt);
   if (cfg.study != "orientation" && cfg.study != "detection" && cfg.study != "calibration")
     c.fail(root.get("study"), "study", "must be orientation, detection or calibration");
   cfg.description = c.str(root, "description", "", "");
+  cfg.needs = c.strings(root, "needs", "");
+  for (const auto& n : cfg.needs)
+    if (n.empty() || n == cfg.name || n.find_first_of("/\\.") != std::string::npos ||
+        std::count(cfg.needs.begin(), cfg.needs.end(), n) > 1)
+      c.fail(root.get("needs"), "needs", "'" + n + "' must be the name of another config (no path), listed once");
   cfg.trials = static_cast<std::size_t>(c.integer(root, "trials", "", 1, 1, 1000000));
   cfg.master_seed = static_cast<std::uint64_t>(c.integer(root, "master_seed", "", 0, 0, INT64_MAX));
   if (const toml::node* mn = root.get("metric")) {  // metric = "name", or [metric] name = ..., options
@@ -383,7 +382,9 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
   }
   cfg.split = c.str(root, "split", "", "none");
   if (cfg.split != "none" && cfg.split != "half" && cfg.split != "loo") c.fail(root.get("split"), "split", "must be none, half or loo");
+}
 
+void parse_source(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) {
   const toml::table* source = root["source"].as_table();
   if (source == nullptr) c.fail(&root, "source", "required table is missing");
   cfg.source_kind = c.str(*source, "kind", "source.", std::nullopt);
@@ -396,8 +397,11 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
   }
   const toml::table* synth = root["synth"].as_table();
   if (root.contains("synth") && synth == nullptr) c.fail(root.get("synth"), "synth", "must be a table");
+  cfg.cells.push_back(SourceCell{"", *source, synth ? *synth : toml::table{}});
+}
 
-  // Quick overrides.
+/// [quick]: validated always, applied with --quick; returns the grid stride.
+std::size_t parse_quick(const Ctx& c, const toml::table& root, const LoadOptions& opt, ExperimentConfig& cfg) {
   std::size_t grid_stride = 1;
   if (const toml::node* qn = root.get("quick")) {
     const toml::table* q = qn->as_table();
@@ -410,38 +414,41 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
     }
   }
   if (opt.trials) cfg.trials = *opt.trials;
+  return grid_stride;
+}
 
-  // Source cells: the cartesian product of [[sweep]] entries (first entry slowest).
-  cfg.cells.push_back(SourceCell{"", *source, synth ? *synth : toml::table{}});
-  if (const toml::node* sn = root.get("sweep")) {
-    const toml::array* sweeps = sn->as_array();
-    if (sweeps == nullptr) c.fail(sn, "sweep", "must be an array of tables [[sweep]]");
-    for (std::size_t si = 0; si < sweeps->size(); ++si) {
-      const toml::table* s = (*sweeps)[si].as_table();
-      const std::string path = fmt::format("sweep[{}]", si);
-      if (s == nullptr) c.fail(&(*sweeps)[si], path, "must be a table");
-      c.only_keys(*s, path, {"key", "values", "labels"});
-      const std::string key = c.str(*s, "key", path + ".", std::nullopt);
-      const toml::array* vals = s->get("values") ? s->get("values")->as_array() : nullptr;
-      if (vals == nullptr || vals->empty()) c.fail(s, path + ".values", "must be a non-empty array");
-      // labels: the cells' names when a value is a table (e.g. one noise level of both triads).
-      const std::vector<std::string> names = c.strings(*s, "labels", path + ".");
-      if (!names.empty() && names.size() != vals->size()) c.fail(s->get("labels"), path + ".labels", "needs one label per value");
-      std::vector<SourceCell> next;
-      for (const auto& cell : cfg.cells)
-        for (std::size_t vi = 0; vi < vals->size(); ++vi) {
-          const toml::node& v = *vals->get(vi);
-          SourceCell nc = cell;
-          set_dotted(c, nc, key, v, s);
-          const std::string leaf = key.substr(key.rfind('.') + 1);
-          nc.label += (nc.label.empty() ? "" : ",") + (names.empty() ? leaf + "=" + value_text(v) : names[vi]);
-          next.push_back(std::move(nc));
-        }
-      cfg.cells = std::move(next);
-    }
+/// Source cells: the cartesian product of [[sweep]] entries (first entry slowest).
+void parse_sweeps(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) {
+  const toml::node* sn = root.get("sweep");
+  if (sn == nullptr) return;
+  const toml::array* sweeps = sn->as_array();
+  if (sweeps == nullptr) c.fail(sn, "sweep", "must be an array of tables [[sweep]]");
+  for (std::size_t si = 0; si < sweeps->size(); ++si) {
+    const toml::table* s = (*sweeps)[si].as_table();
+    const std::string path = fmt::format("sweep[{}]", si);
+    if (s == nullptr) c.fail(&(*sweeps)[si], path, "must be a table");
+    c.only_keys(*s, path, {"key", "values", "labels"});
+    const std::string key = c.str(*s, "key", path + ".", std::nullopt);
+    const toml::array* vals = s->get("values") ? s->get("values")->as_array() : nullptr;
+    if (vals == nullptr || vals->empty()) c.fail(s, path + ".values", "must be a non-empty array");
+    // labels: the cells' names when a value is a table (e.g. one noise level of both triads).
+    const std::vector<std::string> names = c.strings(*s, "labels", path + ".");
+    if (!names.empty() && names.size() != vals->size()) c.fail(s->get("labels"), path + ".labels", "needs one label per value");
+    std::vector<SourceCell> next;
+    for (const auto& cell : cfg.cells)
+      for (std::size_t vi = 0; vi < vals->size(); ++vi) {
+        const toml::node& v = *vals->get(vi);
+        SourceCell nc = cell;
+        set_dotted(c, nc, key, v, s);
+        const std::string leaf = key.substr(key.rfind('.') + 1);
+        nc.label += (nc.label.empty() ? "" : ",") + (names.empty() ? leaf + "=" + value_text(v) : names[vi]);
+        next.push_back(std::move(nc));
+      }
+    cfg.cells = std::move(next);
   }
+}
 
-
+void parse_algorithms(const Ctx& c, const toml::table& root, std::size_t grid_stride, ExperimentConfig& cfg) {
   const toml::node* an = root.get("algorithm");
   const toml::array* algos = an ? an->as_array() : nullptr;
   if (algos == nullptr || algos->empty()) c.fail(an ? an : &root, "algorithm", "at least one [[algorithm]] is required");
@@ -450,72 +457,134 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
     const toml::table* t = (*algos)[i].as_table();
     const std::string path = fmt::format("algorithm[{}]", i);
     if (t == nullptr) c.fail(&(*algos)[i], path, "must be a table");
-    AlgorithmEntry e = parse_algorithm(c, *t, path, cfg.cells.size(), cfg.cells, grid_stride);
+    AlgorithmEntry e = parse_algorithm(c, *t, path, cfg.cells, grid_stride);
     std::string k;
     for (const auto& s : e.key) k += s + "\x1f";
     if (!labels.insert(k).second) c.fail(t, path + ".label", "duplicate row '" + e.label + "' (give each entry its own label/key)");
     cfg.algorithms.push_back(std::move(e));
     resolve_starts(c, *t, path, *algos, i, cfg.cells.size(), cfg.algorithms);
   }
+}
 
-  if (const toml::node* tn = root.get("table")) {
-    const toml::array* tables = tn->as_array();
-    if (tables == nullptr) c.fail(tn, "table", "must be an array of tables [[table]]");
-    for (std::size_t i = 0; i < tables->size(); ++i) {
-      const toml::table* t = (*tables)[i].as_table();
-      const std::string path = fmt::format("table[{}]", i);
-      if (t == nullptr) c.fail(&(*tables)[i], path, "must be a table");
-      c.only_keys(*t, path, {"stem", "publish", "reference", "cell", "title", "footnote", "rows", "improvement", "best_variant"});
-      TableSpec ts;
-      ts.stem = c.str(*t, "stem", path + ".", std::nullopt);
-      ts.publish = c.str(*t, "publish", path + ".", "beyond");
-      if (ts.publish != "thesis" && ts.publish != "real" && ts.publish != "beyond")
-        c.fail(t->get("publish"), path + ".publish", "must be thesis, real or beyond");
-      ts.reference = c.str(*t, "reference", path + ".", "");
-      ts.title = c.str(*t, "title", path + ".", ts.stem);
-      ts.footnote = c.str(*t, "footnote", path + ".", "");
-      ts.rows = c.strings(*t, "rows", path + ".");
-      if (const toml::node* bn = t->get("best_variant")) {
-        if (!bn->is_boolean()) c.fail(bn, path + ".best_variant", "must be true or false");
-        ts.best_variant = *bn->value<bool>();
-      }
-      for (const auto& r : ts.rows)
-        if (std::none_of(cfg.algorithms.begin(), cfg.algorithms.end(), [&](const AlgorithmEntry& e) { return e.label == r; }))
-          c.fail(t->get("rows"), path + ".rows", "no [[algorithm]] labelled '" + r + "'");
-      if (const toml::node* in = t->get("improvement")) {
-        const toml::array* a = in->as_array();
-        if (a == nullptr) c.fail(in, path + ".improvement", "must be an array of [row, baseline] label pairs");
-        for (const auto& x : *a) {
-          const toml::array* pair = x.as_array();
-          if (pair == nullptr || pair->size() != 2 || !(*pair)[0].is_string() || !(*pair)[1].is_string())
-            c.fail(&x, path + ".improvement", "each entry must be [row, baseline] (two labels)");
-          const std::string row(*(*pair)[0].value<std::string>()), base(*(*pair)[1].value<std::string>());
-          for (const auto& l : {row, base})
-            if (std::none_of(cfg.algorithms.begin(), cfg.algorithms.end(), [&](const AlgorithmEntry& e) { return e.label == l; }))
-              c.fail(&x, path + ".improvement", "no [[algorithm]] labelled '" + l + "'");
-          if (row == base) c.fail(&x, path + ".improvement", "a row cannot be its own baseline ('" + row + "')");
-          ts.improvement.emplace_back(row, base);
-        }
-      }
-      if (const toml::node* cn = t->get("cell")) {
-        if (cn->is_integer()) {
-          const auto ci = *cn->value<std::int64_t>();
-          if (ci < 0 || static_cast<std::size_t>(ci) >= cfg.cells.size()) c.fail(cn, path + ".cell", "no such source cell");
-          ts.cell = static_cast<std::size_t>(ci);
-        } else if (cn->is_string()) {
-          const std::string want(*cn->value<std::string>());
-          std::size_t ci = 0;
-          while (ci < cfg.cells.size() && cfg.cells[ci].label != want) ++ci;
-          if (ci == cfg.cells.size()) c.fail(cn, path + ".cell", "no source cell labelled '" + want + "'");
-          ts.cell = ci;
-        } else {
-          c.fail(cn, path + ".cell", "must be a cell label or index");
-        }
-      }
-      cfg.tables.push_back(std::move(ts));
+bool has_label(const ExperimentConfig& cfg, const std::string& label) {
+  return std::any_of(cfg.algorithms.begin(), cfg.algorithms.end(), [&](const AlgorithmEntry& e) { return e.label == label; });
+}
+
+TableSpec parse_table(const Ctx& c, const toml::table& t, const std::string& path, const ExperimentConfig& cfg) {
+  c.only_keys(t, path, {"stem", "publish", "reference", "cell", "title", "footnote", "rows", "improvement", "best_variant"});
+  TableSpec ts;
+  ts.stem = c.str(t, "stem", path + ".", std::nullopt);
+  ts.publish = c.str(t, "publish", path + ".", "beyond");
+  if (ts.publish != "thesis" && ts.publish != "real" && ts.publish != "beyond")
+    c.fail(t.get("publish"), path + ".publish", "must be thesis, real or beyond");
+  ts.reference = c.str(t, "reference", path + ".", "");
+  ts.title = c.str(t, "title", path + ".", ts.stem);
+  ts.footnote = c.str(t, "footnote", path + ".", "");
+  ts.rows = c.strings(t, "rows", path + ".");
+  if (const toml::node* bn = t.get("best_variant")) {
+    if (!bn->is_boolean()) c.fail(bn, path + ".best_variant", "must be true or false");
+    ts.best_variant = *bn->value<bool>();
+  }
+  for (const auto& r : ts.rows)
+    if (!has_label(cfg, r)) c.fail(t.get("rows"), path + ".rows", "no [[algorithm]] labelled '" + r + "'");
+  if (const toml::node* in = t.get("improvement")) {
+    const toml::array* a = in->as_array();
+    if (a == nullptr) c.fail(in, path + ".improvement", "must be an array of [row, baseline] label pairs");
+    for (const auto& x : *a) {
+      const toml::array* pair = x.as_array();
+      if (pair == nullptr || pair->size() != 2 || !(*pair)[0].is_string() || !(*pair)[1].is_string())
+        c.fail(&x, path + ".improvement", "each entry must be [row, baseline] (two labels)");
+      const std::string row(*(*pair)[0].value<std::string>()), base(*(*pair)[1].value<std::string>());
+      for (const auto& l : {row, base})
+        if (!has_label(cfg, l)) c.fail(&x, path + ".improvement", "no [[algorithm]] labelled '" + l + "'");
+      if (row == base) c.fail(&x, path + ".improvement", "a row cannot be its own baseline ('" + row + "')");
+      ts.improvement.emplace_back(row, base);
     }
   }
+  if (const toml::node* cn = t.get("cell")) ts.cell = cell_index(c, *cn, path + ".cell", cfg.cells);
+  return ts;
+}
+
+void parse_tables(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) {
+  const toml::node* tn = root.get("table");
+  if (tn == nullptr) return;
+  const toml::array* tables = tn->as_array();
+  if (tables == nullptr) c.fail(tn, "table", "must be an array of tables [[table]]");
+  for (std::size_t i = 0; i < tables->size(); ++i) {
+    const toml::table* t = (*tables)[i].as_table();
+    const std::string path = fmt::format("table[{}]", i);
+    if (t == nullptr) c.fail(&(*tables)[i], path, "must be a table");
+    cfg.tables.push_back(parse_table(c, *t, path, cfg));
+  }
+}
+
+}  // namespace
+
+ExperimentConfig parse_config(const std::string& text, const std::string& origin, const LoadOptions& opt) {
+  Ctx c{origin};
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", origin, e.source().begin.line, e.description()));
+  }
+  c.only_keys(root, "", {"name", "study", "description", "needs", "trials", "master_seed", "metric", "split", "source", "synth",
+                         "sweep", "algorithm", "table", "quick"});
+  ExperimentConfig cfg;
+  cfg.path = origin;
+  cfg.text = text;
+  cfg.quick = opt.quick;
+  parse_header(c, root, cfg);
+  parse_source(c, root, cfg);
+  const std::size_t grid_stride = parse_quick(c, root, opt, cfg);
+  parse_sweeps(c, root, cfg);
+  parse_algorithms(c, root, grid_stride, cfg);
+  parse_tables(c, root, cfg);
   return cfg;
+}
+
+std::vector<std::string> dependency_order(const std::vector<std::string>& paths) {
+  struct Node {
+    std::string path, name;
+    std::vector<std::string> needs;
+  };
+  std::vector<Node> nodes;
+  for (const auto& p : paths) {
+    toml::table t;
+    try {
+      t = toml::parse(read_file(p), p);
+    } catch (const toml::parse_error& e) {
+      throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", p, e.source().begin.line, e.description()));
+    } catch (const std::exception& e) {
+      throw ConfigError(e.what());
+    }
+    const Ctx c{p};
+    nodes.push_back({p, c.str(t, "name", "", std::filesystem::path(p).stem().string()), c.strings(t, "needs", "")});
+  }
+  std::vector<std::string> out;
+  std::vector<bool> done(nodes.size(), false);
+  auto ready = [&](const Node& n) {
+    for (const auto& need : n.needs)
+      for (std::size_t j = 0; j < nodes.size(); ++j)
+        if (!done[j] && nodes[j].name == need) return false;
+    return true;
+  };
+  while (out.size() < nodes.size()) {
+    bool progressed = false;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      if (!done[i] && ready(nodes[i])) {
+        done[i] = progressed = true;
+        out.push_back(nodes[i].path);
+        break;  // restart from the first: input order among the ready ones
+      }
+    if (!progressed) {
+      std::string cycle;
+      for (std::size_t i = 0; i < nodes.size(); ++i)
+        if (!done[i]) cycle += (cycle.empty() ? "" : ", ") + nodes[i].name;
+      throw ConfigError("needs: the configs " + cycle + " need each other in a cycle");
+    }
+  }
+  return out;
 }
 
 ExperimentConfig load_config(const std::string& path, const LoadOptions& options) {

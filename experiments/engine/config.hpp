@@ -88,6 +88,7 @@ struct ExperimentConfig {
   std::string name;
   std::string study;      ///< orientation | detection | calibration
   std::string description;
+  std::vector<std::string> needs;  ///< configs whose finished runs this one reads (by name, in the same workspace)
   std::size_t trials = 1;
   std::uint64_t master_seed = 0;
   std::string metric;     ///< the headline metric (study default when empty)
@@ -112,6 +113,10 @@ struct LoadOptions {
 ExperimentConfig load_config(const std::string& path, const LoadOptions& options = {});
 /// Same, from text (tests).
 ExperimentConfig parse_config(const std::string& text, const std::string& origin, const LoadOptions& options = {});
+
+/// Orders config files so that each comes after the configs it needs that are among them (input
+/// order otherwise); a cycle is a ConfigError naming it. Reads only each file's name and needs.
+std::vector<std::string> dependency_order(const std::vector<std::string>& config_paths);
 
 /// "FILE:LINE: " for a node (or "FILE: " without a line).
 std::string where(const std::string& origin, const toml::node* node);

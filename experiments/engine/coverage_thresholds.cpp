@@ -7,8 +7,8 @@
 
 namespace imubench::engine {
 
-std::string default_coverage_thresholds_path() {
-  return (std::filesystem::path(IMUBENCH_SOURCE_DIR) / "experiments" / "coverage_thresholds.toml").string();
+std::string published_coverage_thresholds_path(const Workspace& ws) {
+  return (ws.results / "thesis" / "calib_coverage_thresholds.toml").string();
 }
 
 std::vector<std::pair<double, double>> load_coverage_thresholds(const std::string& path) {

@@ -1,5 +1,7 @@
 #include "experiments/engine/files.hpp"
 
+#include "experiments/workspace/workspace.hpp"
+
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -38,13 +40,6 @@ std::string hash_hex(const std::string& s) {
   return fmt::format("{:016x}", h);
 }
 
-std::string display_path(const std::string& path) {
-  std::error_code ec;
-  const auto abs = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
-  const auto root = std::filesystem::weakly_canonical(IMUBENCH_SOURCE_DIR, ec);
-  const auto rel = abs.lexically_relative(root);
-  if (ec || rel.empty() || *rel.begin() == "..") return path;
-  return rel.generic_string();
-}
+std::string display_path(const std::string& path) { return imubench::display_path(path, Workspace::current()); }
 
 }  // namespace imubench::engine

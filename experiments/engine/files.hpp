@@ -11,7 +11,7 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
 std::string read_file(const std::filesystem::path& path);
 /// FNV-1a 64 of a string, as 16 hex digits (config and manifest hashes).
 std::string hash_hex(const std::string& s);
-/// A path as tables print it: relative to the source tree when inside it (no machine-specific
+/// A path as tables print it: relative to the workspace's root when inside it (no machine-specific
 /// prefix in committed tables), else unchanged.
 std::string display_path(const std::string& path);
 

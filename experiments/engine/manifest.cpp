@@ -10,11 +10,12 @@
 #include <toml++/toml.h>
 
 #include "experiments/engine/files.hpp"
+#include "experiments/engine/plan.hpp"
 
 namespace imubench::engine {
 
-std::string git_sha() {
-  const std::string cmd = std::string("git -C '") + IMUBENCH_SOURCE_DIR + "' rev-parse HEAD 2>/dev/null";
+std::string git_sha(const std::filesystem::path& dir) {
+  const std::string cmd = "git -C '" + dir.string() + "' rev-parse HEAD 2>/dev/null";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (p == nullptr) return "unknown";
   char buf[64] = {0};
@@ -24,18 +25,18 @@ std::string git_sha() {
   return s.empty() ? "unknown" : s;
 }
 
-void write_manifest(const std::filesystem::path& out, const ExperimentConfig& cfg, const std::string& config_path, bool quick,
-                    std::size_t work_items, std::size_t items_run, std::size_t shard_k, std::size_t shard_n, double wall_s,
-                    const RunTimes& times) {
+void write_manifest(const std::filesystem::path& out, const Plan& plan, const std::string& config_path, std::size_t items_run,
+                    std::size_t shard_k, std::size_t shard_n, double wall_s, const RunTimes& times) {
+  const ExperimentConfig& cfg = plan.cfg;
   nlohmann::json m;
   m["name"] = cfg.name;
   m["config"] = config_path;
   m["config_hash"] = hash_hex(cfg.text);
   m["study"] = cfg.study;
-  m["quick"] = quick;
-  m["trials"] = cfg.trials;
+  m["quick"] = cfg.quick;
+  m["trials"] = plan.trials;
   m["master_seed"] = cfg.master_seed;
-  m["work_items"] = work_items;
+  m["work_items"] = plan.items;
   m["items_run_now"] = items_run;
   m["shard"] = fmt::format("{}/{}", shard_k, shard_n);
   m["threads"] = omp_get_max_threads();
@@ -44,7 +45,10 @@ void write_manifest(const std::filesystem::path& out, const ExperimentConfig& cf
   nlohmann::json by = nlohmann::json::object();
   for (const auto& [label, sec] : times.algorithm_s) by[label] = by.value(label, 0.0) + sec;
   m["algorithm_thread_time_s"] = by;
-  m["git_sha"] = git_sha();
+  nlohmann::json needs = nlohmann::json::object();  // the runs consumed, by run id
+  for (const auto& [name, dir] : plan.needs) needs[name] = manifest_id(dir);
+  m["needs"] = needs;
+  m["git_sha"] = git_sha(plan.workspace.root);
   m["compiler"] = IMUBENCH_COMPILER;
   m["flags"] = IMUBENCH_CXX_FLAGS;
   m["dependencies"] = {{"eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/engine/config.hpp"
-
 namespace imubench::engine {
+
+struct Plan;
 
 /// Where a run's time went: the study's preparation (wall) and each algorithm entry's summed
 /// thread time over the work items run now (labels in config order; repeated labels are summed).
@@ -17,12 +17,11 @@ struct RunTimes {
   std::vector<std::pair<std::string, double>> algorithm_s;
 };
 
-void write_manifest(const std::filesystem::path& out, const ExperimentConfig& cfg, const std::string& config_path, bool quick,
-                    std::size_t work_items, std::size_t items_run, std::size_t shard_k, std::size_t shard_n, double wall_s,
-                    const RunTimes& times = {});
+void write_manifest(const std::filesystem::path& out, const Plan& plan, const std::string& config_path, std::size_t items_run,
+                    std::size_t shard_k, std::size_t shard_n, double wall_s, const RunTimes& times = {});
 /// The short hash of a run's manifest identity (config hash + git sha), for table footnotes.
 std::string manifest_id(const std::filesystem::path& run_dir);
-/// `git rev-parse HEAD` of the source tree, or "unknown".
-std::string git_sha();
+/// `git rev-parse HEAD` of a folder (the workspace's root), or "unknown".
+std::string git_sha(const std::filesystem::path& dir);
 
 }  // namespace imubench::engine

@@ -5,24 +5,20 @@
 
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <mutex>
-#include <optional>
 #include <nlohmann/json.hpp>
 
-#include "algorithms/registry.hpp"
 #include "experiments/engine/config.hpp"
 #include "experiments/engine/csv.hpp"
+#include "experiments/engine/execute.hpp"
 #include "experiments/engine/files.hpp"
 #include "experiments/engine/manifest.hpp"
-#include "experiments/engine/source.hpp"
-#include "experiments/engine/study.hpp"
+#include "experiments/engine/plan.hpp"
 #include "experiments/engine/summary.hpp"
-#include "experiments/engine/tuners.hpp"
+#include "experiments/engine/table_writers.hpp"
 
 namespace fs = std::filesystem;
 
@@ -30,192 +26,22 @@ namespace imubench::engine {
 
 namespace {
 
-const std::vector<std::string> kTrialsHeader{"item", "cell", "cell_label", "trial", "recording", "data_seed", "algorithm",
-                                             "label", "stage", "grid_cell", "params", "metric", "value", "status"};
-
-std::string params_text(const ParamSet& ps) {
-  std::string s;
-  for (const auto& [k, v] : ps) s += (s.empty() ? "" : ";") + k + "=" + param_value_str(v);
-  return s;
-}
-
 std::string item_name(std::size_t item) { return fmt::format("{:06d}", item); }
-
-/// The registry's description of parameter `name` of the entry's algorithm (nullptr if unknown).
-const ParamSpec* spec_of(const AlgorithmEntry& e, const std::string& name) {
-  if (const AlgorithmInfo* info = find_algorithm(e.name))
-    for (const auto& s : info->params)
-      if (s.name == name) return &s;
-  return nullptr;
-}
-
-bool is_integer_param(const AlgorithmEntry& e, const std::string& name) {
-  const ParamSpec* s = spec_of(e, name);
-  return s != nullptr && s->type == ParamType::integer;
-}
-
-/// Which tuned coordinates the tuner searches in log10 (the one rule: tuners.hpp log10_space; an
-/// integer parameter stays linear, it is rounded at every evaluation).
-std::vector<bool> log10_coordinates(const AlgorithmEntry& e) {
-  std::vector<bool> l;
-  for (std::size_t k = 0; k < e.tune.size(); ++k)
-    l.push_back(!is_integer_param(e, e.tune[k]) && log10_space(e.bounds[k].first, e.bounds[k].second));
-  return l;
-}
+fs::path item_file(const fs::path& dir, std::size_t i) { return dir / "items" / (item_name(i) + ".csv"); }
+fs::path counts_file(const fs::path& dir, std::size_t i) { return dir / "counts" / (item_name(i) + ".bin"); }
 
 /// config.resolved.toml's record of each continuous tuner's search space.
-std::string tuner_space_toml(const ExperimentConfig& cfg) {
+std::string tuner_space_toml(const Plan& plan) {
   std::string s;
-  for (const AlgorithmEntry& e : cfg.algorithms) {
+  for (std::size_t a = 0; a < plan.cfg.algorithms.size(); ++a) {
+    const AlgorithmEntry& e = plan.cfg.algorithms[a];
     if (e.tuner == "grid") continue;
-    const std::vector<bool> l = log10_coordinates(e);
     std::string line;
-    for (std::size_t k = 0; k < e.tune.size(); ++k) line += fmt::format("{}{} = \"{}\"", k ? ", " : "", e.tune[k], l[k] ? "log10" : "linear");
+    for (std::size_t k = 0; k < e.tune.size(); ++k)
+      line += fmt::format("{}{} = \"{}\"", k ? ", " : "", e.tune[k], plan.spaces[a].log10[k] ? "log10" : "linear");
     s += fmt::format("# {} ({}): {{ {} }}\n", e.label, e.tuner, line);
   }
   return s.empty() ? s : "\n# ---- continuous tuners' search space per tuned parameter (log10: bounds > 0 spanning >= 2 decades)\n" + s;
-}
-
-/// Overrides the coordinates of `start` named in the entry's `start` key with the earlier rows'
-/// tuned optima on this item (`tuned`, indexed like cfg.algorithms); a failed status when such a row
-/// has no optimum or its value lies outside this entry's bounds (the value is set either way, so the
-/// row's params show what was refused).
-Status apply_tuned_starts(const ExperimentConfig& cfg, const AlgorithmEntry& e,
-                          const std::vector<std::optional<std::vector<double>>>& tuned, ParamSet& start) {
-  for (const TunedStart& s : e.start) {
-    const AlgorithmEntry& from = cfg.algorithms[s.row];
-    const std::string& name = e.tune[s.param];
-    if (!tuned[s.row])
-      return Status::failed("start_row_failed", fmt::format("{}: row '{}' has no tuned optimum on this item", name, from.label));
-    const double x = (*tuned[s.row])[s.row_param];
-    const auto [lo, hi] = e.bounds[s.param];
-    start[name] = x;
-    if (!(x >= lo && x <= hi))
-      return Status::failed("start_out_of_bounds", fmt::format("{} = {} from row '{}' is outside [{}, {}]", name, x, from.label, lo, hi));
-  }
-  return {};
-}
-
-/// The rows of one evaluation.
-void append_rows(std::string& out, const SourceItem& it, const ExperimentConfig& cfg, const AlgorithmEntry& e,
-                 const char* stage, std::size_t grid_cell, const ParamSet& ps, const Evaluation& ev) {
-  const std::string status = ev.status.str();
-  const std::vector<MetricValue> failed{{cfg.metric, NAN}};
-  for (const auto& m : ev.metrics.empty() ? failed : ev.metrics)
-    out += csv_line({std::to_string(it.item), std::to_string(it.cell), cfg.cells[it.cell].label, std::to_string(it.trial), it.id,
-                     std::to_string(it.data_seed), e.name, e.label, stage, std::to_string(grid_cell), params_text(ps), m.name,
-                     fmt_num(ev.status.is_failed() ? NAN : m.value), status});
-}
-
-Evaluation safe_evaluate(const Study& study, const SourceItem& it, std::size_t a, const AlgorithmEntry& e, const ParamSet& ps) {
-  try {
-    return study.evaluate(it, a, e, ps);
-  } catch (const std::exception& ex) {
-    Evaluation ev;
-    ev.status = Status::failed("exception", ex.what());
-    return ev;
-  }
-}
-
-/// Evaluates every algorithm of one work item; returns the CSV fragment and the counts sidecar and
-/// adds each entry's wall time to `seconds` (indexed like cfg.algorithms).
-std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const Study& study, const SourceItem& it,
-                                             std::vector<double>& seconds) {
-  std::string rows, counts;
-  // Each row's tuned optimum on this item (empty when it failed or did not run), for the rows
-  // whose `start` reads it; filled in config order, so only earlier rows are ever read.
-  std::vector<std::optional<std::vector<double>>> tuned(cfg.algorithms.size());
-  for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
-    const AlgorithmEntry& e = cfg.algorithms[a];
-    if (!e.cells.empty() && std::find(e.cells.begin(), e.cells.end(), it.cell) == e.cells.end()) continue;
-    const auto t0 = std::chrono::steady_clock::now();
-    struct AddTime {  // on every exit of this entry's iteration, including the `continue` below
-      std::chrono::steady_clock::time_point t0;
-      double& acc;
-      ~AddTime() { acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
-    } add_time{t0, seconds[a]};
-    const bool maximize = study.maximize(cfg.metric);
-    std::size_t best = 0;
-    double best_v = NAN;
-    const bool compact = study.compact_grid_rows();
-    Evaluation best_ev;
-    for (std::size_t g = 0; g < e.grid_size(); ++g) {
-      const ParamSet ps = e.grid_point(g);
-      Evaluation ev = safe_evaluate(study, it, a, e, ps);
-      if (!compact) append_rows(rows, it, cfg, e, "grid", g, ps, ev);
-      const double v = ev.status.is_failed() ? NAN : ev.value(cfg.metric);
-      const auto n = static_cast<std::uint32_t>(ev.counts.size());
-      counts.append(reinterpret_cast<const char*>(&n), sizeof n);
-      counts.append(reinterpret_cast<const char*>(ev.counts.data()), ev.counts.size() * sizeof(Confusion));
-      const bool better = std::isfinite(v) && (!std::isfinite(best_v) || (maximize ? v > best_v : v < best_v));
-      if (better) {
-        best_v = v;
-        best = g;
-      }
-      if (compact && (better || g == 0)) {
-        ev.counts.clear();
-        best_ev = std::move(ev);
-      }
-    }
-    if (compact && e.grid_size() > 0) append_rows(rows, it, cfg, e, "grid", best, e.grid_point(best), best_ev);
-    for (const auto& x : study.extra_evaluations(it, a, e)) append_rows(rows, it, cfg, e, x.stage.c_str(), 0, x.params, x.ev);
-    if (e.tuner == "grid") continue;
-    // Continuous tuning from the best grid point, within the entry's bounds, scales in log10
-    // (log10_coordinates); `start` overrides some coordinates with an earlier row's tuned optimum
-    // (spec-orientation §5).
-    ParamSet start = e.grid_point(best);
-    const Status start_status = apply_tuned_starts(cfg, e, tuned, start);
-    TuneProblem p;
-    // A tuned parameter starts at its start point's value, else at its default, else mid-bounds.
-    const auto numeric = [](const ParamValue& v, double& x) {
-      if (const auto* d = std::get_if<double>(&v)) x = *d;
-      else if (const auto* i = std::get_if<std::int64_t>(&v)) x = static_cast<double>(*i);
-    };
-    for (std::size_t k = 0; k < e.tune.size(); ++k) {
-      double x0 = 0.5 * (e.bounds[k].first + e.bounds[k].second);
-      if (const auto it0 = start.find(e.tune[k]); it0 != start.end()) numeric(it0->second, x0);
-      else if (const ParamSpec* spec = spec_of(e, e.tune[k])) numeric(spec->default_value, x0);
-      p.x0.push_back(x0);
-      p.lo.push_back(e.bounds[k].first);
-      p.hi.push_back(e.bounds[k].second);
-    }
-    p.log10 = log10_coordinates(e);
-    std::vector<bool> integer;
-    for (const auto& name : e.tune) integer.push_back(is_integer_param(e, name));
-    auto to_params = [&](const std::vector<double>& x) {
-      ParamSet ps = start;
-      for (std::size_t k = 0; k < x.size(); ++k) {
-        if (integer[k]) ps[e.tune[k]] = static_cast<std::int64_t>(std::llround(x[k]));
-        else ps[e.tune[k]] = x[k];
-      }
-      return ps;
-    };
-    const double sign = maximize ? -1.0 : 1.0;
-    p.objective = [&](const std::vector<double>& x) {
-      const Evaluation ev = safe_evaluate(study, it, a, e, to_params(x));
-      const double v = ev.status.is_failed() ? NAN : ev.value(cfg.metric);
-      return std::isfinite(v) ? sign * v : 1e300;
-    };
-    p.residuals = [&](const std::vector<double>& x) { return safe_evaluate(study, it, a, e, to_params(x)).residuals; };
-    TuneResult r;
-    Evaluation ev;
-    if (start_status.is_failed()) {
-      ev.status = start_status;
-      append_rows(rows, it, cfg, e, "tuned", best, start, ev);
-      continue;
-    }
-    try {
-      r = run_tuner(e.tuner, p);
-      ev = safe_evaluate(study, it, a, e, to_params(r.x));
-      if (!r.converged && !ev.status.is_failed()) ev.status = Status::warning("no_convergence", r.message);
-    } catch (const std::exception& ex) {
-      ev.status = Status::failed("tuner", ex.what());
-      r.x = p.x0;
-    }
-    if (!ev.status.is_failed()) tuned[a] = r.x;
-    append_rows(rows, it, cfg, e, "tuned", best, to_params(r.x), ev);
-  }
-  return {rows, counts};
 }
 
 class Progress {
@@ -249,9 +75,9 @@ class Progress {
 
 /// trials.csv = header + every item fragment in index order; false when some item is missing.
 bool assemble_trials(const fs::path& out, std::size_t items) {
-  std::string all = csv_line(kTrialsHeader);
+  std::string all = csv_line(trials_header());
   for (std::size_t i = 0; i < items; ++i) {
-    const fs::path f = out / "items" / (item_name(i) + ".csv");
+    const fs::path f = item_file(out, i);
     if (!fs::exists(f)) return false;
     all += read_file(f);
   }
@@ -259,65 +85,36 @@ bool assemble_trials(const fs::path& out, std::size_t items) {
   return true;
 }
 
+/// The config a run folder ran, validated as it was (its manifest's quick flag and trial count).
 ExperimentConfig config_of_run(const fs::path& dir) {
   const auto m = nlohmann::json::parse(read_file(dir / "manifest.json"));
   LoadOptions lo;
   lo.quick = m.at("quick").get<bool>();
   lo.trials = m.at("trials").get<std::size_t>();
-  ExperimentConfig cfg = parse_config(read_file(dir / "config.toml"), m.at("config").get<std::string>(), lo);
-  return cfg;
+  return parse_config(read_file(dir / "config.toml"), m.at("config").get<std::string>(), lo);
 }
 
-}  // namespace
-
-std::string default_out_dir(const std::string& config_path, bool quick) {
-  const std::string stem = fs::path(config_path).stem().string();
-  return (fs::path(IMUBENCH_SOURCE_DIR) / "results" / (quick ? "quick/runs" : "runs") / stem).string();
+/// The stages after the work items: summary.csv, the tables, the study's passes over them.
+void finish_run(const Plan& plan, const fs::path& dir) {
+  const Summary summary = summarise(plan, dir);
+  write_summary_csv(dir, summary);
+  TableInputs in;
+  in.cfg = &plan.cfg;
+  in.metric = plan.metric;
+  in.trials = plan.trials;
+  in.larger_is_better = plan.maximize;
+  in.run_id = fs::exists(dir / "manifest.json") ? manifest_id(dir) : "unknown";
+  in.reference_dir = plan.workspace.reference / "thesis";
+  in.poor_coverage = summary.poor_coverage;
+  write_tables(dir, build_tables(in, summary.rows));
+  run_stages(plan, StudyStage::At::after_tables, dir);
 }
 
-std::string run_experiment(const std::string& config_path, const RunOptions& o) {
-  const auto t_start = std::chrono::steady_clock::now();
-  LoadOptions lo;
-  lo.quick = o.quick;
-  lo.trials = o.trials;
-  const ExperimentConfig cfg_loaded = load_config(config_path, lo);
-  ExperimentConfig cfg = cfg_loaded;
-  if (o.shard_n < 1 || o.shard_k < 1 || o.shard_k > o.shard_n)
-    throw std::invalid_argument(fmt::format("--shard {}/{}: need 1 <= k <= N", o.shard_k, o.shard_n));
-  if (o.threads > 0) omp_set_num_threads(o.threads);
-  const fs::path out = o.out.empty() ? default_out_dir(config_path, o.quick) : o.out;
-
-  Source source(cfg);  // validates every source cell before any trial
-  auto study = make_study(cfg);
-  if (cfg.metric.empty()) cfg.metric = study->default_metric();
-  cfg.trials = source.trials();
-  const std::size_t items = source.items();
-
-  fs::create_directories(out / "items");
-  fs::create_directories(out / "counts");
-  if (!o.resume && fs::exists(out / "manifest.json")) {  // a fresh run never mixes with an old one
-    fs::remove_all(out / "items");
-    fs::remove_all(out / "counts");
-    fs::create_directories(out / "items");
-    fs::create_directories(out / "counts");
-  }
-  write_file_atomic(out / "config.toml", cfg.text);
-  write_file_atomic(out / "config.resolved.toml",
-                    "# resolved configuration of " + config_path + "\n" + cfg.text + "\n# ---- resolved source\n" + source.resolved_toml() + tuner_space_toml(cfg));
-
-  const auto t_prepare = std::chrono::steady_clock::now();
-  study->prepare(source, cfg.algorithms);
-  RunTimes times;
-  times.prepare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_prepare).count();
+/// Runs the work items of `todo` over OpenMP threads, each written atomically (rows last: an item
+/// is done when its rows exist); returns each entry's summed thread time.
+std::vector<double> run_items(const Plan& plan, const fs::path& out, const std::vector<std::size_t>& todo, const RunOptions& o) {
   std::vector<std::vector<double>> per_thread(static_cast<std::size_t>(omp_get_max_threads()),
-                                              std::vector<double>(cfg.algorithms.size(), 0.0));
-
-  std::vector<std::size_t> todo;
-  for (std::size_t i = 0; i < items; ++i) {
-    if (i % o.shard_n + 1 != o.shard_k) continue;
-    if (o.resume && fs::exists(out / "items" / (item_name(i) + ".csv"))) continue;
-    todo.push_back(i);
-  }
+                                              std::vector<double>(plan.cfg.algorithms.size(), 0.0));
   Progress progress(todo.size(), o);
   std::string first_error;
   std::mutex err_m;
@@ -325,10 +122,10 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
   for (std::size_t j = 0; j < todo.size(); ++j) {
     const std::size_t i = todo[j];
     try {
-      const SourceItem it = source.load(i);
-      auto [rows, counts] = run_item(cfg, *study, it, per_thread[static_cast<std::size_t>(omp_get_thread_num())]);
-      write_file_atomic(out / "counts" / (item_name(i) + ".bin"), counts);
-      write_file_atomic(out / "items" / (item_name(i) + ".csv"), rows);  // last: marks the item done
+      const SourceItem it = plan.source->load(i);
+      const ItemOutput r = run_item(plan, it, per_thread[static_cast<std::size_t>(omp_get_thread_num())]);
+      write_file_atomic(counts_file(out, i), r.counts);
+      write_file_atomic(item_file(out, i), r.rows);  // last: marks the item done
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(err_m);
       if (first_error.empty()) first_error = fmt::format("work item {}: {}", i, e.what());
@@ -336,15 +133,55 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
     progress.tick();
   }
   if (!first_error.empty()) throw std::runtime_error(first_error);
+  std::vector<double> seconds(plan.cfg.algorithms.size(), 0.0);
+  for (const auto& t : per_thread)
+    for (std::size_t a = 0; a < seconds.size(); ++a) seconds[a] += t[a];
+  return seconds;
+}
 
-  for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
-    double s = 0.0;
-    for (const auto& t : per_thread) s += t[a];
-    times.algorithm_s.emplace_back(cfg.algorithms[a].label, s);
+/// A fresh run never mixes with an old one; a resumed one keeps its finished items.
+void prepare_folder(const fs::path& out, bool resume) {
+  if (!resume && fs::exists(out / "manifest.json"))
+    for (const char* sub : {"items", "counts"}) fs::remove_all(out / sub);
+  fs::create_directories(out / "items");
+  fs::create_directories(out / "counts");
+}
+
+}  // namespace
+
+std::string run_experiment(const std::string& config_path, const RunOptions& o) {
+  const auto t_start = std::chrono::steady_clock::now();
+  if (o.shard_n < 1 || o.shard_k < 1 || o.shard_k > o.shard_n)
+    throw std::invalid_argument(fmt::format("--shard {}/{}: need 1 <= k <= N", o.shard_k, o.shard_n));
+  LoadOptions lo;
+  lo.quick = o.quick;
+  lo.trials = o.trials;
+  const std::unique_ptr<const Plan> plan = make_plan(load_config(config_path, lo), Workspace::current());
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const fs::path out = o.out.empty() ? plan->workspace.run_dir(plan->cfg.name, o.quick) : fs::path(o.out);
+
+  prepare_folder(out, o.resume);
+  write_file_atomic(out / "config.toml", plan->cfg.text);
+  write_file_atomic(out / "config.resolved.toml", "# resolved configuration of " + config_path + "\n" + plan->cfg.text +
+                                                      "\n# ---- resolved source\n" + plan->source->resolved_toml() +
+                                                      tuner_space_toml(*plan));
+
+  const auto t_prepare = std::chrono::steady_clock::now();
+  run_stages(*plan, StudyStage::At::before_items, out);
+  RunTimes times;
+  times.prepare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_prepare).count();
+
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < plan->items; ++i) {
+    if (i % o.shard_n + 1 != o.shard_k) continue;
+    if (o.resume && fs::exists(item_file(out, i))) continue;
+    todo.push_back(i);
   }
+  const std::vector<double> seconds = run_items(*plan, out, todo, o);
+  for (std::size_t a = 0; a < plan->cfg.algorithms.size(); ++a) times.algorithm_s.emplace_back(plan->cfg.algorithms[a].label, seconds[a]);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  write_manifest(out, cfg, config_path, o.quick, items, todo.size(), o.shard_k, o.shard_n, wall, times);
-  if (assemble_trials(out, items)) write_summary_and_tables(out, cfg, *study, &source);
+  write_manifest(out, *plan, config_path, todo.size(), o.shard_k, o.shard_n, wall, times);
+  if (assemble_trials(out, plan->items)) finish_run(*plan, out);
   return out.string();
 }
 
@@ -377,13 +214,10 @@ void merge_runs(const std::vector<std::string>& dirs, const std::string& out_s) 
 }
 
 void report_run(const std::string& dir) {
-  ExperimentConfig cfg = config_of_run(dir);
-  Source source(cfg);
-  auto study = make_study(cfg);
-  if (cfg.metric.empty()) cfg.metric = study->default_metric();
-  if (!assemble_trials(dir, source.items())) throw std::runtime_error(dir + ": the run is incomplete (some work items are missing)");
-  study->prepare(source, cfg.algorithms);  // deterministic: the same common thresholds as the run
-  write_summary_and_tables(dir, cfg, *study, &source);
+  const std::unique_ptr<const Plan> plan = make_plan(config_of_run(dir), Workspace::current());
+  if (!assemble_trials(dir, plan->items)) throw std::runtime_error(dir + ": the run is incomplete (some work items are missing)");
+  run_stages(*plan, StudyStage::At::before_items, dir);  // deterministic: the same common thresholds as the run
+  finish_run(*plan, dir);
 }
 
 }  // namespace imubench::engine

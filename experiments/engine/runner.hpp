@@ -1,6 +1,8 @@
-// The experiment runner: config -> plan -> OpenMP over (source cell × trial) work items -> one
-// fragment per item (items/NNNNNN.csv, counts/NNNNNN.bin, written atomically) -> trials.csv in item
-// order -> summary -> tables. Results are identical byte for byte for any thread count and sharding.
+// The experiment runner: config -> plan (plan.hpp) -> the study's stages before the items -> OpenMP
+// over (source cell × trial) work items (execute.hpp), one fragment per item (items/NNNNNN.csv,
+// counts/NNNNNN.bin, written atomically) -> trials.csv in item order -> summary -> table models ->
+// csv/md/tex -> the study's stages after the tables. Results are identical byte for byte for any
+// thread count and sharding. Paths come from the process's workspace (Workspace::current()).
 #pragma once
 
 #include <optional>
@@ -10,7 +12,7 @@
 namespace imubench::engine {
 
 struct RunOptions {
-  std::string out;                      ///< output folder (default results/runs/NAME)
+  std::string out;                      ///< output folder (default: the workspace's runs/NAME)
   int threads = 0;                      ///< 0: OpenMP default
   std::optional<std::size_t> trials;    ///< override the config's trial count
   std::size_t shard_k = 1, shard_n = 1; ///< run work items i with (i mod N) + 1 == k
@@ -26,7 +28,5 @@ std::string run_experiment(const std::string& config_path, const RunOptions& opt
 void merge_runs(const std::vector<std::string>& dirs, const std::string& out);
 /// Re-renders summary and tables from a finished run folder.
 void report_run(const std::string& dir);
-/// Default output folder for a config.
-std::string default_out_dir(const std::string& config_path, bool quick);
 
 }  // namespace imubench::engine

@@ -12,10 +12,6 @@
 #include "algorithms/core/types.hpp"
 #include "experiments/engine/config.hpp"
 
-namespace imubench {
-struct LimbInputs;
-}
-
 namespace imubench::engine {
 
 struct SourceItem {
@@ -23,11 +19,9 @@ struct SourceItem {
   std::string id;               ///< recording id, or "trial_NNNN"
   std::uint64_t data_seed = 0;  ///< synth trials (0 for recordings)
   std::vector<ImuSeries> sets;  ///< sets[0] is the signal; calibration sessions carry every set
-  /// The 1-D filters' inputs of sets[0] per (convention, measurement), filled on first use by the
-  /// orientation study and reused by every evaluation of this item. No lock: one thread owns a work item.
-  mutable std::map<std::string, std::shared_ptr<const LimbInputs>> limb_inputs;
-  /// Other parameter-independent per-series data of the filters (gating markers, QUEST attitudes),
-  /// keyed by what they depend on, filled likewise; each key's owner knows its type.
+  /// The filters' shared inputs of sets[0] (OrientationFilter::shared_inputs: gating markers, QUEST
+  /// attitudes, 1-D inputs) by key, filled on first use and reused by every evaluation of this item;
+  /// each key's owner knows its type. No lock: one thread owns a work item.
   mutable std::map<std::string, std::shared_ptr<const void>> cached;
 };
 

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +19,11 @@
 #include "experiments/engine/source.hpp"
 
 namespace imubench::engine {
+
+struct Plan;
+
+/// The runs a config needs (`needs = [...]`): config name -> its finished run folder.
+using NeededRuns = std::map<std::string, std::filesystem::path>;
 
 struct MetricValue {
   std::string name;
@@ -48,9 +55,26 @@ struct RefinedPoint {
   std::vector<std::vector<MetricValue>> metrics;
 };
 
+class Study;
+
+/// A study-specific pass of a run at one point of the pipeline (run, report and merge call a
+/// study's stages in order): before the work items (detection: the common thresholds; coverage:
+/// the reference fits of the real bases) or after the tables (coverage: its ROC and thresholds).
+/// Stages before the items are deterministic, so every process and shard repeats them.
+struct StudyStage {
+  enum class At { before_items, after_tables };
+  At at;
+  std::string name;
+  std::function<void(const Plan& plan, const std::filesystem::path& run_dir)> run;
+};
+
 class Study {
  public:
   virtual ~Study() = default;
+  /// The study-specific passes (none by default).
+  virtual std::vector<StudyStage> stages() { return {}; }
+  /// Metrics the TAGP reports beside the headline one (detection: correlation).
+  virtual std::vector<std::string> tagp_also() const { return {}; }
   virtual std::string default_metric() const = 0;
   /// Whether larger is better for this metric.
   virtual bool maximize(const std::string& metric) const = 0;
@@ -58,9 +82,7 @@ class Study {
   virtual Family family() const = 0;
   /// Checks that an algorithm belongs to this study's family (throws ConfigError naming the entry).
   void check(const AlgorithmEntry& entry) const;
-  /// Deterministic first pass every process and shard repeats (detection: common thresholds).
-  virtual void prepare(const Source& /*source*/, const std::vector<AlgorithmEntry>& /*algorithms*/) {}
-  /// Common thresholds of (algorithm index, grid cell) after prepare (detection), else empty.
+  /// Common thresholds of (algorithm index, grid cell) after the stages before the items (detection), else empty.
   virtual const std::vector<double>& common_thresholds(std::size_t /*algorithm*/, std::size_t /*cell*/) const {
     static const std::vector<double> none;
     return none;
@@ -87,12 +109,11 @@ class Study {
                                                     const std::vector<std::size_t>& /*score*/) const {
     return std::nullopt;
   }
-  /// After summary.csv and the tables (run, report, merge): outputs a study derives from the whole
-  /// trials.csv (calibration coverage ROC: coverage_thresholds.toml and its table).
-  virtual void finish(const std::filesystem::path& /*run_dir*/, const ExperimentConfig& /*cfg*/) const {}
 };
 
-/// "orientation", "detection", "calibration"; `options` is the config's [metric] table (validated here).
-std::unique_ptr<Study> make_study(const ExperimentConfig& cfg);
+/// "orientation", "detection", "calibration"; the config's [metric] table is validated here, and a
+/// study reads what it consumes of the needed runs (detection: the synthetic TAGP it transfers;
+/// calibration: the coverage thresholds).
+std::unique_ptr<Study> make_study(const ExperimentConfig& cfg, const NeededRuns& needs);
 
 }  // namespace imubench::engine

@@ -138,10 +138,11 @@ bool has_six_labels(const CalibSession& s) {
 
 class CalibrationStudy final : public Study {
  public:
-  explicit CalibrationStudy(const ExperimentConfig& cfg) {
+  CalibrationStudy(const ExperimentConfig& cfg, const NeededRuns& needs) {
     const auto& o = cfg.metric_options;
-    const std::vector<std::string> keys{"name", "sensor", "score", "acc6_metric", "ref_norm", "folds", "fold_by", "param_errors", "aiding"};
-    const std::string allowed = "name, sensor, score, acc6_metric, ref_norm, folds, fold_by, param_errors, aiding";
+    const std::vector<std::string> keys{"name",    "sensor",       "score",  "acc6_metric",        "ref_norm",
+                                        "folds",   "fold_by",      "param_errors", "aiding", "coverage_thresholds"};
+    const std::string allowed = "name, sensor, score, acc6_metric, ref_norm, folds, fold_by, param_errors, aiding, coverage_thresholds";
     for (const auto& [k, v] : o) {
       const std::string key(k.str());
       if (std::find(keys.begin(), keys.end(), key) == keys.end())
@@ -161,9 +162,13 @@ class CalibrationStudy final : public Study {
     std::string sensor = "acc", score = "auto", acc6 = "per_sample";
     str("sensor", {"acc", "mag", "gyr"}, sensor);
     if (const toml::node* n = o.get("aiding")) {
-      if (!n->is_string() || find_algorithm(std::string(*n->value<std::string>())) == nullptr)
+      const AlgorithmInfo* a = n->is_string() ? find_algorithm(std::string(*n->value<std::string>())) : nullptr;
+      if (a == nullptr || a->family != Family::calibrator)
         throw ConfigError(where(cfg.path, n) + "metric.aiding: must name a registered calibrator (the aiding acc/mag fit)");
-      aiding_ = std::string(*n->value<std::string>());
+      aiding_ = a->name;
+    } else if (sensor == "gyr") {
+      throw ConfigError(where(cfg.path, &o) + "metric.aiding: the gyroscope procedures need the calibrator that fits their aiding "
+                        "accelerometer and magnetometer (e.g. aiding = \"camps2009\")");
     }
     str("score", {"auto", "element", "norm", "radius"}, score);
     str("acc6_metric", {"per_sample", "static_mean"}, acc6);
@@ -187,9 +192,16 @@ class CalibrationStudy final : public Study {
       if (!n->is_boolean()) throw ConfigError(where(cfg.path, n) + "metric.param_errors: must be true or false");
       param_errors_ = *n->value<bool>();
     }
-    // The committed ROC-tuned coverage thresholds (spec §6): norm methods warn (their default
-    // coverage_policy) on poorly covered training data.
-    coverage_thresholds_ = load_coverage_thresholds(default_coverage_thresholds_path());
+    // The ROC-tuned coverage thresholds of a needed calib_coverage run (docs/studies/calibration.md):
+    // norm methods warn (their default coverage_policy) on poorly covered training data.
+    if (const toml::node* n = o.get("coverage_thresholds")) {
+      const auto name = n->value<std::string>();
+      const auto run = name ? needs.find(*name) : needs.end();
+      if (run == needs.end())
+        throw ConfigError(where(cfg.path, n) + "metric.coverage_thresholds: must name one of the config's needs (the calib_coverage run "
+                          "whose coverage_thresholds.toml it uses)");
+      coverage_thresholds_ = load_coverage_thresholds((run->second / "coverage_thresholds.toml").string());
+    }
     metric_ = cfg.metric.empty() ? default_metric() : cfg.metric;
     if (std::find(kMetricNames.begin(), kMetricNames.end(), metric_) == kMetricNames.end())
       throw ConfigError(cfg.path + ": metric: '" + metric_ +
@@ -247,7 +259,7 @@ class CalibrationStudy final : public Study {
         }
 
     auto calibrator = make_calibrator(e.name, params);
-    const bool group = e.name == "ferraris1995";  // one pose per label (closed form)
+    const bool group = find_algorithm(e.name)->descriptor.needs.six_labelled_poses;
     const double scale = 1.0 / so.ref_norm;
 
     // Calibrated poses of a session (one pose of every sample for the magnetometer).
@@ -379,7 +391,8 @@ class CalibrationStudy final : public Study {
     SessionOptions so;
     so.ref_norm = s0.truth->earth.gravity_m_s2;
     CalibSession g = session_from_series(s0, SensorKind::gyr, so);
-    // The told angle and axis of every turn come from the truth (the protractor reading); the
+    const CalibratorNeeds& needs = find_algorithm(e.name)->descriptor.needs;
+    // The told angle and axis of every turn come from the truth (the protractor reading); a
     // known-angle procedure uses only the turns about a body axis (the tilts and yaws are not).
     std::vector<RotationSection> rots;
     for (auto r : g.rotations) {
@@ -389,7 +402,7 @@ class CalibrationStudy final : public Study {
           r.axis_b = t.axis_b;
           break;
         }
-      if (e.name != "gyro_known_angle" || r.axis_b.cwiseAbs().maxCoeff() > std::cos(deg2rad(1.0))) rots.push_back(r);
+      if (!needs.body_axis_turns || r.axis_b.cwiseAbs().maxCoeff() > std::cos(deg2rad(1.0))) rots.push_back(r);
     }
     g.rotations = rots;
     auto fit_aiding = [&](SensorKind k, double ref, SensorModel& out) {
@@ -406,16 +419,16 @@ class CalibrationStudy final : public Study {
       out = r.model;
       return true;
     };
-    SensorModel acc_model, mag_model;
-    if (!fit_aiding(SensorKind::acc, so.ref_norm, acc_model)) return ev;
-    g.aiding = &acc_model;
-    if (e.name == "gyro_mag_aided") {
-      if (!s0.has_mag) {
-        ev.status = Status::failed("bad_input", "gyro_mag_aided needs a magnetometer in the recording");
+    // The aiding triads in the order the procedure names them; the last one aids it.
+    std::vector<SensorModel> aiding(needs.aiding.size());
+    for (std::size_t k = 0; k < needs.aiding.size(); ++k) {
+      const bool mag = needs.aiding[k] == SensorKind::mag;
+      if (mag && !s0.has_mag) {
+        ev.status = Status::failed("bad_input", e.name + " needs a magnetometer in the recording");
         return ev;
       }
-      if (!fit_aiding(SensorKind::mag, s0.truth->earth.mag_field_ut, mag_model)) return ev;
-      g.aiding = &mag_model;
+      if (!fit_aiding(needs.aiding[k], mag ? s0.truth->earth.mag_field_ut : so.ref_norm, aiding[k])) return ev;
+      g.aiding = &aiding[k];
     }
     const CalibResult r = make_calibrator(e.name, params)->calibrate(g);
     if (r.status.is_failed() || !r.model.valid) {
@@ -443,8 +456,8 @@ class CalibrationStudy final : public Study {
     return ev;
   }
 
-  std::vector<std::pair<double, double>> coverage_thresholds_;  ///< experiments/coverage_thresholds.toml
-  std::string aiding_ = "camps2009";
+  std::vector<std::pair<double, double>> coverage_thresholds_;  ///< metric.coverage_thresholds (none: reported, not compared)
+  std::string aiding_;  ///< metric.aiding: the calibrator of the aiding triads
   std::string metric_;
   SensorKind kind_ = SensorKind::acc;
   Score score_ = Score::auto_;
@@ -457,6 +470,8 @@ class CalibrationStudy final : public Study {
 
 }  // namespace
 
-std::unique_ptr<Study> make_calibration_study(const ExperimentConfig& cfg) { return std::make_unique<CalibrationStudy>(cfg); }
+std::unique_ptr<Study> make_calibration_study(const ExperimentConfig& cfg, const NeededRuns& needs) {
+  return std::make_unique<CalibrationStudy>(cfg, needs);
+}
 
 }  // namespace imubench::engine

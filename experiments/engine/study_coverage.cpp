@@ -20,8 +20,11 @@
 #include "experiments/datasets/dataset.hpp"
 #include "experiments/engine/csv.hpp"
 #include "experiments/engine/files.hpp"
+#include "experiments/engine/manifest.hpp"
 #include "experiments/engine/seeds.hpp"
+#include "experiments/engine/plan.hpp"
 #include "experiments/engine/study_factory.hpp"
+#include "experiments/engine/table_writers.hpp"
 
 namespace fs = std::filesystem;
 
@@ -61,7 +64,7 @@ double number(const toml::table& o, const char* key, double def) {
 
 class CoverageStudy final : public Study {
  public:
-  explicit CoverageStudy(const ExperimentConfig& cfg) : fit_(cfg.algorithms.empty() ? "camps2009" : cfg.algorithms.front().name) {
+  explicit CoverageStudy(const ExperimentConfig& cfg) : fit_(cfg.algorithms.front().name) {
     const auto& o = cfg.metric_options;
     const std::vector<std::string> keys{"name", "bases", "n", "target", "caps", "half_angle_deg", "max_redraws"};
     for (const auto& [k, v] : o)
@@ -111,7 +114,15 @@ class CoverageStudy final : public Study {
   bool maximize(const std::string&) const override { return false; }
   Family family() const override { return Family::calibrator; }
 
-  void prepare(const Source&, const std::vector<AlgorithmEntry>& algorithms) override {
+  std::vector<StudyStage> stages() override {
+    return {{StudyStage::At::before_items, "reference fits of the real bases",
+             [this](const Plan& plan, const fs::path&) { prepare(plan.cfg.algorithms); }},
+            {StudyStage::At::after_tables, "coverage ROC and thresholds",
+             [this](const Plan& plan, const fs::path& dir) { finish(dir, plan); }}};
+  }
+
+  /// The full-data reference fit of every real base.
+  void prepare(const std::vector<AlgorithmEntry>& algorithms) {
     real_.clear();
     for (const auto& b : bases_) {
       if (b == "synth") continue;
@@ -171,7 +182,9 @@ class CoverageStudy final : public Study {
     return ev;
   }
 
-  void finish(const fs::path& dir, const ExperimentConfig& cfg) const override;
+  /// The ROC of every (N, base) and the pooled thresholds, from the whole trials.csv:
+  /// OUT/coverage_thresholds.toml, OUT/roc.csv and its own table (replacing the generic one).
+  void finish(const fs::path& dir, const Plan& plan) const;
 
  private:
   static CalibSession session(const std::vector<Vec3>& y, double ref_norm) {
@@ -235,7 +248,8 @@ class CoverageStudy final : public Study {
   std::vector<Base> real_;
 };
 
-void CoverageStudy::finish(const fs::path& dir, const ExperimentConfig& cfg) const {
+void CoverageStudy::finish(const fs::path& dir, const Plan& plan) const {
+  const ExperimentConfig& cfg = plan.cfg;
   const CsvTable t = read_csv_file((dir / "trials.csv").string());
   const int c_item = t.column("item"), c_metric = t.column("metric"), c_value = t.column("value");
   // (N, base) -> item -> (empty, err)
@@ -276,11 +290,11 @@ void CoverageStudy::finish(const fs::path& dir, const ExperimentConfig& cfg) con
       if (key.first == n) roc_of(n, key.second);
   }
   std::string toml = fmt::format(
-      "# Coverage-check thresholds (spec-calibration §6), ROC-tuned by {} ({} trials: one subset per base and bucket each).\n"
+      "# Coverage-check thresholds (docs/studies/calibration.md), ROC-tuned by {} ({} trials: one subset per base and bucket each).\n"
       "# The check passes iff empty bins < threshold; the nearest bucket in log N applies (below the smallest: reported only).\n"
-      "# Youden-optimal over the pooled bases; invalid = {} fit error > {}. Generated: do not edit; scripts/reproduce.sh copies it.\n"
+      "# Youden-optimal over the pooled bases; invalid = {} fit error > {}. Generated: do not edit; published beside the calib_coverage table.\n"
       "grid = \"equal_angle\"\nrows = 80\ncols = 100\ntarget = {}\n",
-      cfg.path.substr(cfg.path.rfind("experiments/") == std::string::npos ? 0 : cfg.path.rfind("experiments/")), cfg.trials, fit_,
+      display_path(cfg.path), plan.trials, fit_,
       fmt_num(target_), fmt_num(target_));
   std::string roc = csv_line({"base", "n", "threshold", "tpr", "fpr"});
   std::string csv = csv_line({"n_bucket", "base", "n_subsets", "n_invalid", "auc", "threshold", "tpr", "fpr"});
@@ -288,14 +302,6 @@ void CoverageStudy::finish(const fs::path& dir, const ExperimentConfig& cfg) con
   std::string md = "# " + (spec.title.empty() ? spec.stem : spec.title) +
                    "\n\n| N | base | subsets | invalid | AUC | threshold (empty bins) | TPR | FPR |\n|---|---|---|---|---|---|---|---|\n";
   std::string tex = "\\begin{tabular}{rlrrrrrr}\n\\hline\nN & base & subsets & invalid & AUC & threshold & TPR & FPR \\\\\n\\hline\n";
-  auto tex_escape = [](const std::string& s) {
-    std::string o;
-    for (char ch : s) {
-      if (ch == '_') o += '\\';
-      o += ch;
-    }
-    return o;
-  };
   auto f = [](double x, int p) { return std::isfinite(x) ? fmt::format("{:.{}f}", x, p) : std::string("—"); };
   for (const auto& r : rows) {
     if (r.base == "pooled") {
@@ -314,8 +320,9 @@ void CoverageStudy::finish(const fs::path& dir, const ExperimentConfig& cfg) con
                        f(r.roc.threshold, 0), f(r.roc.tpr, 3), f(r.roc.fpr, 3));
   }
   tex += "\\hline\n\\end{tabular}\n";
-  md += fmt::format("\nSource: `{}` ({} trials, master seed {}); equal-angle 80 x 100 grid; thresholds = pooled rows (the committed file).",
-                    display_path(cfg.path), cfg.trials, cfg.master_seed);
+  md += fmt::format("\nSource: `{}` ({} trials, master seed {}); run {}, config hash {}; equal-angle 80 x 100 grid; thresholds = pooled rows "
+                    "(published as {}_thresholds.toml).",
+                    display_path(cfg.path), plan.trials, cfg.master_seed, manifest_id(dir), hash_hex(cfg.text), spec.stem);
   if (!spec.footnote.empty()) md += "\n\n" + spec.footnote;
   md += "\n";
   write_file_atomic(dir / "coverage_thresholds.toml", toml);
@@ -324,7 +331,11 @@ void CoverageStudy::finish(const fs::path& dir, const ExperimentConfig& cfg) con
   write_file_atomic(dir / "tables" / (spec.stem + ".csv"), csv);
   write_file_atomic(dir / "tables" / (spec.stem + ".md"), md);
   write_file_atomic(dir / "tables" / (spec.stem + ".tex"), tex);
-  write_file_atomic(dir / "tables" / "publish.csv", csv_line({"stem", "publish"}) + csv_line({spec.stem, spec.publish}));
+  // The thresholds are published beside the table: `imubench apply` reads the workspace's copy.
+  write_file_atomic(dir / "tables" / (spec.stem + "_thresholds.toml"), toml);
+  std::string pub = publish_line("file", "publish");
+  for (const std::string ext : {".csv", ".md", ".tex", "_thresholds.toml"}) pub += publish_line(spec.stem + ext, spec.publish);
+  write_file_atomic(dir / "tables" / "publish.csv", pub);
 }
 
 }  // namespace

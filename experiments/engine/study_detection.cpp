@@ -17,7 +17,7 @@
 #include "algorithms/core/detection_metrics.hpp"
 #include "algorithms/registry.hpp"
 #include "experiments/engine/csv.hpp"
-#include "experiments/engine/runner.hpp"
+#include "experiments/engine/plan.hpp"
 #include "experiments/engine/study_factory.hpp"
 
 namespace imubench::engine {
@@ -59,7 +59,7 @@ std::pair<double, double> refine_db(double t0, double a0, AccuracyAt&& acc_at) {
 
 class DetectionStudy final : public Study {
  public:
-  explicit DetectionStudy(const ExperimentConfig& cfg) : cfg_(cfg) {
+  DetectionStudy(const ExperimentConfig& cfg, const NeededRuns& needs) : cfg_(cfg) {
     for (const auto& [k, v] : cfg.metric_options) {
       const std::string key(k.str());
       if (key != "name" && key != "common_trials" && key != "quantiles" && key != "transfer_from" && key != "transfer_fs_hz")
@@ -68,6 +68,11 @@ class DetectionStudy final : public Study {
       if (key == "transfer_from") {
         if (!v.is_string()) throw ConfigError(where(cfg.path, &v) + "metric.transfer_from: must be the name of a detection config");
         transfer_from_ = *v.value<std::string>();
+        const auto run = needs.find(transfer_from_);
+        if (run == needs.end())
+          throw ConfigError(where(cfg.path, &v) + "metric.transfer_from: '" + transfer_from_ + "' must be one of the config's needs (needs = [\"" +
+                            transfer_from_ + "\"]): the run whose TAGP it transfers");
+        transfer_run_ = run->second;
       } else if (key == "transfer_fs_hz") {
         if (!v.is_number() || !(*v.value<double>() > 0))
           throw ConfigError(where(cfg.path, &v) + "metric.transfer_fs_hz: must be a positive rate (Hz)");
@@ -89,7 +94,16 @@ class DetectionStudy final : public Study {
 
   Family family() const override { return Family::detector; }
 
-  void prepare(const Source& source, const std::vector<AlgorithmEntry>& algos) override {
+  std::vector<std::string> tagp_also() const override { return {"correlation"}; }
+
+  std::vector<StudyStage> stages() override {
+    return {{StudyStage::At::before_items, "common thresholds",
+             [this](const Plan& plan, const std::filesystem::path&) { prepare(*plan.source, plan.cfg.algorithms); }}};
+  }
+
+  /// The transferred TAGPs and the common thresholds of every (algorithm, grid cell): a
+  /// deterministic first pass every process and shard repeats.
+  void prepare(const Source& source, const std::vector<AlgorithmEntry>& algos) {
     if (!transfer_from_.empty()) load_transfer(algos);
     thresholds_.assign(algos.size(), {});
     // Threshold-dependent entries: the coarse thresholds of each grid point's non-threshold cell.
@@ -162,8 +176,8 @@ class DetectionStudy final : public Study {
   bool compact_grid_rows() const override { return true; }
 
   /// Transfer (spec §3): the synthetic run's TAGP of the same label, windows and hops scaled by
-  /// fs_real / fs_synth (rounded, >= 2 / >= 1), thresholds unchanged except mbgtd (sum) x (W'/W)^2
-  /// and mbcd x (W'/W), whose scores grow with the window.
+  /// fs_real / fs_synth (rounded, >= 2 / >= 1), thresholds as the detector scales them with its
+  /// window (MotionDetector::window_scaled_threshold: the scores that grow with the window).
   std::vector<ExtraEvaluation> extra_evaluations(const SourceItem& item, std::size_t, const AlgorithmEntry& e) const override {
     if (transfer_from_.empty()) return {};
     ExtraEvaluation x;
@@ -192,17 +206,17 @@ class DetectionStudy final : public Study {
     }
     if (ps.count("hop") && ps.count("window"))
       ps["hop"] = std::min(std::get<std::int64_t>(ps["hop"]), std::get<std::int64_t>(ps["window"]));
-    if (ps.count("threshold")) {
-      double th = std::get<double>(ps["threshold"]);
-      const auto norm = ps.find("norm");
-      if (e.name == "mbgtd" && (norm == ps.end() || std::get<std::string>(norm->second) == "sum")) th *= w_ratio * w_ratio;
-      if (e.name == "mbcd") th *= w_ratio;
-      ps["threshold"] = th;
-    }
-    for (const auto& k : {"window", "hop", "threshold", "hp_hz", "lp_hz", "lambda"})
-      if (ps.count(k)) shown[k] = ps[k];
-    x.params = shown;
+    auto show = [&] {
+      for (const auto& k : {"window", "hop", "threshold", "hp_hz", "lp_hz", "lambda"})
+        if (ps.count(k)) shown[k] = ps[k];
+      x.params = shown;
+    };
+    show();
     try {
+      if (ps.count("threshold")) {
+        ps["threshold"] = make_detector(e.name, ps)->window_scaled_threshold(w_ratio);
+        show();
+      }
       const auto det = make_detector(e.name, ps);
       const auto& ref = s.truth->active;
       const double th = det->threshold();
@@ -363,12 +377,9 @@ class DetectionStudy final : public Study {
     return slot.sweep;
   }
 
-  /// The TAGP parameters per label from the synthetic run's summary.csv (results/[quick/]runs/NAME).
+  /// The TAGP parameters per label from the needed synthetic run's summary.csv.
   void load_transfer(const std::vector<AlgorithmEntry>& algos) {
-    const std::filesystem::path f = std::filesystem::path(default_out_dir(transfer_from_ + ".toml", cfg_.quick)) / "summary.csv";
-    if (!std::filesystem::exists(f))
-      throw ConfigError(cfg_.path + ": metric.transfer_from: " + f.string() + " does not exist (run " + transfer_from_ + " first)");
-    const CsvTable t = read_csv_file(f.string());
+    const CsvTable t = read_csv_file((transfer_run_ / "summary.csv").string());
     const int c_label = t.column("label"), c_stat = t.column("stat"), c_q = t.column("quantity"), c_mean = t.column("mean");
     for (const auto& row : t.rows)
       if (row[c_stat] == "tagp" && row[c_q].rfind("param:", 0) == 0) transfer_[row[c_label]][row[c_q].substr(6)] = std::stod(row[c_mean]);
@@ -377,6 +388,7 @@ class DetectionStudy final : public Study {
 
   const ExperimentConfig& cfg_;
   std::string transfer_from_;
+  std::filesystem::path transfer_run_;  // its run folder (a finished run: plan.cpp checks)
   double transfer_fs_ = 0.0;
   std::map<std::string, std::map<std::string, double>> transfer_;  // label -> TAGP parameter -> value
   std::string metric_;
@@ -440,6 +452,8 @@ class DetectionStudy final : public Study {
 
 }  // namespace
 
-std::unique_ptr<Study> make_detection_study(const ExperimentConfig& cfg) { return std::make_unique<DetectionStudy>(cfg); }
+std::unique_ptr<Study> make_detection_study(const ExperimentConfig& cfg, const NeededRuns& needs) {
+  return std::make_unique<DetectionStudy>(cfg, needs);
+}
 
 }  // namespace imubench::engine

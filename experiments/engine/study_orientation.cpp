@@ -8,9 +8,6 @@
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/quaternion.hpp"
-#include "algorithms/fusion/ekf_common.hpp"
-#include "algorithms/fusion/gated_marker.hpp"
-#include "algorithms/fusion/limb_common.hpp"
 #include "algorithms/registry.hpp"
 #include "experiments/datasets/reference_rules.hpp"
 #include "experiments/engine/study_factory.hpp"
@@ -19,27 +16,16 @@ namespace imubench::engine {
 
 namespace {
 
-// The accelerometer angles and the gating marker of a signal are the same for every evaluation of
-// it (neither depends on the filter's parameters): compute them once per work item.
+// What a filter shares across parameter sets (its marker, QUEST attitudes, 1-D inputs) is the same
+// for every evaluation of a signal: computed once per work item, under the filter's own keys.
 FilterOutput run_filter(OrientationFilter& f, const SourceItem& item, bool with_q, bool with_angle) {
   const ImuSeries& s = item.sets.front();
-  if (auto* g = dynamic_cast<GatedFilter*>(&f)) {
-    GatedMarker& m = g->gated_marker();
-    auto& slot = item.cached["marker|" + m.key()];
-    if (!slot) slot = m.compute(s);
-    m.preset(std::static_pointer_cast<const MarkerSeq>(slot));
+  for (SharedInput& in : f.shared_inputs()) {
+    auto& slot = item.cached[in.key];
+    if (!slot) slot = in.compute(s);
+    in.use(slot);
   }
-  if (auto* qf = dynamic_cast<QuestMeasuredFilter*>(&f)) {
-    EkfAttitude& e = qf->quest_ekf();
-    auto& slot = item.cached["quest|" + e.quest_key() + (f.uses_mag() ? "|9d" : "|6d")];
-    if (!slot) slot = e.quest_measurements(s, f.uses_mag());
-    e.preset_quest(std::static_pointer_cast<const std::vector<Quat>>(slot));
-  }
-  auto* lf = dynamic_cast<LimbFilter*>(&f);
-  if (lf == nullptr || !lf->takes_limb_inputs()) return f.run(s, with_q, with_angle);
-  auto& slot = item.limb_inputs[(lf->convention() == LimbConvention::rig ? "rig|" : "pitch|") + lf->limb_inputs_key()];
-  if (!slot) slot = std::make_shared<const LimbInputs>(lf->make_inputs(s));
-  return lf->run_limb(s, *slot, with_q);
+  return f.run(s, with_q, with_angle);
 }
 
 class OrientationStudy final : public Study {

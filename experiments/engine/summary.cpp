@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fmt/format.h>
 #include <map>
 #include <numeric>
@@ -11,7 +12,7 @@
 #include "experiments/engine/csv.hpp"
 #include "experiments/engine/files.hpp"
 #include "experiments/engine/manifest.hpp"
-#include "experiments/engine/tables.hpp"
+#include "experiments/engine/plan.hpp"
 
 namespace fs = std::filesystem;
 
@@ -74,10 +75,9 @@ Stat stat_of(const std::vector<double>& xs) {
 
 class Summariser {
  public:
-  Summariser(const ExperimentConfig& cfg, const Study& study, std::size_t a, std::size_t cell, std::vector<ItemResult> items,
-             const Source* source)
-      : cfg_(cfg), study_(study), a_(a), e_(cfg.algorithms[a]), cell_(cell), items_(std::move(items)),
-        max_(study.maximize(cfg.metric)), source_(source) {}
+  Summariser(const Plan& plan, std::size_t a, std::size_t cell, std::vector<ItemResult> items, bool refine)
+      : cfg_(plan.cfg), metric_(plan.metric), study_(*plan.study), a_(a), e_(plan.cfg.algorithms[a]), cell_(cell),
+        items_(std::move(items)), max_(plan.maximize), source_(*plan.source), refine_(refine) {}
 
   bool better(double v, double best) const { return std::isfinite(v) && (!std::isfinite(best) || (max_ ? v > best : v < best)); }
 
@@ -86,7 +86,7 @@ class Summariser {
     const Point* best = nullptr;
     double bv = NAN;
     for (const auto& p : r.grid) {
-      const auto m = p.metrics.find(cfg_.metric);  // compact trials.csv: only the best cell has rows
+      const auto m = p.metrics.find(metric_);  // compact trials.csv: only the best cell has rows
       const double v = p.failed || m == p.metrics.end() ? NAN : m->second;
       if (better(v, bv)) { bv = v; best = &p; }
     }
@@ -133,7 +133,7 @@ class Summariser {
       std::vector<std::uint8_t> ok(J, 1);
       for (const auto* r : subset)
         for (std::size_t j = 0; j < J; ++j) {
-          const double v = value_at(*r, Global{g, counts ? static_cast<long>(j) : -1}, cfg_.metric);
+          const double v = value_at(*r, Global{g, counts ? static_cast<long>(j) : -1}, metric_);
           if (!std::isfinite(v)) ok[j] = 0;  // a cell that fails on a signal is never global
           sum[j] += v;
         }
@@ -167,17 +167,17 @@ class Summariser {
     s.tuner = e_.tuner;
     s.n_trials = items_.size();
     // per-trial optimum
-    std::vector<std::string> metric_names{cfg_.metric};
+    std::vector<std::string> metric_names{metric_};
     std::map<std::string, std::vector<double>> vals;
     std::vector<std::string> param_names;
     for (const auto& r : items_) {
       const Point* p = optimum(r);
       if (p == nullptr) {
-        vals[cfg_.metric].push_back(NAN);
+        vals[metric_].push_back(NAN);
         s.optimum_by_item[r.item] = NAN;
         continue;
       }
-      const auto head = p->metrics.find(cfg_.metric);
+      const auto head = p->metrics.find(metric_);
       s.optimum_by_item[r.item] = p->failed || head == p->metrics.end() ? NAN : head->second;
       for (const auto& [m, v] : p->metrics) {
         if (std::find(metric_names.begin(), metric_names.end(), m) == metric_names.end()) metric_names.push_back(m);
@@ -204,7 +204,7 @@ class Summariser {
           tv[m].push_back(r.transfer->failed ? NAN : v);
         }
       }
-      std::stable_partition(names.begin(), names.end(), [&](const std::string& m) { return m == cfg_.metric; });
+      std::stable_partition(names.begin(), names.end(), [&](const std::string& m) { return m == metric_; });
       for (const auto& m : names) s.transfer.push_back({m, stat_of(tv[m])});
     }
     // TAGP over all trials
@@ -212,29 +212,29 @@ class Summariser {
     for (const auto& r : items_) all.push_back(&r);
     if (!items_.empty() && e_.grid_size() > 0) {
       const Global gp = choose(all);
-      std::vector<double> v, c;
-      for (const auto* r : all) {
-        v.push_back(value_at(*r, gp, cfg_.metric));
-        if (cfg_.study == "detection") c.push_back(value_at(*r, gp, "correlation"));
+      std::vector<double> v;
+      for (const auto* r : all) v.push_back(value_at(*r, gp, metric_));
+      s.tagp.push_back({metric_, stat_of(v)});
+      for (const std::string& m : study_.tagp_also()) {
+        std::vector<double> c;
+        for (const auto* r : all) c.push_back(value_at(*r, gp, m));
+        if (!c.empty()) s.tagp.push_back({m, stat_of(c)});
       }
-      s.tagp.push_back({cfg_.metric, stat_of(v)});
-      if (!c.empty()) s.tagp.push_back({"correlation", stat_of(c)});
       s.tagp_params = params_of(gp);
       std::vector<std::size_t> ids;
       for (const auto& r : items_) ids.push_back(r.item);
-      if (source_ != nullptr) refine(gp, ids, s);
+      if (refine_) refine(gp, ids, s);
       // held-out: the grid point chosen on the tuning items, refined on them when the study refines
       const auto held_out = [&](const std::vector<const ItemResult*>& train, const std::vector<const ItemResult*>& test) {
         const Global hp = choose(train);
         std::vector<std::size_t> tune, score;
         for (const auto* r : train) tune.push_back(r->item);
         for (const auto* r : test) score.push_back(r->item);
-        const auto rp = source_ == nullptr ? std::nullopt
-                                           : study_.refine_global(*source_, a_, e_, e_.grid_point(hp.g), ids, tune, score);
+        const auto rp = refine_ ? study_.refine_global(source_, a_, e_, e_.grid_point(hp.g), ids, tune, score) : std::nullopt;
         std::vector<double> v;
         for (std::size_t k = 0; k < test.size(); ++k) v.push_back(rp && rp->metrics.size() == test.size()
-                                                                    ? metric_value(rp->metrics[k], cfg_.metric)
-                                                                    : value_at(*test[k], hp, cfg_.metric));
+                                                                    ? metric_value(rp->metrics[k], metric_)
+                                                                    : value_at(*test[k], hp, metric_));
         return v;
       };
       std::vector<double> held;
@@ -249,7 +249,7 @@ class Summariser {
           held.push_back(held_out(train, {all[i]}).front());
         }
       }
-      if (!held.empty()) s.heldout.push_back({cfg_.metric, stat_of(held)});
+      if (!held.empty()) s.heldout.push_back({metric_, stat_of(held)});
     }
     return s;
   }
@@ -257,7 +257,7 @@ class Summariser {
  private:
   /// The study's refinement of the TAGP: its metrics per item replace the grid point's.
   void refine(const Global& gp, const std::vector<std::size_t>& ids, RowSummary& s) const {
-    const auto rp = study_.refine_global(*source_, a_, e_, e_.grid_point(gp.g), ids, ids, ids);
+    const auto rp = study_.refine_global(source_, a_, e_, e_.grid_point(gp.g), ids, ids, ids);
     if (!rp || rp->metrics.size() != ids.size()) return;
     std::vector<std::string> names;
     std::map<std::string, std::vector<double>> vals;
@@ -278,27 +278,34 @@ class Summariser {
   }
 
   const ExperimentConfig& cfg_;
+  const std::string& metric_;
   const Study& study_;
   std::size_t a_;
   const AlgorithmEntry& e_;
   std::size_t cell_;
   std::vector<ItemResult> items_;
   bool max_;
-  const Source* source_;
+  const Source& source_;
+  bool refine_;
 };
 
 }  // namespace
 
-void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, const Study& study, const Source* source) {
+namespace {
+
+/// trials.csv -> [algorithm][cell] -> item -> result; also the work items whose rows warned about
+/// poor coverage, per label.
+using Results = std::vector<std::vector<std::map<std::size_t, ItemResult>>>;
+
+Results read_trials(const Plan& plan, const fs::path& dir, std::map<std::string, std::set<std::string>>& poor_coverage) {
+  const ExperimentConfig& cfg = plan.cfg;
   const CsvTable trials = read_csv_file((dir / "trials.csv").string());
   const int c_item = trials.column("item"), c_cell = trials.column("cell"), c_label = trials.column("label"),
             c_stage = trials.column("stage"), c_grid = trials.column("grid_cell"), c_params = trials.column("params"),
             c_metric = trials.column("metric"), c_value = trials.column("value"), c_status = trials.column("status");
   std::map<std::string, std::size_t> by_label;
   for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) by_label[cfg.algorithms[a].label] = a;
-  // [algorithm][cell] -> item -> result
-  std::vector<std::vector<std::map<std::size_t, ItemResult>>> res(cfg.algorithms.size(),
-                                                                  std::vector<std::map<std::size_t, ItemResult>>(cfg.cells.size()));
+  Results res(cfg.algorithms.size(), std::vector<std::map<std::size_t, ItemResult>>(cfg.cells.size()));
   for (const auto& row : trials.rows) {
     const std::size_t a = by_label.at(row[c_label]);
     const std::size_t cell = std::stoul(row[c_cell]), item = std::stoul(row[c_item]), g = std::stoul(row[c_grid]);
@@ -319,8 +326,14 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
     const double v = row[c_value] == "nan" ? NAN : std::stod(row[c_value]);
     p->metrics[row[c_metric]] = v;
     if (row[c_status].rfind("failed", 0) == 0) p->failed = true;
+    if (row[c_status].rfind("warning:poor_coverage", 0) == 0) poor_coverage[row[c_label]].insert(row[c_item]);
   }
-  // counts sidecars: per item, per algorithm that ran on its cell, per grid cell: n + n Confusion
+  return res;
+}
+
+/// The counts sidecars: per item, per algorithm that ran on its cell, per grid cell: n + n Confusion.
+void read_counts(const Plan& plan, const fs::path& dir, Results& res) {
+  const ExperimentConfig& cfg = plan.cfg;
   for (std::size_t cell = 0; cell < cfg.cells.size(); ++cell) {
     std::set<std::size_t> items;
     for (std::size_t a = 0; a < cfg.algorithms.size(); ++a)
@@ -348,17 +361,29 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
       }
     }
   }
-  std::vector<RowSummary> rows;
-  for (std::size_t cell = 0; cell < cfg.cells.size(); ++cell)
-    for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
+}
+
+}  // namespace
+
+Summary summarise(const Plan& plan, const fs::path& dir, bool refine) {
+  Summary out;
+  std::map<std::string, std::set<std::string>> poor;
+  Results res = read_trials(plan, dir, poor);
+  for (const auto& [label, items] : poor) out.poor_coverage[label] = items.size();
+  read_counts(plan, dir, res);
+  for (std::size_t cell = 0; cell < plan.cfg.cells.size(); ++cell)
+    for (std::size_t a = 0; a < plan.cfg.algorithms.size(); ++a) {
       if (res[a][cell].empty()) continue;
       std::vector<ItemResult> items;
       for (auto& [i, r] : res[a][cell]) items.push_back(std::move(r));
-      rows.push_back(Summariser(cfg, study, a, cell, std::move(items), source).run());
+      out.rows.push_back(Summariser(plan, a, cell, std::move(items), refine).run());
     }
-  // summary.csv
+  return out;
+}
+
+void write_summary_csv(const fs::path& dir, const Summary& summary) {
   std::string out = csv_line({"cell", "cell_label", "algorithm", "label", "stat", "quantity", "mean", "sd", "n", "n_failed"});
-  for (const auto& r : rows) {
+  for (const auto& r : summary.rows) {
     auto emit = [&](const char* stat, const std::vector<std::pair<std::string, Stat>>& xs) {
       for (const auto& [q, s] : xs)
         out += csv_line({std::to_string(r.cell), r.cell_label, r.algorithm, r.label, stat, q, fmt_num(s.mean), fmt_num(s.sd),
@@ -372,8 +397,6 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
     emit("transfer", r.transfer);
   }
   write_file_atomic(dir / "summary.csv", out);
-  render_tables(dir, cfg, rows);
-  study.finish(dir, cfg);
 }
 
 }  // namespace imubench::engine

@@ -1,19 +1,28 @@
-// From trials.csv (and the counts sidecars) to summary.csv and the tables: per-trial optimum
-// (mean ± sd of the metric and of the optimal parameters, the thesis's "oracle" numbers), the
-// single trial-agnostic global parameter set (TAGP), and held-out scores when trials are split.
+// From trials.csv (and the counts sidecars) to the rows of summary.csv and the tables: per-trial
+// optimum (mean ± sd of the metric and of the optimal parameters, the thesis's "oracle" numbers),
+// the single trial-agnostic global parameter set (TAGP, refined by the study where it refines), and
+// held-out scores when trials are split (docs/results-format.md).
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
 
-#include "experiments/engine/config.hpp"
-#include "experiments/engine/source.hpp"
-#include "experiments/engine/study.hpp"
+#include "experiments/engine/table_model.hpp"
 
 namespace imubench::engine {
 
-/// `source` (when given) lets the study refine a TAGP with another pass over the items
-/// (Study::refine_global); without it the TAGP is the grid's.
-void write_summary_and_tables(const std::filesystem::path& run_dir, const ExperimentConfig& cfg, const Study& study,
-                              const Source* source = nullptr);
+struct Plan;
+
+struct Summary {
+  std::vector<RowSummary> rows;                      ///< per (source cell, algorithm entry)
+  std::map<std::string, std::size_t> poor_coverage;  ///< work items whose coverage check warned, per label
+};
+
+/// Reads a run folder's trials.csv and counts/ (the run must be complete). With refine = false the
+/// TAGP and held-out points stay the grid's (Study::refine_global is not asked; tests compare).
+Summary summarise(const Plan& plan, const std::filesystem::path& run_dir, bool refine = true);
+void write_summary_csv(const std::filesystem::path& run_dir, const Summary& summary);
 
 }  // namespace imubench::engine

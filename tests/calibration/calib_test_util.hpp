@@ -29,11 +29,11 @@ inline SensorModel random_model(std::uint64_t seed, double scale_sd = 0.02, doub
   return SensorModel::from_parameters(s, a, b, g, phi, th, psi, bias);
 }
 
-/// The registered norm-only calibrators (they carry the common `input` parameter), ferraris1995 aside.
+/// The registered norm-only calibrators (they carry the common `input` parameter), the six-pose closed forms aside.
 inline std::vector<std::string> norm_methods() {
   std::vector<std::string> out;
   for (const auto& a : algorithms())
-    if (a.family == Family::calibrator && a.name != "ferraris1995") {
+    if (a.family == Family::calibrator && !a.descriptor.needs.six_labelled_poses) {
       bool has_input = false;
       for (const auto& p : a.params) has_input |= p.name == "input";
       if (has_input) out.push_back(a.name);

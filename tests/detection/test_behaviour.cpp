@@ -3,6 +3,8 @@
 // rest - walking-like motion - rest signal at 40 Hz.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "algorithms/core/detection_metrics.hpp"
@@ -70,7 +72,7 @@ TEST(Behaviour, EveryDetectorFindsTheRestOfACleanSignal) {
       best_acc = best_threshold(score, sig.active).accuracy;
     }
     EXPECT_GE(auc, 0.95);
-    EXPECT_GE(best_acc, v.name == "frd" ? 0.85 : 0.90);
+    EXPECT_GE(best_acc, find_algorithm(v.name)->descriptor.tests.min_accuracy);
     // Mean score well inside rest below the mean inside activity.
     const auto score = cache->score_at(det->threshold());
     ASSERT_EQ(score.size(), sig.series.size());
@@ -105,7 +107,8 @@ TEST(Behaviour, EverySampleScoredAndFinite) {
 TEST(Behaviour, ShortSignalIsOneWindow) {
   const auto sig = test::rest_motion_rest(40, 0.1, 0.05);  // 10 samples, shorter than most windows
   for (const auto& v : all_variants()) {
-    if (v.name == "frd") continue;  // filters, no window
+    const auto& params = find_algorithm(v.name)->params;
+    if (std::none_of(params.begin(), params.end(), [](const ParamSpec& p) { return p.name == "window"; })) continue;  // no window
     const auto s = make_detector(v.name, v.params)->score(sig.series);
     ASSERT_EQ(s.size(), sig.series.size()) << v.label();
   }

@@ -4,11 +4,11 @@
 // are below the thesis's per-signal optima (which also tune the window), so they test that the
 // detectors work on realistic activity mixes, not the study's numbers. Inputs on |a| alone (amd,
 // and the proposals with input = acc) cannot see the rotations of sit-stand / lie-down, whose |a|
-// barely changes, hence the lower common bound; each proposal's best input must do much better.
+// barely changes, hence the lower common bound; a detector's best input must reach the bound its
+// descriptor states (TestHints::min_daily_accuracy).
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <map>
 
 #include <toml++/toml.h>
 
@@ -48,28 +48,24 @@ TEST(SynthBehaviour, EveryDetectorSeparatesRestOnDailyActivity) {
     ASSERT_TRUE(s.truth.has_value());
     ASSERT_EQ(s.truth->active.size(), s.size());
   }
-  double shod = 0;
-  std::map<std::string, double> best_input;
-  for (const auto& a : algorithms()) {
-    if (a.family != Family::detector) continue;
+  for (const AlgorithmInfo* a : algorithms_of(Family::detector)) {
     std::vector<std::string> inputs{""};
-    for (const auto& p : a.params)
+    for (const auto& p : a->params)
       if (p.name == "input") inputs = {"acc", "sum", "prod"};
+    double best = 0;
     for (const auto& in : inputs) {
       ParamSet ps;
       if (!in.empty()) ps["input"] = in;
-      const auto det = make_detector(a.name, ps);
+      const auto det = make_detector(a->name, ps);
       double sum = 0;
       for (const auto& s : signals()) sum += optimum_accuracy(*det, s);
       const double mean = sum / static_cast<double>(signals().size());
-      std::printf("[daily_activity] %-6s %-5s mean per-signal best-threshold accuracy %.4f\n", a.name.c_str(), in.c_str(), mean);
-      EXPECT_GE(mean, 0.70) << a.name << " " << in;
-      if (a.name == "shod") shod = mean;
-      if (!in.empty()) best_input[a.name] = std::max(best_input[a.name], mean);
+      std::printf("[daily_activity] %-6s %-5s mean per-signal best-threshold accuracy %.4f\n", a->name.c_str(), in.c_str(), mean);
+      EXPECT_GE(mean, 0.70) << a->name << " " << in;
+      best = std::max(best, mean);
     }
+    EXPECT_GE(best, a->descriptor.tests.min_daily_accuracy) << a->name << " (its best input)";
   }
-  EXPECT_GE(shod, 0.95);
-  for (const char* name : {"fsd", "ltsd", "mbgtd", "mbcd"}) EXPECT_GE(best_input[name], 0.93) << name;
 }
 
 }  // namespace

@@ -44,7 +44,9 @@ void validate(const std::string& p, bool quick) {
   ExperimentConfig cfg;
   ASSERT_NO_THROW(cfg = load_config(p, o));
   EXPECT_FALSE(cfg.algorithms.empty());
-  EXPECT_NO_THROW(make_study(cfg));
+  NeededRuns needs;  // validation only: the studies read their needed runs' files later
+  for (const auto& n : cfg.needs) needs[n] = fs::path("not-run") / n;
+  EXPECT_NO_THROW(make_study(cfg, needs));
   if (cfg.source_kind == "synth") {
     EXPECT_NO_THROW(Source{cfg});
   }
@@ -61,7 +63,7 @@ TEST(AllConfigs, EveryConfigValidatesFullAndQuick) {
   }
 }
 
-// The beyond grids are the spec's (spec-detection §3): fsd/ltsd W in 2..24, 28, 32, 40, 48, 64 x
+// The beyond grids are the thesis's full grids (docs/studies/detection.md): fsd/ltsd W in 2..24, 28, 32, 40, 48, 64 x
 // H in {1,2,3,4,6,8,12,16,19,24,W-1,W} within [1, W] x 0..40 dB step 0.25; mbcd W 3..24 x 9 lambdas;
 // four inputs; the synthetic noise axis 0.5, 1, 2, 4x as four source cells.
 TEST(AllConfigs, DetectFullGridsAreTheSpecsExactly) {

@@ -63,7 +63,7 @@ TEST(CalibrationStudy, MetricOptionErrorsNameTheKey) {
   auto msg = [](const std::string& text) {
     try {
       const ExperimentConfig cfg = parse_config(text, "t.toml");
-      make_study(cfg);
+      make_study(cfg, {});
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }

@@ -1,4 +1,4 @@
-// The detection study's TAGP refinement (spec-detection §3): the fsd/ltsd TAGP threshold is refined
+// The detection study's TAGP refinement (docs/studies/detection.md): the fsd/ltsd TAGP threshold is refined
 // by ±2, ±1, ±0.5 dB about the grid's choice in a second pass over the items.
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 
 #include "experiments/engine/config.hpp"
 #include "experiments/engine/csv.hpp"
+#include "experiments/engine/plan.hpp"
 #include "experiments/engine/runner.hpp"
 #include "experiments/engine/study.hpp"
 #include "experiments/engine/summary.hpp"
@@ -38,15 +39,10 @@ TEST(DetectionStudy, RefinedTagpThresholdIsOnTheHalfDbLatticeAndBeatsTheGrids) {
   o.quiet = true;
   const fs::path run = run_experiment(kConfig, o);
   const auto refined = tagp(run);
-  // The same run summarised without a source: the grid's TAGP, no refinement.
-  const ExperimentConfig cfg = load_config(kConfig, {});
-  auto study = make_study(cfg);
-  Source source(cfg);
-  study->prepare(source, cfg.algorithms);
-  ExperimentConfig c2 = cfg;
-  c2.metric = study->default_metric();
-  c2.trials = source.trials();
-  write_summary_and_tables(run, c2, *study, nullptr);
+  // The same run summarised without the refinement: the grid's TAGP.
+  const auto plan = make_plan(load_config(kConfig, {}), imubench::Workspace::current());
+  run_stages(*plan, StudyStage::At::before_items, run);
+  write_summary_csv(run, summarise(*plan, run, false));
   const auto coarse = tagp(run);
 
   const double t_grid = coarse.at("FSD-ACC").at("param:threshold"), t_ref = refined.at("FSD-ACC").at("param:threshold");
@@ -64,10 +60,11 @@ TEST(DetectionStudy, RefinedTagpThresholdIsOnTheHalfDbLatticeAndBeatsTheGrids) {
 // Held out (split = half) refines the threshold on the tuning half and scores the other half: the
 // study's answer equals a direct evaluation of the detector at the refined threshold.
 TEST(DetectionStudy, HeldOutRefinementTunesOnOneHalfAndScoresTheOtherTo1e15) {
-  const ExperimentConfig cfg = load_config(kConfig, {});
-  auto study = make_study(cfg);
-  Source source(cfg);
-  study->prepare(source, cfg.algorithms);
+  const auto plan = make_plan(load_config(kConfig, {}), imubench::Workspace::current());
+  run_stages(*plan, StudyStage::At::before_items, "");
+  const ExperimentConfig& cfg = plan->cfg;
+  const Source& source = *plan->source;
+  Study* study = plan->study.get();
   std::size_t a = 0;
   while (cfg.algorithms[a].label != "FSD-ACC") ++a;
   const AlgorithmEntry& e = cfg.algorithms[a];

@@ -8,7 +8,8 @@
 #include "experiments/engine/config.hpp"
 #include "experiments/engine/csv.hpp"
 #include "experiments/engine/files.hpp"
-#include "experiments/engine/tables.hpp"
+#include "experiments/engine/table_model.hpp"
+#include "experiments/engine/table_writers.hpp"
 
 using namespace imubench::engine;
 namespace fs = std::filesystem;
@@ -48,6 +49,18 @@ RowSummary row(const std::string& label, std::map<std::size_t, double> by_item) 
   r.optimum.push_back({"rmse_deg", s});
   r.optimum_by_item = std::move(by_item);
   return r;
+}
+
+/// The tables of a config's rows as a run writes them (a detection table: larger is better).
+void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::vector<RowSummary>& rows) {
+  TableInputs in;
+  in.cfg = &cfg;
+  in.larger_is_better = cfg.study == "detection";
+  in.metric = in.larger_is_better ? "accuracy" : "rmse_deg";
+  in.trials = cfg.trials;
+  in.run_id = "test";
+  in.reference_dir = fs::path(IMUBENCH_SOURCE_DIR) / "reference" / "thesis";
+  write_tables(dir, build_tables(in, rows));
 }
 
 std::string cell(const CsvTable& t, std::size_t r, const std::string& col) {
@@ -93,7 +106,7 @@ TEST(Tables, ImprovementWithAnUnknownLabelNamesTheKey) {
   }
 }
 
-// spec-detection §3/§5: a thesis table keeps one row per proposal, the variant the thesis printed
+// A thesis detection table keeps one row per proposal, the variant the thesis printed
 // (our numbers for it, beside the thesis's), and names our best variant; the extended table keeps
 // every row.
 TEST(Tables, BestVariantTablesShowTheThesisVariantAndNameOursFirstAppearanceOrder) {

@@ -32,13 +32,10 @@ double max_incl_err_deg(const FilterOutput& out, const ImuSeries& s, std::size_t
   for (std::size_t k = n0; k < s.size(); ++k) m += std::pow(rad2deg(attitude_error(out.q_eb[k], s.truth->q_eb[k]).inclination_rad), 2);
   return std::sqrt(m / static_cast<double>(s.size() - n0));
 }
-// The thesis's adaptive scheme is a gain on the integrated angle at L = 1: it cannot remove an
-// additive drift near 0 deg, which is why the authors added an offset (300 deg) to both inputs.
-ParamSet test_params(const std::string& name) {
-  for (const char* a : {"lms", "nlms", "mnlms", "rls", "hrls", "qrdrls"})
-    if (name == a || name == std::string(a) + "_r") return {{"offset_deg", 300.0}};
-  return {};
-}
+const TestHints& hints(const std::string& name) { return find_algorithm(name)->descriptor.tests; }
+// The parameters a filter's behavioural tests run with (its descriptor's test hints; e.g. the
+// adaptive filters' 300 deg input offset).
+const ParamSet& test_params(const std::string& name) { return hints(name).params; }
 SignalOptions noisy(double fs) {
   SignalOptions o;
   o.fs_hz = fs;
@@ -56,15 +53,12 @@ TEST(FilterRegistry, EveryFilterIsListedAndBuildsAtDefaults) {
   for (const auto& n : names) EXPECT_NO_THROW((void)make_filter(n)) << n;
 }
 
-// The RLS family at L = 1 is an exponentially weighted LS gain on θg: under a gyro bias b it lags the
-// ramp θg(t) by b · dt · λ/(1 − λ) (the weights' mean age), 1.24 deg at the default λ = 0.99 and
-// 40 Hz, 0.17 deg at 285.714 Hz. Where that lag exceeds 0.75 deg the filter cannot meet 1 deg by
-// design, and the test checks the lag instead (measured 1.16-1.18 deg at 40 Hz).
-double rls_ramp_lag_deg(const std::string& name, double fs, double bias_dps) {
-  for (const char* a : {"rls", "hrls", "qrdrls"})
-    if (name == a || name == std::string(a) + "_r") return bias_dps / fs * 0.99 / (1.0 - 0.99);
-  return 0.0;
-}
+// A filter whose gain lags a ramp (the RLS family at L = 1, an exponentially weighted LS gain on θg)
+// trails θg(t) under a gyro bias b by b · dt · ramp_lag_samples (λ/(1 − λ), the weights' mean age):
+// 1.24 deg at the default λ = 0.99 and 40 Hz, 0.17 deg at 285.714 Hz. Where that lag exceeds
+// 0.75 deg the filter cannot meet 1 deg by design, and the test checks the lag instead (measured
+// 1.16-1.18 deg at 40 Hz).
+double ramp_lag_deg(const std::string& name, double fs, double bias_dps) { return bias_dps / fs * hints(name).ramp_lag_samples; }
 
 TEST(FilterRegistry, StaticLimbAngleConvergesWithin1DegAfter20s) {
   for (double fs : {40.0, 285.714}) {
@@ -72,8 +66,8 @@ TEST(FilterRegistry, StaticLimbAngleConvergesWithin1DegAfter20s) {
     o.gyr_bias_rad_s = Vec3(0, deg2rad(0.5), 0);
     const std::size_t n0 = static_cast<std::size_t>(20.0 * fs);
     for (const auto& name : filter_names()) {
-      if (!make_filter(name)->is_limb_angle()) continue;
-      const double lag = rls_ramp_lag_deg(name, fs, 0.5);
+      if (find_algorithm(name)->descriptor.kind != AlgorithmKind::limb_angle_filter) continue;
+      const double lag = ramp_lag_deg(name, fs, 0.5);
       for (double pitch : {0.0, 30.0, -50.0}) {
         const ImuSeries s = make_static_series(0.0, deg2rad(pitch), deg2rad(40.0), o);
         const FilterOutput out = make_filter(name, test_params(name))->run(s);
@@ -95,15 +89,14 @@ TEST(FilterRegistry, StaticConvergesWithin1DegAfter20s) {
     SignalOptions o = noisy(fs);
     const std::size_t n0 = static_cast<std::size_t>(20.0 * fs);
     for (const auto& name : filter_names()) {
-      auto f = make_filter(name);
-      if (f->is_limb_angle()) continue;
+      if (find_algorithm(name)->descriptor.kind != AlgorithmKind::attitude_filter) continue;
       o.gyr_bias_rad_s = Vec3(deg2rad(0.5), deg2rad(0.5), deg2rad(-0.5));
       double worst = 0.0;
       for (auto [roll, pitch] : {std::pair{0.0, 0.0}, {30.0, -20.0}, {-60.0, 45.0}, {170.0, 10.0}}) {
         const ImuSeries s = make_static_series(deg2rad(roll), deg2rad(pitch), deg2rad(40.0), o);
         const FilterOutput out = make_filter(name)->run(s);
-        if (name == "gyro_integration") {
-          // Exempt from convergence: its drift must match bias · t instead.
+        if (!hints(name).converges) {
+          // An uncorrected integrator: its drift must match bias · t instead.
           const double drift = rad2deg(quat_angle_between(out.q_eb.back(), s.truth->q_eb.back()));
           const double expected = rad2deg(o.gyr_bias_rad_s.norm()) * (s.t_s.back() + 1.0 / fs);
           EXPECT_NEAR(drift, expected, 0.05 * expected + 1.0) << name;
@@ -113,7 +106,7 @@ TEST(FilterRegistry, StaticConvergesWithin1DegAfter20s) {
         worst = std::max(worst, err);
         EXPECT_LT(err, 1.0) << name << " fs=" << fs << " roll=" << roll << " pitch=" << pitch;
       }
-      if (name != "gyro_integration") std::printf("[ %s ] fs=%g worst inclination RMS after 20 s %.3f deg\n", name.c_str(), fs, worst);
+      if (hints(name).converges) std::printf("[ %s ] fs=%g worst inclination RMS after 20 s %.3f deg\n", name.c_str(), fs, worst);
     }
   }
 }

@@ -3,6 +3,7 @@
 // inputs across tuner evaluations, so any difference would change published tables.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -15,22 +16,25 @@ using namespace imubench::test;
 
 namespace {
 
-bool starts_with(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
-
-// Parameter variants that exercise every branch of the recursions that differs between families.
-std::vector<ParamSet> variants(const std::string& name) {
+// Parameter variants that exercise every branch of the recursions that differs between families,
+// chosen by the parameters a filter has.
+std::vector<ParamSet> variants(const AlgorithmInfo& a) {
+  auto has = [&](const char* name) {
+    return std::any_of(a.params.begin(), a.params.end(), [&](const ParamSpec& p) { return p.name == name; });
+  };
+  auto has_choice = [&](const char* name, const char* value) {
+    for (const auto& p : a.params)
+      if (p.name == name) return std::find(p.choices.begin(), p.choices.end(), value) != p.choices.end();
+    return false;
+  };
   std::vector<ParamSet> v{{}, {{"convention", std::string("rig")}}};
-  if (starts_with(name, "kf")) {
-    v.push_back({{"variance", std::string("causal")}, {"causal_s", 1.5}});
-    v.push_back({{"init", std::string("zero")}, {"joseph", true}});
-    if (name == "kf" || name == "kf_quest") v.push_back({{"form", std::string("absolute")}});
-    if (name == "kf_dynamic" || name == "kf_quest_dynamic")
-      v.push_back({{"switch", std::string("RQ")}, {"beta2", 3.0}, {"alpha2", 500.0}});
-    return v;
-  }
-  v.push_back({{"offset_deg", 300.0}});
-  v.push_back({{"offset_deg", 300.0}, {"L", 4}});
-  if (name.size() > 2 && name.substr(name.size() - 2) == "_r") v.push_back({{"detrend", std::string("line")}, {"L", 2}});
+  if (has("variance")) v.push_back({{"variance", std::string("causal")}, {"causal_s", 1.5}});
+  if (has("joseph")) v.push_back({{"init", std::string("zero")}, {"joseph", true}});
+  if (has_choice("form", "absolute")) v.push_back({{"form", std::string("absolute")}});
+  if (has_choice("switch", "RQ")) v.push_back({{"switch", std::string("RQ")}, {"beta2", 3.0}, {"alpha2", 500.0}});
+  if (has("offset_deg")) v.push_back({{"offset_deg", 300.0}});
+  if (has("offset_deg") && has("L")) v.push_back({{"offset_deg", 300.0}, {"L", 4}});
+  if (has("detrend")) v.push_back({{"detrend", std::string("line")}, {"L", 2}});
   return v;
 }
 
@@ -50,9 +54,9 @@ ImuSeries test_signal() {
 TEST(LimbBatch, RunEqualsStreamingBitwiseForEvery1DFilter) {
   const ImuSeries s = test_signal();
   std::size_t batched = 0;
-  for (const auto& a : algorithms()) {
-    if (a.family != Family::filter || !make_filter(a.name)->is_limb_angle()) continue;
-    const std::vector<ParamSet> vs = variants(a.name);
+  for (const AlgorithmInfo* info : algorithms_of(AlgorithmKind::limb_angle_filter)) {
+    const AlgorithmInfo& a = *info;
+    const std::vector<ParamSet> vs = variants(a);
     for (std::size_t i = 0; i < vs.size(); ++i) {
       const ParamSet& ps = vs[i];
       SCOPED_TRACE(a.name + " variant " + std::to_string(i));

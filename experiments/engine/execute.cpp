@@ -1,0 +1,189 @@
+#include "experiments/engine/execute.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <optional>
+
+#include "experiments/engine/csv.hpp"
+#include "experiments/engine/tuners.hpp"
+
+namespace imubench::engine {
+
+namespace {
+
+std::string params_text(const ParamSet& ps) {
+  std::string s;
+  for (const auto& [k, v] : ps) s += (s.empty() ? "" : ";") + k + "=" + param_value_str(v);
+  return s;
+}
+
+/// Each row's tuned optimum on this item (empty when it failed or did not run), for the rows whose
+/// `start` reads it; filled in config order, so only earlier rows are ever read.
+using TunedOptima = std::vector<std::optional<std::vector<double>>>;
+
+class ItemRunner {
+ public:
+  ItemRunner(const Plan& plan, const SourceItem& item) : plan_(plan), item_(item), tuned_(plan.cfg.algorithms.size()) {}
+
+  void run_entry(std::size_t a) {
+    const AlgorithmEntry& e = plan_.cfg.algorithms[a];
+    const std::size_t best = run_grid(a, e);
+    for (const auto& x : plan_.study->extra_evaluations(item_, a, e)) append_rows(e, x.stage.c_str(), 0, x.params, x.ev);
+    if (e.tuner != "grid") run_tuner_row(a, e, best);
+  }
+
+  ItemOutput out;
+
+ private:
+  /// The rows of one evaluation.
+  void append_rows(const AlgorithmEntry& e, const char* stage, std::size_t grid_cell, const ParamSet& ps, const Evaluation& ev) {
+    const std::string status = ev.status.str();
+    const std::vector<MetricValue> failed{{plan_.metric, NAN}};
+    for (const auto& m : ev.metrics.empty() ? failed : ev.metrics)
+      out.rows += csv_line({std::to_string(item_.item), std::to_string(item_.cell), plan_.cfg.cells[item_.cell].label,
+                            std::to_string(item_.trial), item_.id, std::to_string(item_.data_seed), e.name, e.label, stage,
+                            std::to_string(grid_cell), params_text(ps), m.name, fmt_num(ev.status.is_failed() ? NAN : m.value), status});
+  }
+
+  Evaluation evaluate(std::size_t a, const AlgorithmEntry& e, const ParamSet& ps) const {
+    try {
+      return plan_.study->evaluate(item_, a, e, ps);
+    } catch (const std::exception& ex) {
+      Evaluation ev;
+      ev.status = Status::failed("exception", ex.what());
+      return ev;
+    }
+  }
+
+  double headline(const Evaluation& ev) const { return ev.status.is_failed() ? NAN : ev.value(plan_.metric); }
+
+  bool better(double v, double best) const {
+    return std::isfinite(v) && (!std::isfinite(best) || (plan_.maximize ? v > best : v < best));
+  }
+
+  /// Every grid point (a compact study keeps only the best point's rows); returns the best cell.
+  std::size_t run_grid(std::size_t a, const AlgorithmEntry& e) {
+    std::size_t best = 0;
+    double best_v = NAN;
+    const bool compact = plan_.study->compact_grid_rows();
+    Evaluation best_ev;
+    for (std::size_t g = 0; g < e.grid_size(); ++g) {
+      const ParamSet ps = e.grid_point(g);
+      Evaluation ev = evaluate(a, e, ps);
+      if (!compact) append_rows(e, "grid", g, ps, ev);
+      const double v = headline(ev);
+      const auto n = static_cast<std::uint32_t>(ev.counts.size());
+      out.counts.append(reinterpret_cast<const char*>(&n), sizeof n);
+      out.counts.append(reinterpret_cast<const char*>(ev.counts.data()), ev.counts.size() * sizeof(Confusion));
+      const bool is_better = better(v, best_v);
+      if (is_better) {
+        best_v = v;
+        best = g;
+      }
+      if (compact && (is_better || g == 0)) {
+        ev.counts.clear();
+        best_ev = std::move(ev);
+      }
+    }
+    if (compact && e.grid_size() > 0) append_rows(e, "grid", best, e.grid_point(best), best_ev);
+    return best;
+  }
+
+  /// Overrides the coordinates of `start` named in the entry's `start` key with the earlier rows'
+  /// tuned optima on this item; a failed status when such a row has no optimum or its value lies
+  /// outside this entry's bounds (the value is set either way, so the row's params show it).
+  Status apply_tuned_starts(const AlgorithmEntry& e, ParamSet& start) const {
+    for (const TunedStart& s : e.start) {
+      const AlgorithmEntry& from = plan_.cfg.algorithms[s.row];
+      const std::string& name = e.tune[s.param];
+      if (!tuned_[s.row])
+        return Status::failed("start_row_failed", fmt::format("{}: row '{}' has no tuned optimum on this item", name, from.label));
+      const double x = (*tuned_[s.row])[s.row_param];
+      const auto [lo, hi] = e.bounds[s.param];
+      start[name] = x;
+      if (!(x >= lo && x <= hi))
+        return Status::failed("start_out_of_bounds", fmt::format("{} = {} from row '{}' is outside [{}, {}]", name, x, from.label, lo, hi));
+    }
+    return {};
+  }
+
+  /// Continuous tuning from the best grid point, within the entry's bounds, scales in log10
+  /// (plan.spaces); `start` overrides some coordinates with an earlier row's tuned optimum.
+  void run_tuner_row(std::size_t a, const AlgorithmEntry& e, std::size_t best) {
+    const TunerSpace& space = plan_.spaces[a];
+    ParamSet start = e.grid_point(best);
+    if (const Status st = apply_tuned_starts(e, start); st.is_failed()) {
+      Evaluation ev;
+      ev.status = st;
+      append_rows(e, "tuned", best, start, ev);
+      return;
+    }
+    TuneProblem p;
+    for (std::size_t k = 0; k < e.tune.size(); ++k) {  // a start point's value, else the fallback
+      double x0 = space.fallback_start[k];
+      if (const auto it = start.find(e.tune[k]); it != start.end()) {
+        if (const auto* d = std::get_if<double>(&it->second)) x0 = *d;
+        else if (const auto* i = std::get_if<std::int64_t>(&it->second)) x0 = static_cast<double>(*i);
+        else x0 = 0.5 * (e.bounds[k].first + e.bounds[k].second);
+      }
+      p.x0.push_back(x0);
+      p.lo.push_back(e.bounds[k].first);
+      p.hi.push_back(e.bounds[k].second);
+    }
+    p.log10 = space.log10;
+    auto to_params = [&](const std::vector<double>& x) {
+      ParamSet ps = start;
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        if (space.integer[k]) ps[e.tune[k]] = static_cast<std::int64_t>(std::llround(x[k]));
+        else ps[e.tune[k]] = x[k];
+      }
+      return ps;
+    };
+    const double sign = plan_.maximize ? -1.0 : 1.0;
+    p.objective = [&](const std::vector<double>& x) {
+      const double v = headline(evaluate(a, e, to_params(x)));
+      return std::isfinite(v) ? sign * v : 1e300;
+    };
+    p.residuals = [&](const std::vector<double>& x) { return evaluate(a, e, to_params(x)).residuals; };
+    TuneResult r;
+    Evaluation ev;
+    try {
+      r = run_tuner(e.tuner, p);
+      ev = evaluate(a, e, to_params(r.x));
+      if (!r.converged && !ev.status.is_failed()) ev.status = Status::warning("no_convergence", r.message);
+    } catch (const std::exception& ex) {
+      ev.status = Status::failed("tuner", ex.what());
+      r.x = p.x0;
+    }
+    if (!ev.status.is_failed()) tuned_[a] = r.x;
+    append_rows(e, "tuned", best, to_params(r.x), ev);
+  }
+
+  const Plan& plan_;
+  const SourceItem& item_;
+  TunedOptima tuned_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& trials_header() {
+  static const std::vector<std::string> h{"item",      "cell",  "cell_label", "trial",  "recording", "data_seed", "algorithm",
+                                          "label",     "stage", "grid_cell",  "params", "metric",    "value",     "status"};
+  return h;
+}
+
+ItemOutput run_item(const Plan& plan, const SourceItem& item, std::vector<double>& seconds) {
+  ItemRunner runner(plan, item);
+  for (std::size_t a = 0; a < plan.cfg.algorithms.size(); ++a) {
+    const AlgorithmEntry& e = plan.cfg.algorithms[a];
+    if (!e.cells.empty() && std::find(e.cells.begin(), e.cells.end(), item.cell) == e.cells.end()) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    runner.run_entry(a);
+    seconds[a] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return std::move(runner.out);
+}
+
+}  // namespace imubench::engine

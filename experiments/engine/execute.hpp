@@ -1,0 +1,24 @@
+// One work item: every algorithm entry of the plan on one source item, in config order — its grid,
+// the study's extra evaluations, then the continuous tuner from the best grid point — as the rows of
+// trials.csv and the counts sidecar (docs/results-format.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/engine/plan.hpp"
+
+namespace imubench::engine {
+
+struct ItemOutput {
+  std::string rows;    ///< trials.csv rows of the item (no header)
+  std::string counts;  ///< counts/NNNNNN.bin: per entry and grid cell, uint32 n then n Confusion
+};
+
+/// The trials.csv header.
+const std::vector<std::string>& trials_header();
+
+/// Runs the item; adds each entry's wall time to `seconds` (indexed like plan.cfg.algorithms).
+ItemOutput run_item(const Plan& plan, const SourceItem& item, std::vector<double>& seconds);
+
+}  // namespace imubench::engine

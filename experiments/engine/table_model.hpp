@@ -1,0 +1,92 @@
+// A table as data, apart from how it is written: which rows a [[table]] shows, each row's numbers
+// beside the thesis's, the detection tables' best variants and INMED 2014's gating gains.
+// table_writers.cpp renders one model as csv, md and tex; nothing here formats a number.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/engine/config.hpp"
+#include "experiments/engine/csv.hpp"
+
+namespace imubench::engine {
+
+struct Stat {
+  double mean = NAN, sd = NAN;
+  std::size_t n = 0, n_failed = 0;
+};
+
+/// The summary of one (source cell, algorithm entry).
+struct RowSummary {
+  std::string label, algorithm, tuner, cell_label;
+  std::vector<std::string> key, reference_key;
+  std::size_t cell = 0, n_trials = 0;
+  std::vector<std::pair<std::string, Stat>> optimum;  ///< headline metric first, then metrics, then "param:NAME"
+  std::vector<std::pair<std::string, Stat>> tagp, heldout;
+  std::map<std::size_t, double> optimum_by_item;  ///< headline metric at each work item's optimum (NaN: failed)
+  std::map<std::string, double> tagp_params;
+  std::vector<std::pair<std::string, Stat>> transfer;  ///< detection: the synthetic TAGP on this set
+  std::string transfer_params;
+};
+
+/// The thesis's published number of a row ("" where the reference table has none).
+struct Published {
+  std::string mean, sd;
+};
+
+/// A row's per-trial gain over its baseline, paired by work item: 100 (m_base − m_row) / m_base
+/// (sign flipped when larger is better), so a positive value means the row is better.
+struct Improvement {
+  const RowSummary* baseline = nullptr;
+  Stat pct;
+  std::size_t worse = 0, paired = 0;
+  Published baseline_thesis;  ///< the baseline's published number
+  std::string published;      ///< the same gain from the two published means ("" without them)
+};
+
+struct TableRow {
+  const RowSummary* summary = nullptr;
+  Published thesis;
+  std::optional<Improvement> improvement;  ///< tables with `improvement`: this row's, when it has a baseline
+  const RowSummary* best_variant = nullptr;  ///< tables with `best_variant`: the proposal's best row
+};
+
+struct TableModel {
+  TableSpec spec;
+  std::vector<std::string> key_columns;    ///< the reference table's key columns (default "algorithm")
+  std::vector<std::string> quantities;     ///< the optimum's further quantities, in first-seen order
+  std::vector<TableRow> rows;
+  std::string metric;
+  bool larger_is_better = false;
+  bool has_reference = false;
+  bool multi_cell = false;      ///< every source cell shown, one block each
+  bool any_transfer = false;    ///< some row carries the synthetic TAGP's transfer
+  bool any_improvement = false;
+  /// The INMED 2014 block: (row, baseline) pairs in columns, further rows sharing a baseline below.
+  std::vector<const TableRow*> improvement_columns, improvement_below;
+  /// Footnote material.
+  std::string split, source_path, run_id, config_hash, source_kind;
+  std::size_t trials = 0;
+  std::uint64_t master_seed = 0;
+  std::map<std::string, std::size_t> poor_coverage;  ///< calibration: work items the coverage check warned about, per label
+};
+
+struct TableInputs {
+  const ExperimentConfig* cfg = nullptr;
+  std::string metric;
+  std::size_t trials = 0;
+  bool larger_is_better = false;
+  std::string run_id;
+  std::filesystem::path reference_dir;  ///< STEM.csv of the thesis's published tables
+  std::map<std::string, std::size_t> poor_coverage;
+};
+
+/// The model of every table of a run (the config's [[table]]s, or one table of every row).
+std::vector<TableModel> build_tables(const TableInputs& in, const std::vector<RowSummary>& rows);
+
+}  // namespace imubench::engine
