@@ -1,4 +1,4 @@
-// calib_coverage (spec-calibration §6): the ROC run over the real bases is deterministic for any
+// calib_coverage (docs/studies/calibration.md#coverage-check): the ROC run over the real bases is deterministic for any
 // thread count, and its outputs (thresholds file, ROC curve, T6 table) are consistent.
 #include <gtest/gtest.h>
 
@@ -33,7 +33,10 @@ TEST(CoverageStudy, ThresholdsAndTrialsAreByteIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(read_file(a / "coverage_thresholds.toml"), read_file(b / "coverage_thresholds.toml"));
   EXPECT_EQ(read_file(a / "tables" / "calib_coverage.csv"), read_file(b / "tables" / "calib_coverage.csv"));
   EXPECT_TRUE(fs::exists(a / "roc.csv"));
-  EXPECT_NE(read_file(a / "tables" / "publish.csv").find("calib_coverage,thesis"), std::string::npos);
+  // The table and the thresholds are published together (`imubench apply` reads the published copy).
+  EXPECT_EQ(read_file(a / "tables" / "calib_coverage_thresholds.toml"), read_file(a / "coverage_thresholds.toml"));
+  for (const char* f : {"calib_coverage.csv,thesis", "calib_coverage.md,thesis", "calib_coverage_thresholds.toml,thesis"})
+    EXPECT_NE(read_file(a / "tables" / "publish.csv").find(f), std::string::npos) << f;
   // Every written bucket loads back, sorted, with a threshold inside the 8000-bin grid.
   const auto buckets = load_coverage_thresholds((a / "coverage_thresholds.toml").string());
   for (std::size_t i = 0; i < buckets.size(); ++i) {

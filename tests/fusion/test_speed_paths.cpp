@@ -51,45 +51,53 @@ TEST(AngleKalmanRun, BatchEqualsStepBitwiseAndFreezesWithin1e8DegOfTheFullRecurs
   std::printf("largest |frozen - full recursion| over the cases: %.3g deg\n", worst);
 }
 
-TEST(GatedMarker, PresetMarkerGivesTheSameOutputBitwise) {
-  const SignalOptions o{.fs_hz = 40.0, .duration_s = 30.0, .gyr_noise_rad_s = 0.01, .acc_noise_m_s2 = 0.2};
-  const ImuSeries s = make_pitch_series(0.7, 0.4, 0.2, o);
-  for (const char* name : {"kf_dynamic", "kf_quest_dynamic", "ekf_gated", "ekf_quest_gated"}) {
-    const FilterOutput ref = make_filter(name)->run(s);
-    auto f = make_filter(name);
-    auto* g = dynamic_cast<GatedFilter*>(f.get());
-    ASSERT_NE(g, nullptr) << name;
-    const auto m = g->gated_marker().compute(s);
-    ASSERT_EQ(m->size(), s.size());
-    for (int rep = 0; rep < 2; ++rep) {  // the preset is consumed by one prepare()
-      g->gated_marker().preset(m);
-      const FilterOutput out = f->run(s);
-      ASSERT_EQ(out.angle_rad, ref.angle_rad) << name;
-    }
-  }
-  // Different detector settings name different markers.
-  auto a = make_filter("kf_dynamic"), b = make_filter("kf_dynamic", {{"detector_threshold", 3.0}});
-  EXPECT_NE(dynamic_cast<GatedFilter*>(a.get())->gated_marker().key(), dynamic_cast<GatedFilter*>(b.get())->gated_marker().key());
-}
-
-TEST(EkfQuest, PresetQuestAttitudesGiveTheSameOutputBitwise) {
+// What a filter shares across evaluations of one series (OrientationFilter::shared_inputs: the
+// gating marker, QUEST attitudes, the 1-D inputs), computed once and handed over, gives the numbers
+// of a run that computes everything itself, bitwise, for every registered filter and twice over
+// (a preset value is consumed by one run).
+TEST(SharedInputs, PresetInputsGiveTheSameOutputBitwiseForEveryFilter) {
   const SignalOptions o{.fs_hz = 40.0, .duration_s = 30.0, .gyr_noise_rad_s = 0.01, .acc_noise_m_s2 = 0.2, .mag_noise_ut = 0.5};
   const ImuSeries s = make_pitch_series(0.7, 0.4, 0.2, o);
-  for (const char* name : {"ekf_quest", "ekf_quest_gated"})
+  std::size_t sharing = 0;
+  for (const AlgorithmInfo* a : algorithms_of(Family::filter)) {
+    const bool has_mode = std::any_of(a->params.begin(), a->params.end(), [](const ParamSpec& p) { return p.name == "mode"; });
     for (const char* mode : {"9d", "6d"}) {
-      const ParamSet ps{{"mode", std::string(mode)}};
-      const FilterOutput ref = make_filter(name, ps)->run(s, true);
-      auto f = make_filter(name, ps);
-      auto* qf = dynamic_cast<QuestMeasuredFilter*>(f.get());
-      ASSERT_NE(qf, nullptr) << name;
-      const auto z = qf->quest_ekf().quest_measurements(s, f->uses_mag());
+      if (!has_mode && std::string(mode) == "6d") continue;
+      const ParamSet ps = has_mode ? ParamSet{{"mode", std::string(mode)}} : ParamSet{};
+      SCOPED_TRACE(a->name + " " + mode);
+      const FilterOutput ref = make_filter(a->name, ps)->run(s, true);
+      auto f = make_filter(a->name, ps);
+      std::vector<SharedInput> inputs = f->shared_inputs();
+      if (inputs.empty()) continue;
+      ++sharing;
+      std::vector<std::shared_ptr<const void>> values;
+      for (auto& in : inputs) values.push_back(in.compute(s));
       for (int rep = 0; rep < 2; ++rep) {
-        qf->quest_ekf().preset_quest(z);
+        for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i].use(values[i]);
         const FilterOutput out = f->run(s, true);
-        ASSERT_EQ(out.angle_rad, ref.angle_rad) << name << " " << mode;
-        for (std::size_t k = 0; k < s.size(); ++k) ASSERT_EQ(out.q_eb[k].coeffs(), ref.q_eb[k].coeffs()) << name << " " << k;
+        ASSERT_EQ(out.angle_rad, ref.angle_rad);
+        for (std::size_t k = 0; k < s.size(); ++k) ASSERT_EQ(out.q_eb[k].coeffs(), ref.q_eb[k].coeffs()) << k;
       }
     }
+  }
+  EXPECT_GE(sharing, 20u);  // every 1-D filter, the gated and the QUEST-measured EKFs
+}
+
+// A marker's key names its detector settings: different settings, different keys (a cache by key
+// never hands one filter another's marker).
+TEST(SharedInputs, MarkerKeysNameTheDetectorSettings) {
+  std::size_t gated = 0;
+  for (const AlgorithmInfo* a : algorithms_of(Family::filter)) {
+    if (std::none_of(a->params.begin(), a->params.end(), [](const ParamSpec& p) { return p.name == "detector_threshold"; })) continue;
+    ++gated;
+    auto keys = [&](const ParamSet& ps) {
+      std::vector<std::string> k;
+      for (const auto& in : make_filter(a->name, ps)->shared_inputs()) k.push_back(in.key);
+      return k;
+    };
+    EXPECT_NE(keys({}), keys({{"detector_threshold", 3.0}})) << a->name;
+  }
+  EXPECT_GE(gated, 4u);
 }
 
 // madgwick's double step is arranged for latency; the reference here is the textbook step on the
