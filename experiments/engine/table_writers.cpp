@@ -197,7 +197,7 @@ std::string table_markdown(const TableModel& t) {
     md += " Signals from the imubench synthesizer — a RECONSTRUCTION: the thesis's generator was never published.";
   if (!spec.footnote.empty()) md += "\n\n" + spec.footnote;
   if (!t.poor_coverage.empty()) {
-    md += "\n\nwarning{poor_coverage} (coverage check, experiments/coverage_thresholds.toml; the fit still ran), work items per row:";
+    md += "\n\nwarning{poor_coverage} (coverage check with the needed calib_coverage run's thresholds; the fit still ran), work items per row:";
     for (const auto& [label, items] : t.poor_coverage) md += fmt::format(" {} {};", label, items);
   }
   return md + "\n";
