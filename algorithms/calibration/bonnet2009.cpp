@@ -7,11 +7,6 @@
 
 namespace imubench {
 
-const ParamTable<Bonnet2009::Params>& Bonnet2009::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params)};
-  return t;
-}
-
 CalibResult Bonnet2009::calibrate(const CalibSession& s) const {
   calib::Prepared pr;
   CalibResult fail;

@@ -12,19 +12,16 @@
 
 namespace imubench {
 
-class Camps2009 final : public Calibrator {
- public:
-  struct Params : calib::NormCommon {
-    /// "published" (default: T·K^-1) or "olivares2015" (symmetric C, 1/s diagonal).
-    std::string form = "published";
-  };
-  static const ParamTable<Params>& param_table();
-  explicit Camps2009(const Params& p) : p_(p) {}
-  CalibResult calibrate(const CalibSession& session) const override;
-  SensorKind sensor() const override { return calib::norm_sensor(p_); }
+struct Camps2009Params : calib::NormCommon {
+  /// "published" (default: T·K^-1) or "olivares2015" (symmetric C, 1/s diagonal).
+  std::string form = "published";
+};
 
- private:
-  Params p_;
+class Camps2009 final : public calib::NormCalibrator<Camps2009Params> {
+ public:
+  using NormCalibrator::NormCalibrator;
+  static const ParamTable<Params>& param_table();
+  CalibResult calibrate(const CalibSession& session) const override;
 };
 
 }  // namespace imubench

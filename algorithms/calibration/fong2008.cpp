@@ -5,11 +5,6 @@
 
 namespace imubench {
 
-const ParamTable<Fong2008::Params>& Fong2008::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params)};
-  return t;
-}
-
 CalibResult Fong2008::calibrate(const CalibSession& s) const {
   calib::Prepared pr;
   CalibResult fail;

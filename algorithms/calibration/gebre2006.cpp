@@ -6,11 +6,6 @@
 
 namespace imubench {
 
-const ParamTable<Gebre2006::Params>& Gebre2006::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params)};
-  return t;
-}
-
 CalibResult Gebre2006::calibrate(const CalibSession& s) const {
   calib::Prepared pr;
   CalibResult fail;

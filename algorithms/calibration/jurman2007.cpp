@@ -6,11 +6,6 @@
 
 namespace imubench {
 
-const ParamTable<Jurman2007::Params>& Jurman2007::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params)};
-  return t;
-}
-
 CalibResult Jurman2007::calibrate(const CalibSession& s) const {
   calib::Prepared pr;
   CalibResult fail;

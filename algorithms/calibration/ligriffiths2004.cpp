@@ -5,11 +5,6 @@
 
 namespace imubench {
 
-const ParamTable<Ligriffiths2004::Params>& Ligriffiths2004::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params)};
-  return t;
-}
-
 CalibResult Ligriffiths2004::calibrate(const CalibSession& s) const {
   calib::Prepared pr;
   CalibResult fail;

@@ -11,17 +11,11 @@
 
 namespace imubench {
 
-class Ligriffiths2004 final : public Calibrator {
+class Ligriffiths2004 final : public calib::NormCalibrator<> {
  public:
-  struct Params : calib::NormCommon {
-  };
-  static const ParamTable<Params>& param_table();
-  explicit Ligriffiths2004(const Params& p) : p_(p) {}
+  using NormCalibrator::NormCalibrator;
+  static const ParamTable<Params>& param_table() { return calib::norm_param_table(); }
   CalibResult calibrate(const CalibSession& session) const override;
-  SensorKind sensor() const override { return calib::norm_sensor(p_); }
-
- private:
-  Params p_;
 };
 
 }  // namespace imubench

@@ -6,11 +6,6 @@
 
 namespace imubench {
 
-const ParamTable<Merayo2000::Params>& Merayo2000::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params)};
-  return t;
-}
-
 CalibResult Merayo2000::calibrate(const CalibSession& s) const {
   calib::Prepared pr;
   CalibResult fail;

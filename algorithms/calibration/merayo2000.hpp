@@ -10,17 +10,11 @@
 
 namespace imubench {
 
-class Merayo2000 final : public Calibrator {
+class Merayo2000 final : public calib::NormCalibrator<> {
  public:
-  struct Params : calib::NormCommon {
-  };
-  static const ParamTable<Params>& param_table();
-  explicit Merayo2000(const Params& p) : p_(p) {}
+  using NormCalibrator::NormCalibrator;
+  static const ParamTable<Params>& param_table() { return calib::norm_param_table(); }
   CalibResult calibrate(const CalibSession& session) const override;
-  SensorKind sensor() const override { return calib::norm_sensor(p_); }
-
- private:
-  Params p_;
 };
 
 }  // namespace imubench

@@ -33,6 +33,11 @@ std::size_t distinct_directions(const std::vector<Vec3>& y) {
   return reps.size();
 }
 
+const ParamTable<NormCommon>& norm_param_table() {
+  static const ParamTable<NormCommon> t{IMUBENCH_NORM_COMMON_FIELDS(NormCommon)};
+  return t;
+}
+
 SensorKind norm_sensor(const NormCommon& c) { return c.sensor == "mag" ? SensorKind::mag : SensorKind::acc; }
 
 bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, bool acc_only, std::size_t min_points,

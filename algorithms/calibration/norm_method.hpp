@@ -42,6 +42,24 @@ struct NormCommon {
       real<P>("coverage_threshold", &P::coverage_threshold, 0.0, 8000.0, "bins",                             \
               "empty-bin threshold of the coverage check; 0 = report only")
 
+/// The common parameters' table (a method without parameters of its own uses it as is).
+const ParamTable<NormCommon>& norm_param_table();
+/// The triad a method configured with these parameters calibrates.
+SensorKind norm_sensor(const NormCommon& c);
+
+/// Base of the norm-only calibrators: their parameters (NormCommon, or a struct deriving from it
+/// with the method's own), the constructor and sensor() once; a method writes calibrate().
+template <class P = NormCommon>
+class NormCalibrator : public Calibrator {
+ public:
+  using Params = P;
+  explicit NormCalibrator(const Params& p) : p_(p) {}
+  SensorKind sensor() const override { return norm_sensor(p_); }
+
+ protected:
+  Params p_;
+};
+
 /// A method's fit of the prepared points: C, b with a status (ok, warning or failed).
 struct MethodFit {
   Mat3 C = Mat3::Identity();
@@ -83,6 +101,5 @@ CalibResult finish_norm(const Prepared& pr, const CalibSession& s, const MethodF
 MethodFit iterative_fit(const Prepared& pr, const CalibSession& s, const NormCommon& c, CForm form, NormCost cost,
                         const std::vector<Mat3>& cov_over_n = {}, const Start* start = nullptr);
 
-SensorKind norm_sensor(const NormCommon& c);
 
 }  // namespace imubench::calib

@@ -5,11 +5,6 @@
 
 namespace imubench {
 
-const ParamTable<Skog2006::Params>& Skog2006::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params)};
-  return t;
-}
-
 CalibResult Skog2006::calibrate(const CalibSession& s) const {
   calib::Prepared pr;
   CalibResult fail;

@@ -15,19 +15,16 @@
 
 namespace imubench {
 
-class Twostep2002 final : public Calibrator {
- public:
-  struct Params : calib::NormCommon {
-    /// "full" (default, D symmetric + b) or "bias_only" (D = 0, the original TWOSTEP).
-    std::string variant = "full";
-  };
-  static const ParamTable<Params>& param_table();
-  explicit Twostep2002(const Params& p) : p_(p) {}
-  CalibResult calibrate(const CalibSession& session) const override;
-  SensorKind sensor() const override { return calib::norm_sensor(p_); }
+struct Twostep2002Params : calib::NormCommon {
+  /// "full" (default, D symmetric + b) or "bias_only" (D = 0, the original TWOSTEP).
+  std::string variant = "full";
+};
 
- private:
-  Params p_;
+class Twostep2002 final : public calib::NormCalibrator<Twostep2002Params> {
+ public:
+  using NormCalibrator::NormCalibrator;
+  static const ParamTable<Params>& param_table();
+  CalibResult calibrate(const CalibSession& session) const override;
 };
 
 }  // namespace imubench

@@ -119,11 +119,11 @@ std::string improvement_block(const TableModel& t) {
     const RowSummary& r = *row->summary;
     const Improvement& imp = *row->improvement;
     const RowSummary& b = *imp.baseline;
-    h += " " + b.label + cell(b) + " |";
+    h += fmt::format(" {}{} |", b.label, cell(b));
     rule += "---|";
-    l1 += " " + with_thesis(b, imp.baseline_thesis) + " |";
-    l2 += " " + r.label + ": " + with_thesis(r, row->thesis) + " |";
-    l3 += " " + improvement_pm(imp) + (imp.published.empty() ? "" : " (" + imp.published + ")") + " |";
+    l1 += fmt::format(" {} |", with_thesis(b, imp.baseline_thesis));
+    l2 += fmt::format(" {}: {} |", r.label, with_thesis(r, row->thesis));
+    l3 += fmt::format(" {}{} |", improvement_pm(imp), imp.published.empty() ? "" : " (" + imp.published + ")");
     l4 += fmt::format(" {}/{} |", imp.worse, imp.paired);
   }
   std::string out = "\nGating gain as the paper prints it: per trial 100 (m − m_G) / m of the two rows' per-trial optima, mean ± sd "
