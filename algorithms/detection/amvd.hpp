@@ -5,40 +5,21 @@
 // 2015 MATLAB code as described in spec-detection §2.2. Blind to a constant tilt by construction.
 #pragma once
 
-#include <string>
-#include <vector>
-
-#include "algorithms/core/descriptor.hpp"
-#include "algorithms/core/detector.hpp"
+#include "algorithms/detection/magnitude_window.hpp"
 #include "algorithms/core/params.hpp"
 
 namespace imubench {
 
-class Amvd final : public MotionDetector {
+class Amvd final : public detection::MagnitudeDetector<detection::MagnitudeKind::amvd> {
  public:
-  struct Params {
-    /// Window W (samples, >= 2). Default 16: the authors' 2015 operating point = thesis real optimum.
-    int window = 16;
-    /// sigma_a^2 (detector acc units squared: g^2 or (m/s^2)^2). Default 1 (thesis formula).
-    double var_acc = 1.0;
-    /// Decision threshold (score units). Default 0.0173, the thesis's real-data optimum.
-    double threshold = 0.0173;
-    /// "sum" (Skog windowed sum, default) or "olivares2015" (authors' per-sample form, ignores align).
-    std::string form = "sum";
-    /// "centre" (default), "authors" (window starting at the sample) or "block" (pyshoe).
-    std::string align = "centre";
-    /// "g_dps" (default: g, deg/s) or "si" (m/s^2, rad/s): the units of var_acc and the score.
-    std::string units = "g_dps";
+  struct Params : detection::MagnitudeParams {
+    Params() {
+      window = 16;  // the authors' 2015 operating point = the thesis's real-data optimum
+      threshold = 0.0173;  // the thesis's real-data optimum; var_acc = 1: the thesis formula has no sigma
+    }
   };
   static const ParamTable<Params>& param_table();
-  explicit Amvd(const Params& p);
-  static Descriptor describe();
-
-  std::vector<double> score(const ImuSeries& series) const override;
-  double threshold() const override { return p_.threshold; }
-
- private:
-  Params p_;
+  explicit Amvd(const Params& p) : MagnitudeDetector(p) {}
 };
 
 }  // namespace imubench

@@ -4,40 +4,21 @@
 // their code (spec-detection §2.2).
 #pragma once
 
-#include <string>
-#include <vector>
-
-#include "algorithms/core/descriptor.hpp"
-#include "algorithms/core/detector.hpp"
+#include "algorithms/detection/magnitude_window.hpp"
 #include "algorithms/core/params.hpp"
 
 namespace imubench {
 
-class Ared final : public MotionDetector {
+class Ared final : public detection::MagnitudeDetector<detection::MagnitudeKind::ared> {
  public:
-  struct Params {
-    /// Window W (samples, >= 2). Default 8: the authors' 2015 operating point = thesis real optimum.
-    int window = 8;
-    /// sigma_w^2 (detector rate units squared: (deg/s)^2 or (rad/s)^2). Default 1; unused by olivares2015.
-    double var_gyr = 1.0;
-    /// Decision threshold (score units). Default 38.3, the thesis's real-data optimum.
-    double threshold = 38.3;
-    /// "sum" (Skog windowed sum, default) or "olivares2015" (authors' per-sample form, ignores align).
-    std::string form = "sum";
-    /// "centre" (default), "authors" or "block" (pyshoe).
-    std::string align = "centre";
-    /// "g_dps" (default) or "si": the units of var_gyr and the score.
-    std::string units = "g_dps";
+  struct Params : detection::MagnitudeParams {
+    Params() {
+      window = 8;  // the authors' 2015 operating point = the thesis's real-data optimum
+      threshold = 38.3;  // the thesis's real-data optimum; var_gyr = 1 (unused by olivares2015)
+    }
   };
   static const ParamTable<Params>& param_table();
-  explicit Ared(const Params& p);
-  static Descriptor describe();
-
-  std::vector<double> score(const ImuSeries& series) const override;
-  double threshold() const override { return p_.threshold; }
-
- private:
-  Params p_;
+  explicit Ared(const Params& p) : MagnitudeDetector(p) {}
 };
 
 }  // namespace imubench

@@ -1,5 +1,7 @@
 #include "algorithms/detection/magnitude_window.hpp"
 
+#include "algorithms/core/conventions.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -151,6 +153,23 @@ std::vector<double> magnitude_score(const DetectorSignals& s, const MagnitudeCon
   if (c.form != "sum") throw std::invalid_argument("magnitude detector: form must be 'sum' or 'olivares2015'");
   const std::vector<double> v = magnitude_window_values(s, c);
   return map_windows(v, effective_window(c.window, len), len, c.align);
+}
+
+std::vector<double> magnitude_detector_score(const ImuSeries& series, MagnitudeKind k, const MagnitudeParams& p) {
+  static const char* const names[] = {"amvd", "amd", "ared", "shod"};
+  const auto s = to_detector_units(series, p.units, names[static_cast<int>(k)]);
+  MagnitudeConfig c;
+  c.kind = k;
+  c.window = static_cast<std::size_t>(p.window);
+  c.form = p.form;
+  c.align = p.align;
+  c.var_acc = p.var_acc;
+  c.var_gyr = p.var_gyr;
+  if (k == MagnitudeKind::amd || k == MagnitudeKind::shod) {  // the detectors that subtract g
+    c.gravity = gravity_in_units(p.gravity_m_s2, p.units);
+    c.g_unit = gravity_in_units(kStandardGravity, p.units);
+  }
+  return magnitude_score(s, c);
 }
 
 }  // namespace imubench::detection

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "algorithms/core/descriptor.hpp"
+#include "algorithms/core/detector.hpp"
+#include "algorithms/core/params.hpp"
 #include "algorithms/detection/detection_input.hpp"
 
 namespace imubench::detection {
@@ -35,5 +37,39 @@ std::vector<double> magnitude_window_values(const DetectorSignals& s, const Magn
 
 /// The full per-sample score (both forms, every alignment).
 std::vector<double> magnitude_score(const DetectorSignals& s, const MagnitudeConfig& c);
+
+/// The parameters of AMVD, AMD, ARED and SHOD (each binds those it uses and sets its own defaults).
+struct MagnitudeParams {
+  int window = 16;                ///< W (samples, >= 2)
+  double threshold = 1.0;         ///< decision threshold (score units)
+  double var_acc = 1.0;           ///< sigma_a^2 (detector acc units squared)
+  double var_gyr = 1.0;           ///< sigma_w^2 (detector rate units squared)
+  double gravity_m_s2 = 9.80665;  ///< g of the sum form (amd, shod)
+  std::string form = "sum";       ///< "sum" (Skog windowed sum) or "olivares2015" (authors' per-sample form, ignores align)
+  std::string align = "centre";   ///< "centre", "authors" or "block" (pyshoe)
+  std::string units = "g_dps";    ///< "g_dps" or "si": the units of the variances and the score
+};
+
+/// The table fields every magnitude detector shares (P derives from MagnitudeParams).
+#define IMUBENCH_MAGNITUDE_FORM_FIELDS(P)                                                                          \
+  choice<P>("form", &P::form, {"sum", "olivares2015"}, "sum: Skog windowed sum; olivares2015: authors' per-sample form"), \
+      choice<P>("align", &P::align, {"centre", "authors", "block"}, "window-to-sample mapping (docs/studies/detection.md)"), \
+      choice<P>("units", &P::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")
+
+/// The score of a magnitude detector of kind k with these parameters on an SI series.
+std::vector<double> magnitude_detector_score(const ImuSeries& series, MagnitudeKind k, const MagnitudeParams& p);
+
+/// Base of AMVD, AMD, ARED and SHOD: the windowed statistic of kind K against a threshold.
+template <MagnitudeKind K>
+class MagnitudeDetector : public MotionDetector {
+ public:
+  explicit MagnitudeDetector(const MagnitudeParams& p) : p_(p) {}
+  static Descriptor describe() { return magnitude_descriptor(); }
+  std::vector<double> score(const ImuSeries& series) const override { return magnitude_detector_score(series, K, p_); }
+  double threshold() const override { return p_.threshold; }
+
+ protected:
+  MagnitudeParams p_;
+};
 
 }  // namespace imubench::detection
