@@ -417,16 +417,25 @@ std::size_t parse_quick(const Ctx& c, const toml::table& root, const LoadOptions
   return grid_stride;
 }
 
+/// Calls f(table, "key[i]") for every table of the array of tables [[key]] (none when absent).
+template <class F>
+void for_each_table(const Ctx& c, const toml::table& root, const char* key, F f) {
+  const toml::node* n = root.get(key);
+  if (n == nullptr) return;
+  const toml::array* a = n->as_array();
+  if (a == nullptr) c.fail(n, key, fmt::format("must be an array of tables [[{}]]", key));
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::table* t = (*a)[i].as_table();
+    const std::string path = fmt::format("{}[{}]", key, i);
+    if (t == nullptr) c.fail(&(*a)[i], path, "must be a table");
+    f(*t, path);
+  }
+}
+
 /// Source cells: the cartesian product of [[sweep]] entries (first entry slowest).
 void parse_sweeps(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) {
-  const toml::node* sn = root.get("sweep");
-  if (sn == nullptr) return;
-  const toml::array* sweeps = sn->as_array();
-  if (sweeps == nullptr) c.fail(sn, "sweep", "must be an array of tables [[sweep]]");
-  for (std::size_t si = 0; si < sweeps->size(); ++si) {
-    const toml::table* s = (*sweeps)[si].as_table();
-    const std::string path = fmt::format("sweep[{}]", si);
-    if (s == nullptr) c.fail(&(*sweeps)[si], path, "must be a table");
+  for_each_table(c, root, "sweep", [&](const toml::table& sweep, const std::string& path) {
+    const toml::table* s = &sweep;
     c.only_keys(*s, path, {"key", "values", "labels"});
     const std::string key = c.str(*s, "key", path + ".", std::nullopt);
     const toml::array* vals = s->get("values") ? s->get("values")->as_array() : nullptr;
@@ -445,7 +454,7 @@ void parse_sweeps(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) 
         next.push_back(std::move(nc));
       }
     cfg.cells = std::move(next);
-  }
+  });
 }
 
 void parse_algorithms(const Ctx& c, const toml::table& root, std::size_t grid_stride, ExperimentConfig& cfg) {
@@ -506,16 +515,7 @@ TableSpec parse_table(const Ctx& c, const toml::table& t, const std::string& pat
 }
 
 void parse_tables(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) {
-  const toml::node* tn = root.get("table");
-  if (tn == nullptr) return;
-  const toml::array* tables = tn->as_array();
-  if (tables == nullptr) c.fail(tn, "table", "must be an array of tables [[table]]");
-  for (std::size_t i = 0; i < tables->size(); ++i) {
-    const toml::table* t = (*tables)[i].as_table();
-    const std::string path = fmt::format("table[{}]", i);
-    if (t == nullptr) c.fail(&(*tables)[i], path, "must be a table");
-    cfg.tables.push_back(parse_table(c, *t, path, cfg));
-  }
+  for_each_table(c, root, "table", [&](const toml::table& t, const std::string& path) { cfg.tables.push_back(parse_table(c, t, path, cfg)); });
 }
 
 }  // namespace
