@@ -4,17 +4,12 @@
 // residual as a norm).
 #pragma once
 
-#include <string>
-
 #include "algorithms/calibration/norm_method.hpp"
-#include "algorithms/core/calibrator.hpp"
-#include "algorithms/core/params.hpp"
 
 namespace imubench {
 
 struct Camps2009Params : calib::NormCommon {
-  /// "published" (default: T·K^-1) or "olivares2015" (symmetric C, 1/s diagonal).
-  std::string form = "published";
+  std::string form = "published";  ///< "published" (default: T·K^-1) or "olivares2015" (symmetric C, 1/s diagonal).
 };
 
 class Camps2009 final : public calib::NormCalibrator<Camps2009Params> {

@@ -7,17 +7,12 @@
 // P = I + E and the scale taken from the uncentred mean (see the .cpp for why).
 #pragma once
 
-#include <string>
-
 #include "algorithms/calibration/norm_method.hpp"
-#include "algorithms/core/calibrator.hpp"
-#include "algorithms/core/params.hpp"
 
 namespace imubench {
 
 struct Twostep2002Params : calib::NormCommon {
-  /// "full" (default, D symmetric + b) or "bias_only" (D = 0, the original TWOSTEP).
-  std::string variant = "full";
+  std::string variant = "full";  ///< "full" (default, D symmetric + b) or "bias_only" (D = 0, the original TWOSTEP).
 };
 
 class Twostep2002 final : public calib::NormCalibrator<Twostep2002Params> {
