@@ -223,19 +223,62 @@ class CalibrationStudy final : public Study {
                   : kind_ == SensorKind::acc ? (truth ? s0.truth->earth.gravity_m_s2 : 9.80665)
                                              : (truth ? s0.truth->earth.mag_field_ut : 1.0);
     so.detect_when_unlabelled = kind_ == SensorKind::acc;
-    // Error unit: g (acc), Gauss (synthetic mag, uT inside) or the normalised radius (real mag).
-    const double unit = kind_ == SensorKind::mag && truth && ref_norm_ <= 0 ? so.ref_norm / kUtPerGauss : 1.0;
-
-    std::vector<CalibSession> sets;
     bool in_sample_only = false;
+    const std::vector<CalibSession> sets = sets_of(item, so, in_sample_only);
+    Score score = score_;
+    if (score == Score::auto_)
+      score = kind_ == SensorKind::acc ? (has_six_labels(sets.front()) ? Score::element : Score::norm)
+                                       : (truth ? Score::norm : Score::radius);
+    if (score == Score::element)
+      for (const auto& s : sets)
+        if (!has_six_labels(s)) {
+          ev.status = Status::failed("missing_pose", "the element score needs the six labelled poses x_p..z_a in every set");
+          return ev;
+        }
+    Scoring sc;
+    sc.score = score;
+    sc.scale = 1.0 / so.ref_norm;
+    // Error unit: g (acc), Gauss (synthetic mag, uT inside) or the normalised radius (real mag).
+    sc.unit = kind_ == SensorKind::mag && truth && ref_norm_ <= 0 ? so.ref_norm / kUtPerGauss : 1.0;
+    sc.in_sample_only = in_sample_only;
+    FoldScores fs;
+    if (!cross_validate(*make_calibrator(e.name, params), find_algorithm(e.name)->descriptor.needs.six_labelled_poses, sets, s0, sc,
+                        fs, ev))
+      return ev;
+    add_metrics(fs, sc, ev);
+    if (!std::isfinite(ev.metrics.front().value) && !ev.status.is_failed())
+      ev.status = Status::failed("no_score", "the headline score is not finite (no scored samples?)");
+    return ev;
+  }
+
+ private:
+  /// How the calibrated samples of a session are scored.
+  struct Scoring {
+    Score score = Score::norm;
+    double scale = 1.0;  ///< 1 / ref_norm: calibrated samples in units of the reference norm
+    double unit = 1.0;   ///< the error's printed unit
+    bool in_sample_only = false;
+  };
+  /// The scores of every fold (leave one set out), and the mean parameter errors against the truth.
+  struct FoldScores {
+    std::vector<double> ho_al, ho_raw, in_al, in_raw;
+    double pe_scale = 0, pe_nonorth = 0, pe_mis = 0, pe_bias = 0;
+    std::size_t n_fit = 0;
+  };
+
+  /// The sets a recording is scored on: every set of a multi-set item; a labelled recording as one
+  /// set (scored in-sample only); else folds_ folds of it.
+  std::vector<CalibSession> sets_of(const SourceItem& item, const SessionOptions& so, bool& in_sample_only) const {
+    const ImuSeries& s0 = item.sets.front();
+    std::vector<CalibSession> sets;
     if (item.sets.size() > 1) {
       for (const auto& s : item.sets) sets.push_back(session_from_series(s, kind_, so));
     } else if (!s0.label.empty()) {
       sets.push_back(session_from_series(s0, kind_, so));
       in_sample_only = true;
     } else if (fold_intervals_) {
-      // Every folds_-th detected static interval of the whole recording (spec §7, imu_tk xsens):
-      // the detector needs the recording's initial rest, which only the first block would have.
+      // Every folds_-th detected static interval of the whole recording (imu_tk xsens): the
+      // detector needs the recording's initial rest, which only the first block would have.
       const CalibSession whole = session_from_series(s0, kind_, so);
       for (std::size_t f = 0; f < folds_; ++f) {
         CalibSession part = whole;
@@ -247,85 +290,81 @@ class CalibrationStudy final : public Study {
       for (std::size_t f = 0; f < folds_; ++f)
         sets.push_back(session_from_series(slice(s0, f * s0.size() / folds_, (f + 1) * s0.size() / folds_), kind_, so));
     }
-    Score score = score_;
-    if (score == Score::auto_)
-      score = kind_ == SensorKind::acc ? (has_six_labels(sets.front()) ? Score::element : Score::norm)
-                                       : (truth ? Score::norm : Score::radius);
-    if (score == Score::element)
-      for (const auto& s : sets)
-        if (!has_six_labels(s)) {
-          ev.status = Status::failed("missing_pose", "the element score needs the six labelled poses x_p..z_a in every set");
-          return ev;
-        }
+    return sets;
+  }
 
-    auto calibrator = make_calibrator(e.name, params);
-    const bool group = find_algorithm(e.name)->descriptor.needs.six_labelled_poses;
-    const double scale = 1.0 / so.ref_norm;
-
-    // Calibrated poses of a session (one pose of every sample for the magnetometer).
-    auto scored = [&](const CalibSession& s, const SensorModel& m) {
-      std::vector<ScoredPose> out;
-      if (kind_ == SensorKind::mag || s.poses.empty()) {
-        out.push_back({"", calibrate_samples(m, s.y, 0, s.y.size(), scale)});
-        return out;
-      }
-      for (const auto& p : s.poses) out.push_back({p.label, calibrate_samples(m, s.y, p.begin, p.end, scale)});
+  /// Calibrated poses of a session (one pose of every sample for the magnetometer).
+  std::vector<ScoredPose> scored(const CalibSession& s, const SensorModel& m, double scale) const {
+    std::vector<ScoredPose> out;
+    if (kind_ == SensorKind::mag || s.poses.empty()) {
+      out.push_back({"", calibrate_samples(m, s.y, 0, s.y.size(), scale)});
       return out;
-    };
-    auto norm_score = [&](const std::vector<ScoredPose>& poses) {
-      if (score == Score::radius) {
-        std::vector<Vec3> all;
-        for (const auto& p : poses) all.insert(all.end(), p.u.begin(), p.u.end());
-        return normalised_radius_rms(all, 1.0);
-      }
-      return norm_error(poses, kind_ == SensorKind::mag ? ElementMetric::per_sample : element_);
-    };
+    }
+    for (const auto& p : s.poses) out.push_back({p.label, calibrate_samples(m, s.y, p.begin, p.end, scale)});
+    return out;
+  }
 
-    std::vector<double> ho_al, ho_raw, in_al, in_raw;
-    double pe_scale = 0, pe_nonorth = 0, pe_mis = 0, pe_bias = 0;
-    std::size_t n_fit = 0;
-    const std::size_t n_folds = in_sample_only ? 1 : sets.size();
+  double norm_score(const std::vector<ScoredPose>& poses, Score score) const {
+    if (score == Score::radius) {
+      std::vector<Vec3> all;
+      for (const auto& p : poses) all.insert(all.end(), p.u.begin(), p.u.end());
+      return normalised_radius_rms(all, 1.0);
+    }
+    return norm_error(poses, kind_ == SensorKind::mag ? ElementMetric::per_sample : element_);
+  }
+
+  /// Fits on every fold's training sets and scores in sample and on the held-out set; false with
+  /// ev.status failed when a fit fails.
+  bool cross_validate(const Calibrator& calibrator, bool group, const std::vector<CalibSession>& sets, const ImuSeries& s0,
+                      const Scoring& sc, FoldScores& fs, Evaluation& ev) const {
+    const std::size_t n_folds = sc.in_sample_only ? 1 : sets.size();
     for (std::size_t f = 0; f < n_folds; ++f) {
       std::vector<const CalibSession*> train;
       for (std::size_t j = 0; j < sets.size(); ++j)
-        if (in_sample_only || j != f) train.push_back(&sets[j]);
+        if (sc.in_sample_only || j != f) train.push_back(&sets[j]);
       CalibSession fit_on = pool(train, group);
       fit_on.coverage_thresholds = coverage_thresholds_;
-      const CalibResult res = calibrator->calibrate(fit_on);
+      const CalibResult res = calibrator.calibrate(fit_on);
       if (res.status.is_failed() || !res.model.valid) {
         ev.status = res.status.is_failed() ? res.status : Status::failed("invalid_model", "the calibrator returned an invalid model");
         ev.status.message = fmt::format("fold {}: {}", f, ev.status.message);
         ev.metrics.clear();
-        return ev;
+        return false;
       }
       if (res.status.level == Status::Level::warning && ev.status.is_ok()) ev.status = res.status;
-      // Alignment on the training poses (spec §2.3); identity for scores that ignore direction.
+      // Alignment on the training poses (docs/studies/calibration.md); identity for scores that
+      // ignore direction.
       std::vector<ScoredPose> train_poses;
       for (const auto* t : train) {
-        auto p = scored(*t, res.model);
+        auto p = scored(*t, res.model, sc.scale);
         train_poses.insert(train_poses.end(), p.begin(), p.end());
       }
       Mat3 R = Mat3::Identity();
-      if (score == Score::element) R = six_position_alignment(train_poses);
+      if (sc.score == Score::element) R = six_position_alignment(train_poses);
       auto add = [&](const std::vector<ScoredPose>& poses, std::vector<double>& al, std::vector<double>& raw) {
-        if (score == Score::element) {
-          al.push_back(element_error(poses, R, element_) * unit);
-          raw.push_back(element_error(poses, Mat3::Identity(), element_) * unit);
+        if (sc.score == Score::element) {
+          al.push_back(element_error(poses, R, element_) * sc.unit);
+          raw.push_back(element_error(poses, Mat3::Identity(), element_) * sc.unit);
         } else {
-          al.push_back(norm_score(poses) * unit);
+          al.push_back(norm_score(poses, sc.score) * sc.unit);
         }
       };
-      for (const auto* t : train) add(scored(*t, res.model), in_al, in_raw);
-      if (!in_sample_only) add(scored(sets[f], res.model), ho_al, ho_raw);
-      if (param_errors_ && truth) {
+      for (const auto* t : train) add(scored(*t, res.model, sc.scale), fs.in_al, fs.in_raw);
+      if (!sc.in_sample_only) add(scored(sets[f], res.model, sc.scale), fs.ho_al, fs.ho_raw);
+      if (param_errors_ && s0.truth) {
         const ParamErrors pe = parameter_errors(res.model, kind_ == SensorKind::acc ? s0.truth->acc : s0.truth->mag);
-        pe_scale += pe.scale_rel * 100.0;
-        pe_nonorth += rad2deg(pe.nonorth_rad);
-        pe_mis += rad2deg(pe.misalign_rad);
-        pe_bias += pe.bias * scale * unit;
-        ++n_fit;
+        fs.pe_scale += pe.scale_rel * 100.0;
+        fs.pe_nonorth += rad2deg(pe.nonorth_rad);
+        fs.pe_mis += rad2deg(pe.misalign_rad);
+        fs.pe_bias += pe.bias * sc.scale * sc.unit;
+        ++fs.n_fit;
       }
     }
+    return true;
+  }
+
+  /// The metrics of the folds, the headline first.
+  void add_metrics(const FoldScores& fs, const Scoring& sc, Evaluation& ev) const {
     auto mean = [](const std::vector<double>& v) -> double {
       if (v.empty()) return NAN;
       double s = 0;
@@ -343,40 +382,37 @@ class CalibrationStudy final : public Study {
     // headline is one of those (calib_acc_npos scores its six-position cell with the T1 metric).
     const bool plain = metric_ == "heldout" || metric_ == "insample";
     std::vector<MetricValue> all;
-    if (score == Score::element) {
-      all = {{plain ? "heldout" : "heldout_aligned", mean(ho_al)},
-             {"heldout_raw", mean(ho_raw)},
-             {plain ? "insample" : "insample_aligned", mean(in_al)},
-             {"insample_raw", mean(in_raw)}};
+    if (sc.score == Score::element) {
+      all = {{plain ? "heldout" : "heldout_aligned", mean(fs.ho_al)},
+             {"heldout_raw", mean(fs.ho_raw)},
+             {plain ? "insample" : "insample_aligned", mean(fs.in_al)},
+             {"insample_raw", mean(fs.in_raw)}};
     } else {
-      all = {{"heldout", mean(ho_al)}, {"insample", mean(in_al)}};
+      all = {{"heldout", mean(fs.ho_al)}, {"insample", mean(fs.in_al)}};
     }
-    if (in_sample_only)
+    if (sc.in_sample_only)
       all.erase(std::remove_if(all.begin(), all.end(), [](const MetricValue& m) { return m.name.rfind("heldout", 0) == 0; }),
                 all.end());
     auto head = std::find_if(all.begin(), all.end(), [&](const MetricValue& m) { return m.name == metric_; });
     if (head == all.end()) {
       ev.status = Status::failed("bad_metric", "metric '" + metric_ + "' is not produced by this score" +
-                                                   (in_sample_only ? " (a labelled recording is scored in-sample only)" : ""));
-      return ev;
+                                                   (sc.in_sample_only ? " (a labelled recording is scored in-sample only)" : ""));
+      ev.metrics = {{metric_, NAN}};
+      return;
     }
     ev.metrics.push_back(*head);
     for (const auto& m : all)
       if (m.name != metric_) ev.metrics.push_back(m);
-    if (!in_sample_only) ev.metrics.push_back({"heldout_set_sd", sd(ho_al)});
-    if (n_fit) {
-      const double n = static_cast<double>(n_fit);
-      ev.metrics.push_back({"scale_err_pct", pe_scale / n});
-      ev.metrics.push_back({"nonorth_err_deg", pe_nonorth / n});
-      ev.metrics.push_back({"misalign_err_deg", pe_mis / n});
-      ev.metrics.push_back({"bias_err", pe_bias / n});
+    if (!sc.in_sample_only) ev.metrics.push_back({"heldout_set_sd", sd(fs.ho_al)});
+    if (fs.n_fit) {
+      const double n = static_cast<double>(fs.n_fit);
+      ev.metrics.push_back({"scale_err_pct", fs.pe_scale / n});
+      ev.metrics.push_back({"nonorth_err_deg", fs.pe_nonorth / n});
+      ev.metrics.push_back({"misalign_err_deg", fs.pe_mis / n});
+      ev.metrics.push_back({"bias_err", fs.pe_bias / n});
     }
-    if (!std::isfinite(ev.metrics.front().value) && !ev.status.is_failed())
-      ev.status = Status::failed("no_score", "the headline score is not finite (no scored samples?)");
-    return ev;
   }
 
- private:
   /// Gyroscope procedures (spec §7 calib_gyro): the aiding accelerometer (and magnetometer) fitted
   /// first on the same recording by `aiding_`, then the procedure; errors of the identified
   /// parameters against the synthesizer's gyro truth (scale %, non-orthogonality and misalignment
