@@ -242,6 +242,201 @@ std::vector<double> mbgtd_normalised(const std::vector<Vec3>& x, std::size_t n, 
 // sum and product is formed in a fixed order (before-sums with k descending, factors with l
 // ascending, LogProduct renormalisation after each factor); the brute-force tests in long double
 // (tests/detection/test_memory.cpp) bound the rounding.
+namespace {
+
+/// The published MBCD statistic's state over the buffers of one signal (see mbcd_published).
+class MbcdPublished {
+ public:
+  MbcdPublished(const std::vector<double>& x, std::size_t n, double lambda)
+      : n_(n), kr_(x, n, lambda), mant_(n * n, 1.0), extra_(n * n, 0.0), exp2_(n * n, 0), slow_(n * n, 0), lse_(n * n, 0),
+        row_slow_(n, 0), inv_(n + 1, 0.0), c_(n + 1), bf_(n), after_(n), at_(n * n), num_m_(n), num_x_(n), log_num_(n),
+        fast_min_(n), num_e_(n), slow_min_(n), have_slow_(n), rsum_(n, 0.0) {
+    kr_.fill(0);
+    for (std::size_t d = 1; d <= n; ++d) inv_[d] = 1.0 / static_cast<double>(d);
+    rsum_[0] = 0.0 + kr_.w(0, 0);
+    for (std::size_t le = 1; le + 1 < n; ++le) add_row(0, le);
+  }
+
+  /// The statistic of the buffer starting at sample s (called for s = 0, 1, ... in order).
+  double next(std::size_t s) {
+    if (s > 0) kr_.add(s + n_ - 1, s);
+    add_row(s, n_ - 1);
+    numerators(s);
+    return statistic(s);
+  }
+
+ private:
+  void mark_slow(std::size_t slot, std::size_t idx) {
+    if (slow_[idx] == 0) ++row_slow_[slot];
+    slow_[idx] = 1;
+  }
+
+  /// Multiplies the before-means of row e = s + le into every pair (i, j), s <= i < j <= e, and
+  /// adds row e's column to the row sums.
+  void add_row(std::size_t s, std::size_t le) {
+    const std::size_t n = n_, e = s + le;
+    const double* wrow = kr_.row(e, s);
+    for (std::size_t r = 0; r < le; ++r) rsum_[(s + r) % n] += wrow[r];
+    rsum_[e % n] = 0.0 + wrow[le];
+    std::fill(c_.begin(), c_.begin() + static_cast<std::ptrdiff_t>(le + 1), 0.0);
+    for (std::size_t i = le; i-- > 0;) {
+      const std::size_t slot = (s + i) % n, base = slot * n, cnt = le - i;
+      if (i + 1 == le) {  // a new row: its slot last held a dropped row
+        std::fill_n(&mant_[base], n, 1.0);
+        std::fill_n(&exp2_[base], n, 0L);
+        std::fill_n(&extra_[base], n, 0.0);
+        std::fill_n(&slow_[base], n, std::uint8_t{0});
+        std::fill_n(&lse_[base], n, std::uint8_t{0});
+        row_slow_[slot] = 0;
+      }
+      const double wi = wrow[i];
+      double* cc = &c_[i + 1];
+      double* pm = &mant_[base];
+      for (std::size_t k = 0; k < cnt; ++k) cc[k] += wi;  // c[j] = sum_{k' = j-1 down to i} w(e, k')
+      for (std::size_t k = 0; k < cnt; ++k) bf_[k] = cc[k] * inv_[k + 1];
+      // factors are <= 1 (up to rounding): products never need the overflow check
+      if (!multiply_plain(pm, bf_.data(), cnt)) continue;
+      for (std::size_t k = 0; k < cnt; ++k) {
+        const double b = bf_[k];
+        if (!(b >= kLseBelow)) {
+          extra_[base + k] += log_mean_lse(kr_, e, s + i, s + i + k);
+          lse_[base + k] = 1;
+          mark_slow(slot, base + k);
+          continue;
+        }
+        if (b < 1e-150) {
+          int eb = 0;
+          pm[k] *= std::frexp(b, &eb);
+          exp2_[base + k] += eb;
+          mark_slow(slot, base + k);
+        }
+        if (pm[k] < 1e-150) {
+          int ex = 0;
+          pm[k] = std::frexp(pm[k], &ex);
+          exp2_[base + k] += ex;
+          mark_slow(slot, base + k);
+        }
+      }
+    }
+  }
+
+  /// Numerators, 0-based: after [j, n-1]. after[l] for l >= j extends row l by column j (the
+  /// kernel is symmetric, so row j's entry l is w(l, j)); the factor after[l] / (n - j) goes to
+  /// at[l * n + j] so that the products run over every j at once with l ascending.
+  void numerators(std::size_t s) {
+    const std::size_t n = n_;
+    std::fill(after_.begin(), after_.end(), 0.0);
+    for (std::size_t j = n - 1; j >= 1; --j) {
+      const double* wj = kr_.row(s + j, s);
+      for (std::size_t l = j + 1; l < n; ++l) after_[l] += wj[l];
+      after_[j] = rsum_[(s + j) % n];
+      const double inv_na = inv_[n - j];  // a reciprocal: one rounding more than a division, no divide per factor
+      for (std::size_t l = j; l < n; ++l) at_[l * n + j] = after_[l] * inv_na;
+    }
+    std::fill(num_m_.begin(), num_m_.end(), 1.0);
+    std::fill(num_e_.begin(), num_e_.end(), 0L);
+    std::fill(num_x_.begin(), num_x_.end(), 0.0);
+    for (std::size_t l = 1; l < n; ++l) {
+      const double* a = &at_[l * n];
+      if (!multiply_plain(&num_m_[1], &a[1], l)) continue;
+      for (std::size_t j = 1; j <= l; ++j) {
+        if (!(a[j] >= kLseBelow)) {
+          num_x_[j] += log_mean_lse(kr_, s + l, s + j, s + n - 1);
+          continue;
+        }
+        if (a[j] < 1e-150) {
+          int ea = 0;
+          num_m_[j] *= std::frexp(a[j], &ea);
+          num_e_[j] += ea;
+        }
+        if (num_m_[j] < 1e-150) {
+          int ex = 0;
+          num_m_[j] = std::frexp(num_m_[j], &ex);
+          num_e_[j] += ex;
+        }
+      }
+    }
+    for (std::size_t j = 1; j < n; ++j)
+      log_num_[j] = std::log(num_m_[j]) + static_cast<double>(num_e_[j]) * std::numbers::ln2 + num_x_[j];
+  }
+
+  /// T = max_j [log_num(j) - log min_i den(i, j)], one log per j; pairs with log-sum-exp terms are
+  /// taken one by one.
+  double statistic(std::size_t s) {
+    const std::size_t n = n_;
+    double best = -std::numeric_limits<double>::infinity();
+    std::fill(fast_min_.begin(), fast_min_.end(), std::numeric_limits<double>::infinity());
+    std::fill(have_slow_.begin(), have_slow_.end(), std::uint8_t{0});
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const std::size_t slot = (s + i) % n, base = slot * n, cnt = n - 1 - i;
+      const double* pm = &mant_[base];
+      double* fm = &fast_min_[i + 1];
+      if (row_slow_[slot] == 0) {
+        for (std::size_t k = 0; k < cnt; ++k) fm[k] = std::min(fm[k], pm[k]);
+        continue;
+      }
+      for (std::size_t k = 0; k < cnt; ++k) {
+        const std::size_t j = i + 1 + k;
+        if (slow_[base + k] == 0) {
+          fm[k] = std::min(fm[k], pm[k]);
+          continue;
+        }
+        LogProduct den;
+        den.mant = pm[k];
+        den.exp2 = exp2_[base + k];
+        if (lse_[base + k] != 0) {
+          best = std::max(best, log_num_[j] - den.log() - extra_[base + k]);
+          continue;
+        }
+        den.canonical();
+        if (have_slow_[j] == 0 || den.less(slow_min_[j])) {
+          slow_min_[j] = den;
+          have_slow_[j] = 1;
+        }
+      }
+    }
+    for (std::size_t j = 1; j < n; ++j) {
+      LogProduct min_den;
+      bool have = false;
+      if (have_slow_[j] != 0) {
+        min_den = slow_min_[j];
+        have = true;
+      }
+      if (fast_min_[j] < std::numeric_limits<double>::infinity()) {
+        LogProduct den;
+        den.mant = fast_min_[j];
+        den.canonical();
+        if (!have || den.less(min_den)) {
+          min_den = den;
+          have = true;
+        }
+      }
+      if (have) best = std::max(best, log_num_[j] - min_den.log());
+    }
+    return best;
+  }
+
+  std::size_t n_;
+  KernelRing kr_;
+  // Live pairs: row slot (i mod N) holds the pairs (i, j > i) at column j - i - 1. `slow` marks a
+  // renormalised product or one with log-sum-exp terms (a before-mean that underflowed), which is
+  // compared in canonical form; a row without slow pairs is scanned as plain doubles.
+  std::vector<double> mant_, extra_;
+  std::vector<long> exp2_;
+  std::vector<std::uint8_t> slow_, lse_;
+  std::vector<std::size_t> row_slow_;
+  std::vector<double> inv_, c_, bf_, after_, at_, num_m_, num_x_, log_num_, fast_min_;
+  std::vector<long> num_e_;
+  std::vector<LogProduct> slow_min_;
+  std::vector<std::uint8_t> have_slow_;
+  // Row sums R(p) = sum_{k = p .. e} w(p, k) of the live rows, carried across buffers (each new
+  // sample adds its column, in the ascending k order of a direct sum): the numerator's after-sum of
+  // the split j itself, O(N) per buffer instead of a serial O(N) sum per j.
+  std::vector<double> rsum_;
+};
+
+}  // namespace
+
 std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_req, double lambda) {
   const std::size_t len = x.size();
   if (len == 0) return {};
@@ -249,174 +444,8 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n_r
   const std::size_t n = effective_window(n_req, len);
   const std::size_t m = len - n + 1;
   std::vector<double> v(m);
-  KernelRing kr(x, n, lambda);
-  kr.fill(0);
-  // Live pairs: row slot (i mod N) holds the pairs (i, j > i) at column j - i - 1. `slow` marks a
-  // renormalised product or one with log-sum-exp terms (a before-mean that underflowed), which is
-  // compared in canonical form; a row without slow pairs is scanned as plain doubles.
-  const std::size_t nn = n * n;
-  std::vector<double> mant(nn, 1.0), extra(nn, 0.0);
-  std::vector<long> exp2(nn, 0);
-  std::vector<std::uint8_t> slow(nn, 0), lse(nn, 0);
-  std::vector<std::size_t> row_slow(n, 0);
-  std::vector<double> inv(n + 1, 0.0), c(n + 1), bf(n), after(n), at(nn), num_m(n), num_x(n), log_num(n), fast_min(n);
-  std::vector<long> num_e(n);
-  std::vector<LogProduct> slow_min(n);
-  std::vector<std::uint8_t> have_slow(n);
-  for (std::size_t d = 1; d <= n; ++d) inv[d] = 1.0 / static_cast<double>(d);
-  const auto mark_slow = [&](std::size_t slot, std::size_t idx) {
-    if (slow[idx] == 0) ++row_slow[slot];
-    slow[idx] = 1;
-  };
-
-  // Row sums R(p) = sum_{k = p .. e} w(p, k) of the live rows, carried across buffers (each new
-  // sample adds its column, in the ascending k order of a direct sum): the numerator's after-sum of
-  // the split j itself, O(N) per buffer instead of a serial O(N) sum per j.
-  std::vector<double> rsum(n, 0.0);
-  rsum[0] = 0.0 + kr.w(0, 0);
-  // Multiplies the before-means of row e = s + le into every pair (i, j), s <= i < j <= e, and adds
-  // row e's column to the row sums.
-  const auto add_row = [&](std::size_t s, std::size_t le) {
-    const std::size_t e = s + le;
-    const double* wrow = kr.row(e, s);
-    for (std::size_t r = 0; r < le; ++r) rsum[(s + r) % n] += wrow[r];
-    rsum[e % n] = 0.0 + wrow[le];
-    std::fill(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(le + 1), 0.0);
-    for (std::size_t i = le; i-- > 0;) {
-      const std::size_t slot = (s + i) % n, base = slot * n, cnt = le - i;
-      if (i + 1 == le) {  // a new row: its slot last held a dropped row
-        std::fill_n(&mant[base], n, 1.0);
-        std::fill_n(&exp2[base], n, 0L);
-        std::fill_n(&extra[base], n, 0.0);
-        std::fill_n(&slow[base], n, std::uint8_t{0});
-        std::fill_n(&lse[base], n, std::uint8_t{0});
-        row_slow[slot] = 0;
-      }
-      const double wi = wrow[i];
-      double* cc = &c[i + 1];
-      double* pm = &mant[base];
-      for (std::size_t k = 0; k < cnt; ++k) cc[k] += wi;  // c[j] = sum_{k' = j-1 down to i} w(e, k')
-      for (std::size_t k = 0; k < cnt; ++k) bf[k] = cc[k] * inv[k + 1];
-      // factors are <= 1 (up to rounding): products never need the overflow check
-      if (!multiply_plain(pm, bf.data(), cnt)) continue;
-      for (std::size_t k = 0; k < cnt; ++k) {
-        const double b = bf[k];
-        if (!(b >= kLseBelow)) {
-          extra[base + k] += log_mean_lse(kr, e, s + i, s + i + k);
-          lse[base + k] = 1;
-          mark_slow(slot, base + k);
-          continue;
-        }
-        if (b < 1e-150) {
-          int eb = 0;
-          pm[k] *= std::frexp(b, &eb);
-          exp2[base + k] += eb;
-          mark_slow(slot, base + k);
-        }
-        if (pm[k] < 1e-150) {
-          int ex = 0;
-          pm[k] = std::frexp(pm[k], &ex);
-          exp2[base + k] += ex;
-          mark_slow(slot, base + k);
-        }
-      }
-    }
-  };
-  for (std::size_t le = 1; le + 1 < n; ++le) add_row(0, le);
-
-  for (std::size_t s = 0; s < m; ++s) {
-    if (s > 0) kr.add(s + n - 1, s);
-    add_row(s, n - 1);
-    // Numerators, 0-based: after [j, n-1]. after[l] for l >= j extends row l by column j (the kernel
-    // is symmetric, so row j's entry l is w(l, j)); the factor after[l] / (n - j) goes to
-    // at[l * n + j] so that the products run over every j at once with l ascending.
-    std::fill(after.begin(), after.end(), 0.0);
-    for (std::size_t j = n - 1; j >= 1; --j) {
-      const double* wj = kr.row(s + j, s);
-      for (std::size_t l = j + 1; l < n; ++l) after[l] += wj[l];
-      after[j] = rsum[(s + j) % n];
-      const double inv_na = inv[n - j];  // a reciprocal: one rounding more than a division, no divide per factor
-      for (std::size_t l = j; l < n; ++l) at[l * n + j] = after[l] * inv_na;
-    }
-    std::fill(num_m.begin(), num_m.end(), 1.0);
-    std::fill(num_e.begin(), num_e.end(), 0L);
-    std::fill(num_x.begin(), num_x.end(), 0.0);
-    for (std::size_t l = 1; l < n; ++l) {
-      const double* a = &at[l * n];
-      if (!multiply_plain(&num_m[1], &a[1], l)) continue;
-      for (std::size_t j = 1; j <= l; ++j) {
-        if (!(a[j] >= kLseBelow)) {
-          num_x[j] += log_mean_lse(kr, s + l, s + j, s + n - 1);
-          continue;
-        }
-        if (a[j] < 1e-150) {
-          int ea = 0;
-          num_m[j] *= std::frexp(a[j], &ea);
-          num_e[j] += ea;
-        }
-        if (num_m[j] < 1e-150) {
-          int ex = 0;
-          num_m[j] = std::frexp(num_m[j], &ex);
-          num_e[j] += ex;
-        }
-      }
-    }
-    for (std::size_t j = 1; j < n; ++j)
-      log_num[j] = std::log(num_m[j]) + static_cast<double>(num_e[j]) * std::numbers::ln2 + num_x[j];
-
-    // T = max_j [log_num(j) - log min_i den(i, j)], one log per j; pairs with log-sum-exp terms
-    // are taken one by one.
-    double best = -std::numeric_limits<double>::infinity();
-    std::fill(fast_min.begin(), fast_min.end(), std::numeric_limits<double>::infinity());
-    std::fill(have_slow.begin(), have_slow.end(), std::uint8_t{0});
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      const std::size_t slot = (s + i) % n, base = slot * n, cnt = n - 1 - i;
-      const double* pm = &mant[base];
-      double* fm = &fast_min[i + 1];
-      if (row_slow[slot] == 0) {
-        for (std::size_t k = 0; k < cnt; ++k) fm[k] = std::min(fm[k], pm[k]);
-        continue;
-      }
-      for (std::size_t k = 0; k < cnt; ++k) {
-        const std::size_t j = i + 1 + k;
-        if (slow[base + k] == 0) {
-          fm[k] = std::min(fm[k], pm[k]);
-          continue;
-        }
-        LogProduct den;
-        den.mant = pm[k];
-        den.exp2 = exp2[base + k];
-        if (lse[base + k] != 0) {
-          best = std::max(best, log_num[j] - den.log() - extra[base + k]);
-          continue;
-        }
-        den.canonical();
-        if (have_slow[j] == 0 || den.less(slow_min[j])) {
-          slow_min[j] = den;
-          have_slow[j] = 1;
-        }
-      }
-    }
-    for (std::size_t j = 1; j < n; ++j) {
-      LogProduct min_den;
-      bool have = false;
-      if (have_slow[j] != 0) {
-        min_den = slow_min[j];
-        have = true;
-      }
-      if (fast_min[j] < std::numeric_limits<double>::infinity()) {
-        LogProduct den;
-        den.mant = fast_min[j];
-        den.canonical();
-        if (!have || den.less(min_den)) {
-          min_den = den;
-          have = true;
-        }
-      }
-      if (have) best = std::max(best, log_num[j] - min_den.log());
-    }
-    v[s] = best;
-  }
+  MbcdPublished state(x, n, lambda);
+  for (std::size_t s = 0; s < m; ++s) v[s] = state.next(s);
   return v;
 }
 
