@@ -57,78 +57,12 @@ void pose_columns(const std::vector<Vec3>& y, const CalibSession& s, Mat3& Up, M
   }
 }
 
-}  // namespace
-
-CalibResult Ferraris1995::calibrate(const CalibSession& s) const {
+/// The gyroscope part (docs/studies/calibration.md#known-angle-ferraris-rotations): the bias from
+/// the static poses, the acceleration sensitivity from their difference, and scale and axes from
+/// the three told rotations integrated after the bias and g-sensitivity are removed.
+CalibResult calibrate_gyro(const Ferraris1995::Params& p_, const CalibSession& s, const std::vector<Vec3>& acc,
+                           const SensorModel& acc_model, double g, FerrarisForm ff, CalibResult res) {
   const bool imucal = p_.compat == "imucal";
-  const bool gyr = p_.sensor == "gyr";
-  const double g = p_.gravity_m_s2 > 0.0 ? p_.gravity_m_s2 : (imucal ? 9.81 : s.ref_norm);
-  if (!(g > 0.0)) return calib::failed("bad_input", "ferraris1995: gravity must be > 0");
-  for (const auto& l : calib::six_labels())
-    if (calib::find_pose(s, l) == nullptr)
-      return calib::failed("missing_pose", "ferraris1995: pose '" + l + "' is missing (needs x_p x_a y_p y_a z_p z_a)");
-
-  // The accelerometer triad: the session's own samples, or acc_y when the gyro is calibrated.
-  const std::vector<Vec3>& acc = gyr ? s.acc_y : s.y;
-  if (gyr && acc.size() != s.y.size())
-    return calib::failed("bad_input", "ferraris1995 (gyr): the session needs acc_y with one sample per gyro sample");
-  if (Status st = calib::check_finite(acc, "ferraris1995"); st.is_failed()) return calib::failed(st.code, st.message);
-  for (const auto& p : s.poses)
-    if (!p.mean.allFinite()) return calib::failed("bad_input", "ferraris1995: pose '" + p.label + "' mean is not finite");
-
-  Mat3 Up, Un;
-  pose_columns(acc, s, Up, Un);
-  if (!Up.allFinite() || !Un.allFinite()) return calib::failed("bad_input", "ferraris1995: pose means are not finite");
-  const Mat3 B = (Up + Un) / 2.0;
-  const Mat3 Ud = Up - Un;
-  for (int i = 0; i < 3; ++i)
-    if (!(Ud(i, i) > 0.0))
-      return calib::failed("degenerate_geometry", "ferraris1995: (U+ - U-)_" + std::to_string(i) + std::to_string(i) +
-                                                      " <= 0: the poses look mislabelled");
-  const double cd = calib::cond3(Ud);
-  if (!(cd <= p_.max_cond))
-    return calib::failed("ill_conditioned", "ferraris1995: cond(U_d) = " + std::to_string(cd) + " > max_cond");
-
-  AccFit a;
-  const bool diag_bias = imucal || p_.bias_form == "imucal_diag";
-  a.b = diag_bias ? Vec3(B.diagonal()) : Vec3(B.rowwise().mean());
-  const Vec3 k2 = (Ud * Ud.transpose()).diagonal() / (4.0 * g * g);
-  a.K = k2.cwiseSqrt().asDiagonal();
-  a.R = a.K.inverse() * Ud / (2.0 * g);
-
-  FerrarisForm ff;
-  ff.K_a = a.K;
-  ff.R_a = a.R;
-  ff.b_a = a.b;
-
-  CalibResult res;
-  res.cond = cd;
-  res.iterations = 0;
-  const SensorModel acc_model = SensorModel::from_affine(a.K * a.R, a.b);
-  SensorModel::Parts parts{};
-  const Status acc_st = acc_model.parts(parts);
-  if (a.R.determinant() < 0.0 || acc_st.is_failed()) {
-    CalibResult f = calib::failed("improper_axes", "ferraris1995: det R_a < 0 (axis-sign mismatch)");
-    f.ferraris = ff;
-    return f;
-  }
-  if (!gyr) {
-    res.model = acc_model;
-    res.model.unit_in = s.unit_in;
-    res.model.unit_out = "m_s2";
-    res.status = Status::ok_status();
-    res.ferraris = ff;
-    // In-sample residual of the six means against +-g e_j (diagnostic cost).
-    double c = 0.0;
-    for (int j = 0; j < 3; ++j) {
-      c += (acc_model.invert(Up.col(j)) - g * Vec3::Unit(j)).squaredNorm();
-      c += (acc_model.invert(Un.col(j)) + g * Vec3::Unit(j)).squaredNorm();
-    }
-    res.cost = c;
-    return res;
-  }
-
-  // ---- gyroscope (§5.1)
   if (Status st = calib::check_finite(s.y, "ferraris1995 (gyr)"); st.is_failed()) return calib::failed(st.code, st.message);
   const Vec3 bg = static_mean(s.y, s);
   Mat3 Ugp, Ugn;
@@ -206,6 +140,80 @@ CalibResult Ferraris1995::calibrate(const CalibSession& s) const {
   }
   res.status = Status::ok_status();
   return res;
+}
+
+}  // namespace
+
+CalibResult Ferraris1995::calibrate(const CalibSession& s) const {
+  const bool imucal = p_.compat == "imucal";
+  const bool gyr = p_.sensor == "gyr";
+  const double g = p_.gravity_m_s2 > 0.0 ? p_.gravity_m_s2 : (imucal ? 9.81 : s.ref_norm);
+  if (!(g > 0.0)) return calib::failed("bad_input", "ferraris1995: gravity must be > 0");
+  for (const auto& l : calib::six_labels())
+    if (calib::find_pose(s, l) == nullptr)
+      return calib::failed("missing_pose", "ferraris1995: pose '" + l + "' is missing (needs x_p x_a y_p y_a z_p z_a)");
+
+  // The accelerometer triad: the session's own samples, or acc_y when the gyro is calibrated.
+  const std::vector<Vec3>& acc = gyr ? s.acc_y : s.y;
+  if (gyr && acc.size() != s.y.size())
+    return calib::failed("bad_input", "ferraris1995 (gyr): the session needs acc_y with one sample per gyro sample");
+  if (Status st = calib::check_finite(acc, "ferraris1995"); st.is_failed()) return calib::failed(st.code, st.message);
+  for (const auto& p : s.poses)
+    if (!p.mean.allFinite()) return calib::failed("bad_input", "ferraris1995: pose '" + p.label + "' mean is not finite");
+
+  Mat3 Up, Un;
+  pose_columns(acc, s, Up, Un);
+  if (!Up.allFinite() || !Un.allFinite()) return calib::failed("bad_input", "ferraris1995: pose means are not finite");
+  const Mat3 B = (Up + Un) / 2.0;
+  const Mat3 Ud = Up - Un;
+  for (int i = 0; i < 3; ++i)
+    if (!(Ud(i, i) > 0.0))
+      return calib::failed("degenerate_geometry", "ferraris1995: (U+ - U-)_" + std::to_string(i) + std::to_string(i) +
+                                                      " <= 0: the poses look mislabelled");
+  const double cd = calib::cond3(Ud);
+  if (!(cd <= p_.max_cond))
+    return calib::failed("ill_conditioned", "ferraris1995: cond(U_d) = " + std::to_string(cd) + " > max_cond");
+
+  AccFit a;
+  const bool diag_bias = imucal || p_.bias_form == "imucal_diag";
+  a.b = diag_bias ? Vec3(B.diagonal()) : Vec3(B.rowwise().mean());
+  const Vec3 k2 = (Ud * Ud.transpose()).diagonal() / (4.0 * g * g);
+  a.K = k2.cwiseSqrt().asDiagonal();
+  a.R = a.K.inverse() * Ud / (2.0 * g);
+
+  FerrarisForm ff;
+  ff.K_a = a.K;
+  ff.R_a = a.R;
+  ff.b_a = a.b;
+
+  CalibResult res;
+  res.cond = cd;
+  res.iterations = 0;
+  const SensorModel acc_model = SensorModel::from_affine(a.K * a.R, a.b);
+  SensorModel::Parts parts{};
+  const Status acc_st = acc_model.parts(parts);
+  if (a.R.determinant() < 0.0 || acc_st.is_failed()) {
+    CalibResult f = calib::failed("improper_axes", "ferraris1995: det R_a < 0 (axis-sign mismatch)");
+    f.ferraris = ff;
+    return f;
+  }
+  if (!gyr) {
+    res.model = acc_model;
+    res.model.unit_in = s.unit_in;
+    res.model.unit_out = "m_s2";
+    res.status = Status::ok_status();
+    res.ferraris = ff;
+    // In-sample residual of the six means against +-g e_j (diagnostic cost).
+    double c = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      c += (acc_model.invert(Up.col(j)) - g * Vec3::Unit(j)).squaredNorm();
+      c += (acc_model.invert(Un.col(j)) + g * Vec3::Unit(j)).squaredNorm();
+    }
+    res.cost = c;
+    return res;
+  }
+
+  return calibrate_gyro(p_, s, acc, acc_model, g, ff, res);
 }
 
 }  // namespace imubench
