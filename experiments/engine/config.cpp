@@ -75,14 +75,26 @@ ParamValue to_param(const Ctx& c, const toml::node& n, const std::string& path) 
 }
 
 double to_real(const Ctx& c, const toml::node& n, const std::string& path) {
-  if (n.is_integer()) return static_cast<double>(*n.value<std::int64_t>());
-  if (n.is_floating_point()) return *n.value<double>();
-  c.fail(&n, path, "must be a number");
+  double x = 0.0;
+  if (n.is_integer()) x = static_cast<double>(*n.value<std::int64_t>());
+  else if (n.is_floating_point()) x = *n.value<double>();
+  else c.fail(&n, path, "must be a number");
+  if (!std::isfinite(x)) c.fail(&n, path, "must be a finite number");
+  return x;
+}
+
+/// The number of points an axis asks for, refused above kMaxAxisPoints before any is made.
+std::size_t checked_count(const Ctx& c, const toml::node& n, const std::string& path, double count) {
+  if (!(count >= 1.0)) c.fail(&n, path, "gives no point");
+  if (count > static_cast<double>(kMaxAxisPoints))
+    c.fail(&n, path, fmt::format("asks for {:.0f} points; an axis has at most {}", count, kMaxAxisPoints));
+  return static_cast<std::size_t>(count);
 }
 
 GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n, const std::string& path) {
   GridAxis axis{param, {}};
   if (const toml::array* a = n.as_array()) {  // shorthand: window = [2, 3, 4]
+    checked_count(c, n, path, static_cast<double>(a->size()));
     for (const auto& e : *a) axis.values.push_back(to_param(c, e, path));
   } else if (const toml::table* t = n.as_table()) {
     c.only_keys(*t, path, {"values", "linspace", "logspace", "range"});
@@ -93,6 +105,7 @@ GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n,
     const toml::array* a = v.as_array();
     if (a == nullptr) c.fail(&v, path + "." + kind, "must be an array");
     if (kind == "values") {
+      checked_count(c, v, path + ".values", static_cast<double>(a->size()));
       for (const auto& e : *a) axis.values.push_back(to_param(c, e, path + ".values"));
     } else if (kind == "range") {  // [start, stop, step] inclusive, integers or reals
       if (a->size() != 3) c.fail(&v, path + ".range", "must be [start, stop, step]");
@@ -100,7 +113,7 @@ GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n,
       const double s0 = to_real(c, (*a)[0], path + ".range"), s1 = to_real(c, (*a)[1], path + ".range"),
                    st = to_real(c, (*a)[2], path + ".range");
       if (!(st > 0) || s1 < s0) c.fail(&v, path + ".range", "needs start <= stop and step > 0");
-      const auto n_steps = static_cast<std::size_t>(std::floor((s1 - s0) / st + 1e-9)) + 1;
+      const std::size_t n_steps = checked_count(c, v, path + ".range", std::floor((s1 - s0) / st + 1e-9) + 1.0);
       for (std::size_t i = 0; i < n_steps; ++i) {
         const double x = s0 + st * static_cast<double>(i);
         if (ints) axis.values.push_back(static_cast<std::int64_t>(std::llround(x)));
@@ -109,8 +122,7 @@ GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n,
     } else {  // linspace / logspace: [a, b, n]
       if (a->size() != 3 || !(*a)[2].is_integer()) c.fail(&v, path + "." + kind, "must be [a, b, n] with integer n");
       const double lo = to_real(c, (*a)[0], path), hi = to_real(c, (*a)[1], path);
-      const std::int64_t count = *(*a)[2].value<std::int64_t>();
-      if (count < 1) c.fail(&v, path, "n must be >= 1");
+      const auto count = static_cast<std::int64_t>(checked_count(c, v, path + "." + kind, static_cast<double>(*(*a)[2].value<std::int64_t>())));
       for (std::int64_t i = 0; i < count; ++i) {
         const double f = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
         const double x = lo + (hi - lo) * f;
@@ -148,6 +160,7 @@ void parse_grid(const Ctx& c, const toml::table& t, const std::string& path, std
   const bool skip = skip_node && *skip_node->value<bool>();
   std::string first_error;
   if (subgrids.empty()) subgrids.emplace_back(nullptr, path + ".params");
+  double requested = 0.0;  // grid points over every sub-grid, counted before any is built
   for (const auto& [gt, gpath] : subgrids) {
     std::vector<GridAxis> axes;
     if (gt != nullptr)
@@ -163,8 +176,13 @@ void parse_grid(const Ctx& c, const toml::table& t, const std::string& path, std
     // The threshold axis varies fastest: a threshold-dependent detector then reuses its cached
     // spectra across consecutive grid points (study_detection.cpp).
     std::stable_partition(axes.begin(), axes.end(), [](const GridAxis& g) { return g.param != "threshold"; });
-    std::size_t total = 1;
-    for (const auto& ax : axes) total *= ax.values.size();
+    double product = 1.0;
+    for (const auto& ax : axes) product *= static_cast<double>(ax.values.size());
+    requested += product;
+    if (requested > static_cast<double>(kMaxGridPoints))
+      c.fail(gt != nullptr ? static_cast<const toml::node*>(gt) : &t, gpath,
+             fmt::format("asks for {:.0f} grid points; a row has at most {}", requested, kMaxGridPoints));
+    const auto total = static_cast<std::size_t>(product);
     for (std::size_t i = 0; i < total; ++i) {
       ParamSet ps = e.fixed;
       std::size_t rest = i;
@@ -367,13 +385,16 @@ void parse_header(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) 
     c.fail(root.get("study"), "study", "must be orientation, detection or calibration");
   cfg.description = c.str(root, "description", "", "");
   cfg.needs = c.strings(root, "needs", "");
+  cfg.needs_where = where(c.origin, root.get("needs"));
   for (const auto& n : cfg.needs)
     if (n.empty() || n == cfg.name || n.find_first_of("/\\.") != std::string::npos ||
         std::count(cfg.needs.begin(), cfg.needs.end(), n) > 1)
       c.fail(root.get("needs"), "needs", "'" + n + "' must be the name of another config (no path), listed once");
   cfg.trials = static_cast<std::size_t>(c.integer(root, "trials", "", 1, 1, 1000000));
   cfg.master_seed = static_cast<std::uint64_t>(c.integer(root, "master_seed", "", 0, 0, INT64_MAX));
+  cfg.metric_where = c.origin + ": ";
   if (const toml::node* mn = root.get("metric")) {  // metric = "name", or [metric] name = ..., options
+    cfg.metric_where = where(c.origin, mn->is_table() && mn->as_table()->get("name") ? mn->as_table()->get("name") : mn);
     if (mn->is_string()) cfg.metric = std::string(*mn->value<std::string>());
     else if (const toml::table* mt = mn->as_table()) {
       cfg.metric_options = *mt;
@@ -387,6 +408,7 @@ void parse_header(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) 
 void parse_source(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) {
   const toml::table* source = root["source"].as_table();
   if (source == nullptr) c.fail(&root, "source", "required table is missing");
+  cfg.source_where = where(c.origin, source);
   cfg.source_kind = c.str(*source, "kind", "source.", std::nullopt);
   if (cfg.source_kind == "dataset") {
     c.only_keys(*source, "source", {"kind", "dataset", "recordings"});
@@ -407,10 +429,16 @@ std::size_t parse_quick(const Ctx& c, const toml::table& root, const LoadOptions
     const toml::table* q = qn->as_table();
     if (q == nullptr) c.fail(qn, "quick", "must be a table");
     c.only_keys(*q, "quick", {"trials", "grid_stride", "recordings"});
+    // Validated with or without --quick, so a full run cannot hide a broken [quick].
+    const auto trials = static_cast<std::size_t>(c.integer(*q, "trials", "quick.", static_cast<std::int64_t>(cfg.trials), 1, 1000000));
+    const auto stride = static_cast<std::size_t>(c.integer(*q, "grid_stride", "quick.", 1, 1, 1000));
+    const std::vector<std::string> recordings = c.strings(*q, "recordings", "quick.");
+    if (!recordings.empty() && cfg.source_kind != "dataset")
+      c.fail(q->get("recordings"), "quick.recordings", "only a dataset source has recordings");
     if (opt.quick) {
-      cfg.trials = static_cast<std::size_t>(c.integer(*q, "trials", "quick.", static_cast<std::int64_t>(cfg.trials), 1, 1000000));
-      grid_stride = static_cast<std::size_t>(c.integer(*q, "grid_stride", "quick.", 1, 1, 1000));
-      if (q->contains("recordings")) cfg.recordings = c.strings(*q, "recordings", "quick.");
+      cfg.trials = trials;
+      grid_stride = stride;
+      if (q->contains("recordings")) cfg.recordings = recordings;
     }
   }
   if (opt.trials) cfg.trials = *opt.trials;
@@ -443,6 +471,11 @@ void parse_sweeps(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) 
     // labels: the cells' names when a value is a table (e.g. one noise level of both triads).
     const std::vector<std::string> names = c.strings(*s, "labels", path + ".");
     if (!names.empty() && names.size() != vals->size()) c.fail(s->get("labels"), path + ".labels", "needs one label per value");
+    if (static_cast<double>(cfg.cells.size()) * static_cast<double>(vals->size()) > static_cast<double>(kMaxCells))
+      c.fail(s, path, fmt::format("the sweeps ask for {} source cells; a config has at most {}", cfg.cells.size() * vals->size(), kMaxCells));
+    if (cfg.source_kind == "dataset")
+      c.fail(s->get("key"), path + ".key",
+             "a dataset source has no sweepable key (its recordings are the trials; list them in source.recordings)");
     std::vector<SourceCell> next;
     for (const auto& cell : cfg.cells)
       for (std::size_t vi = 0; vi < vals->size(); ++vi) {
@@ -487,6 +520,13 @@ TableSpec parse_table(const Ctx& c, const toml::table& t, const std::string& pat
   if (ts.publish != "thesis" && ts.publish != "real" && ts.publish != "beyond")
     c.fail(t.get("publish"), path + ".publish", "must be thesis, real or beyond");
   ts.reference = c.str(t, "reference", path + ".", "");
+  ts.reference_where = where(c.origin, t.get("reference")) + path + ".reference";
+  // A stem names a file of the run's tables/ folder: a plain name, never a path.
+  if (ts.stem.empty() || ts.stem.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos ||
+      ts.stem.front() == '.')
+    c.fail(t.get("stem"), path + ".stem", "'" + ts.stem + "' must be a plain file name (letters, digits, _ - .), not a path");
+  if (ts.reference.find_first_of("/\\") != std::string::npos || ts.reference.rfind("..", 0) == 0)
+    c.fail(t.get("reference"), path + ".reference", "'" + ts.reference + "' must be the stem of a reference table, not a path");
   ts.title = c.str(t, "title", path + ".", ts.stem);
   ts.footnote = c.str(t, "footnote", path + ".", "");
   ts.rows = c.strings(t, "rows", path + ".");
@@ -538,6 +578,9 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
   parse_source(c, root, cfg);
   const std::size_t grid_stride = parse_quick(c, root, opt, cfg);
   parse_sweeps(c, root, cfg);
+  if (static_cast<double>(cfg.cells.size()) * static_cast<double>(cfg.trials) > static_cast<double>(kMaxWorkItems))
+    c.fail(root.get("trials"), "trials", fmt::format("{} source cells x {} trials is more than {} work items", cfg.cells.size(), cfg.trials,
+                                                     kMaxWorkItems));
   parse_algorithms(c, root, grid_stride, cfg);
   parse_tables(c, root, cfg);
   return cfg;

@@ -19,6 +19,14 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// What a config may ask for, checked before anything is allocated (docs/results-format.md):
+/// points of one grid axis, grid points of one [[algorithm]] (every axis and sub-grid together),
+/// source cells, and work items (cells x trials).
+inline constexpr std::size_t kMaxAxisPoints = 100000;
+inline constexpr std::size_t kMaxGridPoints = 2000000;
+inline constexpr std::size_t kMaxCells = 10000;
+inline constexpr std::size_t kMaxWorkItems = 1000000;
+
 /// One parameter axis of a grid: values, linspace = [a, b, n] or logspace = [a, b, n] (decades).
 struct GridAxis {
   std::string param;
@@ -63,7 +71,8 @@ struct SourceCell {
 struct TableSpec {
   std::string stem;
   std::string publish = "beyond";  ///< thesis | real | beyond
-  std::string reference;           ///< stem in results/reference/thesis (empty: none)
+  std::string reference;           ///< stem in the workspace's reference/thesis (empty: none)
+  std::string reference_where;     ///< "FILE:LINE: table[i].reference" for errors found at plan time
   std::optional<std::size_t> cell; ///< source cell shown (default: all cells, one block each)
   std::string title, footnote;
   std::vector<std::string> rows;   ///< labels shown, in this order (empty: every algorithm, config order)
@@ -102,6 +111,8 @@ struct ExperimentConfig {
   std::vector<TableSpec> tables;
   bool quick = false;
   std::string text;  ///< the file's text (hashed into the manifest)
+  /// "FILE:LINE: " of the metric's name, the [source] table and `needs`, for errors found after parsing.
+  std::string metric_where, source_where, needs_where;
 };
 
 struct LoadOptions {

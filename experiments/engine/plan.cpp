@@ -50,16 +50,16 @@ NeededRuns resolve_needs(const ExperimentConfig& cfg, const Workspace& ws) {
     const fs::path manifest = dir / "manifest.json";
     std::error_code ec;
     if (!fs::is_regular_file(manifest, ec) || !fs::is_regular_file(dir / "summary.csv", ec))
-      throw ConfigError(fmt::format("{}: needs: '{}' has no finished run in {} (run the config named {}{} first)", cfg.path, name,
+      throw ConfigError(fmt::format("{}needs: '{}' has no finished run in {} (run the config named {}{} first)", cfg.needs_where, name,
                                     dir.string(), name, cfg.quick ? " with --quick" : ""));
     std::string ran;
     try {
       ran = nlohmann::json::parse(read_file(manifest)).at("name").get<std::string>();
     } catch (const std::exception& e) {
-      throw ConfigError(fmt::format("{}: needs: '{}': {} is not a run manifest ({})", cfg.path, name, manifest.string(), e.what()));
+      throw ConfigError(fmt::format("{}needs: '{}': {} is not a run manifest ({})", cfg.needs_where, name, manifest.string(), e.what()));
     }
     if (ran != name)
-      throw ConfigError(fmt::format("{}: needs: '{}': {} holds a run of '{}'", cfg.path, name, dir.string(), ran));
+      throw ConfigError(fmt::format("{}needs: '{}': {} holds a run of '{}'", cfg.needs_where, name, dir.string(), ran));
     out.emplace(name, dir);
   }
   return out;
@@ -84,6 +84,12 @@ std::unique_ptr<const Plan> make_plan(ExperimentConfig cfg, const Workspace& ws)
   plan->trials = plan->source->trials();
   plan->items = plan->source->items();
   for (const auto& e : plan->cfg.algorithms) plan->spaces.push_back(space_of(e));
+  for (const auto& t : plan->cfg.tables) {  // every reference table exists before the first trial
+    std::error_code ec;
+    const fs::path f = ws.reference / "thesis" / (t.reference + ".csv");
+    if (!t.reference.empty() && !fs::is_regular_file(f, ec))
+      throw ConfigError(t.reference_where + ": '" + t.reference + "' is not a reference table (" + f.string() + " does not exist)");
+  }
   return plan;
 }
 

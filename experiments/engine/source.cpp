@@ -31,7 +31,7 @@ Source::Source(const ExperimentConfig& cfg) : impl_(std::make_unique<Impl>()) {
   try {
     impl_->dataset = datasets::make_dataset(cfg.dataset);
   } catch (const std::exception& e) {
-    throw ConfigError(cfg.path + ": source.dataset: " + e.what());
+    throw ConfigError(cfg.source_where + "source.dataset: " + e.what());
   }
   const auto all = impl_->dataset->recordings();
   if (cfg.recordings.empty()) impl_->recordings = all;
@@ -39,11 +39,11 @@ Source::Source(const ExperimentConfig& cfg) : impl_(std::make_unique<Impl>()) {
     if (std::find(all.begin(), all.end(), r) == all.end()) {
       std::string known;
       for (const auto& a : all) known += (known.empty() ? "" : ", ") + a;
-      throw ConfigError(cfg.path + ": source.recordings: '" + r + "' is not a recording of " + cfg.dataset + " (known: " + known + ")");
+      throw ConfigError(cfg.source_where + "source.recordings: '" + r + "' is not a recording of " + cfg.dataset + " (known: " + known + ")");
     }
     impl_->recordings.push_back(r);
   }
-  if (impl_->recordings.empty()) throw ConfigError(cfg.path + ": source: dataset " + cfg.dataset + " has no recordings");
+  if (impl_->recordings.empty()) throw ConfigError(cfg.source_where + "source: dataset " + cfg.dataset + " has no recordings");
 }
 
 Source::~Source() = default;

@@ -204,7 +204,7 @@ class CalibrationStudy final : public Study {
     }
     metric_ = cfg.metric.empty() ? default_metric() : cfg.metric;
     if (std::find(kMetricNames.begin(), kMetricNames.end(), metric_) == kMetricNames.end())
-      throw ConfigError(cfg.path + ": metric: '" + metric_ +
+      throw ConfigError(cfg.metric_where + "metric: '" + metric_ +
                         "' is not a calibration metric (heldout_aligned, heldout_raw, insample_aligned, insample_raw, heldout, insample)");
   }
 

@@ -106,8 +106,8 @@ class CoverageStudy final : public Study {
     pair("half_angle_deg", h_lo_, h_hi_);
     target_ = number(o, "target", target_);
     max_redraws_ = static_cast<int>(number(o, "max_redraws", max_redraws_));
-    if (!(target_ > 0)) throw ConfigError(cfg.path + ": metric.target must be > 0 (relative radius error)");
-    if (cfg.algorithms.size() != 1) throw ConfigError(cfg.path + ": calib_coverage takes one [[algorithm]] (the fitter, camps2009)");
+    if (!(target_ > 0)) throw ConfigError(cfg.metric_where + "metric.target must be > 0 (relative radius error)");
+    if (cfg.algorithms.size() != 1) throw ConfigError(cfg.metric_where + "calib_coverage takes one [[algorithm]] (the fitter, camps2009)");
   }
 
   std::string default_metric() const override { return "coverage_roc"; }

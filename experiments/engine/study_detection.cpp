@@ -82,11 +82,11 @@ class DetectionStudy final : public Study {
       }
     }
     if (!transfer_from_.empty() && !(transfer_fs_ > 0))
-      throw ConfigError(cfg.path + ": metric.transfer_from needs metric.transfer_fs_hz (the synthetic rate)");
+      throw ConfigError(cfg.metric_where + "metric.transfer_from needs metric.transfer_fs_hz (the synthetic rate)");
     if (const auto* n = cfg.metric_options.get("common_trials")) common_trials_ = static_cast<std::size_t>(*n->value<std::int64_t>());
     if (const auto* n = cfg.metric_options.get("quantiles")) quantiles_ = static_cast<std::size_t>(*n->value<std::int64_t>());
     metric_ = cfg.metric.empty() ? default_metric() : cfg.metric;
-    if (metric_ != "accuracy") throw ConfigError(cfg.path + ": metric: the detection study optimises accuracy (got '" + metric_ + "')");
+    if (metric_ != "accuracy") throw ConfigError(cfg.metric_where + "metric: the detection study optimises accuracy (got '" + metric_ + "')");
   }
 
   std::string default_metric() const override { return "accuracy"; }

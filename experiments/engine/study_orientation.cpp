@@ -56,7 +56,7 @@ class OrientationStudy final : public Study {
     }
     metric_ = cfg.metric.empty() ? default_metric() : cfg.metric;
     if (metric_ != "rmse_deg" && metric_ != "total_deg" && metric_ != "heading_deg" && metric_ != "inclination_deg")
-      throw ConfigError(cfg.path + ": metric: '" + metric_ + "' is not an orientation metric (rmse_deg, total_deg, heading_deg, inclination_deg)");
+      throw ConfigError(cfg.metric_where + "metric: '" + metric_ + "' is not an orientation metric (rmse_deg, total_deg, heading_deg, inclination_deg)");
   }
 
   std::string default_metric() const override { return "rmse_deg"; }
