@@ -182,37 +182,45 @@ Quat enu_to_nwu(const Quat& q) { return kZ90.conjugate() * q; }
 
 const ParamTable<Madgwick::Params>& Madgwick::param_table() {
   static const ParamTable<Params> t{
-      IMUBENCH_3D_COMMON_FIELDS(Params),
+      IMUBENCH_XIO_COMMON_FIELDS(Params),
       real<Params>("beta", &Params::beta, 0.0, 100.0, "rad/s", "gradient step beta; default 0.1"),
       choice<Params>("mag_ref", &Params::mag_ref, {"correct", "xio2011"},
-                     "correct (default) or xio2011: the C code's half-size field reference (BROAD regression)"),
-      choice<Params>("precision", &Params::precision, {"double", "float32"}, "arithmetic precision")};
+                     "correct (default) or xio2011: the C code's half-size field reference (BROAD regression)")};
   return t;
 }
 
 Madgwick::Madgwick(const Params& p)
-    : Filter3D(p), p_(p), b_scale_(p.mag_ref == "xio2011" ? 0.5 : 1.0), f32_(p.precision == "float32") {}
+    : Filter3D(p), p_(p), b_scale_(p.mag_ref == "xio2011" ? 0.5 : 1.0), f32_(p.precision == "float32"), st_(p.init) {}
 
-void NativeAttitude::set(const Quat& q_enu) {
-  const Quat q = enu_to_nwu(q_enu);
+NativeAttitude::NativeAttitude(const std::string& init_choice)
+    : init(init_choice == "broad_example" ? XioInit::broad_example
+           : init_choice == "identity"    ? XioInit::identity
+                                          : XioInit::triad) {}
+
+void NativeAttitude::set_native(const Quat& q) {
   d[0] = q.w(), d[1] = q.x(), d[2] = q.y(), d[3] = q.z();
   for (int i = 0; i < 4; ++i) f[i] = static_cast<float>(d[i]);
 }
 
+void NativeAttitude::set(const Quat& q_enu) { set_native(enu_to_nwu(q_enu)); }
+
 void NativeAttitude::reset(const Quat* initial_enu) {
-  started = initial_enu != nullptr;
-  if (started) {
-    set(initial_enu->normalized());
-  } else {
-    d[0] = 1, d[1] = d[2] = d[3] = 0;
-    f[0] = 1, f[1] = f[2] = f[3] = 0;
-  }
+  set_native(Quat::Identity());
+  started = initial_enu != nullptr || init == XioInit::identity;
+  if (initial_enu != nullptr) set(initial_enu->normalized());
 }
 
 void NativeAttitude::start(const Vec3& a, const Vec3* m) {
   if (started) return;
-  set(quat_from_acc_mag(a, m));
   started = true;
+  if (init == XioInit::broad_example && m != nullptr) {
+    const Vec3 x = a.cross(-*m).cross(a), y = a.cross(x);
+    Mat3 r;
+    r.col(0) = x.normalized(), r.col(1) = y.normalized(), r.col(2) = a.normalized();
+    set_native(Quat(r).normalized());
+    return;
+  }
+  set(quat_from_acc_mag(a, m));
 }
 
 Quat NativeAttitude::enu(bool f32) const {

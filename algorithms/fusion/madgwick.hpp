@@ -6,28 +6,62 @@
 // code, whose reference field is half its size (used only for the BROAD regression). precision =
 // "float32" runs every operation in single precision in the C code's order (default double: the same
 // equations rearranged for speed, see madgwick_step_d in madgwick.cpp — an unnormalised homogeneous
-// state and the gradient Jᵀf in vector form; equal to the textbook step to round-off).
+// state and the gradient Jᵀf in vector form; equal to the textbook step to round-off). `init` picks
+// the start (XioInit below): init = broad_example, mag_ref = xio2011, precision = float32 and
+// beta = 0.12 reproduce BROAD's published numbers (tests/fusion/test_broad_data.cpp).
 #pragma once
 
 #include "algorithms/fusion/filter3d_common.hpp"
 
 namespace imubench {
 
-/// The state the x-io-style filters (madgwick, mahony) share: the native-frame quaternion in both
-/// precisions (one is used, per `precision`), initialised from reset() or the first sample's TRIAD.
+/// How the x-io-style filters (madgwick, mahony) start when reset() gives no attitude (`init`):
+///   triad          the first sample's TRIAD attitude (default; quat_from_acc_mag);
+///   broad_example  the start of the BROAD example code (process_data.py, quatFromAccMag): the
+///                  matrix with columns x = (â × −m) × â, y = â × x, z = â (normalised), whose
+///                  quaternion is written into the filter's native state. That matrix holds the
+///                  earth axes in body coordinates, i.e. it is the transpose of an attitude: a start
+///                  4–13° off the truth on the BROAD trials, behind BROAD's published Mahony and
+///                  Madgwick numbers (docs/orientation-references.md). Without a magnetometer sample it
+///                  starts as triad (the example code has no 6D start);
+///   identity       the C code's own start, q = (1, 0, 0, 0) in the native NWU frame.
+enum class XioInit { triad, broad_example, identity };
+
+/// Options the x-io-style filters share.
+struct XioFilterParams : Filter3DCommonParams {
+  /// "double" (default) or "float32": single precision throughout in the C code's order (the BROAD
+  /// regression's compatibility mode).
+  std::string precision = "double";
+  /// Start when reset() gives no attitude: "triad" (default), "broad_example" or "identity" (see XioInit).
+  std::string init = "triad";
+};
+
+#define IMUBENCH_XIO_COMMON_FIELDS(P)                                                              \
+  IMUBENCH_3D_COMMON_FIELDS(P), choice<P>("precision", &P::precision, {"double", "float32"},      \
+                                          "arithmetic precision"),                                \
+      choice<P>("init", &P::init, {"triad", "broad_example", "identity"},                        \
+                "start without a given attitude: first-sample TRIAD (default), BROAD example "    \
+                "code's (transposed) start, or the native identity")
+
+/// The state the x-io-style filters share: the native-frame quaternion in both precisions (one is
+/// used, per `precision`), initialised from reset() or, per `init`, from the first sample.
 struct NativeAttitude {
   double d[4] = {1, 0, 0, 0};
   float f[4] = {1, 0, 0, 0};
   bool started = false;
-  /// reset(): the given ENU attitude (normalised) or, without one, wait for the first sample.
+  XioInit init = XioInit::triad;
+  explicit NativeAttitude(const std::string& init_choice);
+  /// reset(): the given ENU attitude (normalised) or, without one, the identity (init = identity)
+  /// or wait for the first sample.
   void reset(const Quat* initial_enu);
-  /// First update(): start from the TRIAD of (a, m) unless reset() gave an attitude.
+  /// First update(): start per `init` from (a, m) unless reset() gave an attitude.
   void start(const Vec3& a, const Vec3* m);
   /// Current attitude in ENU from the double or the float state.
   Quat enu(bool f32) const;
 
  private:
   void set(const Quat& q_enu);
+  void set_native(const Quat& q_nwu);
 };
 
 /// madgwick's double state: n ∝ q_NWU, not renormalised step to step (q = r n), with N = |n|² and
@@ -39,13 +73,11 @@ struct MadgwickDoubleState {
 
 class Madgwick : public Filter3D {
  public:
-  struct Params : Filter3DCommonParams {
+  struct Params : XioFilterParams {
     /// Gradient step β (rad/s), default 0.1 (BROAD TAGP 0.12).
     double beta = 0.1;
     /// "correct" (default) or "xio2011" (half-size field reference of the C code; BROAD regression only).
     std::string mag_ref = "correct";
-    /// "double" (default) or "float32" (single precision throughout, as the C code).
-    std::string precision = "double";
   };
   static const ParamTable<Params>& param_table();
   explicit Madgwick(const Params& p);

@@ -64,10 +64,9 @@ void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, cons
 
 const ParamTable<Mahony::Params>& Mahony::param_table() {
   static const ParamTable<Params> t{
-      IMUBENCH_3D_COMMON_FIELDS(Params),
+      IMUBENCH_XIO_COMMON_FIELDS(Params),
       real<Params>("kp", &Params::kp, 0.0, 100.0, "rad/s", "proportional gain Kp; default 0.5"),
-      real<Params>("ki", &Params::ki, 0.0, 100.0, "rad/s^2", "integral gain Ki; default 0.1 (0 = off)"),
-      choice<Params>("precision", &Params::precision, {"double", "float32"}, "arithmetic precision")};
+      real<Params>("ki", &Params::ki, 0.0, 100.0, "rad/s^2", "integral gain Ki; default 0.1 (0 = off)")};
   return t;
 }
 

@@ -1,8 +1,11 @@
 // mahony — Mahony, Hamel & Pflimlin, "Nonlinear complementary filters on the special orthogonal
 // group", IEEE TAC 53(5) 2008, explicit complementary filter with bias (the MARG form of the
-// widely used C implementation), spec §3.7: native NWU frame and output rotation as madgwick;
+// widely used C implementation): native NWU frame and output rotation as madgwick;
 // e = â × v̂ + m̂ × ŵ (v̂ = R(q)ᵀe_z, ŵ = R(q)ᵀb, b from h = R(q)m̂); I ← I + Ki e dt (Ki > 0);
-// ω ← ω + I + Kp e; q ← normalise(q + ½ q ⊗ ω dt). precision = "float32" as madgwick.
+// ω ← ω + I + Kp e; q ← normalise(q + ½ q ⊗ ω dt). precision = "float32" as madgwick, with the C
+// code's fixed sample period 1/fs from reset(). `init` as madgwick (XioInit): init = broad_example,
+// precision = float32, Kp = 0.74, Ki = 0.0012 reproduce BROAD's published numbers; the integral
+// term (time constant Kp/Ki ≈ 600 s) keeps the bias it winds up while converging from that start.
 #pragma once
 
 #include "algorithms/fusion/madgwick.hpp"
@@ -11,7 +14,7 @@ namespace imubench {
 
 class Mahony : public Filter3D {
  public:
-  struct Params : Filter3DCommonParams {
+  struct Params : XioFilterParams {
     /// Proportional gain Kp (rad/s), default 0.5 (BROAD TAGP 0.74).
     double kp = 0.5;
     /// Integral gain Ki (rad/s²), default 0.1 (BROAD TAGP 0.0012). Deviation from spec §3.7 (Ki = 0):
@@ -19,12 +22,9 @@ class Mahony : public Filter3D {
     /// 0.5 deg/s per axis, the static acceptance scenario of §8.2); Ki = 0.1 cancels it (error
     /// dynamics s² + Kp s + Ki: decay time 2/Kp = 4 s at Kp = 0.5).
     double ki = 0.1;
-    /// "double" (default) or "float32": single precision throughout in the C code's order, with its
-    /// fixed sample period 1/fs from reset() (the BROAD regression's compatibility mode, spec §8.3).
-    std::string precision = "double";
   };
   static const ParamTable<Params>& param_table();
-  explicit Mahony(const Params& p) : Filter3D(p), p_(p), f32_(p.precision == "float32") {}
+  explicit Mahony(const Params& p) : Filter3D(p), p_(p), f32_(p.precision == "float32"), st_(p.init) {}
 
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;

@@ -2,69 +2,61 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace imubench {
 
 // ---------------------------------------------------------------- low-pass
 
-template <int N>
-void VqfLowPass<N>::configure(double tau_s, double ts_s) {
-  pass_ = !(tau_s > 0.0) || !(ts_s > 0.0);
-  if (!pass_) {
-    // Bilinear transform with prewarping of the analogue 2nd-order Butterworth.
-    const double fc = std::sqrt(2.0) / (2.0 * kPi * tau_s);
-    const double c = std::tan(kPi * fc * ts_s);
-    const double d = c * c + std::sqrt(2.0) * c + 1.0;
-    b0_ = c * c / d, b1_ = 2.0 * b0_, b2_ = b0_;
-    a1_ = 2.0 * (c * c - 1.0) / d;
-    a2_ = (1.0 - std::sqrt(2.0) * c + c * c) / d;
-    n_init_ = std::max(1L, static_cast<long>(std::ceil(tau_s / ts_s - 1e-9)));
-  }
-  reset();
+VqfLowPassCoeffs VqfLowPassCoeffs::make(double tau_s, double ts_s) {
+  VqfLowPassCoeffs c;
+  c.tau_s = tau_s, c.ts_s = ts_s;
+  c.pass = !(tau_s > 0.0) || !(ts_s > 0.0);
+  if (c.pass) return c;
+  // Analogue 2nd-order Butterworth, bilinear transform with prewarping at f_c.
+  const double fc = std::sqrt(2.0) / (2.0 * kPi) / tau_s;
+  const double k = std::tan(kPi * fc * ts_s);
+  const double d = k * k + std::sqrt(2.0) * k + 1.0;
+  c.b[0] = k * k / d, c.b[1] = 2.0 * c.b[0], c.b[2] = c.b[0];
+  c.a[0] = 2.0 * (k * k - 1.0) / d;
+  c.a[1] = (1.0 - std::sqrt(2.0) * k + k * k) / d;
+  return c;
 }
 
 template <int N>
-void VqfLowPass<N>::reset() {
-  n_ = 0;
-  z1_.fill(0.0), z2_.fill(0.0), sum_.fill(0.0);
-}
-
-template <int N>
-void VqfLowPass<N>::step(const double* x, double* y) {
-  if (pass_) {
+void VqfLowPassState<N>::step(const VqfLowPassCoeffs& c, const double* x, double* y) {
+  if (c.pass) {
     for (int i = 0; i < N; ++i) y[i] = x[i];
     return;
   }
-  if (n_ < n_init_) {
-    ++n_;
-    const double inv = 1.0 / static_cast<double>(n_);
+  if (averaging) {
+    ++count;
     for (int i = 0; i < N; ++i) {
-      sum_[i] += x[i];
-      y[i] = sum_[i] * inv;
+      sum[i] += x[i];
+      y[i] = sum[i] / static_cast<double>(count);
     }
-    if (n_ == n_init_) {
-      // Steady state of the direct form II transposed for a constant input equal to the mean.
-      for (int i = 0; i < N; ++i) {
-        z2_[i] = (b2_ - a2_) * y[i];
-        z1_[i] = (b1_ - a1_) * y[i] + z2_[i];
-      }
+    // After τ seconds: the states of the steady response to a constant input equal to the mean
+    // (y = x = m: z0 = m (1 − b0), z1 = m (b2 − a2)).
+    if (static_cast<double>(count) * c.ts_s >= c.tau_s) {
+      averaging = false;
+      for (int i = 0; i < N; ++i) z[i] = {y[i] * (1.0 - c.b[0]), y[i] * (c.b[2] - c.a[1])};
     }
     return;
   }
   for (int i = 0; i < N; ++i) {
     const double xi = x[i];
-    const double yi = b0_ * xi + z1_[i];
-    z1_[i] = b1_ * xi - a1_ * yi + z2_[i];
-    z2_[i] = b2_ * xi - a2_ * yi;
+    const double yi = c.b[0] * xi + z[i][0];
+    z[i][0] = c.b[1] * xi - c.a[0] * yi + z[i][1];
+    z[i][1] = c.b[2] * xi - c.a[1] * yi;
     y[i] = yi;
   }
 }
 
-template class VqfLowPass<2>;
-template class VqfLowPass<3>;
-template class VqfLowPass<9>;
+template struct VqfLowPassState<2>;
+template struct VqfLowPassState<3>;
+template struct VqfLowPassState<9>;
 
-// ---------------------------------------------------------------- filter
+// ---------------------------------------------------------------- coefficients and state
 
 namespace {
 double wrap_pi(double a) {
@@ -72,8 +64,51 @@ double wrap_pi(double a) {
   else if (a < -kPi) a += 2.0 * kPi;
   return a;
 }
-double clip(double v, double lim) { return std::clamp(v, -lim, lim); }
+double gain_from_tau(double tau, double ts) {
+  if (tau < 0.0) return 0.0;  // the library's convention: a negative τ disables the update
+  if (tau == 0.0) return 1.0;
+  return 1.0 - std::exp(-ts / tau);
+}
+Vec3 clipped(Vec3 v, double lim) { return v.cwiseMax(-lim).cwiseMin(lim); }
 }  // namespace
+
+VqfCoefficients VqfCoefficients::make(const VqfParams& p, double ts) {
+  VqfCoefficients c;
+  c.ts = ts;
+  c.acc_lp = VqfLowPassCoeffs::make(p.tau_acc, ts);
+  c.k_mag = gain_from_tau(p.tau_mag, ts);
+  const double s0 = deg2rad(p.bias_sigma_init);
+  c.bias_p0 = s0 * s0;
+  // The process noise raises the variance from 0 to (0.1 °/s)² in bias_forgetting_time (authors);
+  // the early_rejection form raised it to (0.1·bias_sigma_init)² instead.
+  const double v_sd = p.form == "early_rejection" ? 0.1 * s0 : deg2rad(0.1);
+  c.bias_v = v_sd * v_sd * ts / p.bias_forgetting_time;
+  const double pm = std::pow(deg2rad(p.bias_sigma_motion), 2);
+  c.bias_motion_w = pm * pm / c.bias_v + pm;
+  c.bias_vertical_w = c.bias_motion_w / std::max(p.bias_vertical_forgetting_factor, 1e-10);
+  const double pr = std::pow(deg2rad(p.bias_sigma_rest), 2);
+  c.bias_rest_w = pr * pr / c.bias_v + pr;
+  c.rest_gyr_lp = VqfLowPassCoeffs::make(p.rest_filter_tau, ts);
+  c.rest_acc_lp = VqfLowPassCoeffs::make(p.rest_filter_tau, ts);
+  c.k_mag_ref = gain_from_tau(p.mag_ref_tau, ts);
+  c.mag_norm_dip_lp = VqfLowPassCoeffs::make(p.mag_current_tau, ts);
+  c.bias_clip = deg2rad(p.bias_clip);
+  c.rest_th_gyr = deg2rad(p.rest_th_gyr);
+  c.rest_th_acc = p.rest_th_acc;
+  c.mag_dip_th = deg2rad(p.mag_dip_th);
+  c.mag_new_min_gyr = deg2rad(p.mag_new_min_gyr);
+  c.mag_reject_t0 = p.form == "early_rejection" ? 0.0 : p.mag_max_rejection_time;
+  return c;
+}
+
+VqfState VqfState::initial(const VqfCoefficients& c) {
+  VqfState s;
+  s.bias_p = Mat3::Identity() * c.bias_p0;
+  s.mag_reject_t = c.mag_reject_t0;
+  return s;
+}
+
+// ---------------------------------------------------------------- filter
 
 const ParamTable<Vqf::Params>& Vqf::param_table() {
   static const ParamTable<Params> t{
@@ -85,7 +120,7 @@ const ParamTable<Vqf::Params>& Vqf::param_table() {
       boolean<Params>("mag_rejection", &Params::mag_rejection, "magnetic disturbance rejection; default on"),
       real<Params>("bias_sigma_init", &Params::bias_sigma_init, 1e-6, 100.0, "deg/s", "initial bias sd; default 0.5"),
       real<Params>("bias_forgetting_time", &Params::bias_forgetting_time, 1e-3, 1e7, "s",
-                   "time for the bias sd to grow by 0.1 bias_sigma_init; default 100"),
+                   "time for the bias variance to grow by (0.1 deg/s)^2; default 100"),
       real<Params>("bias_clip", &Params::bias_clip, 0.0, 1e3, "deg/s", "bound on the bias estimate; default 2"),
       real<Params>("bias_sigma_motion", &Params::bias_sigma_motion, 1e-6, 100.0, "deg/s",
                    "steady-state bias sd in motion; default 0.1"),
@@ -111,238 +146,229 @@ const ParamTable<Vqf::Params>& Vqf::param_table() {
       real<Params>("mag_max_rejection_time", &Params::mag_max_rejection_time, 0.0, 1e6, "s",
                    "longest full rejection of a disturbed field; default 60"),
       real<Params>("mag_rejection_factor", &Params::mag_rejection_factor, 1.0, 1e6, "",
-                   "gain divisor after the maximum rejection time; default 2")};
+                   "gain divisor after the maximum rejection time; default 2"),
+      choice<Params>("form", &Params::form, {"authors", "early_rejection"},
+                     "authors: the authors' library; early_rejection: rejection timer from 0 and 4x smaller bias "
+                     "process noise (docs/orientation-references.md)")};
   return t;
 }
 
-Vqf::Vqf(const Params& p)
-    : Filter3D(p),
-      p_(p),
-      bias_clip_(deg2rad(p.bias_clip)),
-      rest_th_gyr2_(std::pow(deg2rad(p.rest_th_gyr), 2)),
-      rest_th_acc2_(p.rest_th_acc * p.rest_th_acc),
-      mag_dip_th_(deg2rad(p.mag_dip_th)),
-      mag_new_min_gyr_(deg2rad(p.mag_new_min_gyr)) {}
+Vqf::Vqf(const Params& p) : Filter3D(p), p_(p) {}
 
 void Vqf::configure(double ts) {
-  ts_ = ts;
-  inv_ts_ = 1.0 / ts;
-  auto gain = [ts](double tau) { return tau > 0.0 ? 1.0 - std::exp(-ts / tau) : 1.0; };
-  k_mag_ = gain(p_.tau_mag);
-  k_mag_ref_ = gain(p_.mag_ref_tau);
-  // Bias Kalman filter: the measurement noise w is chosen so that the steady-state posterior
-  // variance under the per-sample process noise v is σ² (scalar Riccati: w = σ⁴/v + σ²).
-  const double s0 = deg2rad(p_.bias_sigma_init);
-  bias_p0_ = s0 * s0;
-  bias_v_ = std::pow(0.1 * s0, 2) * ts / p_.bias_forgetting_time;
-  const double pm = std::pow(deg2rad(p_.bias_sigma_motion), 2);
-  w_motion_ = pm * pm / bias_v_ + pm;
-  w_vertical_ = w_motion_ / std::max(p_.bias_vertical_forgetting_factor, 1e-10);
-  const double pr = std::pow(deg2rad(p_.bias_sigma_rest), 2);
-  w_rest_ = pr * pr / bias_v_ + pr;
-  acc_lp_.configure(p_.tau_acc, ts);
-  r_lp_.configure(p_.tau_acc, ts);
-  rb_lp_.configure(p_.tau_acc, ts);
-  rest_gyr_lp_.configure(p_.rest_filter_tau, ts);
-  rest_acc_lp_.configure(p_.rest_filter_tau, ts);
-  mag_nd_lp_.configure(p_.mag_current_tau, ts);
+  c_ = VqfCoefficients::make(p_, ts);
+  configured_ = true;
+}
+
+void Vqf::reset_state() { state_ = VqfState::initial(c_); }
+
+void Vqf::set_state(const VqfState& s) {
+  state_ = s;
+  out_ = (mag_ ? quat_9d() : quat_6d()).normalized();
 }
 
 void Vqf::reset(double fs_hz, const Quat* initial) {
-  // The three-quaternion state starts with the whole initial attitude in q_gyr: I is arbitrary, and
-  // the running-mean start of the low-passes re-corrects inclination and heading from sample one.
-  q_gyr_ = initial ? initial->normalized() : Quat::Identity();
-  q_acc_ = Quat::Identity();
-  out_ = q_gyr_;
-  delta_ = 0.0;
-  bias_.setZero();
-  P_ = Mat3::Zero();
-  rest_gyr_last_.setZero();
-  rest_t_ = 0.0, rest_ = false;
-  k_mag_init_ = 1.0;
-  ref_norm_ = 0.0, ref_dip_ = 0.0, cand_norm_ = -1.0, cand_dip_ = 0.0;
-  undist_t_ = 0.0, cand_t_ = 0.0, reject_t_ = 0.0;
-  mag_dist_ = true;
-  started_ = fs_hz > 0.0;
-  if (started_) configure(1.0 / fs_hz);
-  P_.diagonal().setConstant(bias_p0_);
+  configured_ = false;
+  if (fs_hz > 0.0) configure(1.0 / fs_hz);
+  reset_state();
+  // The library starts at the identity; a given attitude goes into q_gyr (I is arbitrary, and
+  // the running-mean start of the low-passes re-corrects inclination and heading from sample one).
+  if (initial) state_.gyr_quat = initial->normalized();
+  out_ = state_.gyr_quat;
 }
 
-void Vqf::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
-  if (!started_) {
-    // No sampling rate was told: the coefficients follow the first sample interval.
-    configure(dt > 0.0 ? dt : 0.01);
-    P_.diagonal().setConstant(bias_p0_);
-    started_ = true;
-  }
-  update_gyr(gyr_b, dt);
-  update_acc(acc_b);
-  const Vec3* m = mag_or_null(mag_b);
-  if (m) update_mag(*m);
-  const Quat q6 = quat6d();
-  Quat q = q6;
-  if (mag_) {
-    const double h = 0.5 * delta_;
-    q = Quat(std::cos(h), 0.0, 0.0, std::sin(h)) * q6;
-  }
-  out_ = sign_aligned(q.normalized(), out_);
-}
-
-void Vqf::update_gyr(const Vec3& g, double dt) {
-  Vec3 lp;
-  rest_gyr_lp_.step(g.data(), lp.data());
-  rest_gyr_last_ = lp;
-  // A bias larger than the clip cannot be at rest, whatever the deviation says.
-  if ((g - lp).squaredNorm() >= rest_th_gyr2_ || lp.squaredNorm() > bias_clip_ * bias_clip_) {
-    rest_t_ = 0.0;
-    rest_ = false;
-  }
-  const Vec3 w = g - bias_;
-  const double wn = w.norm();
-  if (wn > 1e-12) {
-    const double h = 0.5 * wn * dt;
-    double c, s;
-    if (h < 0.05) {
-      // Taylor series of cos h and sin(h)/|ω| (error below 1e-14 at h < 0.05): a per-sample
-      // rotation is small at IMU rates and this avoids sincos.
-      const double h2 = h * h;
-      c = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0 - h2 / 720.0));
-      s = 0.5 * dt * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 / 5040.0)));
-    } else {
-      c = std::cos(h), s = std::sin(h) / wn;
+void Vqf::update_gyr(const Vec3& gyr) {
+  VqfState& s = state_;
+  if (p_.rest_bias || p_.mag_rejection) {
+    s.rest_gyr_lp.step(c_.rest_gyr_lp, gyr.data(), s.rest_last_gyr_lp.data());
+    const Vec3& lp = s.rest_last_gyr_lp;
+    // A low-passed rate beyond the bias clip cannot be a bias at rest, whatever the deviation says.
+    if ((gyr - lp).squaredNorm() >= c_.rest_th_gyr * c_.rest_th_gyr || lp.cwiseAbs().maxCoeff() > c_.bias_clip) {
+      s.rest_t = 0.0;
+      s.rest_detected = false;
     }
-    q_gyr_ = q_gyr_ * Quat(c, s * w.x(), s * w.y(), s * w.z());
-    q_gyr_.normalize();
+  }
+  const Vec3 w = gyr - s.bias;
+  const double wn = w.norm();
+  if (wn > std::numeric_limits<double>::epsilon()) {
+    const double h = 0.5 * wn * c_.ts;
+    const double sn = std::sin(h) / wn;
+    s.gyr_quat = s.gyr_quat * Quat(std::cos(h), sn * w.x(), sn * w.y(), sn * w.z());
+    s.gyr_quat.normalize();
   }
 }
 
-void Vqf::update_acc(const Vec3& a) {
-  if (a.squaredNorm() == 0.0) return;
-  Vec3 alp;
-  rest_acc_lp_.step(a.data(), alp.data());
-  if ((a - alp).squaredNorm() >= rest_th_acc2_) {
-    rest_t_ = 0.0;
-    rest_ = false;
-  } else {
-    rest_t_ += ts_;
-    if (rest_t_ >= p_.rest_min_t) rest_ = true;
+void Vqf::update_acc(const Vec3& acc) {
+  if (acc.x() == 0.0 && acc.y() == 0.0 && acc.z() == 0.0) return;
+  VqfState& s = state_;
+  if (p_.rest_bias) {
+    s.rest_acc_lp.step(c_.rest_acc_lp, acc.data(), s.rest_last_acc_lp.data());
+    if ((acc - s.rest_last_acc_lp).squaredNorm() >= c_.rest_th_acc * c_.rest_th_acc) {
+      s.rest_t = 0.0;
+      s.rest_detected = false;
+    } else {
+      s.rest_t += c_.ts;
+      if (s.rest_t >= p_.rest_min_t) s.rest_detected = true;
+    }
   }
 
   // Inclination: low-pass the specific force in I, take it into E' and rotate it onto +z.
-  Vec3 a_i = q_gyr_ * a;
-  acc_lp_.step(a_i.data(), a_i.data());
-  const Vec3 a_e = (q_acc_ * a_i).normalized();
-  const double w = std::sqrt(std::max(0.0, (a_e.z() + 1.0) * 0.5));
-  const Quat qc = w > 1e-6 ? Quat(w, 0.5 * a_e.y() / w, -0.5 * a_e.x() / w, 0.0) : Quat(0.0, 1.0, 0.0, 0.0);
-  q_acc_ = (qc * q_acc_).normalized();
+  const Vec3 a_i = s.gyr_quat * acc;
+  s.acc_lp.step(c_.acc_lp, a_i.data(), s.last_acc_lp.data());
+  Vec3 a_e = s.acc_quat * s.last_acc_lp;
+  const double an = a_e.norm();
+  if (an >= std::numeric_limits<double>::epsilon()) a_e /= an;
+  const double qw = std::sqrt((a_e.z() + 1.0) / 2.0);
+  // Near a = (0, 0, −1) the correction is (within 1e-4 deg of) a half turn about x.
+  const Quat corr = qw > 1e-6 ? Quat(qw, 0.5 * a_e.y() / qw, -0.5 * a_e.x() / qw, 0.0) : Quat(0.0, 1.0, 0.0, 0.0);
+  s.acc_quat = corr * s.acc_quat;
+  s.acc_quat.normalize();
 
   if (!p_.motion_bias && !p_.rest_bias) return;
-  Mat3 rlp = Mat3::Identity();
-  double rb[2] = {0.0, 0.0};
-  if (p_.motion_bias) {
-    // The correction reflects the low-passed drift, so the model uses the low-passed R and R b̂.
-    Mat3 r = quat6d().toRotationMatrix();
-    rb[0] = r.row(0).dot(bias_), rb[1] = r.row(1).dot(bias_);
-    r_lp_.step(r.data(), r.data());
-    rb_lp_.step(rb, rb);
-    rlp = r;
-  }
-  // Process noise also without a measurement, bounded by the initial uncertainty.
-  if (P_(0, 0) < bias_p0_) P_.diagonal().array() += bias_v_;
+  // The correction reflects the low-passed drift, so the motion model uses the low-passed R and R b̂.
+  Mat3 r = quat_6d().toRotationMatrix();
+  double rb[2] = {r.row(0).dot(s.bias), r.row(1).dot(s.bias)};
+  s.motion_r_lp.step(c_.acc_lp, r.data(), r.data());
+  s.motion_bias_lp.step(c_.acc_lp, rb, rb);
 
-  // Measurement y = H b with diagonal noise W: processed as three scalar updates, which is the
-  // batch Kalman update without the 3x3 inverse.
-  Vec3 y;
-  Mat3 h;
-  Vec3 wdiag;
-  if (rest_ && p_.rest_bias) {
-    y = rest_gyr_last_;
-    h = Mat3::Identity();
-    wdiag.setConstant(w_rest_);
+  Vec3 e, w;
+  bool measure = true;
+  if (s.rest_detected && p_.rest_bias) {
+    e = s.rest_last_gyr_lp - s.bias;
+    r.setIdentity();
+    w.setConstant(c_.bias_rest_w);
   } else if (p_.motion_bias) {
-    // Correction as an angular rate in E': the estimated drift is its negative (horizontal only).
-    y = Vec3(-a_e.y() * inv_ts_ + rb[0], a_e.x() * inv_ts_ + rb[1], 0.0);
-    h = rlp;
-    wdiag = Vec3(w_motion_, w_motion_, w_vertical_);
+    // The correction as an angular rate in E': the drift estimate is its negative (horizontal only).
+    const Vec3 rb_now = r * s.bias;
+    e = Vec3(-a_e.y() / c_.ts + rb[0] - rb_now.x(), a_e.x() / c_.ts + rb[1] - rb_now.y(), -rb_now.z());
+    w = Vec3(c_.bias_motion_w, c_.bias_motion_w, c_.bias_vertical_w);
   } else {
-    return;
+    measure = false;
   }
-  for (int i = 0; i < 3; ++i) {
-    const Vec3 hi = h.row(i).transpose();
-    const double e = clip(y[i] - hi.dot(bias_), bias_clip_);
-    const Vec3 ph = P_ * hi;
-    const Vec3 k = ph / (hi.dot(ph) + wdiag[i]);
-    bias_ += k * e;
-    P_.noalias() -= k * ph.transpose();
-  }
-  for (int i = 0; i < 3; ++i) bias_[i] = clip(bias_[i], bias_clip_);
+  // Process noise also without a measurement, each variance bounded by the initial one.
+  for (int i = 0; i < 3; ++i)
+    if (s.bias_p(i, i) < c_.bias_p0) s.bias_p(i, i) += c_.bias_v;
+  if (!measure) return;
+  // The disagreement is clipped (this also bounds the harm of the first inclination correction).
+  e = clipped(e, c_.bias_clip);
+  const Mat3 ph = s.bias_p * r.transpose();
+  Mat3 sm = r * ph;
+  sm.diagonal() += w;
+  const Mat3 k = ph * sm.inverse();
+  s.bias += k * e;
+  s.bias_p -= k * r * s.bias_p;
+  s.bias = clipped(s.bias, c_.bias_clip);
 }
 
-void Vqf::update_mag(const Vec3& m) {
-  const Vec3 m_e = quat6d() * m;
+void Vqf::update_mag(const Vec3& mag) {
+  if (mag.x() == 0.0 && mag.y() == 0.0 && mag.z() == 0.0) return;
+  VqfState& s = state_;
+  const Vec3 m_e = quat_6d() * mag;
   if (p_.mag_rejection) {
-    const double n = m_e.norm();
-    double nd[2] = {n, -std::asin(std::clamp(m_e.z() / n, -1.0, 1.0))};
-    mag_nd_lp_.step(nd, nd);
+    double nd[2] = {m_e.norm(), 0.0};
+    nd[1] = -std::asin(m_e.z() / nd[0]);
+    if (p_.mag_current_tau > 0.0) s.mag_norm_dip_lp.step(c_.mag_norm_dip_lp, nd, nd);
     const double th = p_.mag_norm_th;
-    if (std::abs(nd[0] - ref_norm_) < th * ref_norm_ && std::abs(nd[1] - ref_dip_) < mag_dip_th_) {
-      undist_t_ += ts_;
-      if (undist_t_ >= p_.mag_min_undisturbed_time) {
-        mag_dist_ = false;
-        ref_norm_ += k_mag_ref_ * (nd[0] - ref_norm_);
-        ref_dip_ += k_mag_ref_ * (nd[1] - ref_dip_);
+    if (std::abs(nd[0] - s.mag_ref_norm) < th * s.mag_ref_norm && std::abs(nd[1] - s.mag_ref_dip) < c_.mag_dip_th) {
+      s.mag_undisturbed_t += c_.ts;
+      if (s.mag_undisturbed_t >= p_.mag_min_undisturbed_time) {
+        s.mag_dist_detected = false;
+        s.mag_ref_norm += c_.k_mag_ref * (nd[0] - s.mag_ref_norm);
+        s.mag_ref_dip += c_.k_mag_ref * (nd[1] - s.mag_ref_dip);
       }
     } else {
-      undist_t_ = 0.0;
-      mag_dist_ = true;
+      s.mag_undisturbed_t = 0.0;
+      s.mag_dist_detected = true;
     }
     // A new homogeneous field is accepted only after being consistent while the sensor rotates
     // (at rest a local disturbance would look consistent too).
-    if (std::abs(nd[0] - cand_norm_) < th * cand_norm_ && std::abs(nd[1] - cand_dip_) < mag_dip_th_) {
-      if (rest_gyr_last_.squaredNorm() >= mag_new_min_gyr_ * mag_new_min_gyr_) cand_t_ += ts_;
-      cand_norm_ += k_mag_ref_ * (nd[0] - cand_norm_);
-      cand_dip_ += k_mag_ref_ * (nd[1] - cand_dip_);
-      if (mag_dist_ && (cand_t_ >= p_.mag_new_time || (ref_norm_ == 0.0 && cand_t_ >= p_.mag_new_first_time))) {
-        ref_norm_ = cand_norm_, ref_dip_ = cand_dip_;
-        mag_dist_ = false;
-        undist_t_ = p_.mag_min_undisturbed_time;
+    if (std::abs(nd[0] - s.mag_candidate_norm) < th * s.mag_candidate_norm &&
+        std::abs(nd[1] - s.mag_candidate_dip) < c_.mag_dip_th) {
+      if (s.rest_last_gyr_lp.norm() >= c_.mag_new_min_gyr) s.mag_candidate_t += c_.ts;
+      s.mag_candidate_norm += c_.k_mag_ref * (nd[0] - s.mag_candidate_norm);
+      s.mag_candidate_dip += c_.k_mag_ref * (nd[1] - s.mag_candidate_dip);
+      if (s.mag_dist_detected && (s.mag_candidate_t >= p_.mag_new_time ||
+                                  (s.mag_ref_norm == 0.0 && s.mag_candidate_t >= p_.mag_new_first_time))) {
+        s.mag_ref_norm = s.mag_candidate_norm, s.mag_ref_dip = s.mag_candidate_dip;
+        s.mag_dist_detected = false;
+        s.mag_undisturbed_t = p_.mag_min_undisturbed_time;
       }
     } else {
-      cand_t_ = 0.0;
-      cand_norm_ = nd[0], cand_dip_ = nd[1];
+      s.mag_candidate_t = 0.0;
+      s.mag_candidate_norm = nd[0], s.mag_candidate_dip = nd[1];
     }
   }
 
-  const double err = wrap_pi(std::atan2(m_e.x(), m_e.y()) - delta_);
-  double k = k_mag_;
+  const double err = wrap_pi(std::atan2(m_e.x(), m_e.y()) - s.delta);
+  double k = c_.k_mag;
   if (p_.mag_rejection) {
-    if (mag_dist_) {
-      if (reject_t_ <= p_.mag_max_rejection_time) {
-        reject_t_ += ts_;
+    if (s.mag_dist_detected) {
+      if (s.mag_reject_t <= p_.mag_max_rejection_time) {
+        s.mag_reject_t += c_.ts;
         k = 0.0;
       } else {
         k /= p_.mag_rejection_factor;
       }
     } else {
-      reject_t_ = std::max(reject_t_ - p_.mag_rejection_factor * ts_, 0.0);
+      s.mag_reject_t = std::max(s.mag_reject_t - p_.mag_rejection_factor * c_.ts, 0.0);
     }
   }
-  // Start-up: gain at least 1/n on the n-th update, so δ begins as the running mean of the headings.
-  if (k_mag_init_ > 0.0) {
-    k = std::max(k, k_mag_init_);
-    k_mag_init_ = k_mag_init_ / (k_mag_init_ + 1.0);
-    if (k_mag_init_ < k_mag_) k_mag_init_ = 0.0;
+  // Start-up: gain at least 1/n on the n-th update while t < τ_mag, so δ begins as the running
+  // mean of the headings.
+  if (s.k_mag_init != 0.0) {
+    k = std::max(k, s.k_mag_init);
+    s.k_mag_init = s.k_mag_init / (s.k_mag_init + 1.0);
+    if (s.k_mag_init * p_.tau_mag < c_.ts) s.k_mag_init = 0.0;
   }
-  delta_ = wrap_pi(delta_ + k * err);
+  s.delta = wrap_pi(s.delta + k * err);
 }
 
-double Vqf::bias_sigma() const { return std::sqrt(std::max(0.0, P_.diagonal().maxCoeff())); }
+Quat Vqf::quat_9d() const {
+  const double h = 0.5 * state_.delta;
+  return Quat(std::cos(h), 0.0, 0.0, std::sin(h)) * quat_6d();
+}
+
+Quat Vqf::output() const { return sign_aligned((mag_ ? quat_9d() : quat_6d()).normalized(), out_); }
+
+void Vqf::step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
+  if (!configured_) {
+    // No sampling rate was told: the coefficients follow the first sample interval.
+    configure(dt > 0.0 ? dt : 0.01);
+    const Quat q0 = state_.gyr_quat;
+    reset_state();
+    state_.gyr_quat = q0;
+  }
+  update_gyr(gyr_b);
+  update_acc(acc_b);
+  if (const Vec3* m = mag_or_null(mag_b)) update_mag(*m);
+  out_ = output();
+}
+
+void Vqf::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) { step(gyr_b, acc_b, mag_b, dt); }
+
+FilterOutput Vqf::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
+  FilterOutput out = begin_run(s, with_q, with_angle);
+  const bool mag = uses_mag() && s.has_mag;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    step(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
+    if (with_q) out.q_eb.push_back(out_);
+    if (with_angle) out.angle_rad.push_back(Filter3D::angle());
+  }
+  return out;
+}
+
+double Vqf::bias_sigma() const {
+  const Mat3& p = state_.bias_p;
+  const double row_max = p.cwiseAbs().rowwise().sum().maxCoeff();
+  return std::sqrt(std::min(row_max, c_.bias_p0));
+}
 
 Diagnostics Vqf::diagnostics() const {
-  return {{"bias_x_dps", rad2deg(bias_.x())}, {"bias_y_dps", rad2deg(bias_.y())},
-          {"bias_z_dps", rad2deg(bias_.z())}, {"bias_sigma_dps", rad2deg(bias_sigma())},
-          {"rest", rest_ ? 1.0 : 0.0},        {"mag_disturbed", mag_dist_ ? 1.0 : 0.0},
-          {"heading_offset_deg", rad2deg(delta_)}};
+  const VqfState& s = state_;
+  return {{"bias_x_dps", rad2deg(s.bias.x())}, {"bias_y_dps", rad2deg(s.bias.y())},
+          {"bias_z_dps", rad2deg(s.bias.z())}, {"bias_sigma_dps", rad2deg(bias_sigma())},
+          {"rest", s.rest_detected ? 1.0 : 0.0}, {"mag_disturbed", s.mag_dist_detected ? 1.0 : 0.0},
+          {"heading_offset_deg", rad2deg(s.delta)}};
 }
 
 }  // namespace imubench

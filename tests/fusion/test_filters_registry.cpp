@@ -87,9 +87,19 @@ TEST(FilterRegistry, StaticLimbAngleConvergesWithin1DegAfter20s) {
   }
 }
 
+// The complementary filters without a bias state whose gain keeps the published default: a
+// constant bias b leaves the inclination lag asin(|b⊥| / k) (k the gain, b⊥ the part of b across
+// gravity; the heading axis is corrected by the magnetometer), 1.4-1.7 deg for fusion_ahrs's k = 0.5.
+double proportional_lag_deg(const std::string& name, const Vec3& bias_b, const Quat& q_eb) {
+  if (name != "fusion_ahrs") return 0.0;
+  const Vec3 up = q_eb.conjugate() * Vec3::UnitZ();
+  return rad2deg(std::asin((bias_b - bias_b.dot(up) * up).norm() / 0.5));
+}
+
 // 3-D filters under a 0.5 deg/s gyro bias on every axis (the 1-D filters are checked by
 // StaticLimbAngleConvergesWithin1DegAfter20s). Filters without a bias state hold a lag error
-// ≈ |b| τ: that is why mahony defaults to Ki > 0 and ukf/ekf use σ_obs = 0.01 (τ ≈ 0.5 s).
+// ≈ |b| τ: that is why mahony defaults to Ki > 0 and ukf/ekf use σ_obs = 0.01 (τ ≈ 0.5 s); where
+// the published default gain is kept (fusion_ahrs), the test checks the lag instead.
 TEST(FilterRegistry, StaticConvergesWithin1DegAfter20s) {
   for (double fs : {40.0, 285.714}) {
     SignalOptions o = noisy(fs);
@@ -111,7 +121,10 @@ TEST(FilterRegistry, StaticConvergesWithin1DegAfter20s) {
         }
         const double err = max_incl_err_deg(out, s, n0);
         worst = std::max(worst, err);
-        EXPECT_LT(err, 1.0) << name << " fs=" << fs << " roll=" << roll << " pitch=" << pitch;
+        if (const double lag = proportional_lag_deg(name, o.gyr_bias_rad_s, s.truth->q_eb.back()); lag > 0.0)
+          EXPECT_NEAR(err, lag, 0.15) << name << " fs=" << fs << " roll=" << roll << " pitch=" << pitch << " (lag by design)";
+        else
+          EXPECT_LT(err, 1.0) << name << " fs=" << fs << " roll=" << roll << " pitch=" << pitch;
       }
       if (name != "gyro_integration") std::printf("[ %s ] fs=%g worst inclination RMS after 20 s %.3f deg\n", name.c_str(), fs, worst);
     }
@@ -141,6 +154,22 @@ TEST(FilterRegistry, OutputsAreUnitQuaternionsWithoutSignFlips) {
     for (std::size_t k = 1; k < out.q_eb.size(); ++k) {
       ASSERT_NEAR(out.q_eb[k].norm(), 1.0, 1e-6) << name;
       ASSERT_GT(out.q_eb[k].coeffs().dot(out.q_eb[k - 1].coeffs()), 0.0) << name << " sign flip at " << k;
+    }
+  }
+}
+
+// run() (a filter's batch path where it has one) equals update() sample by sample, bit for bit.
+TEST(FilterRegistry, RunEqualsStreamingBitwise) {
+  SignalOptions o = noisy(100.0);
+  o.duration_s = 20.0;
+  const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.5, 0.2, -2.0), Vec3(0.1, 0.2, 0.4), o);
+  for (const auto& name : filter_names()) {
+    const FilterOutput batch = make_filter(name, test_params(name))->run(s);
+    const FilterOutput stream = make_filter(name, test_params(name))->run_streaming(s, true, true);
+    ASSERT_EQ(batch.q_eb.size(), stream.q_eb.size()) << name;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      ASSERT_EQ(batch.q_eb[k].coeffs(), stream.q_eb[k].coeffs()) << name << " sample " << k;
+      ASSERT_EQ(batch.angle_rad[k], stream.angle_rad[k]) << name << " sample " << k;
     }
   }
 }

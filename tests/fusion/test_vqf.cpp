@@ -1,5 +1,6 @@
-// vqf behaviour (spec-orientation §3.12, §8.2): static convergence and heading stability, rest bias
-// estimation under a constant gyro bias, slow-rotation tracking, magnetic disturbance rejection.
+// vqf behaviour: static convergence and heading stability, rest bias estimation under a constant
+// gyro bias, slow-rotation tracking, magnetic disturbance rejection, the two forms, state get/set
+// (the per-sample agreement with the authors' library is test_vqf_reference_data.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,8 +54,9 @@ TEST(Vqf, IsRegisteredWithPaperDefaults) {
 }
 
 TEST(Vqf, StaticInclinationWithin0p5DegAfter20sAndHeadingDriftBelow0p5DegFrom20To60s) {
-  // Static start: no field has been accepted yet (that needs rotation), so after the start-up mean
-  // the heading rests on the gyro and the rest bias estimate; spec §8.2 bounds its drift.
+  // Static start: no field is accepted as the reference (that needs rotation), so after the start-up
+  // mean the field counts as disturbed and corrects the heading at half gain (the authors' form); the
+  // heading drift is bounded by 0.5 deg, as for a static acceptance test of any 3-D filter.
   for (double fs : {40.0, 285.714}) {
     SignalOptions o = noisy(fs);
     o.gyr_bias_rad_s = Vec3(deg2rad(0.5), deg2rad(0.5), deg2rad(-0.5));
@@ -146,23 +148,69 @@ TEST(Vqf, SlowRotationInclinationWithin1DegAndTotalWithin2DegAfter10s) {
   }
 }
 
+// The field is accepted as the reference only after 5 s of consistent readings while the sensor
+// turns faster than 20 deg/s (at rest a local disturbance would look consistent too): 15 s of
+// turning at 40 deg/s, then rest; from 40 s to 60 s a 30 uT horizontal disturbance (it changes
+// both norm and heading). Both forms reject it; without rejection the heading follows it.
 TEST(Vqf, MagneticDisturbanceRejectionKeepsHeadingWithin2Deg) {
-  // Static sensor; from 30 s to 50 s a 30 µT horizontal disturbance (changes both norm and heading).
   SignalOptions o = noisy(100.0);
-  o.duration_s = 70.0;
-  ImuSeries s = make_static_series(deg2rad(5.0), deg2rad(-10.0), deg2rad(20.0), o);
+  o.duration_s = 80.0;
+  const Quat q0 = quat_from_euler_zyx(deg2rad(5.0), deg2rad(-10.0), deg2rad(20.0));
+  const Vec3 w(0.0, 0.0, deg2rad(40.0));
+  ImuSeries s = make_rotation_series([&](double t) { return q0 * quat_exp(w * std::min(t, 15.0)); },
+                                     [&](double t) { return t < 15.0 ? w : Vec3::Zero(); }, o);
   for (std::size_t k = 0; k < s.size(); ++k)
-    if (s.t_s[k] >= 30.0 && s.t_s[k] < 50.0) s.mag_b[k] += Vec3(30.0, 0.0, 0.0);
-  auto heading_max_after = [&](bool rejection) {
+    if (s.t_s[k] >= 40.0 && s.t_s[k] < 60.0) s.mag_b[k] += Vec3(30.0, 0.0, 0.0);
+  auto heading_max_after_30s = [&](bool rejection, const std::string& form) {
     Vqf::Params p;
     p.mag_rejection = rejection;
+    p.form = form;
     const FilterOutput out = run_vqf(p, s);
     double m = 0.0;
     for (std::size_t k = 3000; k < s.size(); ++k)
       m = std::max(m, rad2deg(attitude_error(out.q_eb[k], s.truth->q_eb[k]).heading_rad));
     return m;
   };
-  const double with = heading_max_after(true), without = heading_max_after(false);
-  EXPECT_LT(with, 2.0);
-  EXPECT_GT(without, 5.0);  // the disturbance is large enough to matter
+  for (const char* form : {"authors", "early_rejection"}) {
+    const double with = heading_max_after_30s(true, form), without = heading_max_after_30s(false, form);
+    std::printf("%s: heading error max after 30 s %.3f deg with rejection, %.3f without\n", form, with, without);
+    EXPECT_LT(with, 2.0) << form;
+    EXPECT_GT(without, 5.0) << form;  // the disturbance is large enough to matter
+  }
+}
+
+// The two forms differ in exactly two coefficients (the file comment of vqf.hpp, docs/orientation-references.md).
+TEST(Vqf, EarlyRejectionFormDiffersInTheRejectionTimerStartAndAFourTimesSmallerBiasProcessNoise) {
+  Vqf::Params early;
+  early.form = "early_rejection";
+  const VqfCoefficients a = VqfCoefficients::make(Vqf::Params{}, 0.01), e = VqfCoefficients::make(early, 0.01);
+  EXPECT_EQ(a.mag_reject_t0, 60.0);
+  EXPECT_EQ(e.mag_reject_t0, 0.0);
+  EXPECT_NEAR(a.bias_v, std::pow(deg2rad(0.1), 2) * 0.01 / 100.0, 1e-20);
+  EXPECT_NEAR(e.bias_v / a.bias_v, 0.25, 1e-12);  // (0.1 · 0.5 deg/s)² vs (0.1 deg/s)²
+  EXPECT_EQ(a.bias_p0, e.bias_p0);
+  EXPECT_EQ(a.k_mag, e.k_mag);
+}
+
+// A run continued from a saved state (state() / set_state()) equals the uninterrupted run bit for bit
+// (up to the sign of q, which our output keeps continuous from sample to sample).
+TEST(Vqf, ContinuingFromASavedStateEqualsTheUninterruptedRunBitwise) {
+  SignalOptions o = noisy(100.0);
+  o.duration_s = 30.0;
+  const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.2, -0.3, 1.0), Vec3(0.3, -0.2, 0.25), o);
+  Vqf whole({}), first({}), second({});
+  const FilterOutput ref = whole.run(s);
+  first.reset(s.fs_hz, nullptr), second.reset(s.fs_hz, nullptr);
+  const std::size_t half = s.size() / 2;
+  for (std::size_t k = 0; k < half; ++k) first.update(s.gyr_b[k], s.acc_b[k], &s.mag_b[k], s.dt(k));
+  second.set_state(first.state());
+  for (std::size_t k = half; k < s.size(); ++k) {
+    second.update(s.gyr_b[k], s.acc_b[k], &s.mag_b[k], s.dt(k));
+    const auto q = second.q_eb().coeffs();
+    ASSERT_TRUE(q == ref.q_eb[k].coeffs() || q == -ref.q_eb[k].coeffs()) << "sample " << k;
+  }
+  second.reset_state();
+  EXPECT_EQ(second.state().gyr_quat.coeffs(), Quat::Identity().coeffs());
+  EXPECT_EQ(second.state().mag_reject_t, 60.0);
+  EXPECT_NEAR(rad2deg(second.bias_sigma()), 0.5, 1e-12);  // bias_sigma_init
 }

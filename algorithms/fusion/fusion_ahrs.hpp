@@ -1,0 +1,86 @@
+// fusion_ahrs — x-io Technologies' revised AHRS, the `FusionAhrs` of their Fusion library (C, MIT;
+// xioTechnologies/Fusion, Fusion/FusionAhrs.c, the version whose settings hold `sampleRate`):
+// Madgwick's complementary form of the 2020 paper (S. O. H. Madgwick, S. Wilson, R. Turk,
+// J. Burridge, C. Kapatos, R. Vaidyanathan, "An Extended Complementary Filter for Full-Body MARG
+// Orientation Estimation", IEEE/ASME Trans. Mechatronics 25(4), 2020), written from the library's
+// description (docs/orientation-references.md) and regression-tested against its outputs on BROAD
+// (tests/fusion/test_fusion_ahrs_reference_data.cpp).
+//
+// Native frame NWU (output q_ENU = q_z(+90°) ⊗ q_NWU, as madgwick), single precision throughout as
+// the library, gyro in deg/s and acc in g inside (converted from SI with g = 9.81 m/s², the unit the
+// BROAD reference was fed with). Per sample, with ĝ = R(q)ᵀ e_z (up) and ŵ = R(q)ᵀ e_y (west):
+//   acc feedback  e_a = â × ĝ,  mag feedback  e_m = normalise(ĝ × m) × ŵ  (each normalised when
+//   its angle exceeds 90°, so |e| = sin of the angle up to 90° and 1 beyond),
+//   q ← normalise(q + ½ q ⊗ (ω + k (e_a + e_m)) Ts),
+// with k ramped down linearly from 10 to `gain` over the first 3 s (start-up). A sensor whose
+// feedback angle exceeds its rejection threshold is ignored, except during start-up and except
+// when it has been rejected for longer than the recovery period (a counter +1 per rejected, −9 per
+// accepted sample, clamped to [0, period]); recovery_trigger_period = 0 (the library's default)
+// or gain = 0 switches rejection off. A rate beyond gyroscope_range restarts the ramp from the
+// current attitude. 6d: no magnetometer, heading held at 0 during start-up.
+// inverse_sqrt = "approximate" (the library's default: a bit-level estimate and one Newton step,
+// relative error below 6.6e-4) or "exact" (1/√x, the library's FUSION_USE_NORMAL_SQRT). q_eb() is the
+// state normalised in double (the approximate normalisation leaves |q| up to a few 1e-4 off 1).
+#pragma once
+
+#include "algorithms/fusion/filter3d_common.hpp"
+
+namespace imubench {
+
+class FusionAhrs : public Filter3D {
+ public:
+  struct Params : Filter3DCommonParams {
+    /// Gain k after start-up (the library's default 0.5).
+    double gain = 0.5;
+    /// Gyroscope range (deg/s): a rate beyond 0.98 of it restarts the start-up ramp; 0 = off (default).
+    double gyroscope_range = 0.0;
+    /// Angle between measured and estimated gravity beyond which the accelerometer is ignored (deg),
+    /// default 90; 0 = never ignored.
+    double acceleration_rejection = 90.0;
+    /// As acceleration_rejection for the magnetometer's horizontal direction (deg), default 90.
+    double magnetic_rejection = 90.0;
+    /// Longest rejection before the sensor is used again anyway (s; the library counts samples,
+    /// round(period·fs)); default 0 = rejection off (the library's default).
+    double recovery_trigger_period = 0.0;
+    /// "approximate" (default, the library's fast inverse square root) or "exact".
+    std::string inverse_sqrt = "approximate";
+  };
+  static const ParamTable<Params>& param_table();
+  explicit FusionAhrs(const Params& p);
+
+  void reset(double fs_hz, const Quat* initial) override;
+  void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
+  Quat q_eb() const override;
+  Diagnostics diagnostics() const override;
+
+ protected:
+  /// The batch form: the same steps without the virtual calls (bitwise the streaming numbers).
+  FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) override;
+
+ private:
+  /// Per-sensor rejection state (the library's trigger and timeout counters, in samples).
+  struct Rejection {
+    int trigger = 0, timeout = 0;
+    bool ignored = false;
+    float half_feedback[3] = {0, 0, 0};  ///< the last feedback, ½ e (for the diagnostics)
+  };
+  void configure(double fs_hz);
+  void restart();
+  void step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt);
+  /// Applies the rejection rule to feedback e (|e|² compared with threshold); true when used.
+  bool accept(Rejection& r, const float e[3], float threshold) const;
+  float inv_sqrt(float x) const;
+
+  Params p_;
+  bool approx_;
+  float gain_, gyr_range_dps_, acc_threshold_, mag_threshold_;
+  int recovery_period_ = 0;    ///< samples
+  float ts_ = 0.0f;            ///< sample period (s), 0 = each update's dt
+  float ramp_step_ = 0.0f;     ///< gain decrease per second during start-up
+  float q_[4] = {1, 0, 0, 0};  ///< q_NWU [w x y z]
+  float ramped_gain_ = 10.0f;
+  bool startup_ = true, angular_rate_recovery_ = false;
+  Rejection acc_, mag_r_;
+};
+
+}  // namespace imubench
