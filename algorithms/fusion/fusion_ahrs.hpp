@@ -64,23 +64,35 @@ class FusionAhrs : public Filter3D {
     bool ignored = false;
     float half_feedback[3] = {0, 0, 0};  ///< the last feedback, ½ e (for the diagnostics)
   };
+  /// What a run does not change (from the params and the sample rate).
+  struct Settings {
+    float gain = 0.5f, gyr_range_dps = 0.0f, acc_threshold = 0.0f, mag_threshold = 0.0f;
+    int recovery_period = 0;  ///< samples
+    float ts = 0.0f;          ///< sample period (s), 0 = each update's dt
+    float ramp_step = 0.0f;   ///< gain decrease per second during start-up
+  };
+  /// What the library's FusionAhrs remembers between samples.
+  struct State {
+    float q[4] = {1, 0, 0, 0};  ///< q_NWU [w x y z]
+    float ramped_gain = 10.0f;
+    bool startup = true, angular_rate_recovery = false;
+    Rejection acc, mag;
+  };
   void configure(double fs_hz);
-  void restart();
-  void step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt);
-  /// Applies the rejection rule to feedback e (|e|² compared with threshold); true when used.
-  bool accept(Rejection& r, const float e[3], float threshold) const;
-  float inv_sqrt(float x) const;
+  /// The library's restart keeping the attitude: the start-up ramp again, the counters cleared.
+  static State restarted(const State& s, const Settings& c);
+  /// One sample (inputs SI); mag == nullptr: no magnetometer feedback (and the 6D heading hold).
+  template <bool Approx>
+  static void step(State& s, const Settings& c, bool six_d, const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b,
+                   double dt);
+  template <bool Approx>
+  void run_loop(const ImuSeries& series, bool mag, bool with_q, bool with_angle, FilterOutput& out);
+  friend struct FusionAhrsLoops;  // run_loop built for each x86-64 level (fusion_ahrs.cpp)
 
   Params p_;
   bool approx_;
-  float gain_, gyr_range_dps_, acc_threshold_, mag_threshold_;
-  int recovery_period_ = 0;    ///< samples
-  float ts_ = 0.0f;            ///< sample period (s), 0 = each update's dt
-  float ramp_step_ = 0.0f;     ///< gain decrease per second during start-up
-  float q_[4] = {1, 0, 0, 0};  ///< q_NWU [w x y z]
-  float ramped_gain_ = 10.0f;
-  bool startup_ = true, angular_rate_recovery_ = false;
-  Rejection acc_, mag_r_;
+  Settings c_;
+  State s_;
 };
 
 }  // namespace imubench
