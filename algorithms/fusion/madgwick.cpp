@@ -13,7 +13,7 @@ const Quat kZ90(std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5));
 
 // One filter step in precision T; q in the native frame, a/m raw (normalised here).
 template <class T>
-void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T beta, T b_scale, T dt) {
+[[gnu::always_inline]] inline void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T beta, T b_scale, T dt) {
   const T half = T(0.5), two = T(2);
   T q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   T d0 = half * (-q1 * gx - q2 * gy - q3 * gz);
@@ -260,8 +260,8 @@ inline void Madgwick::step(const Vec3& g, const Vec3& a, const Vec3* mag_b, doub
 void Madgwick::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) { step(g, a, mag_b, dt); }
 
 namespace {
-/// What the double batch loop needs besides the series and the state.
-struct DoubleLoopArgs {
+/// What the batch loops need besides the series and the state.
+struct LoopArgs {
   bool mag, with_q, with_angle;
   double beta, b_scale;
   LimbConvention conv;
@@ -271,7 +271,7 @@ struct DoubleLoopArgs {
 // stored and reloaded every sample (the compiler cannot rule out aliasing with the series), on the
 // dependency chain.
 [[gnu::always_inline]] inline void double_loop(MadgwickDoubleState& ds_io, double* q_io, const ImuSeries& s, std::size_t k,
-                                               const DoubleLoopArgs& a, FilterOutput& out) {
+                                               const LoopArgs& a, FilterOutput& out) {
   MadgwickDoubleState ds = ds_io;
   double q[4] = {q_io[0], q_io[1], q_io[2], q_io[3]};
   for (; k < s.size(); ++k) {
@@ -291,31 +291,58 @@ struct DoubleLoopArgs {
   for (int i = 0; i < 4; ++i) q_io[i] = q[i];
 }
 
-// The loop built for each x86-64 level (core/isa_levels.hpp) and chosen once per process: the
+// run_batch's float32 path (the C code's form) from sample k on, the state in locals as double_loop.
+[[gnu::always_inline]] inline void float_loop(float* q_io, const ImuSeries& s, std::size_t k, const LoopArgs& a,
+                                              FilterOutput& out) {
+  float q[4] = {q_io[0], q_io[1], q_io[2], q_io[3]};
+  const float beta = static_cast<float>(a.beta), b_scale = static_cast<float>(a.b_scale);
+  for (; k < s.size(); ++k) {
+    const Vec3& g = s.gyr_b[k];
+    const Vec3& acc = s.acc_b[k];
+    const float dt = static_cast<float>(s.t_s[k] - s.t_s[k - 1]);  // s.dt(k), k >= 1
+    const bool m = a.mag && s.mag_b[k].squaredNorm() > 0.0;          // Filter3D::mag_or_null
+    const float mf[3] = {m ? float(s.mag_b[k].x()) : 0.0f, m ? float(s.mag_b[k].y()) : 0.0f,
+                         m ? float(s.mag_b[k].z()) : 0.0f};
+    madgwick_step<float>(q, float(g.x()), float(g.y()), float(g.z()), float(acc.x()), float(acc.y()), float(acc.z()),
+                         m ? mf : nullptr, beta, b_scale, dt);
+    const Quat qk = nwu_to_enu(Quat(q[0], q[1], q[2], q[3]));  // q_eb()
+    if (a.with_q) out.q_eb.push_back(qk);
+    if (a.with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(qk, a.conv)));  // Filter3D::angle()
+  }
+  for (int i = 0; i < 4; ++i) q_io[i] = q[i];
+}
+
+// The loops built for each x86-64 level (core/isa_levels.hpp) and chosen once per process: the
 // VEX encoding and the larger register file cut the copies and spills of the step (measured 35 → 31
 // ns per sample, AVX-512 level). The arithmetic is scalar IEEE with -ffp-contract=off (no fused
 // multiply-add), so every level gives the bits of the baseline streaming step
 // (Madgwick.BatchPathEqualsStreamingBitwise runs the level this CPU picks).
-using DoubleLoop = void (*)(MadgwickDoubleState&, double*, const ImuSeries&, std::size_t, const DoubleLoopArgs&,
+using DoubleLoop = void (*)(MadgwickDoubleState&, double*, const ImuSeries&, std::size_t, const LoopArgs&,
                             FilterOutput&);
-#define IMUBENCH_MADGWICK_DOUBLE_LOOP(NAME, ATTR)                                                               \
-  ATTR void NAME(MadgwickDoubleState& ds, double* q, const ImuSeries& s, std::size_t k, const DoubleLoopArgs& a, \
-                 FilterOutput& out) {                                                                           \
+using FloatLoop = void (*)(float*, const ImuSeries&, std::size_t, const LoopArgs&, FilterOutput&);
+#define IMUBENCH_MADGWICK_LOOPS(LEVEL, ATTR)                                                                    \
+  ATTR void double_loop_##LEVEL(MadgwickDoubleState& ds, double* q, const ImuSeries& s, std::size_t k,          \
+                                const LoopArgs& a, FilterOutput& out) {                                   \
     double_loop(ds, q, s, k, a, out);                                                                           \
+  }                                                                                                             \
+  ATTR void float_loop_##LEVEL(float* q, const ImuSeries& s, std::size_t k, const LoopArgs& a,            \
+                               FilterOutput& out) {                                                             \
+    float_loop(q, s, k, a, out);                                                                                \
   }
-IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_baseline, )
+IMUBENCH_MADGWICK_LOOPS(baseline, )
 #if defined(IMUBENCH_HAS_X86_LEVELS)
-IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
-IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
+IMUBENCH_MADGWICK_LOOPS(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
+IMUBENCH_MADGWICK_LOOPS(x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
 #endif
-#undef IMUBENCH_MADGWICK_DOUBLE_LOOP
+#undef IMUBENCH_MADGWICK_LOOPS
 
-DoubleLoop pick_double_loop() {
+template <class Loop>
+Loop pick_loop(Loop baseline, [[maybe_unused]] Loop v3, [[maybe_unused]] Loop v4) {
 #if defined(IMUBENCH_HAS_X86_LEVELS)
-  if (cpu_runs(IsaLevel::x86_64_v4)) return double_loop_x86_64_v4;
-  if (cpu_runs(IsaLevel::x86_64_v3)) return double_loop_x86_64_v3;
+  if (cpu_runs(IsaLevel::x86_64_v4)) return v4;
+  if (cpu_runs(IsaLevel::x86_64_v3)) return v3;
 #endif
-  return double_loop_baseline;
+  return baseline;
 }
 }  // namespace
 
@@ -323,14 +350,21 @@ FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angl
   FilterOutput out = begin_run(s, with_q, with_angle);
   const bool mag = uses_mag() && s.has_mag;
   std::size_t k = 0;
-  for (; k < s.size() && (f32_ || !st_.started); ++k) {  // float32, and the start (TRIAD) sample
+  for (; k < s.size() && (k == 0 || !st_.started); ++k) {  // the start sample (TRIAD or init)
     step(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
     const Quat q = Madgwick::q_eb();
     if (with_q) out.q_eb.push_back(q);
     if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(q, conv_)));  // Filter3D::angle()
   }
-  static const DoubleLoop loop = pick_double_loop();
-  if (k < s.size()) loop(ds_, qe_, s, k, {mag, with_q, with_angle, p_.beta, b_scale_, conv_}, out);
+#if defined(IMUBENCH_HAS_X86_LEVELS)
+  static const DoubleLoop dloop = pick_loop(double_loop_baseline, double_loop_x86_64_v3, double_loop_x86_64_v4);
+  static const FloatLoop floop = pick_loop(float_loop_baseline, float_loop_x86_64_v3, float_loop_x86_64_v4);
+#else
+  static const DoubleLoop dloop = double_loop_baseline;
+  static const FloatLoop floop = float_loop_baseline;
+#endif
+  const LoopArgs args{mag, with_q, with_angle, p_.beta, b_scale_, conv_};
+  if (k < s.size()) f32_ ? floop(st_.f, s, k, args, out) : dloop(ds_, qe_, s, k, args, out);
   return out;
 }
 

@@ -1,7 +1,9 @@
 #include "algorithms/fusion/mahony.hpp"
 
 #include <cmath>
+#include <type_traits>
 
+#include "algorithms/core/isa_levels.hpp"
 #include "algorithms/fusion/madgwick.hpp"
 
 namespace imubench {
@@ -12,7 +14,7 @@ namespace {
 // float32 the published BROAD numbers depend on it at the 0.01 deg level; in double the order is
 // immaterial. two_kp = 2 Kp and two_ki = 2 Ki multiply the half errors, so the law is e = 2 half_e.
 template <class T>
-void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T two_kp, T two_ki, T dt) {
+[[gnu::always_inline]] inline void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T two_kp, T two_ki, T dt) {
   const T half = T(0.5), two = T(2), one = T(1);
   T q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   if (!(ax == T(0) && ay == T(0) && az == T(0))) {
@@ -77,20 +79,92 @@ void Mahony::reset(double fs_hz, const Quat* initial) {
   for (int i = 0; i < 3; ++i) i_[i] = 0.0, if_[i] = 0.0f;
 }
 
+namespace {
+// One sample in precision T on the state (q, integral) from SI inputs; m == nullptr: no magnetometer.
+// dt_fixed > 0: the C code's fixed period (float32), else the sample's own dt.
+template <class T>
+[[gnu::always_inline]] inline void mahony_sample(T q[4], T integral[3], const Vec3& g, const Vec3& a, const Vec3* m,
+                                                 T two_kp, T two_ki, T dt_fixed, double dt) {
+  T mt[3];
+  if (m) mt[0] = T(m->x()), mt[1] = T(m->y()), mt[2] = T(m->z());
+  mahony_step<T>(q, integral, T(g.x()), T(g.y()), T(g.z()), T(a.x()), T(a.y()), T(a.z()), m ? mt : nullptr, two_kp,
+                 two_ki, dt_fixed > T(0) ? dt_fixed : T(dt));
+}
+
+/// What the batch loop needs besides the series and the state.
+struct LoopArgs {
+  bool mag, with_q, with_angle;
+  double kp, ki;
+  float dt_f32;
+  LimbConvention conv;
+};
+
+// run_batch from sample k on with the state (q, integral) in locals: through the members it would
+// be stored and reloaded every sample, on the dependency chain.
+template <class T>
+[[gnu::always_inline]] inline void mahony_loop(T* q_io, T* i_io, const ImuSeries& s, std::size_t k, const LoopArgs& a,
+                                               FilterOutput& out) {
+  T q[4] = {q_io[0], q_io[1], q_io[2], q_io[3]}, integral[3] = {i_io[0], i_io[1], i_io[2]};
+  const T two_kp = T(2) * T(a.kp), two_ki = T(2) * T(a.ki), dt_fixed = std::is_same_v<T, float> ? T(a.dt_f32) : T(0);
+  for (; k < s.size(); ++k) {
+    const Vec3* m = a.mag && s.mag_b[k].squaredNorm() > 0.0 ? &s.mag_b[k] : nullptr;  // Filter3D::mag_or_null
+    mahony_sample<T>(q, integral, s.gyr_b[k], s.acc_b[k], m, two_kp, two_ki, dt_fixed, s.t_s[k] - s.t_s[k - 1]);
+    const Quat qk = nwu_to_enu(Quat(q[0], q[1], q[2], q[3]));  // q_eb()
+    if (a.with_q) out.q_eb.push_back(qk);
+    if (a.with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(qk, a.conv)));  // Filter3D::angle()
+  }
+  for (int i = 0; i < 4; ++i) q_io[i] = q[i];
+  for (int i = 0; i < 3; ++i) i_io[i] = integral[i];
+}
+
+// The loops built for each x86-64 level (core/isa_levels.hpp) and chosen once per process; scalar
+// IEEE arithmetic with -ffp-contract=off, so every level gives the bits of update().
+template <class T>
+using MahonyLoop = void (*)(T*, T*, const ImuSeries&, std::size_t, const LoopArgs&, FilterOutput&);
+#define IMUBENCH_MAHONY_LOOPS(LEVEL, ATTR)                                                                        \
+  template <class T>                                                                                              \
+  ATTR void mahony_loop_##LEVEL(T* q, T* i, const ImuSeries& s, std::size_t k, const LoopArgs& a, FilterOutput& out) { \
+    mahony_loop<T>(q, i, s, k, a, out);                                                                           \
+  }
+IMUBENCH_MAHONY_LOOPS(baseline, )
+#if defined(IMUBENCH_HAS_X86_LEVELS)
+IMUBENCH_MAHONY_LOOPS(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
+IMUBENCH_MAHONY_LOOPS(x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
+#endif
+#undef IMUBENCH_MAHONY_LOOPS
+
+template <class T>
+MahonyLoop<T> pick_loop() {
+#if defined(IMUBENCH_HAS_X86_LEVELS)
+  if (cpu_runs(IsaLevel::x86_64_v4)) return mahony_loop_x86_64_v4<T>;
+  if (cpu_runs(IsaLevel::x86_64_v3)) return mahony_loop_x86_64_v3<T>;
+#endif
+  return mahony_loop_baseline<T>;
+}
+}  // namespace
+
 void Mahony::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) {
   const Vec3* m = mag_or_null(mag_b);
   st_.start(a, m);
-  if (f32_) {
-    float mf[3];
-    if (m) mf[0] = float(m->x()), mf[1] = float(m->y()), mf[2] = float(m->z());
-    mahony_step<float>(st_.f, if_, float(g.x()), float(g.y()), float(g.z()), float(a.x()), float(a.y()), float(a.z()),
-                       m ? mf : nullptr, 2.0f * float(p_.kp), 2.0f * float(p_.ki),
-                       dt_f32_ > 0.0f ? dt_f32_ : float(dt));
-  } else {
-    double md[3];
-    if (m) md[0] = m->x(), md[1] = m->y(), md[2] = m->z();
-    mahony_step<double>(st_.d, i_, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? md : nullptr, 2.0 * p_.kp, 2.0 * p_.ki, dt);
-  }
+  if (f32_)
+    mahony_sample<float>(st_.f, if_, g, a, m, 2.0f * float(p_.kp), 2.0f * float(p_.ki), dt_f32_, dt);
+  else
+    mahony_sample<double>(st_.d, i_, g, a, m, 2.0 * p_.kp, 2.0 * p_.ki, 0.0, dt);
+}
+
+FilterOutput Mahony::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
+  FilterOutput out = begin_run(s, with_q, with_angle);
+  const bool mag = uses_mag() && s.has_mag;
+  if (s.size() == 0) return out;
+  // The first sample through update() (it starts the attitude: TRIAD or init).
+  update(s.gyr_b[0], s.acc_b[0], mag ? &s.mag_b[0] : nullptr, s.dt(0));
+  if (with_q) out.q_eb.push_back(Mahony::q_eb());
+  if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(Mahony::q_eb(), conv_)));  // Filter3D::angle()
+  static const MahonyLoop<float> floop = pick_loop<float>();
+  static const MahonyLoop<double> dloop = pick_loop<double>();
+  const LoopArgs args{mag, with_q, with_angle, p_.kp, p_.ki, dt_f32_, conv_};
+  f32_ ? floop(st_.f, if_, s, 1, args, out) : dloop(st_.d, i_, s, 1, args, out);
+  return out;
 }
 
 Quat Mahony::q_eb() const { return st_.enu(f32_); }

@@ -31,6 +31,10 @@ class Mahony : public Filter3D {
   Quat q_eb() const override;
   Diagnostics diagnostics() const override;
 
+ protected:
+  /// A loop over the series with the state in locals; the same numbers as run_streaming.
+  FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) override;
+
  private:
   Params p_;
   bool f32_;
