@@ -177,8 +177,6 @@ template <bool Marg>
 }
 }  // namespace
 
-Quat nwu_to_enu(const Quat& q) { return kZ90 * q; }
-Quat enu_to_nwu(const Quat& q) { return kZ90.conjugate() * q; }
 
 const ParamTable<Madgwick::Params>& Madgwick::param_table() {
   static const ParamTable<Params> t{
@@ -301,8 +299,8 @@ struct LoopArgs {
     const Vec3& acc = s.acc_b[k];
     const float dt = static_cast<float>(s.t_s[k] - s.t_s[k - 1]);  // s.dt(k), k >= 1
     const bool m = a.mag && s.mag_b[k].squaredNorm() > 0.0;          // Filter3D::mag_or_null
-    const float mf[3] = {m ? float(s.mag_b[k].x()) : 0.0f, m ? float(s.mag_b[k].y()) : 0.0f,
-                         m ? float(s.mag_b[k].z()) : 0.0f};
+    float mf[3] = {0.0f, 0.0f, 0.0f};
+    if (m) mf[0] = float(s.mag_b[k].x()), mf[1] = float(s.mag_b[k].y()), mf[2] = float(s.mag_b[k].z());
     madgwick_step<float>(q, float(g.x()), float(g.y()), float(g.z()), float(acc.x()), float(acc.y()), float(acc.z()),
                          m ? mf : nullptr, beta, b_scale, dt);
     const Quat qk = nwu_to_enu(Quat(q[0], q[1], q[2], q[3]));  // q_eb()

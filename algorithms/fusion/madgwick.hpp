@@ -107,8 +107,16 @@ class Madgwick : public Filter3D {
   double qe_[4] = {1, 0, 0, 0};  ///< the double path's output, ENU [w x y z] (unit: r n rotated)
 };
 
-/// ENU <-> the native NWU frame of the Madgwick/Mahony filters: q_ENU = q_z(+90°) ⊗ q_NWU.
-Quat nwu_to_enu(const Quat& q_nwu);
-Quat enu_to_nwu(const Quat& q_enu);
+/// ENU <-> the native NWU frame of the x-io-style filters: q_ENU = q_z(+90°) ⊗ q_NWU, written out
+/// (the products with the zero components dropped: the same bits as the quaternion product, inlined
+/// into the filters' loops).
+inline Quat nwu_to_enu(const Quat& q) {
+  const double c = 0.70710678118654757;  // √½
+  return Quat(c * q.w() - c * q.z(), c * q.x() - c * q.y(), c * q.y() + c * q.x(), c * q.z() + c * q.w());
+}
+inline Quat enu_to_nwu(const Quat& q) {
+  const double c = 0.70710678118654757;
+  return Quat(c * q.w() + c * q.z(), c * q.x() + c * q.y(), c * q.y() - c * q.x(), c * q.z() - c * q.w());
+}
 
 }  // namespace imubench

@@ -1,0 +1,77 @@
+// The x-io-style filters' starts (madgwick, mahony: init = triad | broad_example | identity) and
+// their NWU frame: each start equals the run reset to that attitude, bit for bit; the BROAD example
+// code's start is the transpose of the first sample's TRIAD attitude taken in a south-east-up frame.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "algorithms/core/quaternion.hpp"
+#include "algorithms/fusion/madgwick.hpp"
+#include "algorithms/registry.hpp"
+#include "fusion/fusion_test_signals.hpp"
+
+using namespace imubench;
+using namespace imubench::test;
+
+namespace {
+ImuSeries signal() {
+  SignalOptions o;
+  o.duration_s = 5.0;
+  o.gyr_noise_rad_s = 0.002, o.acc_noise_m_s2 = 0.05, o.mag_noise_ut = 0.3;
+  return make_constant_rate_series(quat_from_euler_zyx(0.4, -0.3, 2.0), Vec3(0.2, -0.1, 0.3), o);
+}
+
+// The filter's run from `init` equals its run reset to `start` (ENU), sample by sample.
+void expect_start(const std::string& filter, const std::string& init, const Quat& start, const ImuSeries& s) {
+  for (const char* precision : {"double", "float32"}) {
+    const ParamSet ps{{"init", init}, {"precision", std::string(precision)}};
+    const FilterOutput a = make_filter(filter, ps)->run(s);
+    auto f = make_filter(filter, {{"precision", std::string(precision)}});
+    f->reset(s.fs_hz, &start);
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      f->update(s.gyr_b[k], s.acc_b[k], &s.mag_b[k], s.dt(k));
+      ASSERT_LT(quat_angle_between(a.q_eb[k], f->q_eb()), 1e-12) << filter << " " << init << " " << precision << " " << k;
+    }
+  }
+}
+}  // namespace
+
+TEST(XioFrame, NwuToEnuEqualsTheQuaternionProductBitwise) {
+  const Quat z90(std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5));
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int i = 0; i < 1000; ++i) {
+    const Quat q = Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
+    EXPECT_EQ(nwu_to_enu(q).coeffs(), (z90 * q).coeffs());
+    EXPECT_EQ(enu_to_nwu(q).coeffs(), (z90.conjugate() * q).coeffs());
+  }
+}
+
+TEST(XioStarts, EachInitEqualsTheRunResetToItsAttitude) {
+  const ImuSeries s = signal();
+  const Vec3 a = s.acc_b[0], m = s.mag_b[0];
+  const Vec3 x = a.cross(-m).cross(a), y = a.cross(x);
+  Mat3 r;
+  r.col(0) = x.normalized(), r.col(1) = y.normalized(), r.col(2) = a.normalized();
+  for (const char* filter : {"madgwick", "mahony"}) {
+    expect_start(filter, "triad", quat_from_acc_mag(a, &m), s);
+    expect_start(filter, "identity", nwu_to_enu(Quat::Identity()), s);
+    expect_start(filter, "broad_example", nwu_to_enu(Quat(r)), s);
+  }
+}
+
+// The example code's matrix, taken as body -> NWU, is (M R_eb)ᵀ with R_eb the first sample's TRIAD
+// attitude (ENU) and M the change to south-east-up axes: a transpose of an attitude, not one.
+TEST(XioStarts, BroadExampleStartIsTheTransposedTriadInSouthEastUpAxes) {
+  const ImuSeries s = signal();
+  const Vec3 a = s.acc_b[0], m = s.mag_b[0];
+  const Vec3 x = a.cross(-m).cross(a), y = a.cross(x);
+  Mat3 r;
+  r.col(0) = x.normalized(), r.col(1) = y.normalized(), r.col(2) = a.normalized();
+  Mat3 to_seu;
+  to_seu << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  const Mat3 triad = quat_from_acc_mag(a, &m).toRotationMatrix();
+  EXPECT_LT((r - (to_seu * triad).transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  // ... and that is far from the attitude itself (the truth here).
+  EXPECT_GT(rad2deg(quat_angle_between(nwu_to_enu(Quat(r)), s.truth->q_eb[0])), 10.0);
+}
