@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "algorithms/core/isa_levels.hpp"
+
 namespace imubench {
 
 // ---------------------------------------------------------------- low-pass
@@ -23,38 +25,6 @@ VqfLowPassCoeffs VqfLowPassCoeffs::make(double tau_s, double ts_s) {
   return c;
 }
 
-template <int N>
-void VqfLowPassState<N>::step(const VqfLowPassCoeffs& c, const double* x, double* y) {
-  if (c.pass) {
-    for (int i = 0; i < N; ++i) y[i] = x[i];
-    return;
-  }
-  if (averaging) {
-    ++count;
-    for (int i = 0; i < N; ++i) {
-      sum[i] += x[i];
-      y[i] = sum[i] / static_cast<double>(count);
-    }
-    // After τ seconds: the states of the steady response to a constant input equal to the mean
-    // (y = x = m: z0 = m (1 − b0), z1 = m (b2 − a2)).
-    if (static_cast<double>(count) * c.ts_s >= c.tau_s) {
-      averaging = false;
-      for (int i = 0; i < N; ++i) z[i] = {y[i] * (1.0 - c.b[0]), y[i] * (c.b[2] - c.a[1])};
-    }
-    return;
-  }
-  for (int i = 0; i < N; ++i) {
-    const double xi = x[i];
-    const double yi = c.b[0] * xi + z[i][0];
-    z[i][0] = c.b[1] * xi - c.a[0] * yi + z[i][1];
-    z[i][1] = c.b[2] * xi - c.a[1] * yi;
-    y[i] = yi;
-  }
-}
-
-template struct VqfLowPassState<2>;
-template struct VqfLowPassState<3>;
-template struct VqfLowPassState<9>;
 
 // ---------------------------------------------------------------- coefficients and state
 
@@ -69,7 +39,7 @@ double gain_from_tau(double tau, double ts) {
   if (tau == 0.0) return 1.0;
   return 1.0 - std::exp(-ts / tau);
 }
-Vec3 clipped(Vec3 v, double lim) { return v.cwiseMax(-lim).cwiseMin(lim); }
+[[gnu::always_inline]] inline Vec3 clipped(Vec3 v, double lim) { return v.cwiseMax(-lim).cwiseMin(lim); }
 }  // namespace
 
 VqfCoefficients VqfCoefficients::make(const VqfParams& p, double ts) {
@@ -164,7 +134,7 @@ void Vqf::reset_state() { state_ = VqfState::initial(c_); }
 
 void Vqf::set_state(const VqfState& s) {
   state_ = s;
-  out_ = (mag_ ? quat_9d() : quat_6d()).normalized();
+  out_ = mag_ ? quat_9d() : quat_6d();
 }
 
 void Vqf::reset(double fs_hz, const Quat* initial) {
@@ -177,7 +147,7 @@ void Vqf::reset(double fs_hz, const Quat* initial) {
   out_ = state_.gyr_quat;
 }
 
-void Vqf::update_gyr(const Vec3& gyr) {
+[[gnu::always_inline]] inline void Vqf::gyr_step(const Vec3& gyr) {
   VqfState& s = state_;
   if (p_.rest_bias || p_.mag_rejection) {
     s.rest_gyr_lp.step(c_.rest_gyr_lp, gyr.data(), s.rest_last_gyr_lp.data());
@@ -192,13 +162,22 @@ void Vqf::update_gyr(const Vec3& gyr) {
   const double wn = w.norm();
   if (wn > std::numeric_limits<double>::epsilon()) {
     const double h = 0.5 * wn * c_.ts;
-    const double sn = std::sin(h) / wn;
-    s.gyr_quat = s.gyr_quat * Quat(std::cos(h), sn * w.x(), sn * w.y(), sn * w.z());
+    double cs, sn;
+    if (h < 0.05) {
+      // The Taylor series of cos h and sin(h)/|ω| (truncation below 1e-15 at h < 0.05, i.e. below
+      // 5.7 deg per sample): a step is small at IMU rates, and this avoids a sincos call.
+      const double h2 = h * h;
+      cs = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0 - h2 / 720.0));
+      sn = 0.5 * c_.ts * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 / 5040.0)));
+    } else {
+      cs = std::cos(h), sn = std::sin(h) / wn;
+    }
+    s.gyr_quat = s.gyr_quat * Quat(cs, sn * w.x(), sn * w.y(), sn * w.z());
     s.gyr_quat.normalize();
   }
 }
 
-void Vqf::update_acc(const Vec3& acc) {
+[[gnu::always_inline]] inline void Vqf::acc_step(const Vec3& acc) {
   if (acc.x() == 0.0 && acc.y() == 0.0 && acc.z() == 0.0) return;
   VqfState& s = state_;
   if (p_.rest_bias) {
@@ -251,16 +230,21 @@ void Vqf::update_acc(const Vec3& acc) {
   if (!measure) return;
   // The disagreement is clipped (this also bounds the harm of the first inclination correction).
   e = clipped(e, c_.bias_clip);
-  const Mat3 ph = s.bias_p * r.transpose();
-  Mat3 sm = r * ph;
-  sm.diagonal() += w;
-  const Mat3 k = ph * sm.inverse();
-  s.bias += k * e;
-  s.bias_p -= k * r * s.bias_p;
+  // The library's update b += K e, P -= K R P with K = P Rᵀ (W + R P Rᵀ)⁻¹ for the diagonal W, as
+  // three scalar updates (the same filter without the 3 × 3 inverse): row i of R with the residual
+  // e_i less what the earlier rows have already moved b along it.
+  const Vec3 b0 = s.bias;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 h = r.row(i).transpose();
+    const Vec3 ph = s.bias_p * h;
+    const Vec3 k = ph * (1.0 / (h.dot(ph) + w[i]));
+    s.bias += k * (e[i] - h.dot(s.bias - b0));
+    s.bias_p -= k * ph.transpose();
+  }
   s.bias = clipped(s.bias, c_.bias_clip);
 }
 
-void Vqf::update_mag(const Vec3& mag) {
+[[gnu::always_inline]] inline void Vqf::mag_step(const Vec3& mag) {
   if (mag.x() == 0.0 && mag.y() == 0.0 && mag.z() == 0.0) return;
   VqfState& s = state_;
   const Vec3 m_e = quat_6d() * mag;
@@ -323,14 +307,10 @@ void Vqf::update_mag(const Vec3& mag) {
   s.delta = wrap_pi(s.delta + k * err);
 }
 
-Quat Vqf::quat_9d() const {
-  const double h = 0.5 * state_.delta;
-  return Quat(std::cos(h), 0.0, 0.0, std::sin(h)) * quat_6d();
-}
+// A product of unit quaternions (unit to rounding, not renormalised, as the library).
+[[gnu::always_inline]] inline Quat Vqf::output() const { return sign_aligned(mag_ ? quat_9d() : quat_6d(), out_); }
 
-Quat Vqf::output() const { return sign_aligned((mag_ ? quat_9d() : quat_6d()).normalized(), out_); }
-
-void Vqf::step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
+[[gnu::always_inline]] inline void Vqf::step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
   if (!configured_) {
     // No sampling rate was told: the coefficients follow the first sample interval.
     configure(dt > 0.0 ? dt : 0.01);
@@ -338,22 +318,53 @@ void Vqf::step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double d
     reset_state();
     state_.gyr_quat = q0;
   }
-  update_gyr(gyr_b);
-  update_acc(acc_b);
-  if (const Vec3* m = mag_or_null(mag_b)) update_mag(*m);
+  gyr_step(gyr_b);
+  acc_step(acc_b);
+  if (const Vec3* m = mag_or_null(mag_b)) mag_step(*m);
   out_ = output();
 }
 
 void Vqf::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) { step(gyr_b, acc_b, mag_b, dt); }
+void Vqf::update_gyr(const Vec3& gyr_b) { gyr_step(gyr_b); }
+void Vqf::update_acc(const Vec3& acc_b) { acc_step(acc_b); }
+void Vqf::update_mag(const Vec3& mag_b) { mag_step(mag_b); }
 
-FilterOutput Vqf::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
-  FilterOutput out = begin_run(s, with_q, with_angle);
+[[gnu::always_inline]] inline void Vqf::run_loop(const ImuSeries& s, bool with_q, bool with_angle, FilterOutput& out) {
   const bool mag = uses_mag() && s.has_mag;
   for (std::size_t k = 0; k < s.size(); ++k) {
     step(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
     if (with_q) out.q_eb.push_back(out_);
-    if (with_angle) out.angle_rad.push_back(Filter3D::angle());
+    if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(out_, conv_)));  // Filter3D::angle()
   }
+}
+
+// The loop built for each x86-64 level (core/isa_levels.hpp) and chosen once per process; scalar
+// IEEE arithmetic with -ffp-contract=off, so every level gives the bits of update().
+struct VqfLoops {
+  using Loop = void (*)(Vqf&, const ImuSeries&, bool, bool, FilterOutput&);
+#define IMUBENCH_VQF_LOOP(NAME, ATTR)                                                                \
+  ATTR static void NAME(Vqf& f, const ImuSeries& s, bool with_q, bool with_angle, FilterOutput& out) { \
+    f.run_loop(s, with_q, with_angle, out);                                                          \
+  }
+  IMUBENCH_VQF_LOOP(baseline, )
+#if defined(IMUBENCH_HAS_X86_LEVELS)
+  IMUBENCH_VQF_LOOP(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
+  IMUBENCH_VQF_LOOP(x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
+#endif
+#undef IMUBENCH_VQF_LOOP
+  static Loop pick() {
+#if defined(IMUBENCH_HAS_X86_LEVELS)
+    if (cpu_runs(IsaLevel::x86_64_v4)) return x86_64_v4;
+    if (cpu_runs(IsaLevel::x86_64_v3)) return x86_64_v3;
+#endif
+    return baseline;
+  }
+};
+
+FilterOutput Vqf::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
+  FilterOutput out = begin_run(s, with_q, with_angle);
+  static const VqfLoops::Loop loop = VqfLoops::pick();
+  loop(*this, s, with_q, with_angle, out);
   return out;
 }
 

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "algorithms/fusion/filter3d_common.hpp"
 
@@ -47,7 +48,33 @@ struct VqfLowPassState {
   long count = 0;                            ///< samples of the running-mean phase so far
   bool averaging = true;                     ///< still in the running-mean phase
   /// y = filtered x (x and y may alias).
-  void step(const VqfLowPassCoeffs& c, const double* x, double* y);
+  [[gnu::always_inline]] void step(const VqfLowPassCoeffs& c, const double* x, double* y) {
+    if (c.pass) {
+      for (int i = 0; i < N; ++i) y[i] = x[i];
+      return;
+    }
+    if (averaging) {
+      ++count;
+      for (int i = 0; i < N; ++i) {
+        sum[i] += x[i];
+        y[i] = sum[i] / static_cast<double>(count);
+      }
+      // After τ seconds: the states of the steady response to a constant input equal to the mean
+      // (y = x = m: z0 = m (1 − b0), z1 = m (b2 − a2)).
+      if (static_cast<double>(count) * c.ts_s >= c.tau_s) {
+        averaging = false;
+        for (int i = 0; i < N; ++i) z[i] = {y[i] * (1.0 - c.b[0]), y[i] * (c.b[2] - c.a[1])};
+      }
+      return;
+    }
+    for (int i = 0; i < N; ++i) {
+      const double xi = x[i];
+      const double yi = c.b[0] * xi + z[i][0];
+      z[i][0] = c.b[1] * xi - c.a[0] * yi + z[i][1];
+      z[i][1] = c.b[2] * xi - c.a[1] * yi;
+      y[i] = yi;
+    }
+  }
 };
 
 struct VqfParams : Filter3DCommonParams {
@@ -170,7 +197,10 @@ class Vqf : public Filter3D {
   void update_mag(const Vec3& mag_b);
   /// q_acc ⊗ q_gyr and q_z(δ) ⊗ q_acc ⊗ q_gyr (not renormalised, as the library).
   Quat quat_6d() const { return state_.acc_quat * state_.gyr_quat; }
-  Quat quat_9d() const;
+  Quat quat_9d() const {
+    const double h = 0.5 * state_.delta;
+    return Quat(std::cos(h), 0.0, 0.0, std::sin(h)) * quat_6d();
+  }
 
   const Params& params() const { return p_; }
   const VqfCoefficients& coefficients() const { return c_; }
@@ -196,8 +226,14 @@ class Vqf : public Filter3D {
 
  private:
   void configure(double ts);
+  // The bodies of update_gyr / update_acc / update_mag / update, inlined into the batch loop.
+  void gyr_step(const Vec3& gyr_b);
+  void acc_step(const Vec3& acc_b);
+  void mag_step(const Vec3& mag_b);
   void step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt);
   Quat output() const;
+  void run_loop(const ImuSeries& series, bool with_q, bool with_angle, FilterOutput& out);
+  friend struct VqfLoops;  // run_loop built for each x86-64 level (vqf.cpp)
 
   Params p_;
   VqfCoefficients c_;
