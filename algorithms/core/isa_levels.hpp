@@ -9,6 +9,10 @@
 #define IMUBENCH_HAS_X86_LEVELS 1
 #define IMUBENCH_TARGET_X86_64_V3 __attribute__((target("arch=x86-64-v3")))
 #define IMUBENCH_TARGET_X86_64_V4 __attribute__((target("arch=x86-64-v4")))
+#else
+// Elsewhere a variant built "for" a level is a copy of the baseline (pick_level never picks it).
+#define IMUBENCH_TARGET_X86_64_V3
+#define IMUBENCH_TARGET_X86_64_V4
 #endif
 
 namespace imubench {
@@ -28,6 +32,14 @@ inline bool cpu_runs(IsaLevel level) {
 #else
   return level == IsaLevel::baseline;
 #endif
+}
+
+/// Of one function built per level, the one for the highest level this CPU runs.
+template <class F>
+F pick_level(F baseline, F x86_64_v3, F x86_64_v4) {
+  if (cpu_runs(IsaLevel::x86_64_v4)) return x86_64_v4;
+  if (cpu_runs(IsaLevel::x86_64_v3)) return x86_64_v3;
+  return baseline;
 }
 
 }  // namespace imubench

@@ -248,19 +248,14 @@ struct FusionAhrsLoops {
   }
   IMUBENCH_FUSION_AHRS_LOOP(approx_baseline, , true)
   IMUBENCH_FUSION_AHRS_LOOP(exact_baseline, , false)
-#if defined(IMUBENCH_HAS_X86_LEVELS)
-  IMUBENCH_FUSION_AHRS_LOOP(approx_v3, IMUBENCH_TARGET_X86_64_V3, true)
-  IMUBENCH_FUSION_AHRS_LOOP(exact_v3, IMUBENCH_TARGET_X86_64_V3, false)
-  IMUBENCH_FUSION_AHRS_LOOP(approx_v4, IMUBENCH_TARGET_X86_64_V4, true)
-  IMUBENCH_FUSION_AHRS_LOOP(exact_v4, IMUBENCH_TARGET_X86_64_V4, false)
-#endif
+  IMUBENCH_FUSION_AHRS_LOOP(approx_x86_64_v3, IMUBENCH_TARGET_X86_64_V3, true)
+  IMUBENCH_FUSION_AHRS_LOOP(exact_x86_64_v3, IMUBENCH_TARGET_X86_64_V3, false)
+  IMUBENCH_FUSION_AHRS_LOOP(approx_x86_64_v4, IMUBENCH_TARGET_X86_64_V4, true)
+  IMUBENCH_FUSION_AHRS_LOOP(exact_x86_64_v4, IMUBENCH_TARGET_X86_64_V4, false)
 #undef IMUBENCH_FUSION_AHRS_LOOP
   static Loop pick(bool approx) {
-#if defined(IMUBENCH_HAS_X86_LEVELS)
-    if (cpu_runs(IsaLevel::x86_64_v4)) return approx ? approx_v4 : exact_v4;
-    if (cpu_runs(IsaLevel::x86_64_v3)) return approx ? approx_v3 : exact_v3;
-#endif
-    return approx ? approx_baseline : exact_baseline;
+    return approx ? pick_level<Loop>(approx_baseline, approx_x86_64_v3, approx_x86_64_v4)
+                  : pick_level<Loop>(exact_baseline, exact_x86_64_v3, exact_x86_64_v4);
   }
 };
 

@@ -328,20 +328,9 @@ using FloatLoop = void (*)(float*, const ImuSeries&, std::size_t, const LoopArgs
     float_loop(q, s, k, a, out);                                                                                \
   }
 IMUBENCH_MADGWICK_LOOPS(baseline, )
-#if defined(IMUBENCH_HAS_X86_LEVELS)
 IMUBENCH_MADGWICK_LOOPS(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
 IMUBENCH_MADGWICK_LOOPS(x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
-#endif
 #undef IMUBENCH_MADGWICK_LOOPS
-
-template <class Loop>
-Loop pick_loop(Loop baseline, [[maybe_unused]] Loop v3, [[maybe_unused]] Loop v4) {
-#if defined(IMUBENCH_HAS_X86_LEVELS)
-  if (cpu_runs(IsaLevel::x86_64_v4)) return v4;
-  if (cpu_runs(IsaLevel::x86_64_v3)) return v3;
-#endif
-  return baseline;
-}
 }  // namespace
 
 FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
@@ -354,13 +343,8 @@ FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angl
     if (with_q) out.q_eb.push_back(q);
     if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(q, conv_)));  // Filter3D::angle()
   }
-#if defined(IMUBENCH_HAS_X86_LEVELS)
-  static const DoubleLoop dloop = pick_loop(double_loop_baseline, double_loop_x86_64_v3, double_loop_x86_64_v4);
-  static const FloatLoop floop = pick_loop(float_loop_baseline, float_loop_x86_64_v3, float_loop_x86_64_v4);
-#else
-  static const DoubleLoop dloop = double_loop_baseline;
-  static const FloatLoop floop = float_loop_baseline;
-#endif
+  static const DoubleLoop dloop = pick_level(double_loop_baseline, double_loop_x86_64_v3, double_loop_x86_64_v4);
+  static const FloatLoop floop = pick_level(float_loop_baseline, float_loop_x86_64_v3, float_loop_x86_64_v4);
   const LoopArgs args{mag, with_q, with_angle, p_.beta, b_scale_, conv_};
   if (k < s.size()) f32_ ? floop(st_.f, s, k, args, out) : dloop(ds_, qe_, s, k, args, out);
   return out;

@@ -127,19 +127,13 @@ using MahonyLoop = void (*)(T*, T*, const ImuSeries&, std::size_t, const LoopArg
     mahony_loop<T>(q, i, s, k, a, out);                                                                           \
   }
 IMUBENCH_MAHONY_LOOPS(baseline, )
-#if defined(IMUBENCH_HAS_X86_LEVELS)
 IMUBENCH_MAHONY_LOOPS(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
 IMUBENCH_MAHONY_LOOPS(x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
-#endif
 #undef IMUBENCH_MAHONY_LOOPS
 
 template <class T>
 MahonyLoop<T> pick_loop() {
-#if defined(IMUBENCH_HAS_X86_LEVELS)
-  if (cpu_runs(IsaLevel::x86_64_v4)) return mahony_loop_x86_64_v4<T>;
-  if (cpu_runs(IsaLevel::x86_64_v3)) return mahony_loop_x86_64_v3<T>;
-#endif
-  return mahony_loop_baseline<T>;
+  return pick_level<MahonyLoop<T>>(mahony_loop_baseline<T>, mahony_loop_x86_64_v3<T>, mahony_loop_x86_64_v4<T>);
 }
 }  // namespace
 

@@ -347,23 +347,14 @@ struct VqfLoops {
     f.run_loop(s, with_q, with_angle, out);                                                          \
   }
   IMUBENCH_VQF_LOOP(baseline, )
-#if defined(IMUBENCH_HAS_X86_LEVELS)
   IMUBENCH_VQF_LOOP(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
   IMUBENCH_VQF_LOOP(x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
-#endif
 #undef IMUBENCH_VQF_LOOP
-  static Loop pick() {
-#if defined(IMUBENCH_HAS_X86_LEVELS)
-    if (cpu_runs(IsaLevel::x86_64_v4)) return x86_64_v4;
-    if (cpu_runs(IsaLevel::x86_64_v3)) return x86_64_v3;
-#endif
-    return baseline;
-  }
 };
 
 FilterOutput Vqf::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
   FilterOutput out = begin_run(s, with_q, with_angle);
-  static const VqfLoops::Loop loop = VqfLoops::pick();
+  static const VqfLoops::Loop loop = pick_level<VqfLoops::Loop>(VqfLoops::baseline, VqfLoops::x86_64_v3, VqfLoops::x86_64_v4);
   loop(*this, s, with_q, with_angle, out);
   return out;
 }

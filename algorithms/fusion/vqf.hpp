@@ -9,15 +9,17 @@
 // Shaped as the authors' library: Params (the paper's units, so its defaults read as published) →
 // VqfCoefficients (SI, from the params and the sample time) → VqfState (reset / get / set), with a
 // batch run beside the streaming update. One sample time for gyr, acc and mag (our series share a
-// clock; the authors allow three). The bias covariance is kept in (rad/s)² (the authors: (0.01 °/s)²;
-// the same filter up to rounding).
+// clock; the authors allow three). The same filter up to rounding: the bias covariance in (rad/s)²
+// (the authors: (0.01 °/s)²), its update as three scalar updates instead of a 3 × 3 inverse, the
+// strapdown step's cos/sin by their Taylor series for small steps (docs/orientation-references.md).
 //
 // form = "authors" (default) is the library. form = "early_rejection" is this project's earlier
 // VQF, kept as a named variant because it scores better on BROAD (docs/orientation-references.md):
 // the magnetic rejection timer starts at 0 instead of mag_max_rejection_time, so a field judged
 // disturbed before a reference is accepted is ignored for up to that time instead of used at half
 // gain; and the bias process noise is (0.1·bias_sigma_init)² Ts/T_f instead of (0.1 °/s)² Ts/T_f
-// (4× smaller at the defaults). motion_bias, rest_bias and mag_rejection all off is the paper's "basic" variant.
+// (4× smaller at the defaults). motion_bias, rest_bias and mag_rejection all off is the paper's
+// "basic" variant.
 // Output q_eb (ENU, body → earth): 6d q_acc ⊗ q_gyr, 9d q_z(δ) ⊗ q_acc ⊗ q_gyr.
 #pragma once
 

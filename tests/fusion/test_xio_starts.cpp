@@ -21,6 +21,14 @@ ImuSeries signal() {
   return make_constant_rate_series(quat_from_euler_zyx(0.4, -0.3, 2.0), Vec3(0.2, -0.1, 0.3), o);
 }
 
+// The BROAD example code's matrix (quatFromAccMag): columns x = (a × −m) × a, y = a × x, z = a.
+Mat3 example_matrix(const Vec3& a, const Vec3& m) {
+  const Vec3 x = a.cross(-m).cross(a), y = a.cross(x);
+  Mat3 r;
+  r.col(0) = x.normalized(), r.col(1) = y.normalized(), r.col(2) = a.normalized();
+  return r;
+}
+
 // The filter's run from `init` equals its run reset to `start` (ENU), sample by sample.
 void expect_start(const std::string& filter, const std::string& init, const Quat& start, const ImuSeries& s) {
   for (const char* precision : {"double", "float32"}) {
@@ -50,9 +58,7 @@ TEST(XioFrame, NwuToEnuEqualsTheQuaternionProductBitwise) {
 TEST(XioStarts, EachInitEqualsTheRunResetToItsAttitude) {
   const ImuSeries s = signal();
   const Vec3 a = s.acc_b[0], m = s.mag_b[0];
-  const Vec3 x = a.cross(-m).cross(a), y = a.cross(x);
-  Mat3 r;
-  r.col(0) = x.normalized(), r.col(1) = y.normalized(), r.col(2) = a.normalized();
+  const Mat3 r = example_matrix(a, m);
   for (const char* filter : {"madgwick", "mahony"}) {
     expect_start(filter, "triad", quat_from_acc_mag(a, &m), s);
     expect_start(filter, "identity", nwu_to_enu(Quat::Identity()), s);
@@ -65,9 +71,7 @@ TEST(XioStarts, EachInitEqualsTheRunResetToItsAttitude) {
 TEST(XioStarts, BroadExampleStartIsTheTransposedTriadInSouthEastUpAxes) {
   const ImuSeries s = signal();
   const Vec3 a = s.acc_b[0], m = s.mag_b[0];
-  const Vec3 x = a.cross(-m).cross(a), y = a.cross(x);
-  Mat3 r;
-  r.col(0) = x.normalized(), r.col(1) = y.normalized(), r.col(2) = a.normalized();
+  const Mat3 r = example_matrix(a, m);
   Mat3 to_seu;
   to_seu << 0, -1, 0, 1, 0, 0, 0, 0, 1;
   const Mat3 triad = quat_from_acc_mag(a, &m).toRotationMatrix();
