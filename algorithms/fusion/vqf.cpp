@@ -244,10 +244,10 @@ void Vqf::reset(double fs_hz, const Quat* initial) {
   s.bias = clipped(s.bias, c_.bias_clip);
 }
 
-[[gnu::always_inline]] inline void Vqf::mag_step(const Vec3& mag) {
+[[gnu::always_inline]] inline void Vqf::mag_step(const Vec3& mag, const Quat& q6) {
   if (mag.x() == 0.0 && mag.y() == 0.0 && mag.z() == 0.0) return;
   VqfState& s = state_;
-  const Vec3 m_e = quat_6d() * mag;
+  const Vec3 m_e = q6 * mag;
   if (p_.mag_rejection) {
     double nd[2] = {m_e.norm(), 0.0};
     nd[1] = -std::asin(m_e.z() / nd[0]);
@@ -308,7 +308,9 @@ void Vqf::reset(double fs_hz, const Quat* initial) {
 }
 
 // A product of unit quaternions (unit to rounding, not renormalised, as the library).
-[[gnu::always_inline]] inline Quat Vqf::output() const { return sign_aligned(mag_ ? quat_9d() : quat_6d(), out_); }
+[[gnu::always_inline]] inline Quat Vqf::output(const Quat& q6) const {
+  return sign_aligned(mag_ ? with_heading(q6) : q6, out_);
+}
 
 [[gnu::always_inline]] inline void Vqf::step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
   if (!configured_) {
@@ -320,14 +322,16 @@ void Vqf::reset(double fs_hz, const Quat* initial) {
   }
   gyr_step(gyr_b);
   acc_step(acc_b);
-  if (const Vec3* m = mag_or_null(mag_b)) mag_step(*m);
-  out_ = output();
+  // q_acc ⊗ q_gyr once for the heading and the output (the acc step has its own, before the bias).
+  const Quat q6 = quat_6d();
+  if (const Vec3* m = mag_or_null(mag_b)) mag_step(*m, q6);
+  out_ = output(q6);
 }
 
 void Vqf::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) { step(gyr_b, acc_b, mag_b, dt); }
 void Vqf::update_gyr(const Vec3& gyr_b) { gyr_step(gyr_b); }
 void Vqf::update_acc(const Vec3& acc_b) { acc_step(acc_b); }
-void Vqf::update_mag(const Vec3& mag_b) { mag_step(mag_b); }
+void Vqf::update_mag(const Vec3& mag_b) { mag_step(mag_b, quat_6d()); }
 
 [[gnu::always_inline]] inline void Vqf::run_loop(const ImuSeries& s, bool with_q, bool with_angle, FilterOutput& out) {
   const bool mag = uses_mag() && s.has_mag;

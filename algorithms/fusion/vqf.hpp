@@ -199,9 +199,11 @@ class Vqf : public Filter3D {
   void update_mag(const Vec3& mag_b);
   /// q_acc ⊗ q_gyr and q_z(δ) ⊗ q_acc ⊗ q_gyr (not renormalised, as the library).
   Quat quat_6d() const { return state_.acc_quat * state_.gyr_quat; }
-  Quat quat_9d() const {
+  Quat quat_9d() const { return with_heading(quat_6d()); }
+  /// q_z(δ) ⊗ q6: the heading offset applied to a 6D attitude.
+  Quat with_heading(const Quat& q6) const {
     const double h = 0.5 * state_.delta;
-    return Quat(std::cos(h), 0.0, 0.0, std::sin(h)) * quat_6d();
+    return Quat(std::cos(h), 0.0, 0.0, std::sin(h)) * q6;
   }
 
   const Params& params() const { return p_; }
@@ -231,9 +233,10 @@ class Vqf : public Filter3D {
   // The bodies of update_gyr / update_acc / update_mag / update, inlined into the batch loop.
   void gyr_step(const Vec3& gyr_b);
   void acc_step(const Vec3& acc_b);
-  void mag_step(const Vec3& mag_b);
+  void mag_step(const Vec3& mag_b, const Quat& q6);
   void step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt);
-  Quat output() const;
+  /// q_eb() from q6 = quat_6d(): 9d quat_9d(), sign-aligned with the previous output.
+  Quat output(const Quat& q6) const;
   void run_loop(const ImuSeries& series, bool with_q, bool with_angle, FilterOutput& out);
   friend struct VqfLoops;  // run_loop built for each x86-64 level (vqf.cpp)
 
