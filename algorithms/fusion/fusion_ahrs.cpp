@@ -225,7 +225,8 @@ Quat FusionAhrs::q_eb() const { return enu_of(s_.q); }
 // The loop with the state in locals (through the members it would be stored and reloaded every
 // sample, on the dependency chain).
 template <bool Approx>
-[[gnu::always_inline]] inline void FusionAhrs::run_loop(const ImuSeries& series, bool mag, bool with_q, bool with_angle, FilterOutput& out) {
+[[gnu::always_inline]] inline void FusionAhrs::run_loop(const ImuSeries& series, bool mag, bool with_q, bool with_angle,
+                                                        FilterOutput& out) {
   State s = s_;
   const Settings c = c_;
   for (std::size_t k = 0; k < series.size(); ++k) {

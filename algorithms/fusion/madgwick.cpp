@@ -13,7 +13,8 @@ const Quat kZ90(std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5));
 
 // One filter step in precision T; q in the native frame, a/m raw (normalised here).
 template <class T>
-[[gnu::always_inline]] inline void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T beta, T b_scale, T dt) {
+[[gnu::always_inline]] inline void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T beta,
+                                                 T b_scale, T dt) {
   const T half = T(0.5), two = T(2);
   T q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   T d0 = half * (-q1 * gx - q2 * gy - q3 * gz);

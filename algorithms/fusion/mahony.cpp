@@ -14,7 +14,8 @@ namespace {
 // float32 the published BROAD numbers depend on it at the 0.01 deg level; in double the order is
 // immaterial. two_kp = 2 Kp and two_ki = 2 Ki multiply the half errors, so the law is e = 2 half_e.
 template <class T>
-[[gnu::always_inline]] inline void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T two_kp, T two_ki, T dt) {
+[[gnu::always_inline]] inline void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, const T* m,
+                                               T two_kp, T two_ki, T dt) {
   const T half = T(0.5), two = T(2), one = T(1);
   T q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   if (!(ax == T(0) && ay == T(0) && az == T(0))) {

@@ -121,7 +121,8 @@ TEST(BroadData, MahonyFromTheTriadStartDiffersFromThePublishedByMoreThan0p1Deg) 
   for (const auto& id : ds->recordings()) {
     const OrientationRmse r = run_broad("mahony", {{"kp", 0.74}, {"ki", 0.0012}, {"precision", std::string("float32")}},
                                         ds->load(id));
-    worst = std::max(worst, std::abs(r.total_deg - ref.at("trials").at(id).at("tagp_parameters").at("total_rmse_deg").get<double>()));
+    const double pub = ref.at("trials").at(id).at("tagp_parameters").at("total_rmse_deg").get<double>();
+    worst = std::max(worst, std::abs(r.total_deg - pub));
   }
   std::printf("mahony init=triad: largest per-trial total deviation from the published %.3f deg\n", worst);
   EXPECT_GT(worst, 0.1);  // the start matters (else init = broad_example would be needless)
