@@ -1,10 +1,15 @@
 // Cost of every registered orientation filter: ns per sample, one thread, double precision
-// (targets in docs/performance.md: kf < 10, madgwick MARG < 40, RLS family at L = 1 < 30, vqf <= 362).
+// (targets in docs/performance.md: kf < 10, madgwick MARG < 40, RLS family at L = 1 < 30, vqf <= 362),
+// and the forms compared with their peers on BROAD-like input (fusion_broad/*, the descriptors'
+// "broad" variants; targets, the peers' times: mahony <= 40, madgwick float32 <= 58,
+// fusion_ahrs <= 36, vqf <= 250).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/quaternion.hpp"
@@ -17,22 +22,25 @@ struct Input {
   std::vector<Vec3> gyr, acc, mag;
 };
 
-// A slowly tumbling body with noise (no synthesizer dependency), 100 Hz.
+// A slowly tumbling body with noise (no synthesizer dependency), sampled at fs.
+Input tumbling(double fs) {
+  Input s;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const Earth earth;
+  const Vec3 w(0.3, -0.2, 0.25);
+  for (int k = 0; k < 4096; ++k) {
+    const Quat q = quat_exp(w * (k / fs));
+    s.gyr.push_back(w + 0.002 * Vec3(n(rng), n(rng), n(rng)));
+    s.acc.push_back(q.conjugate() * Vec3(0, 0, earth.gravity_m_s2) + 0.05 * Vec3(n(rng), n(rng), n(rng)));
+    s.mag.push_back(q.conjugate() * earth.m_e() + 0.3 * Vec3(n(rng), n(rng), n(rng)));
+  }
+  return s;
+}
+
+// 100 Hz.
 const Input& input() {
-  static const Input in = [] {
-    Input s;
-    std::mt19937_64 rng(7);
-    std::normal_distribution<double> n(0.0, 1.0);
-    const Earth earth;
-    const Vec3 w(0.3, -0.2, 0.25);
-    for (int k = 0; k < 4096; ++k) {
-      const Quat q = quat_exp(w * (k / 100.0));
-      s.gyr.push_back(w + 0.002 * Vec3(n(rng), n(rng), n(rng)));
-      s.acc.push_back(q.conjugate() * Vec3(0, 0, earth.gravity_m_s2) + 0.05 * Vec3(n(rng), n(rng), n(rng)));
-      s.mag.push_back(q.conjugate() * earth.m_e() + 0.3 * Vec3(n(rng), n(rng), n(rng)));
-    }
-    return s;
-  }();
+  static const Input in = tumbling(100.0);
   return in;
 }
 
@@ -55,14 +63,14 @@ void run_filter(benchmark::State& st, const std::string& name, const ParamSet& p
   st.SetLabel("ns/sample");
 }
 
-// The input as a 100 Hz series (with the magnetometer when `mag`).
-ImuSeries input_series(bool mag) {
-  const Input& in = input();
+// The input as a series at fs (with the magnetometer when `mag`).
+ImuSeries input_series(bool mag, double fs = 100.0) {
+  const Input& in = fs == 100.0 ? input() : tumbling(fs);
   ImuSeries s;
-  s.fs_hz = 100.0;
+  s.fs_hz = fs;
   s.has_mag = mag;
   for (std::size_t k = 0; k < in.gyr.size(); ++k) {
-    s.t_s.push_back(static_cast<double>(k) / 100.0);
+    s.t_s.push_back(static_cast<double>(k) / fs);
     s.gyr_b.push_back(in.gyr[k]);
     s.acc_b.push_back(in.acc[k]);
     if (mag) s.mag_b.push_back(in.mag[k]);
@@ -82,9 +90,9 @@ void per_sample(benchmark::State& st, std::size_t n) {
 // then the batch path; the 1-D filters' angle, the 3-D filters' quaternion (with_angle = false:
 // the per-sample 1-D projection is an atan2 outside the filter); time per sample, next to the
 // streaming fusion/<name>.
-void run_batch(benchmark::State& st, const std::string& name, const ParamSet& params, bool limb) {
+void run_batch(benchmark::State& st, const std::string& name, const ParamSet& params, bool limb, double fs = 100.0) {
   auto f = make_filter(name, params);
-  const ImuSeries s = input_series(!limb && f->uses_mag());
+  const ImuSeries s = input_series(!limb && f->uses_mag(), fs);
   std::vector<std::pair<SharedInput, std::shared_ptr<const void>>> shared;
   for (SharedInput& in : f->shared_inputs()) shared.emplace_back(in, in.compute(s));
   double sink = 0.0;
@@ -106,10 +114,17 @@ const bool registered = [] {
     if (d.bench_batch)
       benchmark::RegisterBenchmark(("fusion_batch/" + a->name).c_str(),
                                    [n = a->name, limb](benchmark::State& st) { run_batch(st, n, {}, limb); });
-    // The descriptor's variants (e.g. the RLS family at the thesis grids' longer L).
+    // The descriptor's variants: e.g. the RLS family at the thesis grids' longer L; the forms
+    // compared with their peers on BROAD-like input (MARG at 285.714 Hz, run() as the studies do).
     for (const BenchVariant& v : d.bench) {
+      const std::string suffix = v.name.empty() ? "" : "/" + v.name;
+      if (v.input == "broad") {
+        benchmark::RegisterBenchmark(("fusion_broad/" + a->name + suffix).c_str(),
+                                     [n = a->name, v, limb](benchmark::State& st) { run_batch(st, n, v.params, limb, 285.714); });
+        continue;
+      }
       const std::string kind = d.bench_batch && d.bench_batch_variants ? "fusion_batch/" : "fusion/";
-      benchmark::RegisterBenchmark((kind + a->name + "/" + v.name).c_str(), [n = a->name, v, limb, kind](benchmark::State& st) {
+      benchmark::RegisterBenchmark((kind + a->name + suffix).c_str(), [n = a->name, v, limb, kind](benchmark::State& st) {
         if (kind == "fusion/") run_filter(st, n, v.params);
         else run_batch(st, n, v.params, limb);
       });

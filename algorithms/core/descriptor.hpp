@@ -31,10 +31,13 @@ struct CalibratorNeeds {
   std::vector<SensorKind> aiding;
 };
 
-/// A benchmark beside the default one: its name suffix and the parameters it sets.
+/// A benchmark beside the default one: its name suffix ("": none), the parameters it sets, and its
+/// input ("": the family's benchmark input; "broad": BROAD-like MARG at 285.714 Hz, where a filter
+/// is compared with its peer's own code, docs/performance.md).
 struct BenchVariant {
   std::string name;
   ParamSet params;
+  std::string input;
 };
 
 /// What the registry-looped behavioural tests need to know (tests/*/test_*registry*, test_behaviour).

@@ -13,7 +13,8 @@ const Quat kZ90(std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5));
 
 // One filter step in precision T; q in the native frame, a/m raw (normalised here).
 template <class T>
-void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T beta, T b_scale, T dt) {
+[[gnu::always_inline]] inline void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T beta,
+                                                 T b_scale, T dt) {
   const T half = T(0.5), two = T(2);
   T q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   T d0 = half * (-q1 * gx - q2 * gy - q3 * gz);
@@ -177,42 +178,57 @@ template <bool Marg>
 }
 }  // namespace
 
-Quat nwu_to_enu(const Quat& q) { return kZ90 * q; }
-Quat enu_to_nwu(const Quat& q) { return kZ90.conjugate() * q; }
+
+Descriptor Madgwick::describe() {
+  Descriptor d;
+  d.bench_batch = true;
+  // BROAD's C code's form at BROAD's TAGP, from the example code's start.
+  d.bench.push_back({"", {{"beta", 0.12}, {"mag_ref", std::string("xio2011")}, {"precision", std::string("float32")},
+                          {"init", std::string("broad_example")}}, "broad"});
+  return d;
+}
 
 const ParamTable<Madgwick::Params>& Madgwick::param_table() {
   static const ParamTable<Params> t{
-      IMUBENCH_3D_COMMON_FIELDS(Params),
+      IMUBENCH_XIO_COMMON_FIELDS(Params),
       real<Params>("beta", &Params::beta, 0.0, 100.0, "rad/s", "gradient step beta; default 0.1"),
       choice<Params>("mag_ref", &Params::mag_ref, {"correct", "xio2011"},
-                     "correct (default) or xio2011: the C code's half-size field reference (BROAD regression)"),
-      choice<Params>("precision", &Params::precision, {"double", "float32"}, "arithmetic precision")};
+                     "correct (default) or xio2011: the C code's half-size field reference (BROAD regression)")};
   return t;
 }
 
 Madgwick::Madgwick(const Params& p)
-    : Filter3D(p), p_(p), b_scale_(p.mag_ref == "xio2011" ? 0.5 : 1.0), f32_(p.precision == "float32") {}
+    : Filter3D(p), p_(p), b_scale_(p.mag_ref == "xio2011" ? 0.5 : 1.0), f32_(p.precision == "float32"), st_(p.init) {}
 
-void NativeAttitude::set(const Quat& q_enu) {
-  const Quat q = enu_to_nwu(q_enu);
+NativeAttitude::NativeAttitude(const std::string& init_choice)
+    : init(init_choice == "broad_example" ? XioInit::broad_example
+           : init_choice == "identity"    ? XioInit::identity
+                                          : XioInit::triad) {}
+
+void NativeAttitude::set_native(const Quat& q) {
   d[0] = q.w(), d[1] = q.x(), d[2] = q.y(), d[3] = q.z();
   for (int i = 0; i < 4; ++i) f[i] = static_cast<float>(d[i]);
 }
 
+void NativeAttitude::set(const Quat& q_enu) { set_native(enu_to_nwu(q_enu)); }
+
 void NativeAttitude::reset(const Quat* initial_enu) {
-  started = initial_enu != nullptr;
-  if (started) {
-    set(initial_enu->normalized());
-  } else {
-    d[0] = 1, d[1] = d[2] = d[3] = 0;
-    f[0] = 1, f[1] = f[2] = f[3] = 0;
-  }
+  set_native(Quat::Identity());
+  started = initial_enu != nullptr || init == XioInit::identity;
+  if (initial_enu != nullptr) set(initial_enu->normalized());
 }
 
 void NativeAttitude::start(const Vec3& a, const Vec3* m) {
   if (started) return;
-  set(quat_from_acc_mag(a, m));
   started = true;
+  if (init == XioInit::broad_example && m != nullptr) {
+    const Vec3 x = a.cross(-*m).cross(a), y = a.cross(x);
+    Mat3 r;
+    r.col(0) = x.normalized(), r.col(1) = y.normalized(), r.col(2) = a.normalized();
+    set_native(Quat(r).normalized());
+    return;
+  }
+  set(quat_from_acc_mag(a, m));
 }
 
 Quat NativeAttitude::enu(bool f32) const {
@@ -252,8 +268,8 @@ inline void Madgwick::step(const Vec3& g, const Vec3& a, const Vec3* mag_b, doub
 void Madgwick::update(const Vec3& g, const Vec3& a, const Vec3* mag_b, double dt) { step(g, a, mag_b, dt); }
 
 namespace {
-/// What the double batch loop needs besides the series and the state.
-struct DoubleLoopArgs {
+/// What the batch loops need besides the series and the state.
+struct LoopArgs {
   bool mag, with_q, with_angle;
   double beta, b_scale;
   LimbConvention conv;
@@ -263,7 +279,7 @@ struct DoubleLoopArgs {
 // stored and reloaded every sample (the compiler cannot rule out aliasing with the series), on the
 // dependency chain.
 [[gnu::always_inline]] inline void double_loop(MadgwickDoubleState& ds_io, double* q_io, const ImuSeries& s, std::size_t k,
-                                               const DoubleLoopArgs& a, FilterOutput& out) {
+                                               const LoopArgs& a, FilterOutput& out) {
   MadgwickDoubleState ds = ds_io;
   double q[4] = {q_io[0], q_io[1], q_io[2], q_io[3]};
   for (; k < s.size(); ++k) {
@@ -283,46 +299,64 @@ struct DoubleLoopArgs {
   for (int i = 0; i < 4; ++i) q_io[i] = q[i];
 }
 
-// The loop built for each x86-64 level (core/isa_levels.hpp) and chosen once per process: the
+// run_batch's float32 path (the C code's form) from sample k on, the state in locals as double_loop.
+[[gnu::always_inline]] inline void float_loop(float* q_io, const ImuSeries& s, std::size_t k, const LoopArgs& a,
+                                              FilterOutput& out) {
+  float q[4] = {q_io[0], q_io[1], q_io[2], q_io[3]};
+  const float beta = static_cast<float>(a.beta), b_scale = static_cast<float>(a.b_scale);
+  for (; k < s.size(); ++k) {
+    const Vec3& g = s.gyr_b[k];
+    const Vec3& acc = s.acc_b[k];
+    const float dt = static_cast<float>(s.t_s[k] - s.t_s[k - 1]);  // s.dt(k), k >= 1
+    const bool m = a.mag && s.mag_b[k].squaredNorm() > 0.0;          // Filter3D::mag_or_null
+    float mf[3] = {0.0f, 0.0f, 0.0f};
+    if (m) mf[0] = float(s.mag_b[k].x()), mf[1] = float(s.mag_b[k].y()), mf[2] = float(s.mag_b[k].z());
+    madgwick_step<float>(q, float(g.x()), float(g.y()), float(g.z()), float(acc.x()), float(acc.y()), float(acc.z()),
+                         m ? mf : nullptr, beta, b_scale, dt);
+    const Quat qk = nwu_to_enu(Quat(q[0], q[1], q[2], q[3]));  // q_eb()
+    if (a.with_q) out.q_eb.push_back(qk);
+    if (a.with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(qk, a.conv)));  // Filter3D::angle()
+  }
+  for (int i = 0; i < 4; ++i) q_io[i] = q[i];
+}
+
+// The loops built for each x86-64 level (core/isa_levels.hpp) and chosen once per process: the
 // VEX encoding and the larger register file cut the copies and spills of the step (measured 35 → 31
 // ns per sample, AVX-512 level). The arithmetic is scalar IEEE with -ffp-contract=off (no fused
 // multiply-add), so every level gives the bits of the baseline streaming step
 // (Madgwick.BatchPathEqualsStreamingBitwise runs the level this CPU picks).
-using DoubleLoop = void (*)(MadgwickDoubleState&, double*, const ImuSeries&, std::size_t, const DoubleLoopArgs&,
+using DoubleLoop = void (*)(MadgwickDoubleState&, double*, const ImuSeries&, std::size_t, const LoopArgs&,
                             FilterOutput&);
-#define IMUBENCH_MADGWICK_DOUBLE_LOOP(NAME, ATTR)                                                               \
-  ATTR void NAME(MadgwickDoubleState& ds, double* q, const ImuSeries& s, std::size_t k, const DoubleLoopArgs& a, \
-                 FilterOutput& out) {                                                                           \
+using FloatLoop = void (*)(float*, const ImuSeries&, std::size_t, const LoopArgs&, FilterOutput&);
+#define IMUBENCH_MADGWICK_LOOPS(LEVEL, ATTR)                                                                    \
+  ATTR void double_loop_##LEVEL(MadgwickDoubleState& ds, double* q, const ImuSeries& s, std::size_t k,          \
+                                const LoopArgs& a, FilterOutput& out) {                                   \
     double_loop(ds, q, s, k, a, out);                                                                           \
+  }                                                                                                             \
+  ATTR void float_loop_##LEVEL(float* q, const ImuSeries& s, std::size_t k, const LoopArgs& a,            \
+                               FilterOutput& out) {                                                             \
+    float_loop(q, s, k, a, out);                                                                                \
   }
-IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_baseline, )
-#if defined(IMUBENCH_HAS_X86_LEVELS)
-IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
-IMUBENCH_MADGWICK_DOUBLE_LOOP(double_loop_x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
-#endif
-#undef IMUBENCH_MADGWICK_DOUBLE_LOOP
-
-DoubleLoop pick_double_loop() {
-#if defined(IMUBENCH_HAS_X86_LEVELS)
-  if (cpu_runs(IsaLevel::x86_64_v4)) return double_loop_x86_64_v4;
-  if (cpu_runs(IsaLevel::x86_64_v3)) return double_loop_x86_64_v3;
-#endif
-  return double_loop_baseline;
-}
+IMUBENCH_MADGWICK_LOOPS(baseline, )
+IMUBENCH_MADGWICK_LOOPS(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
+IMUBENCH_MADGWICK_LOOPS(x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
+#undef IMUBENCH_MADGWICK_LOOPS
 }  // namespace
 
 FilterOutput Madgwick::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
   FilterOutput out = begin_run(s, with_q, with_angle);
   const bool mag = uses_mag() && s.has_mag;
   std::size_t k = 0;
-  for (; k < s.size() && (f32_ || !st_.started); ++k) {  // float32, and the start (TRIAD) sample
+  for (; k < s.size() && (k == 0 || !st_.started); ++k) {  // the start sample (TRIAD or init)
     step(s.gyr_b[k], s.acc_b[k], mag ? &s.mag_b[k] : nullptr, s.dt(k));
     const Quat q = Madgwick::q_eb();
     if (with_q) out.q_eb.push_back(q);
     if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(q, conv_)));  // Filter3D::angle()
   }
-  static const DoubleLoop loop = pick_double_loop();
-  if (k < s.size()) loop(ds_, qe_, s, k, {mag, with_q, with_angle, p_.beta, b_scale_, conv_}, out);
+  static const DoubleLoop dloop = pick_level(double_loop_baseline, double_loop_x86_64_v3, double_loop_x86_64_v4);
+  static const FloatLoop floop = pick_level(float_loop_baseline, float_loop_x86_64_v3, float_loop_x86_64_v4);
+  const LoopArgs args{mag, with_q, with_angle, p_.beta, b_scale_, conv_};
+  if (k < s.size()) f32_ ? floop(st_.f, s, k, args, out) : dloop(ds_, qe_, s, k, args, out);
   return out;
 }
 
