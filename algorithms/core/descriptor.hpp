@@ -37,7 +37,7 @@ struct CalibratorNeeds {
 struct BenchVariant {
   std::string name;
   ParamSet params;
-  std::string input;
+  std::string input = "";
 };
 
 /// What the registry-looped behavioural tests need to know (tests/*/test_*registry*, test_behaviour).
@@ -51,6 +51,10 @@ struct TestHints {
   /// Filters whose gain lags a ramp by design (the RLS family under a gyro bias): the lag in samples
   /// per unit of bias rate, λ / (1 − λ) at the default forgetting factor; 0 for none.
   double ramp_lag_samples = 0.0;
+  /// Attitude filters without a bias state that keep a published proportional gain k (1/s): a
+  /// constant gyro bias b leaves them an inclination lag asin(|b across gravity| / k), which the tests
+  /// check instead of convergence; 0 for none.
+  double proportional_gain = 0.0;
   /// Detectors: the accuracy the behavioural tests require on the synthetic bouts.
   double min_accuracy = 0.90;
   /// Detectors: the mean per-signal best-threshold accuracy on synthetic daily activity its best

@@ -40,6 +40,7 @@ Descriptor FusionAhrs::describe() {
   Descriptor d;
   d.bench_batch = true;
   d.bench.push_back({"", {}, "broad"});  // the library's defaults, against its C
+  d.tests.proportional_gain = 0.5;        // its default gain, no bias state
   return d;
 }
 

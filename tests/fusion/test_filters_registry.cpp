@@ -81,19 +81,21 @@ TEST(FilterRegistry, StaticLimbAngleConvergesWithin1DegAfter20s) {
   }
 }
 
-// The complementary filters without a bias state whose gain keeps the published default: a
-// constant bias b leaves the inclination lag asin(|b⊥| / k) (k the gain, b⊥ the part of b across
-// gravity; the heading axis is corrected by the magnetometer), 1.4-1.7 deg for fusion_ahrs's k = 0.5.
+// The complementary filters without a bias state whose gain keeps the published default
+// (TestHints::proportional_gain k): a constant bias b leaves the inclination lag asin(|b⊥| / k)
+// (b⊥ the part of b across gravity; the heading axis is corrected by the magnetometer), 1.4-1.7 deg
+// for k = 0.5.
 double proportional_lag_deg(const std::string& name, const Vec3& bias_b, const Quat& q_eb) {
-  if (name != "fusion_ahrs") return 0.0;
+  const double k = hints(name).proportional_gain;
+  if (k <= 0.0) return 0.0;
   const Vec3 up = q_eb.conjugate() * Vec3::UnitZ();
-  return rad2deg(std::asin((bias_b - bias_b.dot(up) * up).norm() / 0.5));
+  return rad2deg(std::asin((bias_b - bias_b.dot(up) * up).norm() / k));
 }
 
 // 3-D filters under a 0.5 deg/s gyro bias on every axis (the 1-D filters are checked by
 // StaticLimbAngleConvergesWithin1DegAfter20s). Filters without a bias state hold a lag error
 // ≈ |b| τ: that is why mahony defaults to Ki > 0 and ukf/ekf use σ_obs = 0.01 (τ ≈ 0.5 s); where
-// the published default gain is kept (fusion_ahrs), the test checks the lag instead.
+// the published default gain is kept (TestHints::proportional_gain), the test checks the lag instead.
 TEST(FilterRegistry, StaticConvergesWithin1DegAfter20s) {
   for (double fs : {40.0, 285.714}) {
     SignalOptions o = noisy(fs);

@@ -112,8 +112,12 @@ TEST(FusionAhrs, AccelerationRejectionIgnoresTheAccelerometerThenRecoversAfterTh
       held_err = std::max(held_err, rad2deg(attitude_error(f.q_eb(), s.truth->q_eb[k]).inclination_rad));
       off_err = std::max(off_err, rad2deg(attitude_error(off.q_eb(), s.truth->q_eb[k]).inclination_rad));
     }
-    if (t > 15.005 && t < 15.2) EXPECT_EQ(diag(f, "acceleration_recovery"), 1.0) << "t=" << t;
-    if (t > 15.005 && t < 24.9) EXPECT_EQ(diag(f, "accelerometer_ignored"), 0.0) << "t=" << t;
+    if (t > 15.005 && t < 15.2) {
+      EXPECT_EQ(diag(f, "acceleration_recovery"), 1.0) << "t=" << t;
+    }
+    if (t > 15.005 && t < 24.9) {
+      EXPECT_EQ(diag(f, "accelerometer_ignored"), 0.0) << "t=" << t;
+    }
     EXPECT_EQ(diag(off, "accelerometer_ignored"), 0.0);
   }
   std::printf("inclination error in the first 5 s of the disturbance: %.3f deg rejected, %.3f deg without\n", held_err,
