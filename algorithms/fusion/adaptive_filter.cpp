@@ -23,22 +23,32 @@ AdaptiveKernelParams kernel_params(const AdaptiveParams& p, AdaptiveKind kind) {
 }  // namespace
 
 AdaptiveLimbFilter::AdaptiveLimbFilter(const AdaptiveParams& p, AdaptiveKind kind, bool drift)
-    : LimbFilter(parse_limb_convention(p.convention)), p_(p), drift_(drift), kernel_(kernel_params(p, kind)) {}
+    : LimbFilter(parse_limb_convention(p.convention)),
+      p_(p),
+      drift_(drift),
+      kernel_(kernel_params(p, kind)),
+      offset_(p.offset_deg) {}
 
 template <class Ta, class Wdt>
-void AdaptiveLimbFilter::fit_line(std::size_t size, Ta ta_of, Wdt wdt_of) {
+void AdaptiveLimbFilter::scan_record(std::size_t size, Ta ta_of, Wdt wdt_of) {
+  offset_ = p_.offset_deg;
   have_line_ = false;
-  if (!drift_ || p_.detrend != "line" || size < 2) return;
-  // Least-squares line of the drift b(n) = θg(n) − θa(n) over the record (non-causal, as documented).
-  double tg = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
-  const double n = static_cast<double>(size);
+  const bool line = drift_ && p_.detrend == "line" && size >= 2;
+  if (p_.offset_rule != "record_min" && !line) return;
+  // θg(k) as step() integrates it, and the least-squares line of the drift b(k) = θg(k) − θa(k)
+  // (non-causal, as documented).
+  double tg = 0.0, lo = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
   for (std::size_t k = 0; k < size; ++k) {
     const double ta = ta_of(k);
     if (k == 0) tg = ta;
     tg += wdt_of(k);
+    lo = std::min(lo, tg);
     const double x = static_cast<double>(k), y = tg - ta;
     sx += x, sy += y, sxx += x * x, sxy += x * y;
   }
+  if (p_.offset_rule == "record_min") offset_ = p_.offset_deg - lo;
+  if (!line) return;
+  const double n = static_cast<double>(size);
   const double den = n * sxx - sx * sx;
   line_b_ = den != 0.0 ? (n * sxy - sx * sy) / den : 0.0;
   line_a_ = (sy - line_b_ * sx) / n;
@@ -46,13 +56,13 @@ void AdaptiveLimbFilter::fit_line(std::size_t size, Ta ta_of, Wdt wdt_of) {
 }
 
 void AdaptiveLimbFilter::prepare(const ImuSeries& s) {
-  fit_line(
+  scan_record(
       s.size(), [&](std::size_t k) { return limb_projection_deg(s.acc_b[k], conv_); },
       [&](std::size_t k) { return limb_rate_dps(s.gyr_b[k], conv_) * s.dt(k); });
 }
 
 void AdaptiveLimbFilter::prepare_limb(const ImuSeries& /*series*/, const LimbInputs& in) {
-  fit_line(
+  scan_record(
       in.size(), [&](std::size_t k) { return in.z_deg[k]; }, [&](std::size_t k) { return in.w_dps[k] * in.dt_s[k]; });
 }
 
@@ -80,11 +90,11 @@ void AdaptiveLimbFilter::step(double ta, double w, double dt) {
   if (!started_) theta_g_ = ta, started_ = true;
   theta_g_ += w * dt;
   for (std::size_t i = u_.size() - 1; i > 0; --i) u_[i] = u_[i - 1];
-  u_[0] = theta_g_ + p_.offset_deg;
+  u_[0] = theta_g_ + offset_;
   double y = 0.0;
   if (!drift_) {
-    y = kernel_.step(u_.data(), ta + p_.offset_deg);
-    angle_deg_ = y - p_.offset_deg;
+    y = kernel_.step(u_.data(), ta + offset_);
+    angle_deg_ = y - offset_;
   } else {
     const double b = have_line_ ? line_a_ + line_b_ * static_cast<double>(n_) : theta_g_ - ta;
     y = kernel_.step(u_.data(), b);
@@ -95,7 +105,10 @@ void AdaptiveLimbFilter::step(double ta, double w, double dt) {
 }
 
 Diagnostics AdaptiveLimbFilter::diagnostics() const {
-  return {{"w0", kernel_.weights()[0]}, {"theta_g_deg", theta_g_}, {"diverged", diverged_ ? 1.0 : 0.0}};
+  return {{"w0", kernel_.weights()[0]},
+          {"theta_g_deg", theta_g_},
+          {"offset_deg", offset_},
+          {"diverged", diverged_ ? 1.0 : 0.0}};
 }
 
 }  // namespace imubench

@@ -1,8 +1,16 @@
-// The thesis's adaptive 1-D fusion scheme around an AdaptiveKernel (spec-orientation §3.5):
-// input u = integrated gyro angle θg (regressor of the last L values, zero-padded), desired
-// d = accelerometer projection θa, output y = wᵀu, w(0) = e₁. `offset_deg` is added to θg and θa
-// and removed from the output. The (R) variants (RECONSTRUCTION) use desired = drift
-// b = θg − θa (or its least-squares line over the record, `detrend = "line"`) and angle = θg − y.
+// The thesis's adaptive 1-D fusion scheme around an AdaptiveKernel (docs/studies/orientation.md;
+// Olivares et al., Meas. Sci. Technol. 22:025801, 2011): input u = integrated gyro angle θg
+// (regressor of the last L values, zero-padded), desired d = accelerometer projection θa, output
+// y = wᵀu, w(0) = e₁. An offset c is added to θg and θa and removed from the output: with L = 1 the
+// filter is a time-varying gain, w ≈ (θa + c)/(θg + c), which can only remove an additive drift
+// while θg + c stays far from zero. `offset_rule` says how c is chosen: "fixed" (c = offset_deg,
+// the authors' code: 300 or 8000) or "record_min" (c = offset_deg + max(0, −min θg) over the record,
+// computed in prepare(): non-causal, like the kf's record variances), so that θg + c never falls
+// below offset_deg. With "fixed" a gyro angle drifting below −offset_deg makes θg + c cross zero,
+// where w must pass through infinity: the normalised updates (÷ uᵀu) blow up and the RLS family's
+// fit fails with them (tests/fusion/test_adaptive_drift_data.cpp: 11–50x the kf's RMSE).
+// The (R) variants (RECONSTRUCTION) use desired = drift b = θg − θa (or its least-squares line over
+// the record, `detrend = "line"`) and angle = θg − y.
 // Unit exception: computes in deg and deg/s (the step sizes were defined so); inputs/outputs SI.
 #pragma once
 
@@ -33,8 +41,11 @@ struct AdaptiveParams {
   std::string delta_semantics = "covariance";
   /// Allow λ > 1 (only to rerun the thesis's λ > 1 grid points; may diverge). Default false.
   bool allow_lambda_gt1 = false;
-  /// Offset added to θg and θa before filtering and removed from the output (deg), default 0.
+  /// Offset added to θg and θa before filtering and removed from the output (deg), default 0; with
+  /// offset_rule = "record_min" the smallest offset (see the file comment).
   double offset_deg = 0.0;
+  /// "fixed" (default: the authors' code) or "record_min" (offset_deg + max(0, −min θg) over the record).
+  std::string offset_rule = "fixed";
   /// (R) variants: "none" (desired = b) or "line" (least-squares line of b over the record, prepare()).
   std::string detrend = "none";
   /// Angle convention: "pitch" (thesis projection, default) or "rig".
@@ -44,6 +55,8 @@ struct AdaptiveParams {
 #define IMUBENCH_ADAPTIVE_LEN_FIELD(P) integer<P, int>("L", &P::L, 1, 1000, "taps", "filter length; default 1")
 #define IMUBENCH_ADAPTIVE_TAIL_FIELDS(P)                                                                     \
   real<P>("offset_deg", &P::offset_deg, -1e6, 1e6, "deg", "offset added to the inputs, removed from the output"), \
+      choice<P>("offset_rule", &P::offset_rule, {"fixed", "record_min"},                                          \
+                "fixed: offset_deg; record_min: offset_deg + max(0, -min gyro angle) over the record"),            \
       choice<P>("convention", &P::convention, limb_convention_choices(), "angle convention: pitch or rig")
 #define IMUBENCH_LMS_FIELDS(P)                                                                  \
   IMUBENCH_ADAPTIVE_LEN_FIELD(P), real<P>("mu", &P::mu, 0.0, 1e12, "", "step size mu"),          \
@@ -77,15 +90,17 @@ class AdaptiveLimbFilter : public LimbFilter {
  private:
   /// One sample: ta the accelerometer angle (deg), w the rate (deg/s).
   void step(double ta, double w, double dt);
-  /// The drift line of prepare() from per-sample ta(k) and w(k) dt(k).
+  /// prepare()'s record statistics from per-sample ta(k) and w(k) dt(k): the offset (offset_rule)
+  /// and the drift line of detrend = "line".
   template <class Ta, class Wdt>
-  void fit_line(std::size_t n, Ta ta_of, Wdt wdt_of);
+  void scan_record(std::size_t n, Ta ta_of, Wdt wdt_of);
 
   AdaptiveParams p_;
   bool drift_;
   AdaptiveKernel kernel_;
   std::vector<double> u_;
   double theta_g_ = 0.0;
+  double offset_ = 0.0;  // c: offset_deg, or the record_min offset of the last prepare()
   bool started_ = false, diverged_ = false;
   std::size_t n_ = 0;
   bool have_line_ = false;
