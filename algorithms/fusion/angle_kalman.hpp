@@ -28,7 +28,8 @@ struct AngleKalman {
   bool frozen = false;                      ///< P and the gains frozen (see the file comment)
   bool allow_freeze = true;                 ///< test hook: false = the full recursion at every step
 
-  void init(double th0) { th = th0, b = 0.0, p00 = 1.0, p01 = 0.0, p11 = 1.0, frozen = false; }
+  /// x = [th0, 0], P = p0 I.
+  void init(double th0, double p0 = 1.0) { th = th0, b = 0.0, p00 = p0, p01 = 0.0, p11 = p0, frozen = false; }
 
   /// One predict + update. q_th, q_b: process noise (deg², (deg/s)²); r: measurement noise (deg²).
   void step(double w, double z, double dt, double q_th, double q_b, double r, bool joseph) {

@@ -1,6 +1,21 @@
 #include "algorithms/fusion/kf.hpp"
 
+#include <string>
+
+#include "algorithms/core/conventions.hpp"
+
 namespace imubench {
+
+namespace {
+// P0 = I in the author's radians, in the degrees this filter computes in.
+constexpr double kInmedP0 = kRadToDeg * kRadToDeg;
+}  // namespace
+
+void check_kf_scale(const KfCommonParams& p, const char* name, double v) {
+  if (p.form != "inmed2014" && !(v > 0.0))
+    throw ParamError(std::string("parameter '") + name + "' = " + param_value_str(v) +
+                     " must be > 0 (zero or negative only with form = \"inmed2014\", the author's unconstrained search)");
+}
 
 KfNoise kf_noise(const KfCommonParams& p, double alpha, double beta, const LimbVariances& v) {
   if (p.form == "absolute") return {p.var_angle, p.var_bias, p.sz};
@@ -13,8 +28,17 @@ const ParamTable<Kf::Params>& Kf::param_table() {
 }
 
 Kf::Kf(const Params& p) : LimbFilter(parse_limb_convention(p.convention)), common_(p) {
-  var_.configure(p.variance == "causal", p.causal_s);
   absolute_ = p.form == "absolute";
+  inmed_ = p.form == "inmed2014";
+  if (inmed_ && p.variance == "causal") throw ParamError("form = \"inmed2014\" uses the record variances: variance = \"causal\" does not apply");
+  var_.configure(p.variance == "causal", p.causal_s, inmed_);
+  if (!absolute_) check_kf_scale(p, "alpha", p.alpha), check_kf_scale(p, "beta", p.beta);
+}
+
+void Kf::start(double z) {
+  if (inmed_) kf_.init(0.0, kInmedP0);
+  else kf_.init(have_initial_ ? initial_deg_ : (common_.init == "zero" ? 0.0 : z));
+  started_ = true;
 }
 
 void Kf::prepare(const ImuSeries& s) { var_.set_record(limb_record_variances(s, conv_)); }
@@ -26,8 +50,7 @@ void Kf::run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) {
   if (in.size() > 0 && var_.constant(v)) {  // step() with its per-sample constants hoisted
     const KfNoise n = absolute_ ? KfNoise{common_.var_angle, common_.var_bias, common_.sz}
                                 : KfNoise{common_.beta * v.var_w, common_.beta * v.var_z, common_.alpha * v.var_z};
-    kf_.init(have_initial_ ? initial_deg_ : (common_.init == "zero" ? 0.0 : in.z_deg[0]));
-    started_ = true;
+    start(in.z_deg[0]);
     const std::size_t base = angle_deg.size();
     angle_deg.resize(base + in.size());
     kf_.run(in.w_dps.data(), in.z_deg.data(), in.dt_s.data(), in.size(), n.q_th, n.q_b, n.r, common_.joseph,
@@ -55,10 +78,7 @@ void Kf::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double 
 
 void Kf::step(double w, double z, double dt, double alpha, double beta) {
   const LimbVariances v = var_.update(z, w, dt);
-  if (!started_) {
-    kf_.init(have_initial_ ? initial_deg_ : (common_.init == "zero" ? 0.0 : z));
-    started_ = true;
-  }
+  if (!started_) start(z);
   const KfNoise n = absolute_ ? KfNoise{common_.var_angle, common_.var_bias, common_.sz}
                               : KfNoise{beta * v.var_w, beta * v.var_z, alpha * v.var_z};  // = kf_noise
   kf_.step(w, z, dt, n.q_th, n.q_b, n.r, common_.joseph);

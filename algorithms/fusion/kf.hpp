@@ -1,9 +1,14 @@
 // kf — 1-D limb-angle Kalman filter (spec-orientation §3.3), after Olivares et al., "Using frequency
 // analysis to improve the precision of human body posture algorithms", INMED 2014 (scaled form) and
 // the MST 2011 driver (absolute form). State [θ, b] (deg, deg/s), measurement θa = accelerometer
-// projection angle. Both parameterisations are built:
+// projection angle. The parameterisations:
 //   form = "scaled" (default): R = α var(z), Q = β diag(var(ω), var(z)) with record variances;
-//   form = "absolute": R = sz, Q = diag(var_angle, var_bias).
+//   form = "absolute": R = sz, Q = diag(var_angle, var_bias);
+//   form = "inmed2014": the INMED 2014 author's fusionKF as his published scripts run it (wagLibrary.m):
+//     the scaled noise with the record's sample variances (÷ (n − 1), MATLAB's var), x0 = 0 and
+//     P0 = I in radians (= (180/π)² I here, in degrees: the result depends on α and β separately,
+//     not only on α/β), and α, β any real, zero and negative included, as his unconstrained search
+//     leaves them (the options init, variance and causal_s do not apply).
 // Unit exception: computes in deg and deg/s (its parameters were defined so); inputs/outputs SI.
 #pragma once
 
@@ -17,11 +22,14 @@ namespace imubench {
 
 /// Options shared by every kf-family filter.
 struct KfCommonParams {
-  /// "scaled" (R = α var(z), Q = β diag(var ω, var z); INMED 2014 / 2013 code) or "absolute" (MST 2011).
+  /// "scaled" (R = α var(z), Q = β diag(var ω, var z); INMED 2014 / 2013 code), "absolute" (MST 2011)
+  /// or "inmed2014" (the author's scripts exactly; see the file comment).
   std::string form = "scaled";
-  /// Scaled form: measurement-noise scale α (dimensionless), default 50; thesis: tuned, β = 1.
+  /// Scaled form: measurement-noise scale α (dimensionless, > 0; any real in form inmed2014), default
+  /// 50; thesis: tuned, β = 1.
   double alpha = 50.0;
-  /// Scaled form: process-noise scale β (dimensionless), default 1 (the thesis's one-parameter KF).
+  /// Scaled form: process-noise scale β (dimensionless, > 0; any real in form inmed2014), default 1
+  /// (the thesis's one-parameter KF).
   double beta = 1.0;
   /// Absolute form: measurement variance σ_z² (deg²), default 0.3 (MST 2011 grid 0.3:0.5:2).
   double sz = 0.3;
@@ -44,9 +52,10 @@ struct KfCommonParams {
 
 /// The ParamTable fields of KfCommonParams, for a Params struct P deriving from it.
 #define IMUBENCH_KF_COMMON_FIELDS(P)                                                                             \
-  choice<P>("form", &P::form, {"scaled", "absolute"}, "noise parameterisation (spec §3.3)"),                     \
-      real<P>("alpha", &P::alpha, 1e-12, 1e15, "", "scaled form: R = alpha var(z); default 50"),                 \
-      real<P>("beta", &P::beta, 1e-12, 1e15, "", "scaled form: Q = beta diag(var w, var z); default 1"),         \
+  choice<P>("form", &P::form, {"scaled", "absolute", "inmed2014"},                                              \
+            "noise parameterisation: scaled, absolute (MST 2011) or inmed2014 (the author's scripts)"),          \
+      real<P>("alpha", &P::alpha, -1e15, 1e15, "", "scaled form: R = alpha var(z), > 0 (any in inmed2014); default 50"), \
+      real<P>("beta", &P::beta, -1e15, 1e15, "", "scaled form: Q = beta diag(var w, var z), > 0 (any in inmed2014); default 1"), \
       real<P>("sz", &P::sz, 1e-12, 1e12, "deg^2", "absolute form: measurement variance; default 0.3"),           \
       real<P>("var_angle", &P::var_angle, 0.0, 1e12, "deg^2", "absolute form: angle process variance; 0.1"),     \
       real<P>("var_bias", &P::var_bias, 0.0, 1e12, "dps^2", "absolute form: bias process variance; 0.005"),      \
@@ -65,6 +74,9 @@ struct KfNoise {
   double q_th, q_b, r;
 };
 KfNoise kf_noise(const KfCommonParams& p, double alpha, double beta, const LimbVariances& v);
+/// Throws ParamError unless the scale `name` = v is > 0 or the form is inmed2014 (whose author's
+/// search leaves them anywhere on the real line).
+void check_kf_scale(const KfCommonParams& p, const char* name, double v);
 
 class Kf : public LimbFilter {
  public:
@@ -83,11 +95,14 @@ class Kf : public LimbFilter {
   /// One filter step on the measured angle z (deg) with the scaled-form set (alpha, beta); the
   /// gated variants (kf_dynamic, kf_quest_dynamic) call it with the set their marker selects.
   void step(double w_dps, double z, double dt, double alpha, double beta);
+  /// The state at the first sample, whose measured angle is z (deg).
+  void start(double z);
   void prepare_limb(const ImuSeries& series, const LimbInputs& in) override;
   void run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) override;
 
   KfCommonParams common_;
   bool absolute_ = false;  // form == "absolute", decided once rather than by a string compare per sample
+  bool inmed_ = false;     // form == "inmed2014"
   LimbVarianceSource var_;
   AngleKalman kf_;
   bool started_ = false;

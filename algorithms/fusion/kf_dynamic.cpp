@@ -12,12 +12,16 @@ namespace {
 Kf::Params kf_part(const KfCommonParams& c) {
   Kf::Params k;
   static_cast<KfCommonParams&>(k) = c;
-  k.form = "scaled";  // the two sets are scaled-form (α, β); the absolute form has no gated variant
+  // the two sets are scaled-form (α, β); the absolute form has no gated variant
+  if (k.form != "inmed2014") k.form = "scaled";
   return k;
 }
 }  // namespace
 
-KfDynamic::KfDynamic(const Params& p) : Kf(kf_part(p)), sets_(p), marker_(p), rq_(p.switching == "RQ") {}
+KfDynamic::KfDynamic(const Params& p) : Kf(kf_part(p)), sets_(p), marker_(p), rq_(p.switching == "RQ") {
+  check_kf_scale(common_, "alpha1", p.alpha1), check_kf_scale(common_, "alpha2", p.alpha2);
+  if (rq_) check_kf_scale(common_, "beta1", p.beta1), check_kf_scale(common_, "beta2", p.beta2);
+}
 
 void KfDynamic::prepare(const ImuSeries& s) {
   Kf::prepare(s);

@@ -6,7 +6,8 @@
 // `switch = "RQ"` = INMED's (α1, β1, α2, β2)). The marker comes from any registered detector run
 // over the record in prepare() (default fsd, γ = 6 dB, align = "authors"), or from the synthesizer's
 // intensity class (`detector = "oracle"`). Without prepare() the smooth set is used throughout
-// (reported by the diagnostic marker_missing).
+// (reported by the diagnostic marker_missing). `form = "inmed2014"` is kf's form of that name (the
+// author's fusionGKF; with switch = "RQ" and the parameter order (α1, α2, β1, β2) his G-KF).
 // Unit exception: computes in deg and deg/s like kf; inputs/outputs SI.
 #pragma once
 
@@ -33,10 +34,11 @@ struct KfGatedSets {
 
 #define IMUBENCH_KF_GATED_FIELDS(P)                                                                         \
   choice<P>("switch", &P::switching, {"R", "RQ"}, "R: alpha1/alpha2 with beta = 1 (thesis); RQ: (alpha, beta) pairs (INMED)"), \
-      real<P>("alpha1", &P::alpha1, 1e-12, 1e15, "", "smooth-motion R = alpha1 var(z); default 1"),          \
-      real<P>("alpha2", &P::alpha2, 1e-12, 1e15, "", "intense-motion R = alpha2 var(z); default 100"),       \
-      real<P>("beta1", &P::beta1, 1e-12, 1e15, "", "smooth-motion Q scale (switch RQ); default 1"),          \
-      real<P>("beta2", &P::beta2, 1e-12, 1e15, "", "intense-motion Q scale (switch RQ); default 1")
+      choice<P>("form", &P::form, {"scaled", "inmed2014"}, "noise form: scaled, or inmed2014 (the author's scripts; see kf)"), \
+      real<P>("alpha1", &P::alpha1, -1e15, 1e15, "", "smooth-motion R = alpha1 var(z), > 0 (any in inmed2014); default 1"),   \
+      real<P>("alpha2", &P::alpha2, -1e15, 1e15, "", "intense-motion R = alpha2 var(z), > 0 (any in inmed2014); default 100"), \
+      real<P>("beta1", &P::beta1, -1e15, 1e15, "", "smooth-motion Q scale (switch RQ), > 0 (any in inmed2014); default 1"),   \
+      real<P>("beta2", &P::beta2, -1e15, 1e15, "", "intense-motion Q scale (switch RQ), > 0 (any in inmed2014); default 1")
 
 class KfDynamic : public Kf, public GatedFilter {
  public:

@@ -34,7 +34,7 @@ LimbVariances limb_record_variances(const ImuSeries& s, LimbConvention c) {
     z.add(limb_projection_deg(s.acc_b[k], c));
     w.add(limb_rate_dps(s.gyr_b[k], c));
   }
-  return {z.variance(), w.variance()};
+  return {z.variance(), w.variance(), z.n};
 }
 
 LimbInputs make_limb_inputs(const ImuSeries& s, LimbConvention c) {

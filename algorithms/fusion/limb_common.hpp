@@ -49,9 +49,11 @@ struct RunningVariance {
   double variance() const { return n > 0 ? m2 / static_cast<double>(n) : 0.0; }
 };
 
-/// Record variances of the two 1-D inputs over a whole series: θa (deg²) and ω (deg²/s²).
+/// Record variances of the two 1-D inputs over a whole series: θa (deg²) and ω (deg²/s²), population
+/// form (÷ n), with the sample count n.
 struct LimbVariances {
   double var_z = 0.0, var_w = 0.0;
+  std::size_t n = 0;
 };
 LimbVariances limb_record_variances(const ImuSeries& s, LimbConvention c);
 
@@ -85,7 +87,7 @@ LimbInputs limb_inputs_with(const ImuSeries& s, LimbConvention c, MeasuredDeg&& 
     z.add(in.z_deg[k]);
     w.add(in.w_dps[k]);
   }
-  in.record = {z.variance(), w.variance()};
+  in.record = {z.variance(), w.variance(), z.n};
   return in;
 }
 
@@ -93,10 +95,18 @@ LimbInputs limb_inputs_with(const ImuSeries& s, LimbConvention c, MeasuredDeg&& 
 /// prepare) or "causal" (the first causal_s seconds, accumulated online, then frozen).
 class LimbVarianceSource {
  public:
-  void configure(bool causal, double causal_s) { causal_ = causal, causal_s_ = causal_s; }
+  /// `sample`: the record variances in the sample form (÷ (n − 1), MATLAB's var()) instead of ÷ n.
+  void configure(bool causal, double causal_s, bool sample = false) {
+    causal_ = causal, causal_s_ = causal_s, sample_ = sample;
+  }
   /// From prepare(): the record values (ignored in causal mode).
   void set_record(const LimbVariances& v) {
-    if (!causal_) record_ = v, have_record_ = true;
+    if (causal_) return;
+    record_ = v, have_record_ = true;
+    if (sample_ && v.n > 1) {
+      const double f = static_cast<double>(v.n) / static_cast<double>(v.n - 1);
+      record_.var_z *= f, record_.var_w *= f;
+    }
   }
   void reset() { t_ = 0.0, z_ = {}, w_ = {}; }
   /// True when update() returns the same variances for every sample (record mode after set_record):
@@ -106,7 +116,7 @@ class LimbVarianceSource {
   LimbVariances update(double z, double w, double dt);
 
  private:
-  bool causal_ = false, have_record_ = false;
+  bool causal_ = false, have_record_ = false, sample_ = false;
   double causal_s_ = 2.0, t_ = 0.0;
   LimbVariances record_;
   RunningVariance z_, w_;

@@ -17,6 +17,7 @@ using Factory = std::function<std::unique_ptr<Dataset>()>;
 const std::vector<std::pair<std::string, Factory>>& factories() {
   static const std::vector<std::pair<std::string, Factory>> f = {
       {"wagyromag_rig", [] { return make_wagyromag_rig_dataset(false); }},
+      {"wagyromag_rig_inmed2014", [] { return make_wagyromag_rig_dataset(false, RigFirstRow::drop); }},
       {"wagyromag_rig_raw", [] { return make_wagyromag_rig_dataset(true); }},
       {"broad", [] { return make_broad_dataset(); }},
       {"pyshoe_vicon", [] { return make_pyshoe_vicon_dataset(); }},

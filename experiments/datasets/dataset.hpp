@@ -38,6 +38,7 @@ class Dataset {
 ///                      angle_rate_rad_s, intensity = active (r > 35 deg/s); channels angle_ref_deg,
 ///                      rate_ref_deg_s, rate_rms_deg_s, angle_raw, temp_raw, battery_raw,
 ///                      packet_counter; scalars gravity_m_s2 (9.797024), rmse_skip_samples (300)
+///   wagyromag_rig_inmed2014  the same without each file's first data row (the INMED 2014 reader)
 ///   wagyromag_rig_raw  the same in raw counts (units = counts); wagyromag_calibration() gives the models
 ///   broad              9 trials; truth.q_eb (NaN kept), truth.active = movement; attributes = trial groups
 ///   pyshoe_vicon       28 trials; truth.active = vicon_speed >= 0.05 m/s; channels gt_x/y/z,

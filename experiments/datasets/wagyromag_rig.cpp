@@ -59,19 +59,22 @@ SensorModel model(const Mat3& A, const Vec3& b, const char* unit_out, const std:
 
 class RigDataset final : public Dataset {
  public:
-  explicit RigDataset(bool raw) : raw_(raw) {}
-  std::string name() const override { return raw_ ? "wagyromag_rig_raw" : "wagyromag_rig"; }
+  RigDataset(bool raw, RigFirstRow first_row) : raw_(raw), first_row_(first_row) {}
+  std::string name() const override {
+    return raw_ ? "wagyromag_rig_raw" : first_row_ == RigFirstRow::drop ? "wagyromag_rig_inmed2014" : "wagyromag_rig";
+  }
   std::vector<std::string> recordings() const override {
     return detail::list_stems(detail::dataset_dir(kDir), ".csv", "pitch_fast_slow_");
   }
   Recording load(const std::string& id) const override {
     detail::require_id(name(), recordings(), id);
     const auto dir = detail::dataset_dir(kDir);
-    return load_wagyromag_file({dir / (id + ".csv"), dir / "calibration.json", dir / "angle_lut.csv"}, id, raw_);
+    return load_wagyromag_file({dir / (id + ".csv"), dir / "calibration.json", dir / "angle_lut.csv"}, id, raw_, first_row_);
   }
 
  private:
   bool raw_;
+  RigFirstRow first_row_;
 };
 
 }  // namespace
@@ -109,7 +112,7 @@ double AngleLut::operator()(double raw) const {
   return deg_[i - 1] + w * (deg_[i] - deg_[i - 1]);
 }
 
-Recording load_wagyromag_file(const RigFiles& files, const std::string& id, bool raw) {
+Recording load_wagyromag_file(const RigFiles& files, const std::string& id, bool raw, RigFirstRow first_row) {
   CsvOptions o;
   o.delimiter = ';';
   o.skip_lines = 1;
@@ -124,13 +127,20 @@ Recording load_wagyromag_file(const RigFiles& files, const std::string& id, bool
     if (first.rfind("WAGYRO", 0) != 0)
       throw std::runtime_error(fmt::format("{}:1: expected the device line \"WAGYRO;10\", found \"{}\"", file, first.substr(0, 40)));
   }
-  if (t.rows() == 0) throw std::runtime_error(fmt::format("{}:{}: no data rows after the header", file, t.header_line()));
-  const auto col = [&](const char* n) { return t.numeric(n); };
+  const std::size_t skip = first_row == RigFirstRow::drop ? 1 : 0;
+  if (t.rows() <= skip)
+    throw std::runtime_error(fmt::format("{}:{}: no data rows after the header{}", file, t.header_line(),
+                                         skip ? " and the first data row (dropped as the INMED 2014 reader does)" : ""));
+  const auto col = [&](const char* n) {
+    auto v = t.numeric(n);
+    v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(skip));
+    return v;
+  };
   const auto ax = col("Ax"), ay = col("Ay"), az = col("Az");
   const auto gx = col("Gx"), gy = col("Gy"), gz = col("Gz");
   const auto hx = col("Hx"), hy = col("Hy"), hz = col("Hz");
   const auto temp = col("Temp"), bat = col("AnBat"), angle_raw = col("Angle"), counter = col("Time");
-  const std::size_t n = t.rows();
+  const std::size_t n = t.rows() - skip;
 
   Recording r;
   r.id = id;
@@ -172,6 +182,7 @@ Recording load_wagyromag_file(const RigFiles& files, const std::string& id, bool
   }
   r.attributes["lost_packets"] = std::to_string(lost);
   r.attributes["file"] = file;
+  r.attributes["first_data_row"] = skip ? "dropped (INMED 2014 reader)" : "kept";
 
   const AngleLut lut(files.angle_lut_csv);
   std::vector<double> angle_deg(n);
@@ -209,6 +220,8 @@ Recording load_wagyromag_file(const RigFiles& files, const std::string& id, bool
   return r;
 }
 
-std::unique_ptr<Dataset> make_wagyromag_rig_dataset(bool raw) { return std::make_unique<RigDataset>(raw); }
+std::unique_ptr<Dataset> make_wagyromag_rig_dataset(bool raw, RigFirstRow first_row) {
+  return std::make_unique<RigDataset>(raw, first_row);
+}
 
 }  // namespace imubench::datasets

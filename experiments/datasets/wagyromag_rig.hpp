@@ -1,7 +1,9 @@
 // Wagyromag rig (the thesis author's MIMU on a one-axis pitch rig, INMED 2014; data README and
 // spec-orientation §6.1): 40 Hz raw 10-bit recordings, the author's calibration, a potentiometer
-// reference angle. Two datasets: `wagyromag_rig` (calibrated, the authors' preprocessing, SI) and
-// `wagyromag_rig_raw` (the same samples in raw counts, units = counts, for calibration studies).
+// reference angle. Three datasets: `wagyromag_rig` (calibrated, the authors' preprocessing, SI, every
+// recorded sample), `wagyromag_rig_inmed2014` (the same without each file's first data row, as the
+// INMED 2014 author's reader loads them; RigFirstRow) and `wagyromag_rig_raw` (the samples of
+// `wagyromag_rig` in raw counts, units = counts, for calibration studies).
 #pragma once
 
 #include <filesystem>
@@ -42,10 +44,18 @@ inline constexpr double kRigIntenseRateDegS = 35.0;     ///< spec-detection §4.
 struct RigFiles {
   std::filesystem::path csv, calibration_json, angle_lut_csv;
 };
+/// What the reader does with a file's first data row (line 3, packet counter 0). `keep`: every
+/// recorded sample (imubench's reading; the row is a valid rest sample). `drop`: the reader of the
+/// INMED 2014 scripts (wagLibrary.m load_data: dlmread(file, ';', 3, 1) skips the device line, the
+/// header and that row), on which the author's published and reference results were computed: the
+/// gyro rest offset then comes from the second row, and every detector frame starts one sample
+/// later — for the fsd gating marker that alone decides whether ours equals his (docs/studies/orientation.md).
+enum class RigFirstRow { keep, drop };
+
 /// Loads one recording. `raw`: counts, no calibration or axis changes (reference angle and
 /// intensity still given). Malformed files throw FILE:LINE.
-Recording load_wagyromag_file(const RigFiles& files, const std::string& id, bool raw);
+Recording load_wagyromag_file(const RigFiles& files, const std::string& id, bool raw, RigFirstRow first_row = RigFirstRow::keep);
 
-std::unique_ptr<Dataset> make_wagyromag_rig_dataset(bool raw);
+std::unique_ptr<Dataset> make_wagyromag_rig_dataset(bool raw, RigFirstRow first_row = RigFirstRow::keep);
 
 }  // namespace imubench::datasets

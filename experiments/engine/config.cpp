@@ -126,7 +126,8 @@ GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n,
 
 AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::string& path, std::size_t n_cells,
                                const std::vector<SourceCell>& cells, std::size_t grid_stride) {
-  c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "skip_invalid", "tuner", "tune", "bounds", "start", "cells"});
+  c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "skip_invalid", "tuner", "tune", "bounds",
+                        "start", "max_evaluations", "xtol", "cells"});
   AlgorithmEntry e;
   e.where = where(c.origin, &t);
   e.name = c.str(t, "name", path + ".", std::nullopt);
@@ -217,8 +218,17 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
   if (!is_tuner(e.tuner)) c.fail(t.get("tuner"), path + ".tuner", "unknown tuner '" + e.tuner + "' (known: " + tuner_names() + ")");
   e.tune = c.strings(t, "tune", path + ".");
   if (e.tuner != "grid" && e.tune.empty()) c.fail(&t, path + ".tune", "a continuous tuner needs the parameters to tune");
+  e.max_evaluations = static_cast<int>(c.integer(t, "max_evaluations", path + ".", e.max_evaluations, 1, 1000000));
+  if (const toml::node* x = t.get("xtol")) {
+    e.xtol = to_real(c, *x, path + ".xtol");
+    if (!(e.xtol > 0.0 && e.xtol < 1.0)) c.fail(x, path + ".xtol", "must be in (0, 1)");
+  }
+  if ((t.contains("max_evaluations") || t.contains("xtol")) && e.tuner == "grid")
+    c.fail(&t, path, "max_evaluations and xtol need a continuous tuner (tuner = \"grid\")");
   const toml::table* bt = t.get("bounds") ? t.get("bounds")->as_table() : nullptr;
   if (t.get("bounds") && bt == nullptr) c.fail(t.get("bounds"), path + ".bounds", "must be a table of [lo, hi]");
+  if (bt != nullptr && tuner_is_unconstrained(e.tuner))
+    c.fail(t.get("bounds"), path + ".bounds", "tuner " + e.tuner + " is unconstrained: it takes no bounds");
   for (const auto& p : e.tune) {
     const ParamSpec* spec = nullptr;
     for (const auto& s : info->params)
@@ -237,6 +247,16 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
       }
     }
     if (!std::isfinite(lo) || !std::isfinite(hi)) c.fail(&t, path + ".bounds." + p, "a tuned parameter needs finite bounds");
+    if (bt != nullptr && bt->get(p) != nullptr)  // both ends must be values the algorithm takes (e.g. kf's alpha > 0)
+      for (const double x : {lo, hi}) {
+        ParamSet ps = e.points.front();
+        ps[p] = x;
+        try {
+          validate_params(e.name, ps);
+        } catch (const std::exception& ex) {
+          c.fail(bt->get(p), path + ".bounds." + p, ex.what());
+        }
+      }
     e.bounds.emplace_back(lo, hi);
   }
   if (bt != nullptr)
@@ -265,10 +285,11 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
   return e;
 }
 
-/// `start = { P = "L.Q" }` of entry i: tuned parameter P starts from tuned parameter Q of the
-/// earlier row labelled L, read from that row's tuned optimum on the same work item. Earlier rows
-/// only, so run_item (which evaluates the rows of an item in config order) always has the value and
-/// the result does not depend on threads or shards.
+/// `start = { P = "L.Q" }` of entry i: parameter P starts from tuned parameter Q of the earlier row
+/// labelled L, read from that row's tuned optimum on the same work item (a P the row does not tune
+/// keeps that value while it tunes the others). Earlier rows only, so run_item (which evaluates the
+/// rows of an item in config order) always has the value and the result does not depend on threads
+/// or shards.
 void resolve_starts(const Ctx& c, const toml::table& t, const std::string& path, const toml::array& raw,
                     std::size_t i, std::size_t n_cells, std::vector<AlgorithmEntry>& rows) {
   const toml::node* sn = t.get("start");
@@ -292,7 +313,11 @@ void resolve_starts(const Ctx& c, const toml::table& t, const std::string& path,
   for (const auto& [k, v] : *st) {
     const std::string key(k.str()), kpath = path + ".start." + key;
     const auto pk = std::find(e.tune.begin(), e.tune.end(), key);
-    if (pk == e.tune.end()) c.fail(&v, kpath, "'" + key + "' is not a tuned parameter of this row (tune = [" + join(e.tune) + "])");
+    const AlgorithmInfo* info = find_algorithm(e.name);
+    const bool known = std::any_of(info->params.begin(), info->params.end(), [&](const ParamSpec& s) {
+      return s.name == key && (s.type == ParamType::real || s.type == ParamType::integer);
+    });
+    if (pk == e.tune.end() && !known) c.fail(&v, kpath, "'" + key + "' is not a numeric parameter of " + e.name);
     const auto text = v.value<std::string>();
     const auto dot = text ? text->rfind('.') : std::string::npos;
     if (!v.is_string() || dot == std::string::npos || dot == 0 || dot + 1 == text->size())
@@ -319,7 +344,9 @@ void resolve_starts(const Ctx& c, const toml::table& t, const std::string& path,
       };
       if (runs(e) && !runs(from)) c.fail(&v, kpath, fmt::format("row '{}' does not run on source cell {}, this row does", label, cell));
     }
-    e.start.push_back(TunedStart{static_cast<std::size_t>(pk - e.tune.begin()), found[0], static_cast<std::size_t>(pq - from.tune.begin())});
+    const bool tuned = pk != e.tune.end();
+    e.start.push_back(TunedStart{key, tuned, tuned ? static_cast<std::size_t>(pk - e.tune.begin()) : 0, found[0],
+                                 static_cast<std::size_t>(pq - from.tune.begin())});
   }
 }
 

@@ -25,10 +25,14 @@ struct GridAxis {
   std::vector<ParamValue> values;
 };
 
-/// A tuned parameter whose start comes from an earlier row's tuned optimum on the same work item
-/// (`start = { alpha1 = "KF.alpha" }`; spec-orientation §5: G-KF starts from (α_KF, α_KF)).
+/// A parameter whose start comes from an earlier row's tuned optimum on the same work item
+/// (`start = { alpha1 = "KF.alpha" }`; spec-orientation §5: G-KF starts from (α_KF, α_KF)). A
+/// parameter the row does not tune stays at that value throughout its tuning (the INMED 2014
+/// KF (QUEST) runs at the QUEST weights the QUEST row found).
 struct TunedStart {
-  std::size_t param = 0;      ///< index into this entry's `tune`
+  std::string name;           ///< the parameter of this entry
+  bool tuned = true;          ///< name is in this entry's `tune` (else: held fixed during the tuning)
+  std::size_t param = 0;      ///< tuned: index into this entry's `tune`
   std::size_t row = 0;        ///< index of the earlier entry in ExperimentConfig::algorithms
   std::size_t row_param = 0;  ///< index into that entry's `tune`
 };
@@ -44,6 +48,8 @@ struct AlgorithmEntry {
   std::string tuner = "grid";              ///< a tuner registry name
   std::vector<std::string> tune;           ///< parameters the continuous tuner moves
   std::vector<std::pair<double, double>> bounds;  ///< per tuned parameter
+  int max_evaluations = 300;               ///< continuous tuner's evaluation budget (spec-orientation §5)
+  double xtol = 1e-6;                      ///< its step tolerance (TuneProblem::xtol_rel)
   std::vector<TunedStart> start;           ///< starts from earlier rows' optima (the rest: the best grid point)
   std::vector<std::size_t> cells;          ///< source cells it runs on (empty: all)
   std::string where;                       ///< "FILE:LINE" of the entry, for messages

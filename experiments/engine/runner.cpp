@@ -59,7 +59,8 @@ bool is_integer_param(const AlgorithmEntry& e, const std::string& name) {
 std::vector<bool> log10_coordinates(const AlgorithmEntry& e) {
   std::vector<bool> l;
   for (std::size_t k = 0; k < e.tune.size(); ++k)
-    l.push_back(!is_integer_param(e, e.tune[k]) && log10_space(e.bounds[k].first, e.bounds[k].second));
+    l.push_back(!tuner_is_unconstrained(e.tuner) && !is_integer_param(e, e.tune[k]) &&
+                log10_space(e.bounds[k].first, e.bounds[k].second));
   return l;
 }
 
@@ -76,20 +77,21 @@ std::string tuner_space_toml(const ExperimentConfig& cfg) {
   return s.empty() ? s : "\n# ---- continuous tuners' search space per tuned parameter (log10: bounds > 0 spanning >= 2 decades)\n" + s;
 }
 
-/// Overrides the coordinates of `start` named in the entry's `start` key with the earlier rows'
+/// Overrides the parameters of `start` named in the entry's `start` key with the earlier rows'
 /// tuned optima on this item (`tuned`, indexed like cfg.algorithms); a failed status when such a row
-/// has no optimum or its value lies outside this entry's bounds (the value is set either way, so the
-/// row's params show what was refused).
+/// has no optimum or a tuned coordinate's value lies outside this entry's bounds (the value is set
+/// either way, so the row's params show what was refused; an unconstrained tuner has none).
 Status apply_tuned_starts(const ExperimentConfig& cfg, const AlgorithmEntry& e,
                           const std::vector<std::optional<std::vector<double>>>& tuned, ParamSet& start) {
   for (const TunedStart& s : e.start) {
     const AlgorithmEntry& from = cfg.algorithms[s.row];
-    const std::string& name = e.tune[s.param];
+    const std::string& name = s.name;
     if (!tuned[s.row])
       return Status::failed("start_row_failed", fmt::format("{}: row '{}' has no tuned optimum on this item", name, from.label));
     const double x = (*tuned[s.row])[s.row_param];
-    const auto [lo, hi] = e.bounds[s.param];
     start[name] = x;
+    if (!s.tuned || tuner_is_unconstrained(e.tuner)) continue;
+    const auto [lo, hi] = e.bounds[s.param];
     if (!(x >= lo && x <= hi))
       return Status::failed("start_out_of_bounds", fmt::format("{} = {} from row '{}' is outside [{}, {}]", name, x, from.label, lo, hi));
   }
@@ -180,6 +182,8 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
       p.hi.push_back(e.bounds[k].second);
     }
     p.log10 = log10_coordinates(e);
+    p.max_evaluations = e.max_evaluations;
+    p.xtol_rel = e.xtol;
     std::vector<bool> integer;
     for (const auto& name : e.tune) integer.push_back(is_integer_param(e, name));
     auto to_params = [&](const std::vector<double>& x) {

@@ -18,7 +18,8 @@ const std::vector<std::pair<std::string, std::string>>& list() {
       {"nelder_mead", "Nelder-Mead simplex (NLopt LN_NELDERMEAD), box-bounded"},
       {"subplex", "Subplex (Rowan 1990; NLopt LN_SBPLX), box-bounded"},
       {"bobyqa", "BOBYQA quadratic model (Powell 2009; NLopt LN_BOBYQA), box-bounded"},
-      {"anms", "adaptive Nelder-Mead (Gao & Han 2012), as INMED 2014 used; bounds by projection"},
+      {"anms", "adaptive Nelder-Mead (Gao & Han 2012 coefficients); bounds by projection, first step 0.1 of the range"},
+      {"anms_gao_han", "Gao & Han's ANMS as their MATLAB code runs it (INMED 2014's search): unconstrained, linear"},
       {"gauss_newton", "Gauss-Newton on the residual vector (Ceres, numeric derivatives)"},
       {"lm", "Levenberg-Marquardt on the residual vector (Ceres, numeric derivatives)"},
   };
@@ -146,6 +147,95 @@ TuneResult run_anms(const TuneProblem& p, const std::vector<double>& tol) {
   return r;
 }
 
+/// Gao & Han's ANMS as their published MATLAB function (ANMS.m, 2010) runs it, which the INMED 2014
+/// scripts call: no bounds, linear coordinates; first simplex x0 + s·e_i and x0 + s (1 − √(n+1))/n·1
+/// with s = min(max(max|x0|, 1), 10); vertices sorted by value (stable) after every step; it stops
+/// when no coordinate differs by s·xtol or more between consecutive sorted vertices, or, checked
+/// before each step, once more than max_evaluations evaluations were made (a step may overrun it by
+/// n + 1). The same moves as run_anms, with that code's acceptance rules: outside contraction kept
+/// when not worse than the reflection, inside contraction when better than the worst vertex.
+TuneResult run_anms_gao_han(const TuneProblem& p) {
+  const std::size_t n = p.x0.size();
+  const double dn = static_cast<double>(n);
+  const double alpha = 1.0, beta = 1.0 + 2.0 / dn, gamma = 0.75 - 0.5 / dn, delta = 1.0 - 1.0 / dn;
+  Counted c{&p};
+  double x0max = 0.0;
+  for (double x : p.x0) x0max = std::max(x0max, std::abs(x));
+  const double step = std::min(std::max(x0max, 1.0), 10.0);
+  std::vector<std::vector<double>> s(n + 1, p.x0);
+  std::vector<double> f(n + 1);
+  for (std::size_t i = 0; i <= n; ++i) {
+    for (std::size_t k = 0; k < n; ++k) s[i][k] += step * (i < n ? (i == k ? 1.0 : 0.0) : (1.0 - std::sqrt(dn + 1.0)) / dn);
+    f[i] = c(s[i]);
+  }
+  const auto sort = [&] {
+    std::vector<std::size_t> idx(n + 1);
+    std::iota(idx.begin(), idx.end(), std::size_t{0});
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return f[a] < f[b]; });
+    std::vector<std::vector<double>> s2(n + 1);
+    std::vector<double> f2(n + 1);
+    for (std::size_t i = 0; i <= n; ++i) s2[i] = s[idx[i]], f2[i] = f[idx[i]];
+    s.swap(s2), f.swap(f2);
+  };
+  const auto spread = [&] {
+    double m = 0.0;
+    for (std::size_t i = 1; i <= n; ++i)
+      for (std::size_t k = 0; k < n; ++k) m = std::max(m, std::abs(s[i][k] - s[i - 1][k]));
+    return m;
+  };
+  sort();
+  TuneResult r;
+  r.converged = true;
+  while (spread() >= step * p.xtol_rel) {
+    if (c.evals > p.max_evaluations) {
+      r.converged = false;
+      break;
+    }
+    std::vector<double> m(n, 0.0);  // centroid of the n best vertices, summed in order as mean() does
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t i = 0; i < n; ++i) m[k] += s[i][k];
+      m[k] /= dn;
+    }
+    const auto point = [&](double a, double b) {  // a m + b x_worst
+      std::vector<double> x(n);
+      for (std::size_t k = 0; k < n; ++k) x[k] = a * m[k] + b * s[n][k];
+      return x;
+    };
+    const auto shrink = [&] {
+      for (std::size_t i = 1; i <= n; ++i) {
+        for (std::size_t k = 0; k < n; ++k) s[i][k] = s[0][k] + delta * (s[i][k] - s[0][k]);
+        f[i] = c(s[i]);
+      }
+    };
+    const auto xr = point(1.0 + alpha, -alpha);
+    const double fr = c(xr);
+    if (fr < f[0]) {
+      const auto xe = point(1.0 + alpha * beta, -alpha * beta);
+      const double fe = c(xe);
+      if (fe < fr) s[n] = xe, f[n] = fe;
+      else s[n] = xr, f[n] = fr;
+    } else if (fr < f[n - 1]) {
+      s[n] = xr, f[n] = fr;
+    } else if (fr < f[n]) {
+      const auto xo = point(1.0 + alpha * gamma, -alpha * gamma);
+      const double fo = c(xo);
+      if (fo <= fr) s[n] = xo, f[n] = fo;
+      else shrink();
+    } else {
+      const auto xi = point(1.0 - gamma, gamma);
+      const double fi = c(xi);
+      if (fi < f[n]) s[n] = xi, f[n] = fi;
+      else shrink();
+    }
+    sort();
+  }
+  r.x = s[0];
+  r.value = f[0];
+  r.evaluations = c.evals;
+  r.message = r.converged ? "converged" : "evaluation budget reached";
+  return r;
+}
+
 struct ResidualFunctor {
   const TuneProblem* p;
   int* evals;
@@ -236,6 +326,8 @@ TuneResult run_in_space(const std::string& name, const TuneProblem& p) {
 
 bool log10_space(double lo, double hi) { return lo > 0.0 && hi >= 100.0 * lo; }
 
+bool tuner_is_unconstrained(const std::string& name) { return name == "anms_gao_han"; }
+
 bool is_tuner(const std::string& name) {
   for (const auto& [n, d] : list())
     if (n == name) return true;
@@ -253,6 +345,7 @@ std::vector<std::pair<std::string, std::string>> tuner_list() { return list(); }
 TuneResult run_tuner(const std::string& name, const TuneProblem& p) {
   if (p.x0.empty() || p.lo.size() != p.x0.size() || p.hi.size() != p.x0.size())
     throw std::invalid_argument("tuner " + name + ": x0, lo and hi must have the same non-zero size");
+  if (tuner_is_unconstrained(name)) return run_anms_gao_han(p);
   if (!p.log10.empty() && p.log10.size() != p.x0.size())
     throw std::invalid_argument("tuner " + name + ": log10 must be empty or have one flag per coordinate");
   if (std::find(p.log10.begin(), p.log10.end(), true) == p.log10.end()) return run_in_space(name, p);

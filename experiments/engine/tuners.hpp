@@ -1,13 +1,15 @@
 // The tuner registry: how a parameter set is chosen for a (signal, algorithm) pair.
 //   grid          exhaustive over the config's grid (the engine evaluates every cell)
 //   nelder_mead   NLopt LN_NELDERMEAD      subplex  NLopt LN_SBPLX      bobyqa  NLopt LN_BOBYQA
-//   anms          adaptive Nelder–Mead (Gao & Han 2012 coefficients), as INMED 2014 used
+//   anms          adaptive Nelder–Mead (Gao & Han 2012 coefficients), box-bounded, first step 0.1 of the range
+//   anms_gao_han  Gao & Han's own ANMS as their MATLAB code runs it, unconstrained: INMED 2014's search
 //   gauss_newton, lm   Ceres on the residual vector (numeric derivatives)
 // Continuous tuners minimise within box bounds, starting from the best grid point (coordinates named in
 // the row's `start` from an earlier row's tuned optimum instead: runner.cpp). A positive scale (a
 // Kalman alpha over nine decades) is searched in log10 of the parameter (spec-orientation §5):
 // run_tuner maps the coordinates flagged in TuneProblem::log10 there and back, so every tuner —
 // NLopt, anms, Ceres — sees the same transformed problem; the engine flags them by log10_space().
+// An unconstrained tuner (anms_gao_han) ignores the bounds and searches every coordinate linearly.
 #pragma once
 
 #include <functional>
@@ -31,6 +33,8 @@ struct TuneProblem {
 /// The rule for a real tuned parameter: searched in log10 when both bounds are positive and span
 /// at least two decades (hi >= 100 lo). Integer parameters stay linear (the engine's choice).
 bool log10_space(double lo, double hi);
+/// True for a tuner that ignores bounds (and so log10 coordinates): anms_gao_han.
+bool tuner_is_unconstrained(const std::string& name);
 
 struct TuneResult {
   std::vector<double> x;

@@ -71,6 +71,24 @@ TEST(WagyromagRigFixture, CalibrationSwapsAndSignsMatchHandComputation) {
   EXPECT_EQ(s.truth->earth.gravity_m_s2, 9.797024);
 }
 
+TEST(WagyromagRigFixture, DroppingTheFirstRowAsTheInmed2014ReaderShiftsEverythingByOne) {
+  const auto all = ds::load_wagyromag_file(rig_files(), "pitch_fast_slow_01", false);
+  const auto r = ds::load_wagyromag_file(rig_files(), "pitch_fast_slow_01", false, ds::RigFirstRow::drop);
+  const auto& s = r.series;
+  ASSERT_EQ(s.size(), all.series.size() - 1);
+  EXPECT_EQ(r.attributes.at("first_data_row"), "dropped (INMED 2014 reader)");
+  EXPECT_EQ(all.attributes.at("first_data_row"), "kept");
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    EXPECT_EQ(s.acc_b[k], all.series.acc_b[k + 1]);
+    EXPECT_EQ(s.mag_b[k], all.series.mag_b[k + 1]);
+    // the gyro rest offset comes from the new first row (the file's second)
+    EXPECT_LT((s.gyr_b[k] - (all.series.gyr_b[k + 1] - all.series.gyr_b[1])).norm(), 1e-12);
+    EXPECT_DOUBLE_EQ(s.t_s[k], static_cast<double>(k) / 40.0);
+  }
+  EXPECT_LT(s.gyr_b[0].norm(), 1e-12);
+  EXPECT_EQ(r.channels.at("angle_raw")[0], all.channels.at("angle_raw")[1]);
+}
+
 TEST(WagyromagRigFixture, RawModeKeepsCountsAndModelsRoundTrip) {
   const auto r = ds::load_wagyromag_file(rig_files(), "pitch_fast_slow_01", true);
   EXPECT_EQ(r.series.units.acc, imubench::TriadUnits::counts);
@@ -174,7 +192,7 @@ TEST(ReferenceRules, RateRmsAndViconSpeedOnKnownSignals) {
 
 TEST(DatasetRegistry, NamesAndUnknownName) {
   const auto names = ds::dataset_names();
-  for (const char* n : {"wagyromag_rig", "wagyromag_rig_raw", "broad", "pyshoe_vicon", "imucal_ferraris", "imu_tk_xsens", "sunsided_sphere", "ck_tumble"})
+  for (const char* n : {"wagyromag_rig", "wagyromag_rig_inmed2014", "wagyromag_rig_raw", "broad", "pyshoe_vicon", "imucal_ferraris", "imu_tk_xsens", "sunsided_sphere", "ck_tumble"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
   expect_error([] { (void)ds::make_dataset("nope"); }, "unknown dataset \"nope\"", "broad");
 }

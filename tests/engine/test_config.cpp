@@ -72,8 +72,12 @@ TEST(Config, UnknownParameterNamesTheGridKey) {
 }
 
 TEST(Config, OutOfRangeParameterValueIsRejected) {
-  const auto e = error_of(replace(kGood, "logspace = [0.0, 2.0, 3]", "values = [-1.0]"));
-  EXPECT_NE(e.find("algorithm[0].grid: parameter 'alpha' = -1 is out of range"), std::string::npos) << e;
+  const auto e = error_of(replace(kGood, "logspace = [0.0, 2.0, 3]", "values = [1e16]"));
+  EXPECT_NE(e.find("algorithm[0].grid: parameter 'alpha' = 1e+16 is out of range"), std::string::npos) << e;
+  // kf's alpha must be > 0 except in its inmed2014 form: the algorithm says so
+  const auto n = error_of(replace(kGood, "logspace = [0.0, 2.0, 3]", "values = [-1.0]"));
+  EXPECT_NE(n.find("algorithm[0].grid: parameter 'alpha' = -1"), std::string::npos) << n;
+  EXPECT_NE(n.find("must be > 0"), std::string::npos) << n;
 }
 
 TEST(Config, UnknownTunerIsRejected) {
@@ -87,8 +91,24 @@ TEST(Config, ContinuousTunerNeedsANumericParameter) {
 }
 
 TEST(Config, TunerBoundsOutsideTheParameterRangeAreRejected) {
-  const auto e = error_of(std::string(kGood) + "tuner = \"anms\"\ntune = [\"alpha\"]\nbounds = { alpha = [-1.0, 10.0] }\n");
+  const auto e = error_of(std::string(kGood) + "tuner = \"anms\"\ntune = [\"alpha\"]\nbounds = { alpha = [-1e16, 10.0] }\n");
   EXPECT_NE(e.find("algorithm[0].bounds.alpha: must satisfy lo < hi inside"), std::string::npos) << e;
+  // inside the range but not a value the algorithm takes (kf's alpha > 0)
+  const auto n = error_of(std::string(kGood) + "tuner = \"anms\"\ntune = [\"alpha\"]\nbounds = { alpha = [-1.0, 10.0] }\n");
+  EXPECT_NE(n.find("algorithm[0].bounds.alpha: parameter 'alpha' = -1"), std::string::npos) << n;
+}
+
+TEST(Config, UnconstrainedTunerTakesNoBounds) {
+  const auto e = error_of(std::string(kGood) + "tuner = \"anms_gao_han\"\ntune = [\"alpha\"]\nbounds = { alpha = [1.0, 10.0] }\n");
+  EXPECT_NE(e.find("algorithm[0].bounds: tuner anms_gao_han is unconstrained: it takes no bounds"), std::string::npos) << e;
+}
+
+TEST(Config, TunerBudgetAndToleranceArePerRow) {
+  const auto c = parse_config(std::string(kGood) + "tuner = \"anms_gao_han\"\ntune = [\"alpha\"]\nmax_evaluations = 5000\nxtol = 1e-4\n", "cfg.toml");
+  EXPECT_EQ(c.algorithms[0].max_evaluations, 5000);
+  EXPECT_EQ(c.algorithms[0].xtol, 1e-4);
+  const auto e = error_of(std::string(kGood) + "max_evaluations = 10\n");
+  EXPECT_NE(e.find("max_evaluations and xtol need a continuous tuner"), std::string::npos) << e;
 }
 
 TEST(Config, BadGridSpecNamesTheAxis) {
@@ -205,10 +225,19 @@ TEST(ConfigStart, ParameterTheOtherRowDoesNotTuneIsRejected) {
   EXPECT_NE(e.find("algorithm[1].start.alpha1: 'beta' is not a tuned parameter of row 'KF' (tune = [alpha])"), std::string::npos) << e;
 }
 
-TEST(ConfigStart, KeyThisRowDoesNotTuneIsRejected) {
-  const auto e = error_of(replace(kStart, "alpha2 = \"KF.alpha\"", "beta2 = \"KF.alpha\""));
-  EXPECT_NE(e.find("algorithm[1].start.beta2: 'beta2' is not a tuned parameter of this row (tune = [alpha1, alpha2])"), std::string::npos)
-      << e;
+TEST(ConfigStart, KeyThisRowDoesNotTuneIsHeldAtTheOtherRowsOptimum) {
+  const auto c = parse_config(replace(kStart, "alpha2 = \"KF.alpha\"", "beta2 = \"KF.alpha\""), "cfg.toml");
+  const auto& s = c.algorithms[1].start;
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_TRUE(s[0].tuned);
+  EXPECT_EQ(s[1].name, "beta2");
+  EXPECT_FALSE(s[1].tuned);
+  EXPECT_EQ(s[1].row, 0u);
+}
+
+TEST(ConfigStart, KeyThatIsNoNumericParameterIsRejected) {
+  const auto e = error_of(replace(kStart, "alpha2 = \"KF.alpha\"", "detector = \"KF.alpha\""));
+  EXPECT_NE(e.find("algorithm[1].start.detector: 'detector' is not a numeric parameter of kf_dynamic"), std::string::npos) << e;
 }
 
 TEST(ConfigStart, ValueWithoutALabelAndAParameterIsRejected) {
