@@ -135,3 +135,38 @@ TEST(Seeds, DeriveIsSplitmix64OfTheXoredGoldenRatioProduct) {
 }
 
 }  // namespace
+
+// anms_gao_han: Gao & Han's ANMS as their MATLAB code runs it (INMED 2014's search), unconstrained.
+TEST(AnmsGaoHan, StartsFromTheirLargeSimplexIgnoresBoundsAndStopsOnTheirRule) {
+  std::vector<std::vector<double>> seen;
+  TuneProblem p;
+  p.objective = [&](const std::vector<double>& x) {
+    seen.push_back(x);
+    const double a = x[0] - 30.0, b = x[1] + 5.0;
+    return a * a + 10.0 * b * b;
+  };
+  p.x0 = {50.0, 0.1};
+  p.lo = {40.0, 0.0};  // the minimum (30, -5) lies outside: an unconstrained tuner goes there anyway
+  p.hi = {60.0, 1.0};
+  p.log10 = {true, false};  // and searches linearly
+  p.max_evaluations = 5000;
+  p.xtol_rel = 1e-6;
+  const TuneResult r = run_tuner("anms_gao_han", p);
+  // first simplex: x0 + s e_i and x0 + s (1 - sqrt(3)) / 2 (1, 1), s = min(max(max|x0|, 1), 10) = 10
+  ASSERT_GE(seen.size(), 3u);
+  const double c = 10.0 * (1.0 - std::sqrt(3.0)) / 2.0;
+  EXPECT_EQ(seen[0], (std::vector<double>{60.0, 0.1}));
+  EXPECT_EQ(seen[1], (std::vector<double>{50.0, 10.1}));
+  EXPECT_EQ(seen[2], (std::vector<double>{50.0 + c, 0.1 + c}));
+  EXPECT_TRUE(r.converged) << r.message;
+  EXPECT_NEAR(r.x[0], 30.0, 1e-4);
+  EXPECT_NEAR(r.x[1], -5.0, 1e-4);
+  EXPECT_EQ(r.evaluations, static_cast<int>(seen.size()));
+  // a budget: checked before each step, so a run may overrun it by at most n + 1 = 3
+  p.max_evaluations = 20;
+  seen.clear();
+  const TuneResult b = run_tuner("anms_gao_han", p);
+  EXPECT_FALSE(b.converged);
+  EXPECT_GT(b.evaluations, 20);
+  EXPECT_LE(b.evaluations, 23);
+}
