@@ -127,7 +127,7 @@ GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n,
 AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::string& path, std::size_t n_cells,
                                const std::vector<SourceCell>& cells, std::size_t grid_stride) {
   c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "skip_invalid", "tuner", "tune", "bounds",
-                        "start", "max_evaluations", "xtol", "cells"});
+                        "start", "max_evaluations", "xtol", "long_l", "long_l_steps", "cells"});
   AlgorithmEntry e;
   e.where = where(c.origin, &t);
   e.name = c.str(t, "name", path + ".", std::nullopt);
@@ -225,6 +225,18 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
   }
   if ((t.contains("max_evaluations") || t.contains("xtol")) && e.tuner == "grid")
     c.fail(&t, path, "max_evaluations and xtol need a continuous tuner (tuner = \"grid\")");
+  if (e.tuner == "long_l") {  // the second stage of spec-orientation §5: tune = ["L", ...], long_l = [lengths]
+    if (e.tune.empty() || e.tune[0] != "L") c.fail(t.get("tune"), path + ".tune", "tuner long_l tunes the filter length L first");
+    const toml::array* la = t.get("long_l") ? t.get("long_l")->as_array() : nullptr;
+    if (la == nullptr || la->empty()) c.fail(t.get("long_l") ? t.get("long_l") : &t, path + ".long_l", "tuner long_l needs a non-empty array of filter lengths");
+    for (const auto& v : *la) {
+      if (!v.is_integer() || *v.value<std::int64_t>() < 1) c.fail(&v, path + ".long_l", "must be an array of integers >= 1");
+      e.long_l.push_back(static_cast<double>(*v.value<std::int64_t>()));
+    }
+    e.long_l_steps = static_cast<int>(c.integer(t, "long_l_steps", path + ".", 1, 0, 100));
+  } else if (t.contains("long_l") || t.contains("long_l_steps")) {
+    c.fail(&t, path, "long_l and long_l_steps belong to tuner long_l");
+  }
   const toml::table* bt = t.get("bounds") ? t.get("bounds")->as_table() : nullptr;
   if (t.get("bounds") && bt == nullptr) c.fail(t.get("bounds"), path + ".bounds", "must be a table of [lo, hi]");
   if (bt != nullptr && tuner_is_unconstrained(e.tuner))

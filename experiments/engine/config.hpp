@@ -50,6 +50,8 @@ struct AlgorithmEntry {
   std::vector<std::pair<double, double>> bounds;  ///< per tuned parameter
   int max_evaluations = 300;               ///< continuous tuner's evaluation budget (spec-orientation §5)
   double xtol = 1e-6;                      ///< its step tolerance (TuneProblem::xtol_rel)
+  std::vector<double> long_l;              ///< tuner long_l: the second stage's filter lengths
+  int long_l_steps = 1;                    ///< tuner long_l: grid steps either side of the anchor
   std::vector<TunedStart> start;           ///< starts from earlier rows' optima (the rest: the best grid point)
   std::vector<std::size_t> cells;          ///< source cells it runs on (empty: all)
   std::string where;                       ///< "FILE:LINE" of the entry, for messages

@@ -141,11 +141,13 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
     double best_v = NAN;
     const bool compact = study.compact_grid_rows();
     Evaluation best_ev;
+    std::vector<double> grid_v(e.grid_size(), NAN);  // each grid point's value (tuner long_l continues the grid)
     for (std::size_t g = 0; g < e.grid_size(); ++g) {
       const ParamSet ps = e.grid_point(g);
       Evaluation ev = safe_evaluate(study, it, a, e, ps);
       if (!compact) append_rows(rows, it, cfg, e, "grid", g, ps, ev);
       const double v = ev.status.is_failed() ? NAN : ev.value(cfg.metric);
+      grid_v[g] = v;
       const auto n = static_cast<std::uint32_t>(ev.counts.size());
       counts.append(reinterpret_cast<const char*>(&n), sizeof n);
       counts.append(reinterpret_cast<const char*>(ev.counts.data()), ev.counts.size() * sizeof(Confusion));
@@ -184,6 +186,8 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
     p.log10 = log10_coordinates(e);
     p.max_evaluations = e.max_evaluations;
     p.xtol_rel = e.xtol;
+    p.long_l = e.long_l;
+    p.long_l_steps = e.long_l_steps;
     std::vector<bool> integer;
     for (const auto& name : e.tune) integer.push_back(is_integer_param(e, name));
     auto to_params = [&](const std::vector<double>& x) {
@@ -201,6 +205,14 @@ std::pair<std::string, std::string> run_item(const ExperimentConfig& cfg, const 
       return std::isfinite(v) ? sign * v : 1e300;
     };
     p.residuals = [&](const std::vector<double>& x) { return safe_evaluate(study, it, a, e, to_params(x)).residuals; };
+    if (e.tuner == "long_l")
+      for (std::size_t g = 0; g < e.grid_size(); ++g) {
+        std::vector<double> x(e.tune.size(), NAN);
+        for (std::size_t k = 0; k < e.tune.size(); ++k)
+          if (const auto i = e.grid_point(g).find(e.tune[k]); i != e.grid_point(g).end()) numeric(i->second, x[k]);
+        p.grid_x.push_back(std::move(x));
+        p.grid_f.push_back(std::isfinite(grid_v[g]) ? sign * grid_v[g] : 1e300);
+      }
     TuneResult r;
     Evaluation ev;
     if (start_status.is_failed()) {

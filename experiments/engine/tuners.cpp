@@ -20,6 +20,7 @@ const std::vector<std::pair<std::string, std::string>>& list() {
       {"bobyqa", "BOBYQA quadratic model (Powell 2009; NLopt LN_BOBYQA), box-bounded"},
       {"anms", "adaptive Nelder-Mead (Gao & Han 2012 coefficients); bounds by projection, first step 0.1 of the range"},
       {"anms_gao_han", "Gao & Han's ANMS as their MATLAB code runs it (INMED 2014's search): unconstrained, linear"},
+      {"long_l", "the thesis's long-filter second stage: long_l lengths at the best point of the grid's longest, +- long_l_steps grid steps"},
       {"gauss_newton", "Gauss-Newton on the residual vector (Ceres, numeric derivatives)"},
       {"lm", "Levenberg-Marquardt on the residual vector (Ceres, numeric derivatives)"},
   };
@@ -236,6 +237,65 @@ TuneResult run_anms_gao_han(const TuneProblem& p) {
   return r;
 }
 
+/// The thesis's second grid stage of the adaptive filters (spec-orientation §5; docs/studies/orientation.md):
+/// the anchor is the best grid point among those with the grid's longest filter (coordinate 0); the
+/// second stage evaluates every length of long_l with each other coordinate at the anchor's value or
+/// up to long_l_steps of its grid values either side. The result is the best point of both stages
+/// (the grid's best when no long filter beats it), so a row's per-signal optimum never gets worse.
+TuneResult run_long_l(const TuneProblem& p) {
+  const std::size_t n = p.x0.size();
+  if (p.grid_x.empty() || p.grid_x.size() != p.grid_f.size() || p.long_l.empty())
+    throw std::invalid_argument("tuner long_l: needs the grid stage's points and the long_l lengths");
+  std::size_t best = 0, anchor = p.grid_x.size();
+  double lmax = -INFINITY;
+  for (const auto& x : p.grid_x) lmax = std::max(lmax, x[0]);
+  for (std::size_t g = 0; g < p.grid_x.size(); ++g) {
+    if (p.grid_f[g] < p.grid_f[best]) best = g;
+    if (p.grid_x[g][0] == lmax && (anchor == p.grid_x.size() || p.grid_f[g] < p.grid_f[anchor])) anchor = g;
+  }
+  TuneResult r;
+  r.x = p.grid_x[best];
+  r.value = p.grid_f[best];
+  if (!std::isfinite(p.grid_f[anchor])) {  // every point at the longest grid filter failed
+    r.message = "no finite grid value at the longest filter: second stage skipped";
+    return r;
+  }
+  // Each other coordinate's candidates: its grid values within long_l_steps of the anchor's.
+  std::vector<std::vector<double>> cand(n);
+  for (std::size_t k = 1; k < n; ++k) {
+    std::vector<double> v;
+    for (const auto& x : p.grid_x) v.push_back(x[k]);
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    const auto i = static_cast<std::ptrdiff_t>(std::lower_bound(v.begin(), v.end(), p.grid_x[anchor][k]) - v.begin());
+    const auto s = static_cast<std::ptrdiff_t>(p.long_l_steps);
+    for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(0, i - s); j <= std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(v.size()) - 1, i + s); ++j)
+      cand[k].push_back(v[static_cast<std::size_t>(j)]);
+  }
+  Counted c{&p};
+  std::vector<std::size_t> pos(n, 0);
+  for (const double L : p.long_l) {
+    std::fill(pos.begin(), pos.end(), 0);
+    while (true) {  // the cartesian product of the other coordinates' candidates, last fastest
+      std::vector<double> x(n);
+      x[0] = L;
+      for (std::size_t k = 1; k < n; ++k) x[k] = cand[k][pos[k]];
+      const double f = c(x);
+      if (f < r.value) r.x = x, r.value = f;
+      std::size_t k = n - 1;  // next combination: the last coordinate first, carrying leftwards
+      for (; k >= 1; --k) {
+        if (++pos[k] < cand[k].size()) break;
+        pos[k] = 0;
+      }
+      if (k == 0) break;
+    }
+  }
+  r.evaluations = c.evals;
+  r.converged = true;
+  r.message = "second stage done";
+  return r;
+}
+
 struct ResidualFunctor {
   const TuneProblem* p;
   int* evals;
@@ -326,7 +386,7 @@ TuneResult run_in_space(const std::string& name, const TuneProblem& p) {
 
 bool log10_space(double lo, double hi) { return lo > 0.0 && hi >= 100.0 * lo; }
 
-bool tuner_is_unconstrained(const std::string& name) { return name == "anms_gao_han"; }
+bool tuner_is_unconstrained(const std::string& name) { return name == "anms_gao_han" || name == "long_l"; }
 
 bool is_tuner(const std::string& name) {
   for (const auto& [n, d] : list())
@@ -345,7 +405,8 @@ std::vector<std::pair<std::string, std::string>> tuner_list() { return list(); }
 TuneResult run_tuner(const std::string& name, const TuneProblem& p) {
   if (p.x0.empty() || p.lo.size() != p.x0.size() || p.hi.size() != p.x0.size())
     throw std::invalid_argument("tuner " + name + ": x0, lo and hi must have the same non-zero size");
-  if (tuner_is_unconstrained(name)) return run_anms_gao_han(p);
+  if (name == "anms_gao_han") return run_anms_gao_han(p);
+  if (name == "long_l") return run_long_l(p);
   if (!p.log10.empty() && p.log10.size() != p.x0.size())
     throw std::invalid_argument("tuner " + name + ": log10 must be empty or have one flag per coordinate");
   if (std::find(p.log10.begin(), p.log10.end(), true) == p.log10.end()) return run_in_space(name, p);

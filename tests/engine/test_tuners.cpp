@@ -170,3 +170,45 @@ TEST(AnmsGaoHan, StartsFromTheirLargeSimplexIgnoresBoundsAndStopsOnTheirRule) {
   EXPECT_GT(b.evaluations, 20);
   EXPECT_LE(b.evaluations, 23);
 }
+
+// long_l: the thesis's second grid stage (spec-orientation §5): the longest grid filter's best point,
+// its neighbours on the other axes, every long length; the per-signal optimum over both stages.
+TEST(LongL, EvaluatesTheLongLengthsAroundTheLongestGridFiltersBestPoint) {
+  std::vector<std::vector<double>> seen;
+  TuneProblem p;
+  p.objective = [&](const std::vector<double>& x) {
+    seen.push_back(x);
+    return std::abs(x[0] - 100.0) + std::abs(x[1] - 0.3);  // best long filter: L = 100, mu = 0.3
+  };
+  // the grid: L in {1, 10} x mu in {0.1, 0.2, 0.3, 0.4}; at L = 10 the best mu is 0.2
+  const std::vector<double> mus{0.1, 0.2, 0.3, 0.4};
+  for (double L : {1.0, 10.0})
+    for (double mu : mus) {
+      p.grid_x.push_back({L, mu});
+      p.grid_f.push_back(L == 1.0 ? 50.0 : (mu == 0.2 ? 80.0 : 90.0));
+    }
+  p.x0 = {1.0, 0.1};
+  p.lo = p.hi = {0.0, 0.0};  // ignored
+  p.long_l = {20.0, 100.0};
+  p.long_l_steps = 1;
+  const TuneResult r = run_tuner("long_l", p);
+  // (20, 100) x mu in {0.1, 0.2, 0.3}: the anchor's mu and one grid step either side
+  ASSERT_EQ(seen.size(), 6u);
+  EXPECT_EQ(seen.front(), (std::vector<double>{20.0, 0.1}));
+  EXPECT_EQ(seen.back(), (std::vector<double>{100.0, 0.3}));
+  EXPECT_EQ(r.x, (std::vector<double>{100.0, 0.3}));
+  EXPECT_NEAR(r.value, 0.0, 1e-12);
+  EXPECT_EQ(r.evaluations, 6);
+  // no long filter beats the grid's best: the grid's best stays the optimum
+  p.grid_f[0] = -1.0;
+  seen.clear();
+  const TuneResult g = run_tuner("long_l", p);
+  EXPECT_EQ(g.x, (std::vector<double>{1.0, 0.1}));
+  EXPECT_EQ(g.value, -1.0);
+  // steps = 0: the anchor's other coordinates only
+  p.long_l_steps = 0;
+  seen.clear();
+  (void)run_tuner("long_l", p);
+  EXPECT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[1], (std::vector<double>{100.0, 0.2}));
+}
