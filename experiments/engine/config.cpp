@@ -225,7 +225,7 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
   }
   if ((t.contains("max_evaluations") || t.contains("xtol")) && e.tuner == "grid")
     c.fail(&t, path, "max_evaluations and xtol need a continuous tuner (tuner = \"grid\")");
-  if (e.tuner == "long_l") {  // the second stage of spec-orientation §5: tune = ["L", ...], long_l = [lengths]
+  if (e.tuner == "long_l") {  // the thesis's second grid stage (docs/studies/orientation.md): tune = ["L", ...], long_l = [lengths]
     if (e.tune.empty() || e.tune[0] != "L") c.fail(t.get("tune"), path + ".tune", "tuner long_l tunes the filter length L first");
     const toml::array* la = t.get("long_l") ? t.get("long_l")->as_array() : nullptr;
     if (la == nullptr || la->empty()) c.fail(t.get("long_l") ? t.get("long_l") : &t, path + ".long_l", "tuner long_l needs a non-empty array of filter lengths");

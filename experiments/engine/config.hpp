@@ -26,7 +26,7 @@ struct GridAxis {
 };
 
 /// A parameter whose start comes from an earlier row's tuned optimum on the same work item
-/// (`start = { alpha1 = "KF.alpha" }`; spec-orientation §5: G-KF starts from (α_KF, α_KF)). A
+/// (`start = { alpha1 = "KF.alpha" }`: our G-KF starts from (α_KF, α_KF)). A
 /// parameter the row does not tune stays at that value throughout its tuning (the INMED 2014
 /// KF (QUEST) runs at the QUEST weights the QUEST row found).
 struct TunedStart {
@@ -48,7 +48,7 @@ struct AlgorithmEntry {
   std::string tuner = "grid";              ///< a tuner registry name
   std::vector<std::string> tune;           ///< parameters the continuous tuner moves
   std::vector<std::pair<double, double>> bounds;  ///< per tuned parameter
-  int max_evaluations = 300;               ///< continuous tuner's evaluation budget (spec-orientation §5)
+  int max_evaluations = 300;               ///< continuous tuner's evaluation budget (300 in the thesis configs)
   double xtol = 1e-6;                      ///< its step tolerance (TuneProblem::xtol_rel)
   std::vector<double> long_l;              ///< tuner long_l: the second stage's filter lengths
   int long_l_steps = 1;                    ///< tuner long_l: grid steps either side of the anchor

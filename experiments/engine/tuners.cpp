@@ -237,7 +237,7 @@ TuneResult run_anms_gao_han(const TuneProblem& p) {
   return r;
 }
 
-/// The thesis's second grid stage of the adaptive filters (spec-orientation §5; docs/studies/orientation.md):
+/// The thesis's second grid stage of the adaptive filters (docs/studies/orientation.md):
 /// the anchor is the best grid point among those with the grid's longest filter (coordinate 0); the
 /// second stage evaluates every length of long_l with each other coordinate at the anchor's value or
 /// up to long_l_steps of its grid values either side. The result is the best point of both stages

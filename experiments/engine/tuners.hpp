@@ -3,7 +3,7 @@
 //   nelder_mead   NLopt LN_NELDERMEAD      subplex  NLopt LN_SBPLX      bobyqa  NLopt LN_BOBYQA
 //   anms          adaptive Nelder–Mead (Gao & Han 2012 coefficients), box-bounded, first step 0.1 of the range
 //   anms_gao_han  Gao & Han's own ANMS as their MATLAB code runs it, unconstrained: INMED 2014's search
-//   long_l        the thesis's second, long-filter stage of the adaptive filters' grid (spec-orientation §5)
+//   long_l        the thesis's second, long-filter stage of the adaptive filters' grid (docs/studies/orientation.md)
 //   gauss_newton, lm   Ceres on the residual vector (numeric derivatives)
 // Continuous tuners minimise within box bounds, starting from the best grid point (coordinates named in
 // the row's `start` from an earlier row's tuned optimum instead: runner.cpp). A positive scale (a

@@ -171,7 +171,7 @@ TEST(AnmsGaoHan, StartsFromTheirLargeSimplexIgnoresBoundsAndStopsOnTheirRule) {
   EXPECT_LE(b.evaluations, 23);
 }
 
-// long_l: the thesis's second grid stage (spec-orientation §5): the longest grid filter's best point,
+// long_l: the thesis's second grid stage (docs/studies/orientation.md): the longest grid filter's best point,
 // its neighbours on the other axes, every long length; the per-signal optimum over both stages.
 TEST(LongL, EvaluatesTheLongLengthsAroundTheLongestGridFiltersBestPoint) {
   std::vector<std::vector<double>> seen;

@@ -53,7 +53,7 @@ double min_gyro_angle_deg(const ImuSeries& s) {
 }
 
 /// The lms rows the rig configs do not have: orient_real's MNLMS entry with the algorithm swapped
-/// (the thesis's lms grid is mnlms's, spec-orientation §5).
+/// (the thesis's lms grid is mnlms's).
 eng::AlgorithmEntry lms_row(const eng::AlgorithmEntry& mnlms, const std::string& name, const std::string& label) {
   eng::AlgorithmEntry e = mnlms;
   e.name = name;
