@@ -18,14 +18,6 @@ const char* family_name(Family f) {
 
 namespace {
 
-const DetectorFactory& detector_factory() {
-  static const DetectorFactory f{[](const std::string& name, const ParamSet& ps) { return make_detector(name, ps); },
-                                 [](const std::string& name) -> const std::vector<ParamSpec>* {
-                                   const AlgorithmInfo* a = find_algorithm(name);
-                                   return a != nullptr && a->family == Family::detector ? &a->params : nullptr;
-                                 }};
-  return f;
-}
 
 /// A class that builds other algorithms (the gated filters' marker detector) gets a factory from
 /// here instead of including the registry.
@@ -128,6 +120,15 @@ std::string algorithm_names(Family f) {
   for (const auto& e : entries())
     if (e.info.family == f) s += (s.empty() ? "" : ", ") + e.info.name;
   return s.empty() ? "none registered" : s;
+}
+
+const DetectorFactory& detector_factory() {
+  static const DetectorFactory f{[](const std::string& name, const ParamSet& ps) { return make_detector(name, ps); },
+                                 [](const std::string& name) -> const std::vector<ParamSpec>* {
+                                   const AlgorithmInfo* a = find_algorithm(name);
+                                   return a != nullptr && a->family == Family::detector ? &a->params : nullptr;
+                                 }};
+  return f;
 }
 
 std::unique_ptr<OrientationFilter> make_filter(const std::string& name, const ParamSet& p) {

@@ -38,6 +38,9 @@ std::unique_ptr<Calibrator> make_calibrator(const std::string& name, const Param
 /// The registered algorithms of one family / one kind, in registry order.
 std::vector<const AlgorithmInfo*> algorithms_of(Family f);
 std::vector<const AlgorithmInfo*> algorithms_of(AlgorithmKind k);
+/// The registered detectors as the factory the gated filters get (tests and callers that build a
+/// GatedMarker themselves use it too).
+const DetectorFactory& detector_factory();
 /// Validates a parameter set against an algorithm's specs without building it.
 void validate_params(const std::string& name, const ParamSet& params);
 

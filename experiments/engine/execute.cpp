@@ -63,17 +63,20 @@ class ItemRunner {
     return std::isfinite(v) && (!std::isfinite(best) || (plan_.maximize ? v > best : v < best));
   }
 
-  /// Every grid point (a compact study keeps only the best point's rows); returns the best cell.
+  /// Every grid point (a compact study keeps only the best point's rows); returns the best cell and
+  /// keeps each point's headline value (tuner long_l continues the grid).
   std::size_t run_grid(std::size_t a, const AlgorithmEntry& e) {
     std::size_t best = 0;
     double best_v = NAN;
     const bool compact = plan_.study->compact_grid_rows();
     Evaluation best_ev;
+    grid_v_.assign(e.grid_size(), NAN);
     for (std::size_t g = 0; g < e.grid_size(); ++g) {
       const ParamSet ps = e.grid_point(g);
       Evaluation ev = evaluate(a, e, ps);
       if (!compact) append_rows(e, "grid", g, ps, ev);
       const double v = headline(ev);
+      grid_v_[g] = v;
       const auto n = static_cast<std::uint32_t>(ev.counts.size());
       out.counts.append(reinterpret_cast<const char*>(&n), sizeof n);
       out.counts.append(reinterpret_cast<const char*>(ev.counts.data()), ev.counts.size() * sizeof(Confusion));
@@ -91,18 +94,20 @@ class ItemRunner {
     return best;
   }
 
-  /// Overrides the coordinates of `start` named in the entry's `start` key with the earlier rows'
-  /// tuned optima on this item; a failed status when such a row has no optimum or its value lies
-  /// outside this entry's bounds (the value is set either way, so the row's params show it).
+  /// Overrides the parameters of `start` named in the entry's `start` key with the earlier rows'
+  /// tuned optima on this item; a failed status when such a row has no optimum or a tuned
+  /// coordinate's value lies outside this entry's bounds (the value is set either way, so the row's
+  /// params show it; an unconstrained tuner has none).
   Status apply_tuned_starts(const AlgorithmEntry& e, ParamSet& start) const {
     for (const TunedStart& s : e.start) {
       const AlgorithmEntry& from = plan_.cfg.algorithms[s.row];
-      const std::string& name = e.tune[s.param];
+      const std::string& name = s.name;
       if (!tuned_[s.row])
         return Status::failed("start_row_failed", fmt::format("{}: row '{}' has no tuned optimum on this item", name, from.label));
       const double x = (*tuned_[s.row])[s.row_param];
-      const auto [lo, hi] = e.bounds[s.param];
       start[name] = x;
+      if (!s.tuned || tuner_is_unconstrained(e.tuner)) continue;
+      const auto [lo, hi] = e.bounds[s.param];
       if (!(x >= lo && x <= hi))
         return Status::failed("start_out_of_bounds", fmt::format("{} = {} from row '{}' is outside [{}, {}]", name, x, from.label, lo, hi));
     }
@@ -133,6 +138,10 @@ class ItemRunner {
       p.hi.push_back(e.bounds[k].second);
     }
     p.log10 = space.log10;
+    p.max_evaluations = e.max_evaluations;
+    p.xtol_rel = e.xtol;
+    p.long_l = e.long_l;
+    p.long_l_steps = e.long_l_steps;
     auto to_params = [&](const std::vector<double>& x) {
       ParamSet ps = start;
       for (std::size_t k = 0; k < x.size(); ++k) {
@@ -147,6 +156,7 @@ class ItemRunner {
       return std::isfinite(v) ? sign * v : 1e300;
     };
     p.residuals = [&](const std::vector<double>& x) { return evaluate(a, e, to_params(x)).residuals; };
+    if (e.tuner == "long_l") long_l_grid(e, sign, p);
     TuneResult r;
     Evaluation ev;
     try {
@@ -161,9 +171,24 @@ class ItemRunner {
     append_rows(e, "tuned", best, to_params(r.x), ev);
   }
 
+  /// Tuner long_l continues the grid: each grid point's tuned coordinates and (signed) value.
+  void long_l_grid(const AlgorithmEntry& e, double sign, TuneProblem& p) const {
+    for (std::size_t g = 0; g < e.grid_size(); ++g) {
+      std::vector<double> x(e.tune.size(), NAN);
+      for (std::size_t k = 0; k < e.tune.size(); ++k)
+        if (const auto i = e.grid_point(g).find(e.tune[k]); i != e.grid_point(g).end()) {
+          if (const auto* d = std::get_if<double>(&i->second)) x[k] = *d;
+          else if (const auto* n = std::get_if<std::int64_t>(&i->second)) x[k] = static_cast<double>(*n);
+        }
+      p.grid_x.push_back(std::move(x));
+      p.grid_f.push_back(std::isfinite(grid_v_[g]) ? sign * grid_v_[g] : 1e300);
+    }
+  }
+
   const Plan& plan_;
   const SourceItem& item_;
   TunedOptima tuned_;
+  std::vector<double> grid_v_;  // the current entry's grid values
 };
 
 }  // namespace

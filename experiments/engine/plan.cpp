@@ -30,7 +30,7 @@ TunerSpace space_of(const AlgorithmEntry& e) {
     const ParamSpec* spec = spec_of(e, e.tune[k]);
     const bool integer = spec != nullptr && spec->type == ParamType::integer;
     s.integer.push_back(integer);
-    s.log10.push_back(!integer && log10_space(e.bounds[k].first, e.bounds[k].second));
+    s.log10.push_back(!tuner_is_unconstrained(e.tuner) && !integer && log10_space(e.bounds[k].first, e.bounds[k].second));
     double x0 = 0.5 * (e.bounds[k].first + e.bounds[k].second);
     if (spec != nullptr) {
       if (const auto* d = std::get_if<double>(&spec->default_value)) x0 = *d;

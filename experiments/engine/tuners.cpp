@@ -18,7 +18,9 @@ const std::vector<std::pair<std::string, std::string>>& list() {
       {"nelder_mead", "Nelder-Mead simplex (NLopt LN_NELDERMEAD), box-bounded"},
       {"subplex", "Subplex (Rowan 1990; NLopt LN_SBPLX), box-bounded"},
       {"bobyqa", "BOBYQA quadratic model (Powell 2009; NLopt LN_BOBYQA), box-bounded"},
-      {"anms", "adaptive Nelder-Mead (Gao & Han 2012), as INMED 2014 used; bounds by projection"},
+      {"anms", "adaptive Nelder-Mead (Gao & Han 2012 coefficients); bounds by projection, first step 0.1 of the range"},
+      {"anms_gao_han", "Gao & Han's ANMS as their MATLAB code runs it (INMED 2014's search): unconstrained, linear"},
+      {"long_l", "the thesis's long-filter second stage: long_l lengths at the best point of the grid's longest, +- long_l_steps grid steps"},
       {"gauss_newton", "Gauss-Newton on the residual vector (Ceres, numeric derivatives)"},
       {"lm", "Levenberg-Marquardt on the residual vector (Ceres, numeric derivatives)"},
   };
@@ -146,6 +148,154 @@ TuneResult run_anms(const TuneProblem& p, const std::vector<double>& tol) {
   return r;
 }
 
+/// Gao & Han's ANMS as their published MATLAB function (ANMS.m, 2010) runs it, which the INMED 2014
+/// scripts call: no bounds, linear coordinates; first simplex x0 + s·e_i and x0 + s (1 − √(n+1))/n·1
+/// with s = min(max(max|x0|, 1), 10); vertices sorted by value (stable) after every step; it stops
+/// when no coordinate differs by s·xtol or more between consecutive sorted vertices, or, checked
+/// before each step, once more than max_evaluations evaluations were made (a step may overrun it by
+/// n + 1). The same moves as run_anms, with that code's acceptance rules: outside contraction kept
+/// when not worse than the reflection, inside contraction when better than the worst vertex.
+TuneResult run_anms_gao_han(const TuneProblem& p) {
+  const std::size_t n = p.x0.size();
+  const double dn = static_cast<double>(n);
+  const double alpha = 1.0, beta = 1.0 + 2.0 / dn, gamma = 0.75 - 0.5 / dn, delta = 1.0 - 1.0 / dn;
+  Counted c{&p};
+  double x0max = 0.0;
+  for (double x : p.x0) x0max = std::max(x0max, std::abs(x));
+  const double step = std::min(std::max(x0max, 1.0), 10.0);
+  std::vector<std::vector<double>> s(n + 1, p.x0);
+  std::vector<double> f(n + 1);
+  for (std::size_t i = 0; i <= n; ++i) {
+    for (std::size_t k = 0; k < n; ++k) s[i][k] += step * (i < n ? (i == k ? 1.0 : 0.0) : (1.0 - std::sqrt(dn + 1.0)) / dn);
+    f[i] = c(s[i]);
+  }
+  const auto sort = [&] {
+    std::vector<std::size_t> idx(n + 1);
+    std::iota(idx.begin(), idx.end(), std::size_t{0});
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return f[a] < f[b]; });
+    std::vector<std::vector<double>> s2(n + 1);
+    std::vector<double> f2(n + 1);
+    for (std::size_t i = 0; i <= n; ++i) s2[i] = s[idx[i]], f2[i] = f[idx[i]];
+    s.swap(s2), f.swap(f2);
+  };
+  const auto spread = [&] {
+    double m = 0.0;
+    for (std::size_t i = 1; i <= n; ++i)
+      for (std::size_t k = 0; k < n; ++k) m = std::max(m, std::abs(s[i][k] - s[i - 1][k]));
+    return m;
+  };
+  sort();
+  TuneResult r;
+  r.converged = true;
+  while (spread() >= step * p.xtol_rel) {
+    if (c.evals > p.max_evaluations) {
+      r.converged = false;
+      break;
+    }
+    std::vector<double> m(n, 0.0);  // centroid of the n best vertices, summed in order as mean() does
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t i = 0; i < n; ++i) m[k] += s[i][k];
+      m[k] /= dn;
+    }
+    const auto point = [&](double a, double b) {  // a m + b x_worst
+      std::vector<double> x(n);
+      for (std::size_t k = 0; k < n; ++k) x[k] = a * m[k] + b * s[n][k];
+      return x;
+    };
+    const auto shrink = [&] {
+      for (std::size_t i = 1; i <= n; ++i) {
+        for (std::size_t k = 0; k < n; ++k) s[i][k] = s[0][k] + delta * (s[i][k] - s[0][k]);
+        f[i] = c(s[i]);
+      }
+    };
+    const auto xr = point(1.0 + alpha, -alpha);
+    const double fr = c(xr);
+    if (fr < f[0]) {
+      const auto xe = point(1.0 + alpha * beta, -alpha * beta);
+      const double fe = c(xe);
+      if (fe < fr) s[n] = xe, f[n] = fe;
+      else s[n] = xr, f[n] = fr;
+    } else if (fr < f[n - 1]) {
+      s[n] = xr, f[n] = fr;
+    } else if (fr < f[n]) {
+      const auto xo = point(1.0 + alpha * gamma, -alpha * gamma);
+      const double fo = c(xo);
+      if (fo <= fr) s[n] = xo, f[n] = fo;
+      else shrink();
+    } else {
+      const auto xi = point(1.0 - gamma, gamma);
+      const double fi = c(xi);
+      if (fi < f[n]) s[n] = xi, f[n] = fi;
+      else shrink();
+    }
+    sort();
+  }
+  r.x = s[0];
+  r.value = f[0];
+  r.evaluations = c.evals;
+  r.message = r.converged ? "converged" : "evaluation budget reached";
+  return r;
+}
+
+/// The thesis's second grid stage of the adaptive filters (docs/studies/orientation.md):
+/// the anchor is the best grid point among those with the grid's longest filter (coordinate 0); the
+/// second stage evaluates every length of long_l with each other coordinate at the anchor's value or
+/// up to long_l_steps of its grid values either side. The result is the best point of both stages
+/// (the grid's best when no long filter beats it), so a row's per-signal optimum never gets worse.
+TuneResult run_long_l(const TuneProblem& p) {
+  const std::size_t n = p.x0.size();
+  if (p.grid_x.empty() || p.grid_x.size() != p.grid_f.size() || p.long_l.empty())
+    throw std::invalid_argument("tuner long_l: needs the grid stage's points and the long_l lengths");
+  std::size_t best = 0, anchor = p.grid_x.size();
+  double lmax = -INFINITY;
+  for (const auto& x : p.grid_x) lmax = std::max(lmax, x[0]);
+  for (std::size_t g = 0; g < p.grid_x.size(); ++g) {
+    if (p.grid_f[g] < p.grid_f[best]) best = g;
+    if (p.grid_x[g][0] == lmax && (anchor == p.grid_x.size() || p.grid_f[g] < p.grid_f[anchor])) anchor = g;
+  }
+  TuneResult r;
+  r.x = p.grid_x[best];
+  r.value = p.grid_f[best];
+  if (!std::isfinite(p.grid_f[anchor])) {  // every point at the longest grid filter failed
+    r.message = "no finite grid value at the longest filter: second stage skipped";
+    return r;
+  }
+  // Each other coordinate's candidates: its grid values within long_l_steps of the anchor's.
+  std::vector<std::vector<double>> cand(n);
+  for (std::size_t k = 1; k < n; ++k) {
+    std::vector<double> v;
+    for (const auto& x : p.grid_x) v.push_back(x[k]);
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    const auto i = static_cast<std::ptrdiff_t>(std::lower_bound(v.begin(), v.end(), p.grid_x[anchor][k]) - v.begin());
+    const auto s = static_cast<std::ptrdiff_t>(p.long_l_steps);
+    for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(0, i - s); j <= std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(v.size()) - 1, i + s); ++j)
+      cand[k].push_back(v[static_cast<std::size_t>(j)]);
+  }
+  Counted c{&p};
+  std::vector<std::size_t> pos(n, 0);
+  for (const double L : p.long_l) {
+    std::fill(pos.begin(), pos.end(), 0);
+    while (true) {  // the cartesian product of the other coordinates' candidates, last fastest
+      std::vector<double> x(n);
+      x[0] = L;
+      for (std::size_t k = 1; k < n; ++k) x[k] = cand[k][pos[k]];
+      const double f = c(x);
+      if (f < r.value) r.x = x, r.value = f;
+      std::size_t k = n - 1;  // next combination: the last coordinate first, carrying leftwards
+      for (; k >= 1; --k) {
+        if (++pos[k] < cand[k].size()) break;
+        pos[k] = 0;
+      }
+      if (k == 0) break;
+    }
+  }
+  r.evaluations = c.evals;
+  r.converged = true;
+  r.message = "second stage done";
+  return r;
+}
+
 struct ResidualFunctor {
   const TuneProblem* p;
   int* evals;
@@ -236,6 +386,8 @@ TuneResult run_in_space(const std::string& name, const TuneProblem& p) {
 
 bool log10_space(double lo, double hi) { return lo > 0.0 && hi >= 100.0 * lo; }
 
+bool tuner_is_unconstrained(const std::string& name) { return name == "anms_gao_han" || name == "long_l"; }
+
 bool is_tuner(const std::string& name) {
   for (const auto& [n, d] : list())
     if (n == name) return true;
@@ -253,6 +405,8 @@ std::vector<std::pair<std::string, std::string>> tuner_list() { return list(); }
 TuneResult run_tuner(const std::string& name, const TuneProblem& p) {
   if (p.x0.empty() || p.lo.size() != p.x0.size() || p.hi.size() != p.x0.size())
     throw std::invalid_argument("tuner " + name + ": x0, lo and hi must have the same non-zero size");
+  if (name == "anms_gao_han") return run_anms_gao_han(p);
+  if (name == "long_l") return run_long_l(p);
   if (!p.log10.empty() && p.log10.size() != p.x0.size())
     throw std::invalid_argument("tuner " + name + ": log10 must be empty or have one flag per coordinate");
   if (std::find(p.log10.begin(), p.log10.end(), true) == p.log10.end()) return run_in_space(name, p);
