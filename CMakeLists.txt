@@ -97,7 +97,15 @@ target_link_libraries(imubench_fusion ${IMUBENCH_KW_fusion} imubench_algorithms)
 
 # ---- synth: trajectories, activity scripts, sensor error models (knows no algorithm)
 file(GLOB IMUBENCH_SYNTH_SOURCES CONFIGURE_DEPENDS synth/*.cpp)
-add_library(imubench_synth STATIC ${IMUBENCH_SYNTH_SOURCES})
+# Device and scenario presets are data files (synth/presets/*.toml) compiled into the library.
+file(GLOB IMUBENCH_SYNTH_PRESETS CONFIGURE_DEPENDS synth/presets/*.toml)
+set(IMUBENCH_SYNTH_PRESETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/synth_presets.cpp)
+add_custom_command(OUTPUT ${IMUBENCH_SYNTH_PRESETS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${IMUBENCH_SYNTH_PRESETS_CPP} "-DFILES=${IMUBENCH_SYNTH_PRESETS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/synth/embed_presets.cmake
+  DEPENDS ${IMUBENCH_SYNTH_PRESETS} ${CMAKE_CURRENT_SOURCE_DIR}/synth/embed_presets.cmake
+  COMMENT "Embedding the synthesizer presets" VERBATIM)
+add_library(imubench_synth STATIC ${IMUBENCH_SYNTH_SOURCES} ${IMUBENCH_SYNTH_PRESETS_CPP})
 target_include_directories(imubench_synth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Same seed, same bytes: no fused multiply-add contraction in the generator.
 target_compile_options(imubench_synth PRIVATE -ffp-contract=off)

@@ -101,6 +101,7 @@ Section::Found Section::find(std::string_view canonical, Qty q, std::string_view
       const std::string key = q == Qty::none ? stem + std::string(trailer) : stem + "_" + u.name + std::string(trailer);
       if (!user && masked_preset_.count(key)) continue;
       if (const toml::node* n = t->get(key)) {
+        if (!user) preset_seen_.insert(key);
         if (found.node && user)
           fail(n, key, "set twice with different unit suffixes (" + found.key + " and " + key + "): use one spelling");
         if (!found.node) found = Found{n, key, u.to_si, user};
@@ -108,7 +109,7 @@ Section::Found Section::find(std::string_view canonical, Qty q, std::string_view
     }
   };
   scan(user_, true);
-  if (!found.node) scan(preset_, false);
+  scan(preset_, false);  // also when the user's key wins: the preset's key was read, not unknown
   return found;
 }
 
@@ -294,15 +295,20 @@ bool Section::boolean(std::string_view key, bool def, std::string_view doc) {
 
 std::string Section::choice(std::string_view key, std::string_view def, std::initializer_list<const char*> options,
                             std::string_view doc) {
+  return choice(key, def, std::vector<std::string>(options.begin(), options.end()), doc);
+}
+
+std::string Section::choice(std::string_view key, std::string_view def, const std::vector<std::string>& options,
+                            std::string_view doc) {
   const Found f = find(key, Qty::none, {});
   std::string v(def);
   std::string opts;
-  for (const char* o : options) opts += (opts.empty() ? "" : " | ") + std::string("\"") + o + "\"";
+  for (const std::string& o : options) opts += (opts.empty() ? "" : " | ") + std::string("\"") + o + "\"";
   if (f.node) {
     if (!f.node->is_string()) fail(f.node, f.key, "expected a string: " + opts);
     v = f.node->as_string()->get();
     bool ok = false;
-    for (const char* o : options) ok = ok || v == o;
+    for (const std::string& o : options) ok = ok || v == o;
     if (!ok) fail(f.node, f.key, "unknown value \"" + v + "\": expected " + opts);
   }
   used_.insert(std::string(key));
@@ -321,6 +327,14 @@ const toml::node* Section::raw(std::string_view key, std::string_view default_te
 }
 
 void Section::finish(std::initializer_list<const char*> foreign_prefixes) {
+  if (preset_)
+    for (const auto& [k, node] : *preset_) {
+      const std::string key(k.str());
+      if (preset_seen_.count(key) || masked_preset_.count(key)) continue;
+      const auto& where = node.source();
+      throw ConfigError((where.path ? *where.path : std::string("preset")) + ":" + std::to_string(where.begin.line) + ": " +
+                        path_ + "." + key + ": unknown key in the preset (see `imubench list synth`)");
+    }
   if (!user_) return;
   for (const auto& [k, node] : *user_) {
     const std::string key(k.str());

@@ -56,13 +56,16 @@ class Section {
   bool boolean(std::string_view key, bool def, std::string_view doc);
   std::string choice(std::string_view key, std::string_view def, std::initializer_list<const char*> options,
                      std::string_view doc);
+  std::string choice(std::string_view key, std::string_view def, const std::vector<std::string>& options,
+                     std::string_view doc);
   /// A raw node the caller parses itself (arrays of tables, weight tables); records the doc.
   const toml::node* raw(std::string_view key, std::string_view default_text, std::string_view doc);
   /// Keys of which the user may set at most one; if the user sets one, the preset's are ignored.
   void exclusive(std::initializer_list<std::pair<std::string_view, Qty>> keys, std::string_view trailer_first = {},
                  std::string_view trailer_second = {});
 
-  /// Unknown keys of the user table are errors; `foreign_prefixes` name other triads.
+  /// Unknown keys of the user table are errors; `foreign_prefixes` name other triads. So are keys
+  /// of the preset's table that no reader asked for (a typo in a preset file names that file).
   void finish(std::initializer_list<const char*> foreign_prefixes = {});
 
   [[noreturn]] void fail(const toml::node* where, std::string_view key, const std::string& msg) const;
@@ -87,6 +90,7 @@ class Section {
   const toml::table* preset_;
   std::set<std::string> used_;
   std::set<std::string> masked_preset_;
+  mutable std::set<std::string> preset_seen_;  ///< preset keys some reader looked up
 };
 
 /// Formats a number the way the resolved table writes it.

@@ -266,126 +266,145 @@ void read_calib(Section& s, const std::string& scen, CalibParams& p) {
 
 }  // namespace
 
-Params read_params(const toml::table* source, const toml::table* synth, const std::string& origin, cfg::Context& ctx) {
-  ctx.origin = origin;
+namespace {
+
+/// [source]: the scenario (aliases resolved), rate, length, preset, output units, model scope.
+void read_source(cfg::Context& ctx, const toml::table* source, Params& P) {
   const bool doc = ctx.docs != nullptr;
-  Params P;
-  {
-    Section s(ctx, "source", source);
-    const std::string kind = s.choice("kind", "synth", {"synth"}, "source kind");
-    (void)kind;
-    std::vector<const char*> names;
-    std::string scen = "daily_activity";
-    if (source)
-      if (const toml::node* n = source->get("scenario"))
-        if (n->is_string()) scen = canonical_scenario(n->as_string()->get());
-    // Validate via choice on a canonical copy so aliases resolve in the resolved table.
-    toml::table alias;
-    if (source && source->get("scenario")) {
-      const toml::node* n = source->get("scenario");
-      if (!n->is_string()) s.fail(n, "scenario", "expected a string");
-      bool ok = false;
-      for (const char* const* p = kScenarioNames; *p; ++p) ok = ok || scen == *p;
-      if (!ok) s.fail(n, "scenario", "unknown scenario \"" + n->as_string()->get() + "\"");
-    } else if (!doc) {
-      s.fail(nullptr, "scenario", "missing (one of daily_activity, limb_pitch, random_rotation_3d, calib_*)");
-    }
-    P.scenario = scen;
-    {
-      toml::table& r = ctx.resolved;
-      if (!r.get("source")) r.insert_or_assign("source", toml::table{});
-      r["source"].as_table()->insert_or_assign("scenario", scen);
-    }
-    if (doc) ctx.docs->push_back(KeyDoc{"source.scenario", "(required)", "scenario name (aliases six_position, random_static, sphere, gyro_rotations)"});
-    // mark as used
-    (void)s.raw("scenario", "", "");
-    if (doc) ctx.docs->pop_back();
-    {
-      toml::table& r = *ctx.resolved["source"].as_table();
-      r.insert_or_assign("scenario", scen);
-    }
-    P.fs_hz = s.number("fs_hz", Qty::freq, 40.0, "sampling rate", 1e-3, 1e6);
-    P.duration_s = s.number("duration_s", Qty::time, 60.0, "signal length (calibration scenarios ignore it)", 1e-3, 1e7);
-    const std::string def_preset = "thesis_white";
-    P.preset = s.choice("preset", def_preset,
-                        {"ideal", "thesis_white", "wagyromag", "wagyromag_nominal", "mems16", "calib_thesis"},
-                        "device preset: fills [synth.sensor.*] and [synth.temperature]");
-    P.counts = s.choice("output_units", "si", {"si", "counts"}, "output units (counts: filters and detectors reject them)") == "counts";
-    P.model_scope = s.choice("model_scope", "trial", {"trial", "cell", "fixed"},
-                             "a new device per trial, one per source cell, or the nominal device");
-    s.finish();
+  Section s(ctx, "source", source);
+  (void)s.choice("kind", "synth", {"synth"}, "source kind");
+  std::string scen = "daily_activity";
+  if (source)
+    if (const toml::node* n = source->get("scenario"))
+      if (n->is_string()) scen = canonical_scenario(n->as_string()->get());
+  if (source && source->get("scenario")) {
+    const toml::node* n = source->get("scenario");
+    if (!n->is_string()) s.fail(n, "scenario", "expected a string");
+    bool ok = false;
+    for (const char* const* p = kScenarioNames; *p; ++p) ok = ok || scen == *p;
+    if (!ok) s.fail(n, "scenario", "unknown scenario \"" + n->as_string()->get() + "\"");
+  } else if (!doc) {
+    s.fail(nullptr, "scenario", "missing (one of daily_activity, limb_pitch, random_rotation_3d, calib_*)");
   }
-  if (synth)
-    for (const auto& [k, v] : *synth) {
-      const std::string key(k.str());
-      bool ok = key == "earth" || key == "sensor" || key == "temperature" || key == "timing";
-      for (const char* const* p = kScenarioNames; *p; ++p) ok = ok || key == *p;
-      if (!ok) {
-        std::string where = origin;
-        if (v.source().begin.line > 0) {
-          where.push_back(':');
-          where.append(std::to_string(v.source().begin.line));
-        }
-        throw ConfigError(where + ": synth." + key + ": unknown table (see `imubench list synth`)");
+  P.scenario = scen;
+  if (doc) ctx.docs->push_back(KeyDoc{"source.scenario", "(required)", "scenario name (aliases six_position, random_static, sphere, gyro_rotations)"});
+  (void)s.raw("scenario", "", "");  // marks the key as read; the resolved table gets the canonical name
+  if (doc) ctx.docs->pop_back();
+  if (!ctx.resolved.get("source")) ctx.resolved.insert_or_assign("source", toml::table{});
+  ctx.resolved["source"].as_table()->insert_or_assign("scenario", scen);
+  P.fs_hz = s.number("fs_hz", Qty::freq, 40.0, "sampling rate", 1e-3, 1e6);
+  P.duration_s = s.number("duration_s", Qty::time, 60.0, "signal length (calibration scenarios ignore it)", 1e-3, 1e7);
+  P.preset = s.choice("preset", "thesis_white", preset_names(),
+                      "preset (synth/presets/NAME.toml): fills [synth.sensor.*], [synth.temperature] and scenario keys");
+  P.counts = s.choice("output_units", "si", {"si", "counts"}, "output units (counts: filters and detectors reject them)") == "counts";
+  P.model_scope = s.choice("model_scope", "trial", {"trial", "cell", "fixed"},
+                           "a new device per trial, one per source cell, or the nominal device");
+  s.finish();
+}
+
+/// [synth] holds only the known tables; [synth.sensor] only the three triads.
+void check_synth_tables(const toml::table* synth, const std::string& origin) {
+  if (!synth) return;
+  for (const auto& [k, v] : *synth) {
+    const std::string key(k.str());
+    bool ok = key == "earth" || key == "sensor" || key == "temperature" || key == "timing";
+    for (const char* const* p = kScenarioNames; *p; ++p) ok = ok || key == *p;
+    if (!ok) {
+      std::string where = origin;
+      if (v.source().begin.line > 0) {
+        where.push_back(':');
+        where.append(std::to_string(v.source().begin.line));
       }
-      if (!v.is_table()) throw ConfigError(origin + ": synth." + key + ": expected a table");
+      throw ConfigError(where + ": synth." + key + ": unknown table (see `imubench list synth`)");
     }
-  {
-    Section s(ctx, "synth.earth", sub(synth, "earth"));
-    P.earth.gravity_m_s2 = s.number("gravity_m_s2", Qty::acc, kStandardGravity, "gravity magnitude", 0.0, 100.0);
-    P.earth.mag_field_ut = s.number("mag_field_ut", Qty::field, kDefaultFieldUt, "field magnitude (0.432 Gauss, Granada)", 0.0);
-    P.earth.mag_dip_rad = s.number("mag_dip_deg", Qty::angle, 53.0 * kD, "inclination (approximate IGRF, Granada)", -kPi / 2, kPi / 2);
-    P.earth.mag_declination_rad = s.number("mag_declination_deg", Qty::angle, 0.0, "declination", -kPi, kPi);
-    s.finish();
+    if (!v.is_table()) throw ConfigError(origin + ": synth." + key + ": expected a table");
   }
-  const toml::table preset = preset_table(P.preset, P.scenario);
-  if (const toml::node* sensor = synth ? synth->get("sensor") : nullptr) {
-    for (const auto& [k, v] : *sensor->as_table()) {
+  if (const toml::node* sensor = synth->get("sensor"))
+    for (const auto& [k, v] : *sensor->as_table())
       if (k.str() != "acc" && k.str() != "gyr" && k.str() != "mag")
         throw ConfigError(origin + ":" + std::to_string(v.source().begin.line) + ": synth.sensor." + std::string(k.str()) +
                           ": unknown triad (acc, gyr, mag)");
-    }
+}
+
+/// A preset holds sensor, temperature and scenario tables only.
+void check_preset_tables(const toml::table& preset, const std::string& name) {
+  for (const auto& [k, v] : preset) {
+    bool ok = k == "sensor" || k == "temperature";
+    for (const char* const* p = kScenarioNames; *p; ++p) ok = ok || k == *p;
+    if (!ok)
+      throw ConfigError("synth/presets/" + name + ".toml:" + std::to_string(v.source().begin.line) + ": " + std::string(k.str()) +
+                        ": unknown table (sensor, temperature, a scenario, for_scenario)");
   }
-  read_triad(ctx, synth, preset, SensorKind::acc, P.acc);
-  read_triad(ctx, synth, preset, SensorKind::gyr, P.gyr);
-  read_triad(ctx, synth, preset, SensorKind::mag, P.mag);
-  {
-    Section s(ctx, "synth.temperature", sub(synth, "temperature"), sub(&preset, "temperature"));
-    TempParams& t = P.temp;
-    t.ambient_c = s.range("temp_ambient_c", Qty::temp, fixed(25.0), "ambient temperature");
-    t.self_heat_c = s.range("temp_self_heat_c", Qty::temp, fixed(0.0), "self-heating rise");
-    t.self_heat_tau_s = s.range("temp_self_heat_tau_s", Qty::time, fixed(480.0), "self-heating time constant", 1e-3);
-    t.since_power_on_s = s.range("temp_since_power_on_s", Qty::time, {0, 600}, "time since power-on at t = 0", 0.0);
-    t.rw_c_rts = s.number("temp_rw_c_rts", Qty::temp, 0.002, "temperature random walk", 0.0, cfg::kInf, "_rts");
-    t.ramp_c = s.number("temp_ramp_c", Qty::temp, 0.0, "linear rise over the session");
-    t.ref_c = s.number("temp_ref_c", Qty::temp, 25.0, "reference temperature of the offsets");
-    t.lsb_c = s.number("temp_lsb_c", Qty::temp, 0.0, "quantization of the temperature channel (0 = none)", 0.0);
-    t.noise_c = s.number("temp_noise_c", Qty::temp, 0.05, "white noise of the temperature channel", 0.0);
-    s.finish();
-  }
-  {
-    Section s(ctx, "synth.timing", sub(synth, "timing"));
-    P.timing.jitter_s = s.number("jitter_s", Qty::time, 0.0, "timing jitter sd (truncated at +-0.45/fs)", 0.0);
-    P.timing.jitter_timestamp =
-        s.choice("jitter_mode", "sampling", {"sampling", "timestamp"}, "jittered sampling or jittered timestamps") == "timestamp";
-    P.timing.drop_prob = s.number("drop_prob", Qty::none, 0.0, "probability that a drop burst starts at a sample", 0.0, 0.5);
-    P.timing.drop_burst_mean = s.number("drop_burst_mean", Qty::none, 1.0, "mean (geometric) burst length, samples", 1.0, 1e6);
-    s.finish();
-  }
-  // Scenario tables: every present one is validated, the chosen one is used.
+}
+
+void read_earth(cfg::Context& ctx, const toml::table* synth, Earth& e) {
+  Section s(ctx, "synth.earth", sub(synth, "earth"));
+  e.gravity_m_s2 = s.number("gravity_m_s2", Qty::acc, kStandardGravity, "gravity magnitude", 0.0, 100.0);
+  e.mag_field_ut = s.number("mag_field_ut", Qty::field, kDefaultFieldUt, "field magnitude (0.432 Gauss, Granada)", 0.0);
+  e.mag_dip_rad = s.number("mag_dip_deg", Qty::angle, 53.0 * kD, "inclination (approximate IGRF, Granada)", -kPi / 2, kPi / 2);
+  e.mag_declination_rad = s.number("mag_declination_deg", Qty::angle, 0.0, "declination", -kPi, kPi);
+  s.finish();
+}
+
+void read_temperature(cfg::Context& ctx, const toml::table* synth, const toml::table& preset, TempParams& t) {
+  Section s(ctx, "synth.temperature", sub(synth, "temperature"), sub(&preset, "temperature"));
+  t.ambient_c = s.range("temp_ambient_c", Qty::temp, fixed(25.0), "ambient temperature");
+  t.self_heat_c = s.range("temp_self_heat_c", Qty::temp, fixed(0.0), "self-heating rise");
+  t.self_heat_tau_s = s.range("temp_self_heat_tau_s", Qty::time, fixed(480.0), "self-heating time constant", 1e-3);
+  t.since_power_on_s = s.range("temp_since_power_on_s", Qty::time, {0, 600}, "time since power-on at t = 0", 0.0);
+  t.rw_c_rts = s.number("temp_rw_c_rts", Qty::temp, 0.002, "temperature random walk", 0.0, cfg::kInf, "_rts");
+  t.ramp_c = s.number("temp_ramp_c", Qty::temp, 0.0, "linear rise over the session");
+  t.ref_c = s.number("temp_ref_c", Qty::temp, 25.0, "reference temperature of the offsets");
+  t.lsb_c = s.number("temp_lsb_c", Qty::temp, 0.0, "quantization of the temperature channel (0 = none)", 0.0);
+  t.noise_c = s.number("temp_noise_c", Qty::temp, 0.05, "white noise of the temperature channel", 0.0);
+  s.finish();
+}
+
+void read_timing(cfg::Context& ctx, const toml::table* synth, TimingParams& t) {
+  Section s(ctx, "synth.timing", sub(synth, "timing"));
+  t.jitter_s = s.number("jitter_s", Qty::time, 0.0, "timing jitter sd (truncated at +-0.45/fs)", 0.0);
+  t.jitter_timestamp =
+      s.choice("jitter_mode", "sampling", {"sampling", "timestamp"}, "jittered sampling or jittered timestamps") == "timestamp";
+  t.drop_prob = s.number("drop_prob", Qty::none, 0.0, "probability that a drop burst starts at a sample", 0.0, 0.5);
+  t.drop_burst_mean = s.number("drop_burst_mean", Qty::none, 1.0, "mean (geometric) burst length, samples", 1.0, 1e6);
+  s.finish();
+}
+
+/// Scenario tables: every present one is validated, the chosen one is used (its preset keys below
+/// the user's).
+void read_scenario_tables(cfg::Context& ctx, const toml::table* synth, const toml::table& preset, Params& P) {
+  const bool doc = ctx.docs != nullptr;
   for (const char* const* n = kScenarioNames; *n; ++n) {
     const std::string name = *n;
     const toml::table* t = sub(synth, name.c_str());
     if (!doc && !t && name != P.scenario) continue;
     Params scratch;
     Params& target = name == P.scenario ? P : scratch;
-    Section s(ctx, "synth." + name, t);
+    Section s(ctx, "synth." + name, t, name == P.scenario ? sub(&preset, name.c_str()) : nullptr);
     if (name == "limb_pitch") read_limb(s, target.limb);
     else if (name == "daily_activity") read_daily(s, target.daily);
     else if (name == "random_rotation_3d") read_rot(s, target.rot);
     else read_calib(s, name, target.calib);
     s.finish();
   }
+}
+
+}  // namespace
+
+Params read_params(const toml::table* source, const toml::table* synth, const std::string& origin, cfg::Context& ctx) {
+  ctx.origin = origin;
+  Params P;
+  read_source(ctx, source, P);
+  check_synth_tables(synth, origin);
+  read_earth(ctx, synth, P.earth);
+  const toml::table preset = preset_table(P.preset, P.scenario);
+  check_preset_tables(preset, P.preset);
+  read_triad(ctx, synth, preset, SensorKind::acc, P.acc);
+  read_triad(ctx, synth, preset, SensorKind::gyr, P.gyr);
+  read_triad(ctx, synth, preset, SensorKind::mag, P.mag);
+  read_temperature(ctx, synth, preset, P.temp);
+  read_timing(ctx, synth, P.timing);
+  read_scenario_tables(ctx, synth, preset, P);
   if (P.counts) {
     for (const TriadParams* t : {&P.acc, &P.gyr, &P.mag})
       if (!(t->gain.array() != 0.0).all())

@@ -156,6 +156,5 @@ struct Params {
 Params read_params(const toml::table* source, const toml::table* synth, const std::string& origin, cfg::Context& ctx);
 
 extern const char* const kScenarioNames[];
-extern const char* const kPresetNames[];
 
 }  // namespace imubench::synth

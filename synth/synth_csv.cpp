@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "synth/columns.hpp"
+
 namespace imubench::synth {
 
 namespace {
@@ -31,76 +33,65 @@ void put_field(std::string& s, const std::string& f) {
   }
   s += '"';
 }
-const char* axes[3] = {"_x", "_y", "_z"};
+// One typed value of a column: its sub-column suffixes, its text, and its parse.
+const std::vector<const char*> kNoSuffix{""}, kAxes{"_x", "_y", "_z"}, kQuat{"_w", "_x", "_y", "_z"};
+const std::vector<const char*>& suffixes(const std::vector<Vec3>&) { return kAxes; }
+const std::vector<const char*>& suffixes(const std::vector<Quat>&) { return kQuat; }
+template <class V>
+const std::vector<const char*>& suffixes(const V&) { return kNoSuffix; }
+
+void put_number(std::string& s, double v) {
+  s += ',';
+  put(s, v);
+}
+void put_value(std::string& s, double v) { put_number(s, v); }
+void put_value(std::string& s, std::uint8_t v) { put_number(s, v); }
+void put_value(std::string& s, const Vec3& v) {
+  for (int i = 0; i < 3; ++i) put_number(s, v[i]);
+}
+void put_value(std::string& s, const Quat& q) {
+  for (double x : {q.w(), q.x(), q.y(), q.z()}) put_number(s, x);
+}
+void put_value(std::string& s, Activity a) {
+  s += ',';
+  s += activity_name(a);
+}
+void put_value(std::string& s, const std::string& f) {
+  s += ',';
+  put_field(s, f);
+}
+
+/// Whether a column is written for this series: mag with has_mag, angle columns when filled.
+template <class V>
+bool written(const ColumnInfo& c, const ImuSeries& s, const V& v) {
+  if (std::string_view(c.name) == "mag") return s.has_mag;
+  return c.presence != Presence::angle || !v.empty();
+}
 
 std::vector<std::string> header(const ImuSeries& s, bool sets) {
-  std::vector<std::string> h{"t"};
-  for (const char* tri : {"gyr", "acc"})
-    for (const char* a : axes) h.push_back(std::string(tri) + a);
-  if (s.has_mag)
-    for (const char* a : axes) h.push_back(std::string("mag") + a);
-  h.push_back("temp_c");
-  h.push_back("label");
+  std::vector<std::string> h;
+  auto add = [&](const ColumnInfo& c, const auto& v) {
+    if (written(c, s, v))
+      for (const char* x : suffixes(v)) h.push_back(std::string(c.name) + x);
+  };
+  for_each_series_column(s, add);
   if (sets) h.push_back("set");
-  for (const char* c : {"_w", "_x", "_y", "_z"}) h.push_back(std::string("true_q_eb") + c);
-  for (const char* v : {"true_omega_b", "true_f_b", "true_m_b", "true_acc_lin_e"})
-    for (const char* a : axes) h.push_back(std::string(v) + a);
-  if (s.truth && !s.truth->angle_rad.empty()) {
-    h.push_back("true_angle_rad");
-    h.push_back("true_angle_rate_rad_s");
-  }
-  for (const char* v : {"true_active", "true_intensity", "true_activity", "true_mag_disturbed", "true_saturated"})
-    h.push_back(v);
-  for (const char* v : {"true_bias_acc", "true_bias_gyr", "true_bias_mag"})
-    for (const char* a : axes) h.push_back(std::string(v) + a);
-  h.push_back("true_temp_c");
+  for_each_truth_column(*s.truth, add);
   return h;
 }
 
 void write_rows(std::string& line, std::ostream& out, const ImuSeries& s, long set) {
-  const Truth& T = *s.truth;
   for (std::size_t k = 0; k < s.size(); ++k) {
     line.clear();
-    auto num = [&](double v) {
-      line += ',';
-      put(line, v);
+    auto cell = [&](const ColumnInfo& c, const auto& v) {
+      if (!written(c, s, v)) return;
+      if (!v.empty()) put_value(line, v[k]);
+      else line += ',';  // a series without labels: the label column is blank
     };
-    auto vec = [&](const Vec3& v) {
-      num(v.x());
-      num(v.y());
-      num(v.z());
-    };
-    put(line, s.t_s[k]);
-    vec(s.gyr_b[k]);
-    vec(s.acc_b[k]);
-    if (s.has_mag) vec(s.mag_b[k]);
-    num(s.temp_c.empty() ? 0.0 : s.temp_c[k]);
-    line += ',';
-    if (!s.label.empty()) put_field(line, s.label[k]);
-    if (set >= 0) num(double(set));
-    const Quat& q = T.q_eb[k];
-    num(q.w());
-    num(q.x());
-    num(q.y());
-    num(q.z());
-    vec(T.omega_b[k]);
-    vec(T.f_b[k]);
-    vec(T.m_b[k]);
-    vec(T.acc_lin_e[k]);
-    if (!T.angle_rad.empty()) {
-      num(T.angle_rad[k]);
-      num(T.angle_rate_rad_s[k]);
-    }
-    num(T.active[k]);
-    num(T.intensity[k]);
-    line += ',';
-    line += activity_name(T.activity[k]);
-    num(T.mag_disturbed[k]);
-    num(T.saturated[k]);
-    vec(T.bias_acc[k]);
-    vec(T.bias_gyr[k]);
-    vec(T.bias_mag[k]);
-    num(T.temp_true_c[k]);
+    for_each_series_column(s, cell);
+    if (set >= 0) put_number(line, double(set));
+    for_each_truth_column(*s.truth, cell);
+    line.erase(0, 1);  // every value wrote its leading comma
     line += "\r\n";
     out << line;
   }
@@ -200,6 +191,17 @@ double parse_double(const std::string& s) {
   return v;
 }
 
+void get_value(const std::vector<std::string>& v, std::size_t c, double& x) { x = parse_double(v[c]); }
+void get_value(const std::vector<std::string>& v, std::size_t c, std::uint8_t& x) { x = std::uint8_t(parse_double(v[c])); }
+void get_value(const std::vector<std::string>& v, std::size_t c, Vec3& x) {
+  for (int i = 0; i < 3; ++i) x[i] = parse_double(v[c + std::size_t(i)]);
+}
+void get_value(const std::vector<std::string>& v, std::size_t c, Quat& q) {
+  q = Quat(parse_double(v[c]), parse_double(v[c + 1]), parse_double(v[c + 2]), parse_double(v[c + 3]));
+}
+void get_value(const std::vector<std::string>& v, std::size_t c, Activity& a) { a = activity_from(v[c]); }
+void get_value(const std::vector<std::string>& v, std::size_t c, std::string& x) { x = v[c]; }
+
 }  // namespace
 
 void write_synth_csv(std::ostream& out, const SynthResult& r) {
@@ -268,7 +270,7 @@ std::vector<ImuSeries> read_synth_csv_sets(const std::string& csv_path) {
     if (it == idx.end()) throw std::runtime_error(csv_path + ": missing column " + n);
     return it->second;
   };
-  const bool has_set = idx.count("set") > 0, has_angle = idx.count("true_angle_rad") > 0, has_mag = idx.count("mag_x") > 0;
+  const bool has_set = idx.count("set") > 0, has_mag = idx.count("mag_x") > 0;
   const auto& jsets = J.at("sets");
   std::vector<ImuSeries> out(jsets.size());
   auto units = [](const std::string& u) { return u == "counts" ? TriadUnits::counts : TriadUnits::si; };
@@ -316,55 +318,36 @@ std::vector<ImuSeries> read_synth_csv_sets(const std::string& csv_path) {
       T.turns.push_back(x);
     }
   }
-  const std::size_t c_t = col("t"), c_g = col("gyr_x"), c_a = col("acc_x"), c_tc = col("temp_c"), c_l = col("label"),
-                    c_q = col("true_q_eb_w"), c_w = col("true_omega_b_x"), c_f = col("true_f_b_x"), c_m = col("true_m_b_x"),
-                    c_al = col("true_acc_lin_e_x"), c_act = col("true_active"), c_int = col("true_intensity"),
-                    c_av = col("true_activity"), c_md = col("true_mag_disturbed"), c_sat = col("true_saturated"),
-                    c_ba = col("true_bias_acc_x"), c_bg = col("true_bias_gyr_x"), c_bm = col("true_bias_mag_x"),
-                    c_tt = col("true_temp_c");
-  const std::size_t c_mag = has_mag ? col("mag_x") : 0, c_set = has_set ? col("set") : 0,
-                    c_ang = has_angle ? col("true_angle_rad") : 0;
-  bool any_label = false;
-  std::vector<std::vector<std::string>> labels(out.size());
+  // Where each column starts in the header, in visiting order (npos: an optional column left out).
+  constexpr std::size_t npos = std::size_t(-1);
+  std::vector<std::size_t> at;
+  ImuSeries probe;
+  for_each_column(probe, probe.truth.emplace(), [&](const ColumnInfo& c, const auto& v) {
+    const std::string first = std::string(c.name) + suffixes(v)[0];
+    const bool optional = c.presence == Presence::angle || std::string_view(c.name) == "mag";
+    at.push_back(optional && !idx.count(first) ? npos : col(first));
+  });
   while (std::getline(f, line)) {
     if (line.empty() || line == "\r") continue;
     const auto v = split_csv(line);
     if (v.size() != cols.size()) throw std::runtime_error(csv_path + ": row with " + std::to_string(v.size()) + " fields");
-    const std::size_t set = has_set ? std::size_t(parse_double(v[c_set])) : 0;
+    const std::size_t set = has_set ? std::size_t(parse_double(v[col("set")])) : 0;
     if (set >= out.size()) throw std::runtime_error(csv_path + ": set index out of range");
-    ImuSeries& s = out[set];
-    Truth& T = *s.truth;
-    auto d = [&](std::size_t c) { return parse_double(v[c]); };
-    auto v3 = [&](std::size_t c) { return Vec3(d(c), d(c + 1), d(c + 2)); };
-    s.t_s.push_back(d(c_t));
-    s.gyr_b.push_back(v3(c_g));
-    s.acc_b.push_back(v3(c_a));
-    if (has_mag) s.mag_b.push_back(v3(c_mag));
-    s.temp_c.push_back(d(c_tc));
-    labels[set].push_back(v[c_l]);
-    any_label = any_label || !v[c_l].empty();
-    T.q_eb.push_back(Quat(d(c_q), d(c_q + 1), d(c_q + 2), d(c_q + 3)));
-    T.omega_b.push_back(v3(c_w));
-    T.f_b.push_back(v3(c_f));
-    T.m_b.push_back(v3(c_m));
-    T.acc_lin_e.push_back(v3(c_al));
-    if (has_angle) {
-      T.angle_rad.push_back(d(c_ang));
-      T.angle_rate_rad_s.push_back(d(c_ang + 1));
-    }
-    T.active.push_back(std::uint8_t(d(c_act)));
-    T.intensity.push_back(std::uint8_t(d(c_int)));
-    T.activity.push_back(activity_from(v[c_av]));
-    T.mag_disturbed.push_back(std::uint8_t(d(c_md)));
-    T.saturated.push_back(std::uint8_t(d(c_sat)));
-    T.bias_acc.push_back(v3(c_ba));
-    T.bias_gyr.push_back(v3(c_bg));
-    T.bias_mag.push_back(v3(c_bm));
-    T.temp_true_c.push_back(d(c_tt));
+    std::size_t i = 0;
+    for_each_column(out[set], *out[set].truth, [&](const ColumnInfo&, auto& column) {
+      const std::size_t c = at[i++];
+      if (c == npos) return;
+      typename std::decay_t<decltype(column)>::value_type x;
+      get_value(v, c, x);
+      column.push_back(std::move(x));
+    });
   }
   // Calibration sessions carry a label column for every sample; others have none.
-  if (any_label || has_set)
-    for (std::size_t k = 0; k < out.size(); ++k) out[k].label = std::move(labels[k]);
+  bool any_label = has_set;
+  for (const ImuSeries& s : out)
+    for (const std::string& l : s.label) any_label = any_label || !l.empty();
+  if (!any_label)
+    for (ImuSeries& s : out) s.label.clear();
   return out;
 }
 
