@@ -25,6 +25,7 @@ std::vector<UnitDef> units_of(Qty q) {
     case Qty::freq: return {{"hz", 1.0}};
     case Qty::temp: return {{"c", 1.0}};
     case Qty::length: return {{"m", 1.0}};
+    case Qty::ang_acc: return {{"dps2", std::numbers::pi / 180.0}, {"rad_s2", 1.0}};
   }
   return {{"", 1.0}};
 }

@@ -24,7 +24,7 @@ struct Range {
   bool fixed() const { return lo == hi; }
 };
 
-enum class Qty { none, acc, rate, field, angle, time, freq, temp, length };
+enum class Qty { none, acc, rate, field, angle, time, freq, temp, length, ang_acc };
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 

@@ -23,6 +23,21 @@ Sines draw_sines(SeqRng& r, long k, const Range& hz, const Range& amp) {
   return s;
 }
 
+/// Rescales the amplitudes so that the rms of the `order`-th derivative, sqrt(sum A^2 w^(2 order) / 2),
+/// is `rms` (distinct frequencies: the cross terms average out).
+void set_rms(Sines& s, double rms, int order) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < s.A.size(); ++i) sum += 0.5 * s.A[i] * s.A[i] * std::pow(2.0 * kPi * s.f[i], 2 * order);
+  const double k = sum > 0.0 ? rms / std::sqrt(sum) : 0.0;
+  for (double& a : s.A) a *= k;
+}
+
+/// A class's optional rms normalisation (one draw from `shape` when set).
+void normalise(Sines& s, SeqRng& shape, const std::optional<Range>& acc_rms, const std::optional<Range>& rate_rms) {
+  if (acc_rms) set_rms(s, draw(shape, *acc_rms), 2);
+  if (rate_rms) set_rms(s, draw(shape, *rate_rms), 1);
+}
+
 class LimbPitch final : public Motion {
  public:
   LimbPitch(const Params& P, const Seeds& seeds) : p_(P.limb), mixed_(P.limb.intensity == "mixed") {
@@ -36,12 +51,16 @@ class LimbPitch final : public Motion {
     const bool high = P.limb.intensity == "high";
     const long k1 = n_sines(shape);
     lo_ = draw_sines(shape, k1, high ? p_.high_hz : p_.low_hz, high ? p_.high_amp : p_.low_amp);
+    normalise(lo_, shape, high ? p_.high_acc_rms : p_.low_acc_rms, high ? p_.high_rate_rms : p_.low_rate_rms);
     if (mixed_) {
       const long k2 = n_sines(shape);
       hi_ = draw_sines(shape, k2, p_.high_hz, p_.high_amp);
+      normalise(hi_, shape, p_.high_acc_rms, p_.high_rate_rms);
+      // Segment j is low for even j, high for odd j (mix()).
       double t = p_.lead_rest_s;
       while (t < P.duration_s + 1.0) {
-        t += draw(script, p_.mixed_seg_s);
+        const bool high_seg = bounds_.size() % 2 == 1;
+        t += draw(script, high_seg && p_.mixed_high_seg_s ? *p_.mixed_high_seg_s : p_.mixed_seg_s);
         bounds_.push_back(t);
       }
     }

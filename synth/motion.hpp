@@ -117,7 +117,7 @@ class Motion : public Trajectory {
 };
 
 struct Seeds {
-  std::uint64_t script, shape, placement;
+  std::uint64_t script, shape, placement, variation;
 };
 
 std::shared_ptr<Motion> make_limb_pitch(const Params& P, const Seeds& s);

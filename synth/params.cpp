@@ -114,7 +114,14 @@ void read_limb(Section& s, LimbParams& p) {
   p.low_amp = s.range("low_amp_deg", Qty::angle, deg(10, 30), "total amplitude, low class", 0.0);
   p.high_hz = s.range("high_hz", Qty::freq, {0.6, 2.2}, "component frequencies, high class", 0.0);
   p.high_amp = s.range("high_amp_deg", Qty::angle, deg(10, 30), "total amplitude, high class", 0.0);
+  p.low_acc_rms = s.optional_range("low_acc_rms_dps2", Qty::ang_acc, "rms angular acceleration of the low class (rescales low_amp)", 0.0);
+  p.high_acc_rms = s.optional_range("high_acc_rms_dps2", Qty::ang_acc, "rms angular acceleration of the high class (rescales high_amp)", 0.0);
+  p.low_rate_rms = s.optional_range("low_rate_rms_dps", Qty::rate, "rms rate of the low class (rescales low_amp; not with low_acc_rms)", 0.0);
+  p.high_rate_rms = s.optional_range("high_rate_rms_dps", Qty::rate, "rms rate of the high class (rescales high_amp; not with high_acc_rms)", 0.0);
+  if (p.low_acc_rms && p.low_rate_rms) s.fail(nullptr, "low_rate_rms_dps", "set only one of low_acc_rms_dps2 and low_rate_rms_dps");
+  if (p.high_acc_rms && p.high_rate_rms) s.fail(nullptr, "high_rate_rms_dps", "set only one of high_acc_rms_dps2 and high_rate_rms_dps");
   p.mixed_seg_s = s.range("mixed_seg_s", Qty::time, {5, 15}, "segment length of the mixed class", 0.1);
+  p.mixed_high_seg_s = s.optional_range("mixed_high_seg_s", Qty::time, "length of the mixed class's high segments (unset: mixed_seg_s)", 0.1);
   p.mixed_fade_s = s.number("mixed_fade_s", Qty::time, 1.0, "cross-fade between low and high", 0.0);
   p.lead_rest_s = s.number("lead_rest_s", Qty::time, 3.0, "rest before the motion", 0.0);
   p.fade_in_s = s.number("fade_in_s", Qty::time, 1.0, "fade-in of the motion", 1e-3);
@@ -153,6 +160,16 @@ void read_daily(Section& s, DailyParams& p) {
   p.foot = s.choice("placement", "trunk", {"trunk", "foot"}, "sensor placement (foot: foot-level gait)") == "foot";
   if (auto snr = s.optional_range("snr_db", Qty::none, "set white sd from this SNR (dB); unset = preset noise"))
     p.snr_db = snr->lo;
+  // Variability keys: unset = off (and absent from the resolved table, so older configs keep their hash).
+  auto off = [&](std::string_view key, double max, std::string_view doc) {
+    return s.optional_range(key, Qty::none, doc, 0.0, max).value_or(Range{});
+  };
+  p.gait_cadence_cv = off("gait_cadence_cv", 0.3, "walk/run: step-frequency variation (rms, relative)");
+  p.gait_amp_cv = off("gait_amp_cv", 0.3, "walk/run/small: amplitude variation (rms, relative)");
+  p.bout_drift = off("bout_drift", 0.9, "walk/run/small: intensity change from bout start to end, +-x");
+  p.transition_prob = off("transition_prob", 1.0, "probability that a bout follows the previous one without rest").lo;
+  p.foot_walk_stance = off("foot_walk_stance", 0.8, "foot placement: stance fraction of a walking stride (unset: sinusoidal)");
+  p.foot_run_stance = off("foot_run_stance", 0.8, "foot placement: stance fraction of a running stride (unset: sinusoidal)");
   p.walk_s = s.range("walk_s", Qty::time, {4, 15}, "walk bout duration", 0.1);
   p.walk_step_hz = s.range("walk_step_hz", Qty::freq, {1.6, 2.2}, "step frequency", 0.0);
   p.walk_acc_v = s.range("walk_acc_v_g", Qty::acc, g(0.15, 0.40), "vertical acceleration amplitude", 0.0);

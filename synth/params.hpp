@@ -66,6 +66,11 @@ struct LimbParams {
   double radius_m = 0.25;
   std::string intensity = "low";
   Range low_hz{0.05, 0.4}, low_amp{}, high_hz{0.6, 2.2}, high_amp{}, mixed_seg_s{5, 15};
+  /// When set, a class's sines are rescaled to this rms angular acceleration (rad/s^2): the
+  /// tangential acceleration r theta'' the accelerometer's angle suffers from.
+  std::optional<Range> low_acc_rms, high_acc_rms;
+  std::optional<Range> low_rate_rms, high_rate_rms;  ///< the same for the rms rate (rad/s)
+  std::optional<Range> mixed_high_seg_s;  ///< high segments of the mixed class (unset: mixed_seg_s)
   double mixed_fade_s = 1.0, lead_rest_s = 3.0, fade_in_s = 1.0;
   Range theta0{}, heading{}, n_sines{3, 5};
 };
@@ -78,6 +83,12 @@ struct DailyParams {
   double fade_s = 0.3;
   bool foot = false;
   std::optional<double> snr_db;
+  // variability (stream VARIATION; every default off): stride-to-stride variation of cadence and
+  // amplitude, a drift of a bout's intensity from its start to its end, bouts following each other
+  // without rest
+  Range gait_cadence_cv{}, gait_amp_cv{}, bout_drift{};
+  double transition_prob = 0.0;
+  Range foot_walk_stance{}, foot_run_stance{};  ///< foot: stance fraction of a stride (0 = sinusoidal swing)
   // walk
   Range walk_s{4, 15}, walk_step_hz{1.6, 2.2}, walk_acc_v{}, walk_acc_ap{}, walk_acc_ml{}, walk_roll{}, walk_pitch{},
       walk_yaw{}, walk_turn{}, walk_turn_s{1, 2};

@@ -24,7 +24,7 @@ constexpr std::uint64_t derive(std::uint64_t s, std::uint64_t t) { return splitm
 
 /// Frozen stream ids: a new random quantity gets a new id so existing streams never shift.
 enum StreamId : std::uint64_t {
-  kScript = 1, kShape = 2, kPlacement = 3,
+  kScript = 1, kShape = 2, kPlacement = 3, kVariation = 4,
   kModelAcc = 10, kModelGyr = 11, kModelMag = 12,
   kNoiseAcc = 20, kNoiseGyr = 23, kNoiseMag = 26,  // + axis
   kBiasAcc = 30, kBiasGyr = 31, kBiasMag = 32,

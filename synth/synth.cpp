@@ -104,7 +104,7 @@ struct SeriesSeeds {
 void generate_one(const Params& P, const SeriesSeeds& seeds, std::size_t chunk, std::shared_ptr<const Trajectory>* traj_out,
                   ImuSeries& S) {
   const std::uint64_t s = seeds.stream;
-  const std::shared_ptr<Motion> motion = make_motion(P, Seeds{derive(s, kScript), derive(s, kShape), derive(s, kPlacement)});
+  const std::shared_ptr<Motion> motion = make_motion(P, Seeds{derive(s, kScript), derive(s, kShape), derive(s, kPlacement), derive(s, kVariation)});
   if (traj_out) *traj_out = motion;
   Frame f = make_frame(P, *motion, s, S);
   EnvironmentStage environment(f);
