@@ -76,3 +76,6 @@ for spec in "daily_activity:0" "limb_pitch:2"; do
   /usr/bin/python3 "$here/scripts/plot.py" "$tmp/$scen.csv" --out "$res/figures/synth_$scen.png"
 done
 rm -rf "$tmp"
+# Synthesizer realism (docs/synth.md): a BROAD trial's trajectory-driven twin, then real vs synthetic statistics.
+[ -d "${IMUBENCH_DATA:-$here/../shared/data}/broad" ] && /usr/bin/python3 "$here/scripts/synth_twin.py" --imubench "$bin" --out "$res/synth"
+/usr/bin/python3 "$here/scripts/synth_realism.py" --imubench "$bin" --out "$res/synth/realism"

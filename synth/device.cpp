@@ -52,6 +52,7 @@ TriadDevice draw_device(const TriadParams& p, std::uint64_t model_key, bool nomi
     Eigen::SelfAdjointEigenSolver<Mat3> es(d.W);
     if (es.eigenvalues().minCoeff() > 0.0 && (d.STM * d.W).determinant() > 0.0) break;
   }
+  if (p.offset != Vec3::Zero()) d.b0 += p.offset;
   if (p.kind == SensorKind::gyr && p.g_sens > 0.0)
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) d.G(i, j) = p.g_sens * (nominal ? (r.uniform(), 0.0) : 2.0 * r.uniform() - 1.0);

@@ -124,6 +124,7 @@ std::shared_ptr<Motion> make_limb_pitch(const Params& P, const Seeds& s);
 std::shared_ptr<Motion> make_daily_activity(const Params& P, const Seeds& s);
 std::shared_ptr<Motion> make_random_rotation(const Params& P, const Seeds& s);
 std::shared_ptr<Motion> make_calibration(const Params& P, const Seeds& s);
+std::shared_ptr<Motion> make_replay(const Params& P, const Seeds& s);
 
 /// Helpers shared by the builders.
 Quat random_rotation(SeqRng& r);  ///< uniform on SO(3) (Shoemake)

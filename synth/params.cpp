@@ -1,6 +1,7 @@
 #include "synth/params.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include "algorithms/core/conventions.hpp"
 #include "synth/presets.hpp"
@@ -12,7 +13,7 @@ using cfg::Section;
 
 const char* const kScenarioNames[] = {"daily_activity",      "limb_pitch",    "random_rotation_3d",
                                       "calib_six_position",  "calib_random_static", "calib_sphere",
-                                      "calib_gyro_rotations", nullptr};
+                                      "calib_gyro_rotations", "replay",      nullptr};
 
 namespace {
 
@@ -62,6 +63,9 @@ void read_triad(cfg::Context& ctx, const toml::table* synth, const toml::table& 
   const double def_bias0 = kind == SensorKind::acc ? 0.5 : kind == SensorKind::gyr ? 2.0 * kD : 0.0;
   p.bias0 = s.range(kind == SensorKind::acc ? "acc_bias0_m_s2" : k("bias0", u), q, fixed(def_bias0),
                     "static offset b0 per axis: scalar x -> U[-x, x] (normal: N(0, x)); range -> U[lo, hi]");
+  // Only when set: an unset key stays out of the resolved table (older configs keep their hash).
+  if (s.doc_mode() || s.has(k("offset", u), q))
+    p.offset = s.vec3(k("offset", u), q, Vec3::Zero(), "known offset per axis, added to the drawn b0 (twin: fitted to a rest)");
   if (kind == SensorKind::mag) {
     p.soft_iron = s.range("soft_iron", Qty::none, fixed(0.05), "soft iron W = I + E, E symmetric, E_ij ~ U[-x, x]", 0.0, 0.5);
     p.hard_iron = s.range("hard_iron_ut", Qty::field, fixed(20.0), "hard iron h: uniform in a ball of this radius (normal: sd per axis)", 0.0);
@@ -227,6 +231,18 @@ void read_rot(Section& s, Rot3dParams& p) {
   p.trans_acc_rms = s.number("trans_acc_rms_m_s2", Qty::acc, 0.0, "rms linear acceleration (0 = none)", 0.0);
 }
 
+/// replay: the trajectory file, relative to the config's folder; read only for the chosen scenario.
+void read_replay(Section& s, const std::string& origin, double fs_hz, bool load, ReplayParams& p) {
+  const toml::node* n = s.raw("trajectory_csv", "(required)", "trajectory CSV t,qw,qx,qy,qz,wx,wy,wz,ax,ay,az[,active] at fs_hz");
+  if (!load) return;
+  if (!n || !n->is_string()) s.fail(n, "trajectory_csv", "required: the path of the trajectory CSV (a string)");
+  std::filesystem::path path(n->as_string()->get());
+  if (path.is_relative()) path = std::filesystem::path(origin).parent_path() / path;
+  p.trajectory_csv = path.string();
+  p.fs_hz = fs_hz;
+  p.data = read_replay_csv(p.trajectory_csv, fs_hz);
+}
+
 void read_calib(Section& s, const std::string& scen, CalibParams& p) {
   const bool six = scen == "calib_six_position", rs = scen == "calib_random_static", sph = scen == "calib_sphere",
              gyro = scen == "calib_gyro_rotations";
@@ -301,7 +317,7 @@ void read_source(cfg::Context& ctx, const toml::table* source, Params& P) {
     for (const char* const* p = kScenarioNames; *p; ++p) ok = ok || scen == *p;
     if (!ok) s.fail(n, "scenario", "unknown scenario \"" + n->as_string()->get() + "\"");
   } else if (!doc) {
-    s.fail(nullptr, "scenario", "missing (one of daily_activity, limb_pitch, random_rotation_3d, calib_*)");
+    s.fail(nullptr, "scenario", "missing (one of daily_activity, limb_pitch, random_rotation_3d, calib_*, replay)");
   }
   P.scenario = scen;
   if (doc) ctx.docs->push_back(KeyDoc{"source.scenario", "(required)", "scenario name (aliases six_position, random_static, sphere, gyro_rotations)"});
@@ -401,6 +417,7 @@ void read_scenario_tables(cfg::Context& ctx, const toml::table* synth, const tom
     if (name == "limb_pitch") read_limb(s, target.limb);
     else if (name == "daily_activity") read_daily(s, target.daily);
     else if (name == "random_rotation_3d") read_rot(s, target.rot);
+    else if (name == "replay") read_replay(s, ctx.origin, P.fs_hz, name == P.scenario && !doc, target.replay);
     else read_calib(s, name, target.calib);
     s.finish();
   }

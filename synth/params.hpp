@@ -4,6 +4,7 @@
 
 #include <array>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@ struct TriadParams {
   std::string model_dist = "uniform";
   Range scale_err, nonorth, misalign;  ///< dimensionless, rad, rad
   Range bias0;                         ///< SI; scalar x -> U[-x, x], range -> U[lo, hi]
+  Vec3 offset = Vec3::Zero();          ///< SI, a known offset per axis added to b0 (e.g. fitted to a rest)
   Range soft_iron, hard_iron;          ///< mag only
   std::optional<Range> noise_density;  ///< SI/sqrt(Hz)
   std::optional<Range> noise_sd;       ///< SI at the series rate
@@ -146,6 +148,20 @@ struct CalibParams {
   double turn_angle_err = 0.0;
 };
 
+/// A measured trajectory (replay.cpp).
+struct ReplayData {
+  std::vector<double> t;
+  std::vector<Quat> q;
+  std::vector<Vec3> w, a;
+  std::vector<std::uint8_t> active;
+};
+
+struct ReplayParams {
+  std::string trajectory_csv;
+  double fs_hz = 0.0;
+  std::shared_ptr<const ReplayData> data;
+};
+
 struct Params {
   std::string scenario;  ///< canonical name
   std::string preset;
@@ -160,8 +176,12 @@ struct Params {
   DailyParams daily;
   Rot3dParams rot;
   CalibParams calib;
+  ReplayParams replay;
   bool is_calibration() const { return scenario.rfind("calib_", 0) == 0; }
 };
+
+/// Reads a replay trajectory CSV; ConfigError naming FILE:LINE on bad input.
+std::shared_ptr<const ReplayData> read_replay_csv(const std::string& path, double fs_hz);
 
 /// Reads and validates; `docs` set -> documentation mode (tables may be null).
 Params read_params(const toml::table* source, const toml::table* synth, const std::string& origin, cfg::Context& ctx);

@@ -41,7 +41,8 @@ std::vector<KeyDoc> list_keys() {
 }
 
 Frame make_frame(const Params& P, const Motion& motion, std::uint64_t stream_seed, ImuSeries& S) {
-  const double duration = P.is_calibration() ? motion.natural_duration : P.duration_s;
+  // Calibration sessions and replayed trajectories have their own length.
+  const double duration = motion.natural_duration > 0.0 ? motion.natural_duration : P.duration_s;
   const double fs = P.fs_hz;
   const std::size_t n = std::size_t(std::llround(duration * fs));
   Truth& T = S.truth ? *S.truth : S.truth.emplace();
@@ -90,6 +91,7 @@ std::shared_ptr<Motion> make_motion(const Params& P, const Seeds& s) {
   if (P.scenario == "limb_pitch") return make_limb_pitch(P, s);
   if (P.scenario == "daily_activity") return make_daily_activity(P, s);
   if (P.scenario == "random_rotation_3d") return make_random_rotation(P, s);
+  if (P.scenario == "replay") return make_replay(P, s);
   return make_calibration(P, s);
 }
 

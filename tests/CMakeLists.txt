@@ -44,3 +44,7 @@ imubench_test_dir(engine imubench_engine)
 # The command end to end (label cli: it needs the imubench binary, so the asan unit run skips it).
 add_test(NAME cli_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
 set_tests_properties(cli_end_to_end PROPERTIES LABELS "cli")
+# The synthesizer's realism bands (results/synth/realism.csv): the synthetic side recomputed.
+add_test(NAME synth_realism_bands COMMAND /usr/bin/python3 ${IMUBENCH_SOURCE_DIR}/scripts/synth_realism.py --check
+         --imubench $<TARGET_FILE:imubench>)
+set_tests_properties(synth_realism_bands PROPERTIES LABELS "cli")

@@ -14,6 +14,7 @@ TEST(SynthPresets, EveryEmbeddedPresetValidatesWithEveryScenario) {
   ASSERT_GE(preset_names().size(), 6u);
   for (const std::string& p : preset_names())
     for (const char* const* s = kScenarioNames; *s; ++s) {
+      if (std::string(*s) == "replay") continue;  // needs a trajectory file: SynthReplay.*
       SCOPED_TRACE(p + " / " + *s);
       EXPECT_NO_THROW((void)test::scenario_from("[source]\nscenario = \"" + std::string(*s) + "\"\npreset = \"" + p + "\"\n"));
     }

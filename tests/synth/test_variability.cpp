@@ -54,10 +54,10 @@ TEST(SynthVariability, CadenceModulationRmsIsTheConfiguredCvWithin25Percent) {
   EXPECT_NEAR(std::sqrt(sum / n), 0.03, 0.0075);
 }
 
-TEST(SynthVariability, FootStanceLeavesTheFootStillForHalfOfEachWalkingStride) {
+TEST(SynthVariability, FootStanceOfSixtyPercentLeavesTheFootStill50To62PercentOfAWalk) {
   const ImuSeries x = one(
-      "[source]\nscenario = \"daily_activity\"\npreset = \"thesis\"\n[synth.daily_activity]\nplacement = \"foot\"\n"
-      "weights = { walk = 1.0 }\nfirst_rest_s = 5.0\n");
+      "[source]\nscenario = \"daily_activity\"\npreset = \"ideal\"\n[synth.daily_activity]\nplacement = \"foot\"\n"
+      "weights = { walk = 1.0 }\nfirst_rest_s = 5.0\nfoot_walk_stance = 0.6\ngait_cadence_cv = 0.03\n");
   const Truth& T = *x.truth;
   std::size_t still = 0, walking = 0;
   for (std::size_t k = 0; k < x.size(); ++k)
@@ -66,9 +66,9 @@ TEST(SynthVariability, FootStanceLeavesTheFootStillForHalfOfEachWalkingStride) {
       if (T.omega_b[k].norm() == 0.0 && T.acc_lin_e[k].norm() == 0.0) ++still;
     }
   ASSERT_GT(walking, 400u);
-  // Stance 55-65 % of each stride, minus the fades at the bouts' ends.
-  EXPECT_GT(double(still) / double(walking), 0.45);
-  EXPECT_LT(double(still) / double(walking), 0.7);
+  // Stance 60 % of each stride, minus the fades at the bouts' ends.
+  EXPECT_GT(double(still) / double(walking), 0.5);
+  EXPECT_LT(double(still) / double(walking), 0.62);
 }
 
 TEST(SynthVariability, TransitionProbabilityOneLeavesNoRestBetweenBouts) {
