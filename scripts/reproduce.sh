@@ -70,7 +70,7 @@ fi
 tmp=$(mktemp -d)
 for spec in "daily_activity:0" "limb_pitch:2"; do
   scen=${spec%%:*}
-  printf '[source]\nkind = "synth"\nscenario = "%s"\nfs_hz = 40.0\nduration_s = 60.0\n' "$scen" > "$tmp/$scen.toml"
+  printf '[source]\nkind = "synth"\nscenario = "%s"\npreset = "thesis"\nfs_hz = 40.0\nduration_s = 60.0\n' "$scen" > "$tmp/$scen.toml"
   [ "$scen" = limb_pitch ] && printf '[synth.limb_pitch]\nintensity = "mixed"\n' >> "$tmp/$scen.toml"
   "$bin" synth "$tmp/$scen.toml" --out "$tmp/$scen.csv" --trial "${spec##*:}"
   /usr/bin/python3 "$here/scripts/plot.py" "$tmp/$scen.csv" --out "$res/figures/synth_$scen.png"
