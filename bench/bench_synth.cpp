@@ -39,6 +39,8 @@ void BM_SynthDailyWagyromagCounts(benchmark::State& st) {
 }
 void BM_SynthDailyIdeal(benchmark::State& st) { run(st, make("daily_activity", "ideal")); }
 void BM_SynthDailyThesisWhite(benchmark::State& st) { run(st, make("daily_activity", "thesis_white")); }
+// The thesis preset: modulated gait phase and gain, transitions.
+void BM_SynthDailyThesis(benchmark::State& st) { run(st, make("daily_activity", "thesis")); }
 void BM_SynthLimbPitchMixed(benchmark::State& st) {
   run(st, make("limb_pitch", "thesis_white", "[synth.limb_pitch]\nintensity = \"mixed\"\n"));
 }
@@ -64,6 +66,7 @@ BENCHMARK(BM_SynthDailyWagyromag)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthDailyWagyromagCounts)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthDailyIdeal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthDailyThesisWhite)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SynthDailyThesis)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthLimbPitchMixed)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthRotation3dMems16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthCalibRandomStaticMems16)->Unit(benchmark::kMillisecond);

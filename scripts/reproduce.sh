@@ -79,3 +79,5 @@ rm -rf "$tmp"
 # Synthesizer realism (docs/synth.md): a BROAD trial's trajectory-driven twin, then real vs synthetic statistics.
 [ -d "${IMUBENCH_DATA:-$here/../shared/data}/broad" ] && /usr/bin/python3 "$here/scripts/synth_twin.py" --imubench "$bin" --out "$res/synth"
 /usr/bin/python3 "$here/scripts/synth_realism.py" --imubench "$bin" --out "$res/synth/realism"
+# Difficulty sweeps in their --quick form (the full form: scripts/difficulty_sweeps.sh BIN results; docs/synth.md).
+"$here/scripts/difficulty_sweeps.sh" "$bin" "$res" --quick

@@ -1,7 +1,9 @@
-// daily_activity (spec-synth §3.1): rest and activity bouts (walk, run, sit-stand, jump, lie-down,
-// small in-place motion) on the trunk, a renewal process of random start, end and duration.
+// daily_activity (docs/synth.md): rest and activity bouts (walk, run, sit-stand, jump, lie-down,
+// small in-place motion) on the trunk or the foot, a renewal process of random start, end and
+// duration; optional stride-to-stride variation, drift and transitions (synth/gait.hpp).
 // RECONSTRUCTION: the thesis states only "daily-life activities with random start, end and
-// duration"; kinematics follow gait literature and the foot recordings of §4.6.
+// duration"; kinematics follow gait literature and the PyShoe foot recordings
+// (results/synth/realism.md).
 #include <algorithm>
 
 #include "synth/gait.hpp"

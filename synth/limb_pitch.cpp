@@ -1,6 +1,7 @@
-// limb_pitch (spec-synth §3.2): a segment on a one-axis joint, sensor at radius r on body -z.
-// θ(t) = θ0 + e_in(t) Σ A_i sin(2π f_i t + φ_i); mixed cross-fades a low and a high sum.
-// RECONSTRUCTION: the thesis gives classes and counts, not waveforms; ranges follow the rig (§4.6).
+// limb_pitch (docs/synth.md): a segment on a one-axis joint, sensor at radius r on body -z.
+// θ(t) = θ0 + e_in(t) Σ A_i sin(2π f_i t + φ_i); mixed cross-fades a low and a high sum; a class's
+// amplitudes may be rescaled to an rms rate or angular acceleration (the calibrated presets).
+// RECONSTRUCTION: the thesis gives classes and counts, not waveforms; ranges follow the rig.
 #include <algorithm>
 
 #include "synth/motion.hpp"

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <map>
+#include <tuple>
 #include <mutex>
 #include <numeric>
 #include <optional>
@@ -399,7 +400,8 @@ class DetectionStudy final : public Study {
   const Lattice* lattice(const Source& source, std::size_t a, const AlgorithmEntry& e, const ParamSet& point,
                          const std::vector<std::size_t>& items) const {
     std::lock_guard<std::mutex> lock(lattice_mutex_);
-    const auto key = std::make_pair(a, point);
+    // Keyed by the items too: each source cell (a [[sweep]] level) has its own signals.
+    const auto key = std::make_tuple(a, point, items);
     if (auto it = lattices_.find(key); it != lattices_.end()) return it->second ? &*it->second : nullptr;
     std::optional<Lattice>& slot = lattices_[key];
     const auto det = make_detector(e.name, point);
@@ -434,7 +436,7 @@ class DetectionStudy final : public Study {
     return &*slot;
   }
   mutable std::mutex lattice_mutex_;
-  mutable std::map<std::pair<std::size_t, ParamSet>, std::optional<Lattice>> lattices_;
+  mutable std::map<std::tuple<std::size_t, ParamSet, std::vector<std::size_t>>, std::optional<Lattice>> lattices_;
   mutable std::map<std::size_t, SourceItem> loaded_;
 };
 

@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "experiments/engine/config.hpp"
 #include "experiments/engine/csv.hpp"
+#include "experiments/engine/files.hpp"
 #include "experiments/engine/runner.hpp"
 #include "experiments/engine/study.hpp"
 #include "experiments/engine/summary.hpp"
@@ -98,6 +100,33 @@ TEST(DetectionStudy, HeldOutRefinementTunesOnOneHalfAndScoresTheOtherTo1e15) {
   for (const auto& m : rp->metrics) scored += m.front().value / static_cast<double>(score.size());
   EXPECT_EQ(rp->metrics.front().front().name, "accuracy");
   EXPECT_NEAR(scored, mean_acc(score, t), 1e-15);
+}
+
+}  // namespace
+
+namespace {
+
+// A [[sweep]] gives each source cell its own signals; the TAGP refinement's cached counts must be
+// those of the cell's signals (keyed by algorithm and point only, the second cell failed: map::at).
+TEST(DetectionStudy, SweptCellsRefineTheTagpOnTheirOwnSignals) {
+  const fs::path dir = fs::temp_directory_path() / "imubench_detect_swept";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text = imubench::engine::read_file(kConfig);
+  text.replace(text.find("[metric]"), 8, "[[sweep]]\nkey = \"synth.daily_activity.snr_db\"\nvalues = [20.0, 6.0]\n\n[metric]");
+  const fs::path cfg = dir / "detect_swept.toml";
+  std::ofstream(cfg) << text;
+  RunOptions o;
+  o.out = (dir / "run").string();
+  o.quiet = true;
+  const fs::path run = run_experiment(cfg.string(), o);
+  const CsvTable t = read_csv_file((run / "summary.csv").string());
+  std::map<std::string, double> threshold;
+  for (const auto& r : t.rows)
+    if (r[t.column("stat")] == "tagp" && r[t.column("label")] == "FSD-ACC" && r[t.column("quantity")] == "param:threshold")
+      threshold[r[t.column("cell_label")]] = std::stod(r[t.column("mean")]);
+  ASSERT_EQ(threshold.size(), 2u);
+  for (const auto& [cell, th] : threshold) EXPECT_EQ(std::fmod(th, 0.5), 0.0) << cell;
 }
 
 }  // namespace

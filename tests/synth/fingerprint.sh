@@ -27,7 +27,10 @@ case_() {
   done
   n=$((n + 1))
 }
-for p in ideal thesis_white wagyromag wagyromag_nominal mems16 calib_thesis; do
+presets=(ideal thesis_white wagyromag wagyromag_nominal mems16 calib_thesis)
+# the presets added since (absent from older binaries): FINGERPRINT_PRESETS="thesis thesis_drift rig"
+presets+=(${FINGERPRINT_PRESETS:-})
+for p in "${presets[@]}"; do
   case_ "da_$p" daily_activity "$p"
   for i in low high mixed; do case_ "lp_${i}_$p" limb_pitch "$p" '[synth.limb_pitch]' "intensity = \"$i\""; done
   case_ "rr_slow_$p" random_rotation_3d "$p"
