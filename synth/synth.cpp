@@ -4,9 +4,7 @@
 #include "synth/synth.hpp"
 
 #include <algorithm>
-#include <sstream>
 
-#include "algorithms/core/conventions.hpp"
 #include "synth/columns.hpp"
 #include "synth/stages.hpp"
 
@@ -106,7 +104,8 @@ struct SeriesSeeds {
 void generate_one(const Params& P, const SeriesSeeds& seeds, std::size_t chunk, std::shared_ptr<const Trajectory>* traj_out,
                   ImuSeries& S) {
   const std::uint64_t s = seeds.stream;
-  const std::shared_ptr<Motion> motion = make_motion(P, Seeds{derive(s, kScript), derive(s, kShape), derive(s, kPlacement), derive(s, kVariation)});
+  const Seeds streams{derive(s, kScript), derive(s, kShape), derive(s, kPlacement), derive(s, kVariation)};
+  const std::shared_ptr<Motion> motion = make_motion(P, streams);
   if (traj_out) *traj_out = motion;
   Frame f = make_frame(P, *motion, s, S);
   EnvironmentStage environment(f);
