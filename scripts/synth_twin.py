@@ -167,9 +167,8 @@ def main():
         w.writeheader()
         w.writerows(rows)
     # filters on the real trial and on the twin
-    twin_src = cfg_text.replace(f'trajectory_csv = "{traj}"', f'trajectory_csv = "{traj}"')
     real_rows, _ = sl.run_config(binary, filters_config("real", a.trial))
-    twin_rows, _ = sl.run_config(binary, "trials = 1\nmaster_seed = 1\n" + filters_config("twin", a.trial, twin_src))
+    twin_rows, _ = sl.run_config(binary, "trials = 1\nmaster_seed = 1\n" + filters_config("twin", a.trial, cfg_text))
     fl = []
     for label in ("Madgwick", "Mahony", "Complementary", "EKF", "UKF", "VQF"):
         rv, tv = sl.optimum(real_rows, label)[""][0], sl.optimum(twin_rows, label)[""][0]
