@@ -58,9 +58,14 @@ fi
 tmp=$(mktemp -d)
 for spec in "daily_activity:0" "limb_pitch:2"; do
   scen=${spec%%:*}
-  printf '[source]\nkind = "synth"\nscenario = "%s"\nfs_hz = 40.0\nduration_s = 60.0\n' "$scen" > "$tmp/$scen.toml"
+  printf '[source]\nkind = "synth"\nscenario = "%s"\npreset = "thesis"\nfs_hz = 40.0\nduration_s = 60.0\n' "$scen" > "$tmp/$scen.toml"
   [ "$scen" = limb_pitch ] && printf '[synth.limb_pitch]\nintensity = "mixed"\n' >> "$tmp/$scen.toml"
   "$bin" synth "$tmp/$scen.toml" --out "$tmp/$scen.csv" --trial "${spec##*:}"
   /usr/bin/python3 "$here/scripts/plot.py" "$tmp/$scen.csv" --out "$res/figures/synth_$scen.png"
 done
 rm -rf "$tmp"
+# Synthesizer realism (docs/synth.md): a BROAD trial's trajectory-driven twin, then real vs synthetic statistics.
+[ -d "${IMUBENCH_DATA:-$here/../shared/data}/broad" ] && /usr/bin/python3 "$here/scripts/synth_twin.py" --imubench "$bin" --out "$res/synth"
+/usr/bin/python3 "$here/scripts/synth_realism.py" --imubench "$bin" --out "$res/synth/realism"
+# Difficulty sweeps in their --quick form (the full form: scripts/difficulty_sweeps.sh BIN results; docs/synth.md).
+"$here/scripts/difficulty_sweeps.sh" "$bin" "$res" --quick

@@ -51,3 +51,7 @@ if(IMUBENCH_BUILD_BENCH)
            $<TARGET_FILE:imubench_extra> $<TARGET_FILE:imubench_bench_extra>)
   set_tests_properties(extra_algorithms_proof PROPERTIES LABELS "cli")
 endif()
+# The synthesizer's realism bands (results/synth/realism.csv): the synthetic side recomputed.
+add_test(NAME synth_realism_bands COMMAND /usr/bin/python3 ${IMUBENCH_SOURCE_DIR}/scripts/synth_realism.py --check
+         --imubench $<TARGET_FILE:imubench>)
+set_tests_properties(synth_realism_bands PROPERTIES LABELS "cli")
