@@ -53,6 +53,8 @@ echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
 /usr/bin/python3 "$here/scripts/plot_calibration.py" "$bin" "$res/figures"
 # F4: ROC curves of the coverage check (spec-calibration §8).
 [ -f "$res/runs/calib_coverage/roc.csv" ] && /usr/bin/python3 "$here/scripts/plot_coverage_roc.py" "$res/runs/calib_coverage" "$res/figures/calib_coverage_roc.png"
+# F5: held-out turn angles before (uncalibrated) and after each gyroscope procedure (docs/calibration-gyro.md).
+[ -f "$res/runs/calib_gyro/trials.csv" ] && /usr/bin/python3 "$here/scripts/plot_calib_gyro.py" "$res/runs/calib_gyro" "$res/figures/calib_gyro_turns.png"
 # Detection: input, score and marker over time at the synthetic TAGP, one figure per detector.
 /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_synthetic" "$res/figures" --bin "$bin" > /dev/null
 # The same on one PyShoe trial and one rig recording, at each real run's TAGP (full runs only).

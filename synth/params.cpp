@@ -261,6 +261,7 @@ void read_calib(Section& s, const std::string& scen, CalibParams& p) {
     p.yaw = s.range("yaw_deg", Qty::angle, deg(45, 180), "yaw: heading change", 0.0);
     p.turn_rate = s.range("turn_rate_dps", Qty::rate, deg(60, 300), "peak turn rate", 1e-3);
     p.turn_angle_err = s.number("turn_angle_err_deg", Qty::angle, 0.0, "protractor error sd of told_rad", 0.0);
+    p.rest_pose = s.boolean("rest_pose", false, "label the initial rest as the first static pose (pose_rest)");
   }
 }
 

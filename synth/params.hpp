@@ -133,6 +133,7 @@ struct CalibParams {
   double turn_deg = 180.0;
   Range tilt{}, yaw{}, turn_rate{};
   double turn_angle_err = 0.0;
+  bool rest_pose = false;  ///< label the initial rest as the first static pose ("pose_rest")
 };
 
 struct Params {

@@ -1,7 +1,8 @@
-// gyro_acc_aided — accelerometer-aided gyroscope calibration (the thesis's proposal; RECONSTRUCTION,
-// spec-calibration §5.2, 3-D "gravity" form of imu_tk src/calibration.cpp): needs the session's
-// acc_y and a calibrated accelerometer model in session.aiding; rotations about the vertical are
-// invisible (warning{ill_conditioned} when the Jacobian says so).
+// gyro_acc_aided — accelerometer-aided gyroscope calibration (the thesis's proposal, Olivares et al.
+// ICTM 2009; RECONSTRUCTION, docs/calibration-gyro.md, in the 3-D "gravity" form of imu_tk's
+// src/calibration.cpp, Tedaldi et al. ICRA 2014): needs the session's acc_y and a calibrated
+// accelerometer model in session.aiding; rotations about the vertical are invisible
+// (warning{ill_conditioned} when the Jacobian says so).
 #pragma once
 
 #include "algorithms/calibration/gyro_aided.hpp"

@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "algorithms/calibration/common.hpp"
 #include "algorithms/calibration/gyro_common.hpp"
@@ -21,50 +22,81 @@ Eigen::Matrix<T, 3, 3> gyro_matrix(const T* m) {  // m = [m_yz, m_zy, m_xz, m_zx
   return Tg * Eigen::Matrix<T, 3, 1>(m[6], m[7], m[8]).asDiagonal();
 }
 
+/// p ⊗ (0, u): a quaternion times a pure one.
 template <class T>
-Eigen::Quaternion<T> qdot(const Eigen::Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>& w) {
-  const Eigen::Quaternion<T> p = q * Eigen::Quaternion<T>(T(0.0), w.x(), w.y(), w.z());
-  return Eigen::Quaternion<T>(T(0.5) * p.w(), T(0.5) * p.x(), T(0.5) * p.y(), T(0.5) * p.z());
+Eigen::Quaternion<T> times_pure(const Eigen::Quaternion<T>& p, const Eigen::Matrix<T, 3, 1>& u) {
+  const Eigen::Matrix<T, 3, 1> v = p.w() * u + p.vec().cross(u);
+  return Eigen::Quaternion<T>(-p.vec().dot(u), v.x(), v.y(), v.z());
 }
 
+/// One RK4 step of q̇ = ½ q ⊗ (0, ω) over h with ω linear from w0 to w1 (wm at the midpoint),
+/// written as q ⊗ r: every RK4 stage is q times a quaternion that does not depend on q (k_i = q ⊗ A_i),
+/// so r is built from the rates alone, and the norm can be restored once at the end of the gap.
 template <class T>
-Eigen::Quaternion<T> add(const Eigen::Quaternion<T>& a, const Eigen::Quaternion<T>& d, T h) {
-  return Eigen::Quaternion<T>(a.w() + h * d.w(), a.x() + h * d.x(), a.y() + h * d.y(), a.z() + h * d.z());
+Eigen::Quaternion<T> rk4_step(const Eigen::Matrix<T, 3, 1>& w0, const Eigen::Matrix<T, 3, 1>& wm, const Eigen::Matrix<T, 3, 1>& w1,
+                              const T& h) {
+  const Eigen::Matrix<T, 3, 1> a1 = T(0.5) * w0, hm = T(0.5) * wm;  // A1 = (0, a1)
+  auto one_plus = [](const T& c, const Eigen::Quaternion<T>& A) {
+    return Eigen::Quaternion<T>(T(1.0) + c * A.w(), c * A.x(), c * A.y(), c * A.z());
+  };
+  const Eigen::Quaternion<T> A1(T(0.0), a1.x(), a1.y(), a1.z());
+  const Eigen::Quaternion<T> A2 = times_pure(one_plus(T(0.5) * h, A1), hm);
+  const Eigen::Quaternion<T> A3 = times_pure(one_plus(T(0.5) * h, A2), hm);
+  const Eigen::Quaternion<T> A4 = times_pure(one_plus(h, A3), Eigen::Matrix<T, 3, 1>(T(0.5) * w1));
+  const T c = h / T(6.0);
+  return Eigen::Quaternion<T>(T(1.0) + c * (T(2.0) * A2.w() + T(2.0) * A3.w() + A4.w()),
+                              c * (A1.x() + T(2.0) * A2.x() + T(2.0) * A3.x() + A4.x()),
+                              c * (A1.y() + T(2.0) * A2.y() + T(2.0) * A3.y() + A4.y()),
+                              c * (A1.z() + T(2.0) * A2.z() + T(2.0) * A3.z() + A4.z()));
 }
 
-struct GapResidual {
-  GapResidual(const CalibSession& s, std::size_t a, std::size_t b, const Vec3& r0, const Vec3& r1, const Vec3& bias)
-      : s_(s), a_(a), b_(b), r0_(r0), r1_(r1), bias_(bias) {}
+/// One gap between consecutive static poses: the samples [a, b) it integrates over, the unit
+/// reference direction of the pose before (r0) and after it (r1), the bias of every sample.
+struct Gap {
+  const CalibSession& s;
+  std::size_t a, b;
+  Vec3 r0, r1;
+  const std::vector<Vec3>& bias;
+
+  /// R_{p,p+1}ᵀ r0 - r1, the gyro integrated over the gap with ω = T_g K_g (y - bias - db).
   template <class T>
-  bool operator()(const T* m, const T* db, T* res) const {
+  void residual(const T* m, const Eigen::Matrix<T, 3, 1>& db, T* res) const {
     const Eigen::Matrix<T, 3, 3> G = gyro_matrix(m);
     auto rate = [&](std::size_t n) {
-      const Eigen::Matrix<T, 3, 1> raw = s_.y[n].template cast<T>() - bias_.template cast<T>() -
-                                         Eigen::Matrix<T, 3, 1>(db[0], db[1], db[2]);
-      return Eigen::Matrix<T, 3, 1>(G * raw);
+      return Eigen::Matrix<T, 3, 1>(G * (s.y[n].template cast<T>() - bias[n].template cast<T>() - db));
     };
     Eigen::Quaternion<T> q(T(1.0), T(0.0), T(0.0), T(0.0));
-    for (std::size_t n = a_ + 1; n < b_; ++n) {  // RK4, rate linear between samples
-      const T h(s_.t_s[n] - s_.t_s[n - 1]);
-      const Eigen::Matrix<T, 3, 1> w0 = rate(n - 1), w1 = rate(n), wm = T(0.5) * (w0 + w1);
-      const auto k1 = qdot(q, w0);
-      const auto k2 = qdot(add(q, k1, T(0.5) * h), wm);
-      const auto k3 = qdot(add(q, k2, T(0.5) * h), wm);
-      const auto k4 = qdot(add(q, k3, h), w1);
-      q = Eigen::Quaternion<T>(q.w() + h / T(6.0) * (k1.w() + T(2.0) * k2.w() + T(2.0) * k3.w() + k4.w()),
-                               q.x() + h / T(6.0) * (k1.x() + T(2.0) * k2.x() + T(2.0) * k3.x() + k4.x()),
-                               q.y() + h / T(6.0) * (k1.y() + T(2.0) * k2.y() + T(2.0) * k3.y() + k4.y()),
-                               q.z() + h / T(6.0) * (k1.z() + T(2.0) * k2.z() + T(2.0) * k3.z() + k4.z()));
-      q.normalize();
+    Eigen::Matrix<T, 3, 1> w1 = rate(a);
+    for (std::size_t n = a + 1; n < b; ++n) {  // RK4, rate linear between samples
+      const Eigen::Matrix<T, 3, 1> w0 = w1;
+      w1 = rate(n);
+      q = q * rk4_step(w0, Eigen::Matrix<T, 3, 1>(T(0.5) * (w0 + w1)), w1, T(s.t_s[n] - s.t_s[n - 1]));
     }
+    q.normalize();
     // r_{p+1} = R_{p,p+1}ᵀ r_p (R body p -> body p+1 relative orientation).
-    const Eigen::Matrix<T, 3, 1> pred = q.conjugate() * r0_.template cast<T>();
-    for (int i = 0; i < 3; ++i) res[i] = pred(i) - T(r1_(i));
+    const Eigen::Matrix<T, 3, 1> pred = q.conjugate() * r0.template cast<T>();
+    for (int i = 0; i < 3; ++i) res[i] = pred(i) - T(r1(i));
+  }
+};
+
+/// The gap residual with the bias offset db as a parameter block (refine_bias).
+struct RefinedBiasResidual {
+  Gap gap;
+  template <class T>
+  bool operator()(const T* m, const T* db, T* res) const {
+    gap.residual(m, Eigen::Matrix<T, 3, 1>(db[0], db[1], db[2]), res);
     return true;
   }
-  const CalibSession& s_;
-  std::size_t a_, b_;
-  Vec3 r0_, r1_, bias_;
+};
+
+/// The gap residual at the given bias: 9 derivatives per sample instead of 12.
+struct FixedBiasResidual {
+  Gap gap;
+  template <class T>
+  bool operator()(const T* m, T* res) const {
+    gap.residual(m, Eigen::Matrix<T, 3, 1>::Zero().eval(), res);
+    return true;
+  }
 };
 
 }  // namespace
@@ -94,14 +126,20 @@ CalibResult aided_gyro_fit(const CalibSession& s, const std::vector<Vec3>& ref, 
     const double med = tmp[tmp.size() / 2];
     for (std::size_t i = 0; i < poses.size(); ++i) keep[i] = std::abs(nrm[i] / med - 1.0) <= o.norm_gate;
   }
-  // Bias from the initial rest (the first pose).
-  const Vec3 bias = pose_mean(s.y, poses.front());
+  // Bias from the initial rest (the first pose), or b(T) over every static pose (temp_order > 0).
+  std::optional<TempBias> temp;
+  if (o.temp_order > 0) {
+    temp.emplace();
+    if (Status st = fit_temp_bias(s, o.temp_order, kMinTempSpanC, who, *temp); st.is_failed()) return failed(st.code, st.message);
+  }
+  const Vec3 bias = temp ? temp->b0 : pose_mean(s.y, poses.front());
+  const std::vector<Vec3> bias_n = per_sample_bias(s, bias, temp);
   double nominal = o.nominal_sensitivity > 0.0 ? o.nominal_sensitivity : (s.unit_in == "si" ? 1.0 : 0.0);
   if (!(nominal > 0.0)) {
     // Start from the first gap: the integrated raw rate over the rotation angle between its poses.
     for (std::size_t i = 0; i + 1 < poses.size() && !(nominal > 0.0); ++i) {
       const double ang = std::acos(std::clamp(dir[i].dot(dir[i + 1]), -1.0, 1.0));
-      const Vec3 wint = integrate_trapezoid(s, poses[i].end - 1, poses[i + 1].begin + 1, bias);
+      const Vec3 wint = integrate_trapezoid(s, poses[i].end - 1, poses[i + 1].begin + 1, bias_n);
       if (ang > 0.3) nominal = wint.norm() / ang;
     }
     if (!(nominal > 0.0)) nominal = 1.0;
@@ -110,16 +148,20 @@ CalibResult aided_gyro_fit(const CalibSession& s, const std::vector<Vec3>& ref, 
   double db[3] = {0, 0, 0};
   ceres::Problem problem;
   int used = 0;
+  const double max_step = dropout_step(s);
   for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
     if (!keep[i] || !keep[i + 1]) continue;
+    const std::size_t a = poses[i].end - 1, b = poses[i + 1].begin + 1;
+    if (has_dropout(s, a, b, max_step)) continue;  // the rotation across missing samples is unknown
     if (Status st = check_saturation(s, poses[i].end, poses[i + 1].begin); st.is_failed()) return failed(st.code, st.message);
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<GapResidual, 3, 9, 3>(
-                                 new GapResidual(s, poses[i].end - 1, poses[i + 1].begin + 1, dir[i], dir[i + 1], bias)),
-                             nullptr, m, db);
+    const Gap gap{s, a, b, dir[i], dir[i + 1], bias_n};
+    if (o.refine_bias)
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RefinedBiasResidual, 3, 9, 3>(new RefinedBiasResidual{gap}), nullptr, m, db);
+    else
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FixedBiasResidual, 3, 9>(new FixedBiasResidual{gap}), nullptr, m);
     ++used;
   }
   if (used < 11) return failed("too_few_poses", w + ": fewer than 11 usable gaps between poses");
-  if (!o.refine_bias) problem.SetParameterBlockConstant(db);
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.function_tolerance = so.parameter_tolerance = so.gradient_tolerance = 1e-12;
@@ -131,7 +173,12 @@ CalibResult aided_gyro_fit(const CalibSession& s, const std::vector<Vec3>& ref, 
   if (sum.termination_type != ceres::CONVERGENCE) return failed("no_convergence", w + ": Ceres: " + sum.message);
   const Mat3 G = gyro_matrix(m);  // ω = G (ω_raw - b)  ->  A = G^-1
   CalibResult res;
-  res.model = SensorModel::from_correction(G, bias + Vec3(db[0], db[1], db[2]));
+  const Vec3 refined(db[0], db[1], db[2]);
+  res.model = SensorModel::from_correction(G, bias + refined);
+  if (temp) {
+    temp->b0 += refined;
+    res.extra.push_back({"temp_bias", temp->values()});
+  }
   res.model.unit_in = s.unit_in;
   res.model.unit_out = "rad_s";
   res.iterations = static_cast<int>(sum.iterations.size());
@@ -163,6 +210,7 @@ CalibResult aided_calibrate(const CalibSession& s, const AidedParams& p, bool ma
   o.refine_bias = p.refine_bias;
   o.nominal_sensitivity = p.nominal_sensitivity;
   o.norm_gate = p.norm_gate;
+  o.temp_order = p.temp_order;
   return aided_gyro_fit(s, mag ? s.mag_y : s.acc_y, o, who);
 }
 

@@ -1,5 +1,5 @@
 // gyro_mag_aided — magnetometer-aided gyroscope calibration (the thesis's proposal; RECONSTRUCTION,
-// spec-calibration §5.3): as gyro_acc_aided with the unit calibrated field replacing gravity, poses
+// docs/calibration-gyro.md): as gyro_acc_aided with the unit calibrated field replacing gravity, poses
 // whose field norm is off the session median by more than norm_gate dropped (disturbances).
 #pragma once
 
@@ -11,7 +11,7 @@ namespace imubench {
 
 class GyroMagAided final : public Calibrator {
  public:
-  /// AidedParams with norm_gate = 0.02 by default (spec §5.3: field norm within 2 % of the median).
+  /// AidedParams with norm_gate = 0.02 by default (field norm within 2 % of the median).
   struct Params : calib::AidedParams {
     Params() { norm_gate = 0.02; }
   };

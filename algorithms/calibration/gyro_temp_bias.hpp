@@ -1,4 +1,4 @@
-// gyro_temp_bias — temperature-dependent gyroscope bias (spec-calibration §5.4, RECONSTRUCTION):
+// gyro_temp_bias — temperature-dependent gyroscope bias (docs/calibration-gyro.md, RECONSTRUCTION):
 // from static segments at several temperatures, per axis b(T) = b0 + b1 (T - T0) [+ b2 (T - T0)²]
 // by linear LS, T0 the mean temperature. The model carries b0; `extra.temp_bias` = {T0, b0, b1, b2}.
 #pragma once

@@ -13,8 +13,10 @@
 // A failed fit in any fold fails the evaluation with the calibrator's code and message.
 #include <cmath>
 #include <fmt/format.h>
+#include <set>
 
 #include "algorithms/calibration/common.hpp"
+#include "algorithms/calibration/gyro_common.hpp"
 #include "algorithms/calibration/session.hpp"
 #include "algorithms/core/calibration_metrics.hpp"
 #include "algorithms/core/conventions.hpp"
@@ -28,7 +30,7 @@ namespace {
 
 const std::vector<std::string> kMetricNames{"heldout_aligned", "heldout_raw", "insample_aligned", "insample_raw",
                                             "heldout", "insample", "scale_err_pct", "nonorth_err_deg",
-                                            "misalign_err_deg", "bias_err_dps"};
+                                            "misalign_err_deg", "bias_err_dps", "turn_err_deg", "turn_err_raw_deg"};
 
 enum class Score { auto_, element, norm, radius };
 
@@ -48,6 +50,31 @@ ImuSeries slice(const ImuSeries& s, std::size_t b, std::size_t e) {
   cut(s.mag_b, o.mag_b);
   cut(s.temp_c, o.temp_c);
   cut(s.label, o.label);
+  return o;
+}
+
+/// The recording without the samples whose label is in `cut` (held-out sections): the kept samples
+/// keep their times, so a cut leaves a time step as long as the section it removed.
+ImuSeries without_sections(const ImuSeries& s, const std::set<std::string>& cut) {
+  ImuSeries o;
+  o.fs_hz = s.fs_hz;
+  o.units = s.units;
+  o.has_mag = s.has_mag;
+  o.source = s.source;
+  std::vector<std::size_t> keep;
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (k >= s.label.size() || !cut.count(s.label[k])) keep.push_back(k);
+  auto take = [&](const auto& v, auto& out) {
+    if (v.size() != s.size()) return;
+    out.reserve(keep.size());
+    for (std::size_t k : keep) out.push_back(v[k]);
+  };
+  take(s.t_s, o.t_s);
+  take(s.acc_b, o.acc_b);
+  take(s.gyr_b, o.gyr_b);
+  take(s.mag_b, o.mag_b);
+  take(s.temp_c, o.temp_c);
+  take(s.label, o.label);
   return o;
 }
 
@@ -365,10 +392,18 @@ class CalibrationStudy final : public Study {
   }
 
  private:
-  /// Gyroscope procedures (spec §7 calib_gyro): the aiding accelerometer (and magnetometer) fitted
-  /// first on the same recording by `aiding_`, then the procedure; errors of the identified
-  /// parameters against the synthesizer's gyro truth (scale %, non-orthogonality and misalignment
-  /// deg, bias deg/s; NaN where the procedure does not identify them).
+  /// Gyroscope procedures (docs/calibration-gyro.md). The even turns of the session (the first, third, ...
+  /// of the truth's turns: turn_00, turn_02, ...) are held out: their samples are cut from the
+  /// recording that the aiding fits and the procedure see, so every procedure is scored on turns it
+  /// never used (the known-angle one fits the odd turns about a body axis with their told angles).
+  /// The aiding accelerometer (and magnetometer) are fitted first by `aiding_`, then the procedure.
+  /// Scores: turn_err_deg = RMS over the held-out turns of ‖∫ω̂ dt‖ − |θ|, the turn angle of the
+  /// calibrated gyro (its b(T) when it has one) minus the true one (a frame rotation of the gyro does
+  /// not change it: the aided fits live in the aiding sensor's frame); turn_err_raw_deg the same with
+  /// the uncalibrated gyro; bias_err_dps = RMS over every sample of ‖b̂(T_n) − b_n‖ against the true
+  /// bias at that sample (temperature-driven in these sessions); the errors of the identified
+  /// parameters against the truth model (scale %, non-orthogonality and misalignment deg; NaN where
+  /// the procedure does not identify them).
   Evaluation evaluate_gyro(const SourceItem& item, const AlgorithmEntry& e, const ParamSet& params) const {
     Evaluation ev;
     const ImuSeries& s0 = item.sets.front();
@@ -376,15 +411,19 @@ class CalibrationStudy final : public Study {
       ev.status = Status::failed("no_truth", "the gyroscope score needs the synthesizer's truth model");
       return ev;
     }
+    const Truth& truth = *s0.truth;
+    std::set<std::string> held_out;
+    for (std::size_t k = 0; k < truth.turns.size(); k += 2) held_out.insert(truth.turns[k].label);
+    const ImuSeries fit = without_sections(s0, held_out);
     SessionOptions so;
-    so.ref_norm = s0.truth->earth.gravity_m_s2;
-    CalibSession g = session_from_series(s0, SensorKind::gyr, so);
+    so.ref_norm = truth.earth.gravity_m_s2;
+    CalibSession g = session_from_series(fit, SensorKind::gyr, so);
     // The told angle and axis of every turn come from the truth (the protractor reading); the
     // known-angle procedure uses only the turns about a body axis (the tilts and yaws are not).
     std::vector<RotationSection> rots;
     for (auto r : g.rotations) {
-      for (const auto& t : s0.truth->turns)
-        if (t.start == r.begin || t.label == r.label) {
+      for (const auto& t : truth.turns)
+        if (t.label == r.label) {
           r.told_rad = t.told_rad;
           r.axis_b = t.axis_b;
           break;
@@ -396,7 +435,7 @@ class CalibrationStudy final : public Study {
       SessionOptions sa = so;
       sa.ref_norm = ref;
       sa.detect_when_unlabelled = k == SensorKind::acc;
-      const CalibSession a = session_from_series(s0, k, sa);
+      const CalibSession a = session_from_series(fit, k, sa);
       const CalibResult r = make_calibrator(aiding_, {{"sensor", std::string(k == SensorKind::mag ? "mag" : "acc")}})->calibrate(a);
       if (r.status.is_failed() || !r.model.valid) {
         ev.status = Status::failed(r.status.code.empty() ? "invalid_model" : r.status.code,
@@ -414,7 +453,7 @@ class CalibrationStudy final : public Study {
         ev.status = Status::failed("bad_input", "gyro_mag_aided needs a magnetometer in the recording");
         return ev;
       }
-      if (!fit_aiding(SensorKind::mag, s0.truth->earth.mag_field_ut, mag_model)) return ev;
+      if (!fit_aiding(SensorKind::mag, truth.earth.mag_field_ut, mag_model)) return ev;
       g.aiding = &mag_model;
     }
     const CalibResult r = make_calibrator(e.name, params)->calibrate(g);
@@ -423,13 +462,38 @@ class CalibrationStudy final : public Study {
       return ev;
     }
     if (r.status.level == Status::Level::warning) ev.status = r.status;
-    const ParamErrors pe = parameter_errors(r.model, s0.truth->gyr);
+    const calib::GyroCorrection corr(r);
+    auto temp_at = [&](std::size_t n) { return n < s0.temp_c.size() ? s0.temp_c[n] : 0.0; };
+    double bias_ss = 0.0;
+    for (std::size_t n = 0; n < s0.size() && n < truth.bias_gyr.size(); ++n)
+      bias_ss += (corr.bias(temp_at(n)) - truth.bias_gyr[n]).squaredNorm();
+    // Held-out turn angles, from the static sample before the turn to the one after it (trapezoid).
+    const bool si = s0.units.gyr != TriadUnits::counts;
+    double turn_ss = 0.0, raw_ss = 0.0;
+    std::size_t n_turns = 0;
+    for (std::size_t k = 0; k < truth.turns.size(); k += 2) {
+      const Turn& t = truth.turns[k];
+      const std::size_t a = t.start > 0 ? t.start - 1 : 0, b = std::min(t.end + 1, s0.size());
+      Vec3 w = Vec3::Zero(), w_raw = Vec3::Zero();
+      for (std::size_t n = a + 1; n < b; ++n) {
+        const double dt = s0.t_s[n] - s0.t_s[n - 1];
+        w += 0.5 * dt * (corr.rate(s0.gyr_b[n - 1], temp_at(n - 1)) + corr.rate(s0.gyr_b[n], temp_at(n)));
+        w_raw += 0.5 * dt * (s0.gyr_b[n - 1] + s0.gyr_b[n]);
+      }
+      turn_ss += std::pow(w.norm() - std::abs(t.angle_rad), 2);
+      raw_ss += std::pow(w_raw.norm() - std::abs(t.angle_rad), 2);
+      ++n_turns;
+    }
+    const double nt = static_cast<double>(n_turns);
+    const ParamErrors pe = parameter_errors(r.model, truth.gyr);
     const auto& id = r.model.identified;
     const bool scale = id[0] || id[1] || id[2], nonorth = id[3] || id[4] || id[5], mis = id[6] || id[7] || id[8];
-    std::vector<MetricValue> all{{"scale_err_pct", scale ? pe.scale_rel * 100.0 : NAN},
+    std::vector<MetricValue> all{{"turn_err_deg", n_turns ? rad2deg(std::sqrt(turn_ss / nt)) : NAN},
+                                 {"turn_err_raw_deg", n_turns && si ? rad2deg(std::sqrt(raw_ss / nt)) : NAN},
+                                 {"bias_err_dps", s0.size() ? rad2deg(std::sqrt(bias_ss / static_cast<double>(s0.size()))) : NAN},
+                                 {"scale_err_pct", scale ? pe.scale_rel * 100.0 : NAN},
                                  {"nonorth_err_deg", nonorth ? rad2deg(pe.nonorth_rad) : NAN},
-                                 {"misalign_err_deg", mis ? rad2deg(pe.misalign_rad) : NAN},
-                                 {"bias_err_dps", rad2deg(pe.bias)}};
+                                 {"misalign_err_deg", mis ? rad2deg(pe.misalign_rad) : NAN}};
     auto head = std::find_if(all.begin(), all.end(), [&](const MetricValue& m) { return m.name == metric_; });
     if (head == all.end()) {
       ev.status = Status::failed("bad_metric", "metric '" + metric_ + "' is not a gyroscope score");

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/calibration/coverage.hpp"
+#include "algorithms/calibration/gyro_common.hpp"
 #include "algorithms/calibration/static_detector.hpp"
 #include "algorithms/registry.hpp"
 #include "calibration/calib_test_util.hpp"
@@ -9,13 +10,14 @@
 namespace imubench {
 namespace {
 
-// Static poses joined by constant-rate rotations about tilted axes; gyro y = A ω + b, acc y = A_a f + b_a.
+// Static poses joined by constant-rate rotations about tilted axes; gyro y = A ω + b + b1 (T − 25),
+// acc y = A_a f + b_a; the temperature rises linearly from 20 to 35 degC over the session.
 struct Built {
   CalibSession s;
   SensorModel acc, gyr;
 };
 
-Built aided_session(int n_poses) {
+Built aided_session(int n_poses, const Vec3& b1 = Vec3::Zero()) {
   Built B;
   B.acc = test::random_model(21);
   B.gyr = test::random_model(22, 0.02, 0.5, 1.0, 0.02);
@@ -23,11 +25,14 @@ Built aided_session(int n_poses) {
   s.kind = SensorKind::gyr;
   s.ref_norm = kStandardGravity;
   const double dt = 0.01;
+  const std::size_t total = 300 + static_cast<std::size_t>(n_poses - 1) * 160;
   Mat3 R_eb = Mat3::Identity();
   const Vec3 g_e(0, 0, kStandardGravity);  // specific force at rest, up
   auto push = [&](const Vec3& w_b) {
+    const double T = 20.0 + 15.0 * static_cast<double>(s.y.size()) / static_cast<double>(total);
     s.t_s.push_back(static_cast<double>(s.y.size()) * dt);
-    s.y.push_back(B.gyr.apply(w_b));
+    s.temp_c.push_back(T);
+    s.y.push_back(B.gyr.apply(w_b) + b1 * (T - 25.0));
     s.acc_y.push_back(B.acc.apply(R_eb.transpose() * g_e));
   };
   const auto axes = test::uniform_directions(static_cast<std::size_t>(n_poses), 31);
@@ -53,6 +58,20 @@ Built aided_session(int n_poses) {
   return B;
 }
 
+/// Removes the samples [a, b) as a recording with missing samples would (times kept), shifting the poses after them.
+void cut_samples(CalibSession& s, std::size_t a, std::size_t b) {
+  auto cut = [&](auto& v) { v.erase(v.begin() + static_cast<std::ptrdiff_t>(a), v.begin() + static_cast<std::ptrdiff_t>(b)); };
+  cut(s.y);
+  cut(s.t_s);
+  cut(s.acc_y);
+  cut(s.temp_c);
+  for (auto& p : s.poses)
+    if (p.begin >= b) {
+      p.begin -= b - a;
+      p.end -= b - a;
+    }
+}
+
 TEST(GyroAccAided, RecoversGyroModelFromCleanSessionTo1e3) {
   Built B = aided_session(30);
   B.s.aiding = &B.acc;
@@ -68,6 +87,52 @@ TEST(GyroAccAided, WithoutAidingModelFailsWithBadInput) {
   const CalibResult r = make_calibrator("gyro_acc_aided")->calibrate(B.s);
   EXPECT_TRUE(r.status.is_failed());
   EXPECT_EQ(r.status.code, "bad_input");
+}
+
+TEST(GyroAccAided, TemperatureVariantRecoversTheModelUnderARampTo1e9WhereTheRestBiasFails) {
+  const Vec3 b1(2e-3, -1e-3, 1.5e-3);  // rad/s per degC: the rest's bias is off by up to 0.02 rad/s later
+  Built B = aided_session(30, b1);
+  B.s.aiding = &B.acc;
+  const CalibResult rest = make_calibrator("gyro_acc_aided")->calibrate(B.s);
+  ASSERT_FALSE(rest.status.is_failed()) << rest.status.message;
+  EXPECT_GT((rest.model.A - B.gyr.A).norm() / B.gyr.A.norm(), 1e-3);
+  const CalibResult temp = make_calibrator("gyro_acc_aided", {{"temp_order", std::int64_t{1}}})->calibrate(B.s);
+  ASSERT_FALSE(temp.status.is_failed()) << temp.status.code << " " << temp.status.message;
+  EXPECT_LT((temp.model.A - B.gyr.A).norm() / B.gyr.A.norm(), 1e-9);
+  const auto tb = calib::TempBias::of(temp);
+  ASSERT_TRUE(tb.has_value());
+  EXPECT_LT((tb->b1 - b1).norm(), 1e-10);
+  EXPECT_LT((tb->at(25.0) - B.gyr.b).norm(), 1e-9);
+}
+
+TEST(GyroAccAided, GapWithMissingSamplesIsNotIntegrated) {
+  Built B = aided_session(30);
+  B.s.aiding = &B.acc;
+  // The 100 rotation samples between poses 5 and 6 are missing. Integrated across the 1 s time jump,
+  // that gap would ask the refined bias to turn gravity by 90 deg.
+  cut_samples(B.s, B.s.poses[5].end, B.s.poses[6].begin);
+  const CalibResult r = make_calibrator("gyro_acc_aided", {{"refine_bias", true}})->calibrate(B.s);
+  ASSERT_FALSE(r.status.is_failed()) << r.status.code << " " << r.status.message;
+  EXPECT_LT((r.model.A - B.gyr.A).norm() / B.gyr.A.norm(), 1e-9);
+  EXPECT_LT((r.model.b - B.gyr.b).norm(), 1e-9);
+}
+
+TEST(GyroCorrection, AppliesTheResultsTemperatureBiasOrItsConstantBias) {
+  CalibResult r;
+  r.model = SensorModel::from_affine((Mat3() << 1.02, 0.01, 0.0, 0.0, 0.98, 0.02, 0.01, 0.0, 1.01).finished(), Vec3(0.1, -0.2, 0.3));
+  const Vec3 y(0.5, -0.4, 1.2);
+  EXPECT_LT((calib::GyroCorrection(r).rate(y, 40.0) - r.model.invert(y)).norm(), 1e-15);
+  calib::TempBias tb;
+  tb.T0 = 30.0;
+  tb.b0 = r.model.b;
+  tb.b1 = Vec3(1e-3, 2e-3, -3e-3);
+  tb.b2 = Vec3(1e-5, 0.0, 2e-5);
+  r.extra.push_back({"temp_bias", tb.values()});
+  const auto back = calib::TempBias::of(r);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->values(), tb.values());
+  const Vec3 b40 = tb.b0 + 10.0 * tb.b1 + 100.0 * tb.b2;
+  EXPECT_LT((calib::GyroCorrection(r).rate(y, 40.0) - r.model.A.inverse() * (y - b40)).norm(), 1e-14);
 }
 
 TEST(GyroKnownAngle, RecoversDiagonalScaleAndBiasTo1e9) {
@@ -97,6 +162,48 @@ TEST(GyroKnownAngle, RecoversDiagonalScaleAndBiasTo1e9) {
   ASSERT_TRUE(r.status.is_ok()) << r.status.message;
   EXPECT_LT((r.model.A.diagonal() - k).norm(), 1e-9);
   EXPECT_LT((r.model.b - b).norm(), 1e-12);
+}
+
+TEST(GyroKnownAngle, TemperatureVariantRecoversTheScaleUnderARampTo1e9WhereThePoseMeanFails) {
+  const Vec3 k(1.03, 0.97, 1.01), b(0.02, -0.01, 0.005), b1(2e-3, -1e-3, 1.5e-3);
+  const std::size_t total = 7 * 100 + 6 * 401;
+  CalibSession s;
+  s.kind = SensorKind::gyr;
+  auto push = [&](const Vec3& w) {
+    const double T = 20.0 + 15.0 * static_cast<double>(s.y.size()) / static_cast<double>(total);
+    s.t_s.push_back(static_cast<double>(s.y.size()) * 0.01);
+    s.temp_c.push_back(T);
+    s.y.push_back(k.asDiagonal() * w + b + b1 * (T - 25.0));
+  };
+  auto pose = [&] {
+    StaticPose p;
+    p.begin = s.y.size();
+    for (int i = 0; i < 100; ++i) push(Vec3::Zero());
+    p.end = s.y.size();
+    s.poses.push_back(p);
+  };
+  pose();
+  for (int t = 0; t < 6; ++t) {
+    RotationSection r;
+    r.begin = s.y.size();
+    const double sign = t < 3 ? 1.0 : -1.0;
+    for (int i = 0; i <= 400; ++i) push(sign * deg2rad(90.0) * Vec3::Unit(t % 3));
+    r.end = s.y.size();
+    r.told_rad = sign * deg2rad(360.0);
+    r.axis_b = Vec3::Unit(t % 3);
+    s.rotations.push_back(r);
+    pose();
+  }
+  const CalibResult mean = make_calibrator("gyro_known_angle")->calibrate(s);
+  ASSERT_TRUE(mean.status.is_ok()) << mean.status.message;
+  EXPECT_GT((mean.model.A.diagonal() - k).norm(), 1e-3);
+  const CalibResult temp = make_calibrator("gyro_known_angle", {{"temp_order", std::int64_t{1}}})->calibrate(s);
+  ASSERT_TRUE(temp.status.is_ok()) << temp.status.message;
+  EXPECT_LT((temp.model.A.diagonal() - k).norm(), 1e-9);
+  const auto tb = calib::TempBias::of(temp);
+  ASSERT_TRUE(tb.has_value());
+  EXPECT_LT((tb->at(25.0) - b).norm(), 1e-12);
+  EXPECT_LT((tb->b1 - b1).norm(), 1e-12);
 }
 
 TEST(GyroTempBias, RecoversLinearTemperatureCoefficientTo1e12AndRefusesNarrowSpan) {

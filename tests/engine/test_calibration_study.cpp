@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 
 #include "experiments/engine/config.hpp"
 #include "experiments/engine/csv.hpp"
@@ -77,6 +79,90 @@ TEST(CalibrationStudy, MetricOptionErrorsNameTheKey) {
   EXPECT_NE(msg(config_with("[metric]\nref_norm = -1.0")).find("metric.ref_norm"), std::string::npos);
   EXPECT_NE(msg(config_with("[metric]\nname = \"rmse_deg\"")).find("not a calibration metric"), std::string::npos);
   EXPECT_EQ(msg(config_with("[metric]\nname = \"heldout\"\nsensor = \"acc\"")), "no error");
+}
+
+// The gyroscope procedures through the engine (docs/calibration-gyro.md) on two sessions with a
+// 10 degC ramp: the bias is scored at each sample's temperature (gyro_temp_bias's b(T) beats the
+// pose mean, where both once scored the same intercept), the even turns are held out (the
+// known-angle fit sees 6 of the 12 turns about a body axis: asking for 7 fails), and the
+// magnetometer-aided fit with b(T) beats the one that takes its bias from the initial rest.
+TEST(CalibrationStudy, GyroProceduresAreScoredOnHeldOutTurnsWithTheBiasAtEachSampleTemperature) {
+  const fs::path dir = fs::temp_directory_path() / "imubench_calib_gyro_tiny";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path cfg = dir / "calib_gyro_tiny.toml";
+  std::ofstream(cfg) << R"(name = "calib_gyro_tiny"
+study = "calibration"
+trials = 2
+master_seed = 3
+[source]
+kind = "synth"
+scenario = "calib_gyro_rotations"
+preset = "calib_thesis"
+output_units = "si"
+[synth.calib_gyro_rotations]
+sets = 1
+mode = "all"
+lead_rest_s = 20.0
+rest_pose = true
+n_poses = 14
+hold_s = 2.0
+turn_deg = 360.0
+n_turns = 4
+[synth.temperature]
+temp_ramp_c = 10.0
+[metric]
+name = "turn_err_deg"
+sensor = "gyr"
+[[algorithm]]
+name = "gyro_known_angle"
+label = "known_angle"
+[[algorithm]]
+name = "gyro_known_angle"
+label = "known_angle_7"
+params = { min_turns = 7 }
+[[algorithm]]
+name = "gyro_temp_bias"
+label = "temp_bias"
+[[algorithm]]
+name = "gyro_mag_aided"
+label = "mag_aided"
+[[algorithm]]
+name = "gyro_mag_aided"
+label = "mag_aided_bT"
+params = { temp_order = 1 }
+)";
+  RunOptions o;
+  o.out = (dir / "run").string();
+  o.quiet = true;
+  o.threads = 2;
+  const std::string out = run_experiment(cfg.string(), o);
+  const CsvTable t = read_csv_file((fs::path(out) / "trials.csv").string());
+  const int item = t.column("item"), label = t.column("label"), metric = t.column("metric"), value = t.column("value"),
+            status = t.column("status");
+  std::map<std::string, std::map<std::string, double>> v;  // "label/item" -> metric -> value
+  for (const auto& r : t.rows) {
+    const std::string key = r[static_cast<std::size_t>(label)] + "/" + r[static_cast<std::size_t>(item)];
+    if (r[static_cast<std::size_t>(label)] == "known_angle_7") {
+      EXPECT_EQ(r[static_cast<std::size_t>(status)], "failed:too_few_poses");
+      continue;
+    }
+    EXPECT_EQ(r[static_cast<std::size_t>(status)], "ok") << key;
+    v[key][r[static_cast<std::size_t>(metric)]] = std::stod(r[static_cast<std::size_t>(value)]);
+  }
+  for (const char* i : {"0", "1"}) {
+    const auto& ka = v["known_angle/" + std::string(i)];
+    const auto& tb = v["temp_bias/" + std::string(i)];
+    const auto& ma = v["mag_aided/" + std::string(i)];
+    const auto& mt = v["mag_aided_bT/" + std::string(i)];
+    EXPECT_LT(tb.at("bias_err_dps"), 0.02) << i;
+    EXPECT_GT(ka.at("bias_err_dps"), 5.0 * tb.at("bias_err_dps")) << i;
+    EXPECT_LT(mt.at("turn_err_deg"), 0.5 * ma.at("turn_err_deg")) << i;
+    EXPECT_LT(mt.at("turn_err_deg"), 0.1) << i;
+    // Every row scores the same held-out turns: the uncalibrated error is theirs, not the row's.
+    EXPECT_EQ(ka.at("turn_err_raw_deg"), mt.at("turn_err_raw_deg")) << i;
+    EXPECT_GT(ka.at("turn_err_raw_deg"), ka.at("turn_err_deg")) << i;
+  }
 }
 
 }  // namespace
