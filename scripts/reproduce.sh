@@ -64,6 +64,11 @@ if [ ${#quick[@]} -eq 0 ]; then
   [ -f "$res/runs/detect_real_rig/summary.csv" ] && /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_real_rig" \
     "$res/figures" --bin "$bin" --dataset wagyromag_rig --recording pitch_fast_slow_01 > /dev/null
 fi
+# Detection: mean accuracy against the window and ROC at the TAGP cells, per set (from the counts).
+for spec in detect_synthetic:synthetic detect_real:pyshoe_vicon detect_real_broad:broad detect_real_rig:wagyromag_rig; do
+  run="$res/runs/${spec%%:*}"
+  if [ -f "$run/grid.csv" ]; then /usr/bin/python3 "$here/scripts/plot_detection_curves.py" "$run" "$res/figures" "${spec##*:}"; fi
+done
 # Orientation: reference vs estimates on a smooth and an intense rig segment at the per-recording
 # optimum of orient_real (full runs only).
 if [ ${#quick[@]} -eq 0 ] && [ -f "$res/runs/orient_real/trials.csv" ]; then

@@ -465,7 +465,8 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
       const toml::table* t = (*tables)[i].as_table();
       const std::string path = fmt::format("table[{}]", i);
       if (t == nullptr) c.fail(&(*tables)[i], path, "must be a table");
-      c.only_keys(*t, path, {"stem", "publish", "reference", "cell", "title", "footnote", "rows", "improvement", "best_variant"});
+      c.only_keys(*t, path,
+                  {"stem", "publish", "reference", "cell", "title", "footnote", "rows", "improvement", "best_variant", "metric", "recordings"});
       TableSpec ts;
       ts.stem = c.str(*t, "stem", path + ".", std::nullopt);
       ts.publish = c.str(*t, "publish", path + ".", "beyond");
@@ -475,6 +476,16 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
       ts.title = c.str(*t, "title", path + ".", ts.stem);
       ts.footnote = c.str(*t, "footnote", path + ".", "");
       ts.rows = c.strings(*t, "rows", path + ".");
+      ts.metric = c.str(*t, "metric", path + ".", "");
+      ts.recordings = c.strings(*t, "recordings", path + ".");
+      if (!ts.recordings.empty() && cfg.source_kind != "dataset")
+        c.fail(t->get("recordings"), path + ".recordings", "needs a dataset source (it names recordings of the run)");
+      // Against the full source list ([quick] may run fewer; the table then shows those it has).
+      const std::vector<std::string> listed = cfg.source_kind == "dataset" ? c.strings(*source, "recordings", "source.")
+                                                                           : std::vector<std::string>{};
+      for (const auto& r : ts.recordings)
+        if (!listed.empty() && std::find(listed.begin(), listed.end(), r) == listed.end())
+          c.fail(t->get("recordings"), path + ".recordings", "'" + r + "' is not among source.recordings");
       if (const toml::node* bn = t->get("best_variant")) {
         if (!bn->is_boolean()) c.fail(bn, path + ".best_variant", "must be true or false");
         ts.best_variant = *bn->value<bool>();

@@ -73,6 +73,11 @@ struct TableSpec {
   /// (row, baseline row) label pairs: the row's per-trial improvement over the baseline,
   /// 100 (m_base - m_row) / m_base at each one's per-trial optimum (INMED 2014's gating gain).
   std::vector<std::pair<std::string, std::string>> improvement;
+  /// The quantity shown as "ours" (empty: the config's metric): another metric of the same per-trial
+  /// optimum (e.g. detection's `agreement`); the TAGP, held-out and transfer columns stay empty then.
+  std::string metric;
+  /// Dataset recordings the table summarises (empty: every trial of the run), e.g. a subset of a run.
+  std::vector<std::string> recordings;
 
   /// The table a config without [[table]] gets: every row, titled by the config's name.
   static TableSpec named(const std::string& name, const std::string& publish) {

@@ -304,6 +304,15 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
   write_file_atomic(out / "config.toml", cfg.text);
   write_file_atomic(out / "config.resolved.toml",
                     "# resolved configuration of " + config_path + "\n" + cfg.text + "\n# ---- resolved source\n" + source.resolved_toml() + tuner_space_toml(cfg));
+  // Every entry's grid points, in the order of trials.csv's grid_cell and of the counts sidecars
+  // (the figure scripts read them with the counts).
+  std::string grid = csv_line({"label", "grid_cell", "cells", "params"});
+  for (const auto& e : cfg.algorithms) {
+    std::string cells;
+    for (std::size_t c : e.cells) cells += (cells.empty() ? "" : ";") + std::to_string(c);
+    for (std::size_t g = 0; g < e.grid_size(); ++g) grid += csv_line({e.label, std::to_string(g), cells, params_text(e.grid_point(g))});
+  }
+  write_file_atomic(out / "grid.csv", grid);
 
   const auto t_prepare = std::chrono::steady_clock::now();
   study->prepare(source, cfg.algorithms);
@@ -366,7 +375,8 @@ void merge_runs(const std::vector<std::string>& dirs, const std::string& out_s) 
         if (f.path().extension() == ".csv" || f.path().extension() == ".bin")
           write_file_atomic(out / sub / f.path().filename(), read_file(f.path()));
   }
-  for (const char* f : {"config.toml", "config.resolved.toml"}) write_file_atomic(out / f, read_file(fs::path(dirs.front()) / f));
+  for (const char* f : {"config.toml", "config.resolved.toml", "grid.csv"})
+    if (fs::exists(fs::path(dirs.front()) / f)) write_file_atomic(out / f, read_file(fs::path(dirs.front()) / f));
   auto m = nlohmann::json::parse(read_file(fs::path(dirs.front()) / "manifest.json"));
   m["wall_time_s"] = wall;
   m["merged_from"] = dirs;

@@ -44,6 +44,10 @@ Source::Source(const ExperimentConfig& cfg) : impl_(std::make_unique<Impl>()) {
     impl_->recordings.push_back(r);
   }
   if (impl_->recordings.empty()) throw ConfigError(cfg.path + ": source: dataset " + cfg.dataset + " has no recordings");
+  for (std::size_t i = 0; i < cfg.tables.size(); ++i)
+    for (const auto& r : cfg.tables[i].recordings)
+      if (std::find(all.begin(), all.end(), r) == all.end())
+        throw ConfigError(fmt::format("{}: table[{}].recordings: '{}' is not a recording of {}", cfg.path, i, r, cfg.dataset));
 }
 
 Source::~Source() = default;
@@ -67,6 +71,7 @@ SourceItem Source::load(std::size_t item) const {
   if (impl_->dataset) {
     datasets::Recording r = impl_->dataset->load(s.id);
     s.sets.push_back(std::move(r.series));
+    s.channels = std::move(r.channels);
     return s;
   }
   const std::uint64_t cell_seed = derive(impl_->cfg->master_seed, s.cell);

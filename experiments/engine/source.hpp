@@ -23,6 +23,8 @@ struct SourceItem {
   std::string id;               ///< recording id, or "trial_NNNN"
   std::uint64_t data_seed = 0;  ///< synth trials (0 for recordings)
   std::vector<ImuSeries> sets;  ///< sets[0] is the signal; calibration sessions carry every set
+  /// A dataset recording's extra per-sample channels (e.g. pyshoe_vicon's stored zv_vicon_opt labels).
+  std::map<std::string, std::vector<double>> channels;
   /// The 1-D filters' inputs of sets[0] per (convention, measurement), filled on first use by the
   /// orientation study and reused by every evaluation of this item. No lock: one thread owns a work item.
   mutable std::map<std::string, std::shared_ptr<const LimbInputs>> limb_inputs;

@@ -4,7 +4,9 @@
 // thresholds (201 pooled quantiles of the first 20 signals' scores, a deterministic first pass that
 // every process and shard repeats) for TAGP, held-out and transfer; the fsd/ltsd TAGP and held-out
 // thresholds are then refined in the summary by one more pass over the items per chosen grid point
-// (refine_global, on the tuning items of each).
+// (refine_global, on the tuning items of each). With metric.agreement_rest = CHANNEL, every
+// evaluation also reports `agreement`: the accuracy of its marker, at the threshold chosen on the
+// reference, against a second marker (active = 1 − CHANNEL, a stored rest label of the recording).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -13,6 +15,7 @@
 #include <mutex>
 #include <numeric>
 #include <optional>
+#include <tuple>
 
 #include "algorithms/core/detection_metrics.hpp"
 #include "algorithms/registry.hpp"
@@ -62,10 +65,15 @@ class DetectionStudy final : public Study {
   explicit DetectionStudy(const ExperimentConfig& cfg) : cfg_(cfg) {
     for (const auto& [k, v] : cfg.metric_options) {
       const std::string key(k.str());
-      if (key != "name" && key != "common_trials" && key != "quantiles" && key != "transfer_from" && key != "transfer_fs_hz")
+      if (key != "name" && key != "common_trials" && key != "quantiles" && key != "transfer_from" && key != "transfer_fs_hz" &&
+          key != "agreement_rest")
         throw ConfigError(where(cfg.path, &v) + "metric." + key +
-                          ": unknown key (allowed: name, common_trials, quantiles, transfer_from, transfer_fs_hz)");
-      if (key == "transfer_from") {
+                          ": unknown key (allowed: name, common_trials, quantiles, transfer_from, transfer_fs_hz, agreement_rest)");
+      if (key == "agreement_rest") {
+        if (!v.is_string() || v.value<std::string>()->empty())
+          throw ConfigError(where(cfg.path, &v) + "metric.agreement_rest: must name a per-sample channel of the dataset (1 = rest)");
+        agreement_rest_ = *v.value<std::string>();
+      } else if (key == "transfer_from") {
         if (!v.is_string()) throw ConfigError(where(cfg.path, &v) + "metric.transfer_from: must be the name of a detection config");
         transfer_from_ = *v.value<std::string>();
       } else if (key == "transfer_fs_hz") {
@@ -115,6 +123,11 @@ class DetectionStudy final : public Study {
     std::vector<SourceItem> items;
     for (std::size_t c = 0; c < source.cells(); ++c)
       for (std::size_t t = 0; t < n_first; ++t) items.push_back(source.load(c * source.trials() + t));
+    if (!agreement_rest_.empty())
+      for (const auto& it : items)
+        if (agreement_reference(it) == nullptr)
+          throw ConfigError(cfg_.path + ": metric.agreement_rest: recording '" + it.id + "' has no channel '" + agreement_rest_ +
+                            "' with one value per sample");
     std::size_t samples = 0;
     for (const auto& it : items) samples += it.sets.front().size();
     kept_.assign(algos.size(), {});
@@ -252,34 +265,43 @@ class DetectionStudy final : public Study {
       return ev;
     }
     const auto& ref = s.truth->active;
+    const std::vector<std::uint8_t>* alt = agreement_rest_.empty() ? nullptr : agreement_reference(item);
+    if (!agreement_rest_.empty() && alt == nullptr) {
+      ev.status = Status::failed("no_channel", "recording '" + item.id + "' has no channel '" + agreement_rest_ + "'");
+      return ev;
+    }
     auto det = make_detector(e.name, params);
     Confusion best;
-    double th = det->threshold(), area = NAN;
+    double th = det->threshold(), area = NAN, agree = NAN;
     if (det->threshold_dependent()) {  // fsd/ltsd: the threshold is a grid parameter (the fastest axis)
       const std::size_t g = index_of(e, params);
       const std::size_t cell = g == SIZE_MAX ? SIZE_MAX : cell_of_.at(a).at(g);
       static const std::vector<double> own_only;
-      const CellSweep& cs = cell_sweep(item, a, params, cell == SIZE_MAX ? own_only : coarse_[a][cell], *det);
+      const CellSweep& cs = cell_sweep(item, a, params, cell == SIZE_MAX ? own_only : coarse_[a][cell], *det, alt);
       const auto k = static_cast<std::size_t>(std::find(cs.coarse.begin(), cs.coarse.end(), th) - cs.coarse.begin());
       best = cs.counts.at(k);
       ev.counts = {best};  // the common threshold of this grid point is its own threshold
       if (k == cs.best) {  // the cell's coarse optimum carries the refined optimum (spec §3)
         th = cs.refined_threshold;
         best = cs.refined;
+        agree = cs.refined_agreement;  // (the other coarse points are never a per-signal optimum)
       }
     } else {  // exact per-signal optimum over every cut, and the counts at the common thresholds
       const std::size_t g = index_of(e, params);
-      const RankedScore ranked(take_kept(a, g, item.item, [&] { return det->score(s); }), ref);
+      const std::vector<double> score = take_kept(a, g, item.item, [&] { return det->score(s); });
+      const RankedScore ranked(score, ref);
       const BestThreshold b = ranked.best();
       th = b.threshold;
       best = b.counts;
       area = ranked.auc();
+      if (alt != nullptr) agree = agreement(score, th, *alt);
       static const std::vector<double> none;
       ev.counts = ranked.counts(g == SIZE_MAX ? none : thresholds_.at(a).at(g));
     }
     const DetectionMetrics r = detection_metrics(best);
     ev.metrics = {{"accuracy", r.accuracy}, {"correlation", r.correlation}, {"threshold", th}, {"tpr", r.tpr},
                   {"fpr", r.fpr},           {"f1", r.f1},                   {"auc", area}};
+    if (alt != nullptr) ev.metrics.push_back({"agreement", agree});
     return ev;
   }
 
@@ -311,20 +333,44 @@ class DetectionStudy final : public Study {
     return compute();
   }
 
+  /// The second marker of metric.agreement_rest for an item (active = 1 − the rest channel), built
+  /// once per item; nullptr when the recording has no such channel of the series' length.
+  const std::vector<std::uint8_t>* agreement_reference(const SourceItem& item) const {
+    const std::string key = "agreement_rest:" + agreement_rest_;
+    if (const auto it = item.cached.find(key); it != item.cached.end())
+      return static_cast<const std::vector<std::uint8_t>*>(it->second.get());
+    const auto ch = item.channels.find(agreement_rest_);
+    if (ch == item.channels.end() || ch->second.size() != item.sets.front().size()) return nullptr;
+    auto active = std::make_shared<std::vector<std::uint8_t>>(ch->second.size());
+    for (std::size_t k = 0; k < active->size(); ++k) (*active)[k] = ch->second[k] < 0.5 ? 1 : 0;
+    item.cached[key] = active;
+    return active.get();
+  }
+
+  /// The fraction of samples where the marker (score > threshold) equals `active`.
+  static double agreement(const std::vector<double>& score, double threshold, const std::vector<std::uint8_t>& active) {
+    std::size_t same = 0;
+    for (std::size_t k = 0; k < score.size(); ++k) same += (score[k] > threshold) == (active[k] != 0);
+    return score.empty() ? NAN : static_cast<double>(same) / static_cast<double>(score.size());
+  }
+
   /// One (signal, non-threshold cell) of a threshold-dependent detector: counts at the cell's coarse
-  /// thresholds (its grid points), and the ±2, ±1, ±0.5 dB refinement about the running best.
+  /// thresholds (its grid points), and the ±2, ±1, ±0.5 dB refinement about the running best (with
+  /// its agreement with the second marker when there is one).
   struct CellSweep {
     std::vector<double> coarse;
     std::vector<Confusion> counts;
     std::size_t best = 0;
     double refined_threshold = 0.0;
     Confusion refined;
+    double refined_agreement = NAN;
   };
 
   /// Kept per thread across the consecutive grid points that differ only in the threshold: the
   /// detector's spectra are computed once per (signal, cell), one gated recursion per threshold.
   static const CellSweep& cell_sweep(const SourceItem& item, std::size_t a, const ParamSet& params,
-                                     const std::vector<double>& coarse, const MotionDetector& det) {
+                                     const std::vector<double>& coarse, const MotionDetector& det,
+                                     const std::vector<std::uint8_t>* alt) {
     struct Slot {
       const ImuSeries* series = nullptr;
       std::string id;
@@ -354,6 +400,7 @@ class DetectionStudy final : public Study {
     const auto at = [&](double t) { return accuracy(tried.emplace(t, cache->sweep(ref, {t}).front()).first->second); };
     cs.refined_threshold = refine_db(cs.coarse[cs.best], accuracy(cs.counts[cs.best]), at).first;
     cs.refined = tried.at(cs.refined_threshold);
+    if (alt != nullptr) cs.refined_agreement = accuracy(cache->sweep(*alt, {cs.refined_threshold}).front());
     slot.series = &s;
     slot.id = item.id;
     slot.seed = item.data_seed;
@@ -376,6 +423,7 @@ class DetectionStudy final : public Study {
   }
 
   const ExperimentConfig& cfg_;
+  std::string agreement_rest_;  ///< metric.agreement_rest: the rest channel of the second marker (empty: none)
   std::string transfer_from_;
   double transfer_fs_ = 0.0;
   std::map<std::string, std::map<std::string, double>> transfer_;  // label -> TAGP parameter -> value
@@ -399,7 +447,7 @@ class DetectionStudy final : public Study {
   const Lattice* lattice(const Source& source, std::size_t a, const AlgorithmEntry& e, const ParamSet& point,
                          const std::vector<std::size_t>& items) const {
     std::lock_guard<std::mutex> lock(lattice_mutex_);
-    const auto key = std::make_pair(a, point);
+    const auto key = std::make_tuple(a, point, items);  // a table over a subset of the recordings asks for fewer items
     if (auto it = lattices_.find(key); it != lattices_.end()) return it->second ? &*it->second : nullptr;
     std::optional<Lattice>& slot = lattices_[key];
     const auto det = make_detector(e.name, point);
@@ -434,7 +482,7 @@ class DetectionStudy final : public Study {
     return &*slot;
   }
   mutable std::mutex lattice_mutex_;
-  mutable std::map<std::pair<std::size_t, ParamSet>, std::optional<Lattice>> lattices_;
+  mutable std::map<std::tuple<std::size_t, ParamSet, std::vector<std::size_t>>, std::optional<Lattice>> lattices_;
   mutable std::map<std::size_t, SourceItem> loaded_;
 };
 

@@ -293,7 +293,9 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
   const CsvTable trials = read_csv_file((dir / "trials.csv").string());
   const int c_item = trials.column("item"), c_cell = trials.column("cell"), c_label = trials.column("label"),
             c_stage = trials.column("stage"), c_grid = trials.column("grid_cell"), c_params = trials.column("params"),
-            c_metric = trials.column("metric"), c_value = trials.column("value"), c_status = trials.column("status");
+            c_metric = trials.column("metric"), c_value = trials.column("value"), c_status = trials.column("status"),
+            c_recording = trials.column("recording");
+  std::map<std::size_t, std::string> recording_of;  // item -> recording id
   std::map<std::string, std::size_t> by_label;
   for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) by_label[cfg.algorithms[a].label] = a;
   // [algorithm][cell] -> item -> result
@@ -304,6 +306,7 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
     const std::size_t cell = std::stoul(row[c_cell]), item = std::stoul(row[c_item]), g = std::stoul(row[c_grid]);
     ItemResult& r = res[a][cell][item];
     r.item = item;
+    recording_of[item] = row[c_recording];
     Point* p;
     if (row[c_stage] == "tuned") {
       if (!r.tuned) r.tuned = Point{};
@@ -348,14 +351,23 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
       }
     }
   }
-  std::vector<RowSummary> rows;
-  for (std::size_t cell = 0; cell < cfg.cells.size(); ++cell)
-    for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
-      if (res[a][cell].empty()) continue;
-      std::vector<ItemResult> items;
-      for (auto& [i, r] : res[a][cell]) items.push_back(std::move(r));
-      rows.push_back(Summariser(cfg, study, a, cell, std::move(items), source).run());
-    }
+  // Every row over all its items; a table that names recordings gets its rows over those items only.
+  auto summarise = [&](const std::vector<std::string>& recordings) {
+    std::vector<RowSummary> out;
+    for (std::size_t cell = 0; cell < cfg.cells.size(); ++cell)
+      for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
+        std::vector<ItemResult> items;
+        for (const auto& [i, r] : res[a][cell])
+          if (recordings.empty() || std::find(recordings.begin(), recordings.end(), recording_of[i]) != recordings.end())
+            items.push_back(r);
+        if (!items.empty()) out.push_back(Summariser(cfg, study, a, cell, std::move(items), source).run());
+      }
+    return out;
+  };
+  const std::vector<RowSummary> rows = summarise({});
+  std::map<std::string, std::vector<RowSummary>> table_rows;
+  for (const auto& spec : cfg.tables)
+    if (!spec.recordings.empty()) table_rows[spec.stem] = summarise(spec.recordings);
   // summary.csv
   std::string out = csv_line({"cell", "cell_label", "algorithm", "label", "stat", "quantity", "mean", "sd", "n", "n_failed"});
   for (const auto& r : rows) {
@@ -372,7 +384,7 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
     emit("transfer", r.transfer);
   }
   write_file_atomic(dir / "summary.csv", out);
-  render_tables(dir, cfg, rows);
+  render_tables(dir, cfg, rows, table_rows);
   study.finish(dir, cfg);
 }
 

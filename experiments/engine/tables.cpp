@@ -156,7 +156,8 @@ ProposalRows proposal_rows(const std::vector<const RowSummary*>& sel, const Refe
 
 }  // namespace
 
-void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::vector<RowSummary>& rows) {
+void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::vector<RowSummary>& all_rows,
+                   const std::map<std::string, std::vector<RowSummary>>& table_rows) {
   std::vector<TableSpec> specs = cfg.tables;
   if (specs.empty()) specs.push_back(TableSpec::named(cfg.name, "beyond"));
   const std::string run_id = fs::exists(dir / "manifest.json") ? manifest_id(dir) : "unknown";
@@ -170,6 +171,20 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
         if (row[c_status].rfind("warning:poor_coverage", 0) == 0) poor_coverage[row[c_label]].insert(row[c_item]);
   }
   for (const auto& spec : specs) {
+    const auto subset = table_rows.find(spec.stem);
+    const std::vector<RowSummary>& rows = subset == table_rows.end() ? all_rows : subset->second;
+    // The quantity shown as ours: the config's metric (every row's first optimum quantity), or
+    // another metric of the same optimum.
+    const bool own = spec.metric.empty() || spec.metric == cfg.metric;
+    const std::string headline = own ? cfg.metric : spec.metric;
+    auto head_of = [&](const RowSummary& r) {
+      if (own) return r.optimum.empty() ? Stat{} : r.optimum.front().second;
+      for (const auto& [name, st] : r.optimum)
+        if (name == headline) return st;
+      return Stat{};
+    };
+    if (!own && std::none_of(rows.begin(), rows.end(), [&](const RowSummary& r) { return head_of(r).n + head_of(r).n_failed > 0; }))
+      throw std::runtime_error(cfg.path + ": table '" + spec.stem + "': metric '" + headline + "' is not a metric of this run");
     std::optional<Reference> ref;
     if (!spec.reference.empty()) ref = load_reference(spec.reference);
     std::vector<const RowSummary*> sel;
@@ -191,7 +206,7 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     }
     auto thesis_of = [&](const RowSummary& r) {
       std::pair<std::string, std::string> th;
-      if (ref)
+      if (ref && own)  // the reference's numbers are the config metric's
         if (const auto* row = ref->find(r.reference_key)) {
           th.first = ref->mean_col >= 0 ? (*row)[static_cast<std::size_t>(ref->mean_col)] : "";
           th.second = ref->sd_col >= 0 ? (*row)[static_cast<std::size_t>(ref->sd_col)] : "";
@@ -252,15 +267,16 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     std::vector<std::string> keys = ref ? ref->key_columns : std::vector<std::string>{"algorithm"};
     std::vector<std::string> quantities;
     for (const auto* r : sel)
-      for (std::size_t q = 1; q < r->optimum.size(); ++q)
-        if (std::find(quantities.begin(), quantities.end(), r->optimum[q].first) == quantities.end())
-          quantities.push_back(r->optimum[q].first);
+      for (std::size_t q = own ? 1 : 0; q < r->optimum.size(); ++q)
+        if (const auto& name = r->optimum[q].first;
+            (own || name != headline) && std::find(quantities.begin(), quantities.end(), name) == quantities.end())
+          quantities.push_back(name);
     std::vector<std::string> header = keys;
     if (multi_cell) header.push_back("cell");
     header.insert(header.end(), {"ours_mean", "ours_sd"});
     for (const auto& q : quantities) header.insert(header.end(), {strip(q) + "_mean", strip(q) + "_sd"});
     bool any_transfer = false;
-    for (const auto* r : sel) any_transfer = any_transfer || !r->transfer.empty();
+    for (const auto* r : sel) any_transfer = any_transfer || (own && !r->transfer.empty());
     header.insert(header.end(), {"tagp_mean", "tagp_sd", "tagp_params", "heldout_mean", "heldout_sd"});
     if (any_transfer) header.insert(header.end(), {"transfer_mean", "transfer_sd", "transfer_corr_mean", "transfer_params"});
     header.insert(header.end(), {"n_trials", "n_failed", "thesis_mean", "thesis_sd"});
@@ -269,16 +285,21 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
       header.insert(header.end(), {"improvement_vs", "improvement_pct_mean", "improvement_pct_sd", "n_worse", "thesis_means_improvement_pct"});
     std::string csv = csv_line(header);
     std::string md = fmt::format("# {}\n\n", spec.title);
-    md += fmt::format("Metric: `{}` ({}), per-trial optimum mean ± sd over trials; TAGP = one global parameter set for all "
-                      "trials{}.\n\n",
-                      cfg.metric, cfg.study == "detection" ? "larger is better" : "smaller is better",
-                      cfg.split == "half" ? "; held out: tuned on the first half of the trials, scored on the second"
-                      : cfg.split == "loo" ? "; held out: leave one trial out" : "");
+    if (own)
+      md += fmt::format("Metric: `{}` ({}), per-trial optimum mean ± sd over trials; TAGP = one global parameter set for all "
+                        "trials{}.\n\n",
+                        cfg.metric, cfg.study == "detection" ? "larger is better" : "smaller is better",
+                        cfg.split == "half" ? "; held out: tuned on the first half of the trials, scored on the second"
+                        : cfg.split == "loo" ? "; held out: leave one trial out" : "");
+    else
+      md += fmt::format("Metric: `{}`, mean ± sd over trials at each trial's `{}` optimum (its parameters); TAGP, held-out and "
+                        "transfer scores are `{}`'s and not shown.\n\n",
+                        headline, cfg.metric, cfg.metric);
     md += "| " + fmt::format("{}", fmt::join(keys, " | ")) + (multi_cell ? " | cell" : "") +
-          (ref ? " | ours | thesis" : " | ours") + " | optimal parameters | TAGP | held out |" +
+          (ref && own ? " | ours | thesis" : " | ours") + " | optimal parameters | TAGP | held out |" +
           (any_transfer ? " transfer (synthetic TAGP) |" : "") + " failed/total |" +
           (any_improvement ? " improvement % (worse/paired) |" : "") + (spec.best_variant ? " our best variant |" : "") + "\n|";
-    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + (ref ? 6 : 5) + (any_transfer ? 1 : 0) + (any_improvement ? 1 : 0) +
+    for (std::size_t i = 0; i < keys.size() + (multi_cell ? 1 : 0) + (ref && own ? 6 : 5) + (any_transfer ? 1 : 0) + (any_improvement ? 1 : 0) +
                                 (spec.best_variant ? 1 : 0);
          ++i)
       md += "---|";
@@ -291,7 +312,7 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
       std::vector<std::string> f;
       for (std::size_t k = 0; k < keys.size(); ++k) f.push_back(k < r->key.size() ? r->key[k] : "");
       if (multi_cell) f.push_back(r->cell_label);
-      const Stat& head = r->optimum.front().second;
+      const Stat head = head_of(*r);
       f.push_back(fmt_num(head.mean));
       f.push_back(fmt_num(head.sd));
       std::string params_md;
@@ -305,17 +326,17 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
       }
       Stat tg, ho;
       for (const auto& [name, st] : r->tagp)
-        if (name == cfg.metric) tg = st;
+        if (own && name == cfg.metric) tg = st;
       for (const auto& [name, st] : r->heldout)
-        if (name == cfg.metric) ho = st;
+        if (own && name == cfg.metric) ho = st;
       std::string tp;
       for (const auto& [k, v] : r->tagp_params) tp += (tp.empty() ? "" : ";") + k + "=" + fmt_num(v);
       f.insert(f.end(), {tg.n ? fmt_num(tg.mean) : "", tg.n ? fmt_num(tg.sd) : "", tp, ho.n ? fmt_num(ho.mean) : "",
                          ho.n ? fmt_num(ho.sd) : ""});
       Stat tr, trc;
       for (const auto& [name, st] : r->transfer) {
-        if (name == cfg.metric) tr = st;
-        if (name == "correlation") trc = st;
+        if (own && name == cfg.metric) tr = st;
+        if (own && name == "correlation") trc = st;
       }
       if (any_transfer)
         f.insert(f.end(), {tr.n ? fmt_num(tr.mean) : "", tr.n ? fmt_num(tr.sd) : "", trc.n ? fmt_num(trc.mean) : "", r->transfer_params});
@@ -357,7 +378,7 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
         tr_md = tr.n ? fmt::format(" {} ({}) |", pm(tr), trp) : std::string(" — |");
       }
       md += fmt::format("| {}{} | {}{} | {} | {} | {} |{} {}/{} |{}{}\n", key_md, multi_cell ? " | " + r->cell_label : "", pm(head),
-                        ref ? " | " + thesis : "", params_md.empty() ? "—" : params_md, tg.n ? pm(tg) : "—", ho.n ? pm(ho) : "—", tr_md,
+                        ref && own ? " | " + thesis : "", params_md.empty() ? "—" : params_md, tg.n ? pm(tg) : "—", ho.n ? pm(ho) : "—", tr_md,
                         head.n_failed, r->n_trials, imp_md, best_md);
       tex += tex_escape(key_md) + (multi_cell ? " & " + tex_escape(r->cell_label) : "") + " & " + pm(head) + " & " + thesis + " & " +
              (tg.n ? pm(tg) : "--") + fmt::format(" & {}/{}{} \\\\\n", head.n_failed, r->n_trials, imp_tex);
@@ -366,6 +387,9 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
     if (any_improvement) md += improvement_block();
     md += fmt::format("\nSource: `{}` ({} trials per cell, master seed {}); run {}, config hash {}.", display_path(cfg.path), cfg.trials, cfg.master_seed,
                       run_id, hash_hex(cfg.text));
+    if (!spec.recordings.empty())
+      md += fmt::format(" This table: the run's recordings {}, summarised on their own (TAGP and held out among them).",
+                        fmt::join(spec.recordings, ", "));
     if (cfg.source_kind == "synth")
       md += " Signals from the imubench synthesizer — a RECONSTRUCTION: the thesis's generator was never published.";
     if (!spec.footnote.empty()) md += "\n\n" + spec.footnote;

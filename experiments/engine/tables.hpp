@@ -30,7 +30,9 @@ struct RowSummary {
   std::string transfer_params;
 };
 
-void render_tables(const std::filesystem::path& run_dir, const ExperimentConfig& cfg, const std::vector<RowSummary>& rows);
+/// `table_rows`: the rows of the tables that summarise a subset of the recordings, by stem.
+void render_tables(const std::filesystem::path& run_dir, const ExperimentConfig& cfg, const std::vector<RowSummary>& rows,
+                   const std::map<std::string, std::vector<RowSummary>>& table_rows = {});
 /// The reference folder (results/reference/thesis in the source tree).
 std::filesystem::path reference_dir();
 

@@ -156,3 +156,74 @@ stem = "all"
   EXPECT_EQ(read_csv_file((dir / "tables" / "all.csv").string()).rows.size(), 4u);
   EXPECT_THROW(parse_config(std::string(text) + "best_variant = 1\n", "bad.toml"), ConfigError);
 }
+
+// A [[table]] `metric` shows another quantity of the same per-trial optimum as ours (the
+// config's metric stays a column, its TAGP and held out are not shown beside it, nor the thesis's
+// numbers of that metric), and a table that names `recordings` is rendered from its own rows.
+TEST(Tables, AnotherMetricAsOursAndASubsetTableRenderTheirOwnNumbers) {
+  const char* text = R"(study = "detection"
+[source]
+kind = "dataset"
+dataset = "broad"
+recordings = ["r1", "r2", "r3"]
+[[algorithm]]
+name = "shod"
+label = "SHOD"
+key = ["SHOD", ""]
+[[table]]
+stem = "agree"
+reference = "detect_real"
+metric = "agreement"
+[[table]]
+stem = "pair"
+recordings = ["r1", "r2"]
+)";
+  ExperimentConfig cfg = parse_config(text, "agree.toml");
+  cfg.metric = "accuracy";
+  auto mk = [](double acc, double agree) {
+    RowSummary r = row("SHOD", {{0, acc}, {1, acc}});
+    r.key = r.reference_key = {"SHOD", ""};
+    r.optimum.front().first = "accuracy";
+    Stat a;
+    a.mean = agree;
+    a.sd = 0.0;
+    a.n = 2;
+    r.optimum.push_back({"agreement", a});
+    r.tagp.push_back({"accuracy", r.optimum.front().second});
+    return r;
+  };
+  const std::vector<RowSummary> all{mk(0.9, 0.8)};
+  const std::map<std::string, std::vector<RowSummary>> subsets{{"pair", {mk(0.7, 0.6)}}};
+  const fs::path dir = fs::temp_directory_path() / "imubench_test_tables_agree";
+  fs::remove_all(dir);
+  render_tables(dir, cfg, all, subsets);
+  const CsvTable agree = read_csv_file((dir / "tables" / "agree.csv").string());
+  ASSERT_EQ(agree.rows.size(), 1u);
+  EXPECT_EQ(cell(agree, 0, "ours_mean"), "0.8");
+  EXPECT_EQ(cell(agree, 0, "accuracy_mean"), "0.9");
+  EXPECT_EQ(cell(agree, 0, "tagp_mean"), "");
+  EXPECT_EQ(cell(agree, 0, "thesis_mean"), "");
+  const std::string md = read_file(dir / "tables" / "agree.md");
+  EXPECT_NE(md.find("Metric: `agreement`, mean ± sd over trials at each trial's `accuracy` optimum"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| thesis |"), std::string::npos) << md;
+  const CsvTable pair = read_csv_file((dir / "tables" / "pair.csv").string());
+  ASSERT_EQ(pair.rows.size(), 1u);
+  EXPECT_EQ(cell(pair, 0, "ours_mean"), "0.7");
+  EXPECT_EQ(cell(pair, 0, "tagp_mean"), "0.7");
+  EXPECT_NE(read_file(dir / "tables" / "pair.md").find("This table: the run's recordings r1, r2"), std::string::npos);
+}
+
+TEST(Tables, TableRecordingsOutsideTheSourceNameTheKey) {
+  auto msg = [](const std::string& extra) {
+    try {
+      parse_config("study = \"detection\"\n[source]\nkind = \"" + extra + "\n[[algorithm]]\nname = \"shod\"\n[[table]]\nstem = \"t\"\n"
+                   "recordings = [\"r9\"]\n", "t.toml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(msg("dataset\"\ndataset = \"broad\"\nrecordings = [\"r1\"]").find("table[0].recordings: 'r9' is not among source.recordings"),
+            std::string::npos);
+  EXPECT_NE(msg("synth\"\nscenario = \"daily_activity\"").find("table[0].recordings: needs a dataset source"), std::string::npos);
+}
