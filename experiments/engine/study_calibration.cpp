@@ -13,6 +13,7 @@
 // A failed fit in any fold fails the evaluation with the calibrator's code and message.
 #include <cmath>
 #include <fmt/format.h>
+#include <numeric>
 #include <set>
 
 #include "algorithms/calibration/common.hpp"
@@ -34,36 +35,13 @@ const std::vector<std::string> kMetricNames{"heldout_aligned", "heldout_raw", "i
 
 enum class Score { auto_, element, norm, radius };
 
-/// A sub-series [b, e) of an unlabelled recording (a contiguous fold).
-ImuSeries slice(const ImuSeries& s, std::size_t b, std::size_t e) {
+/// The samples `keep` (ascending indices) of a recording, with every per-sample channel.
+ImuSeries samples_of(const ImuSeries& s, const std::vector<std::size_t>& keep) {
   ImuSeries o;
   o.fs_hz = s.fs_hz;
   o.units = s.units;
   o.has_mag = s.has_mag;
   o.source = s.source;
-  auto cut = [&](const auto& v, auto& out) {
-    if (v.size() == s.size()) out.assign(v.begin() + static_cast<std::ptrdiff_t>(b), v.begin() + static_cast<std::ptrdiff_t>(e));
-  };
-  cut(s.t_s, o.t_s);
-  cut(s.acc_b, o.acc_b);
-  cut(s.gyr_b, o.gyr_b);
-  cut(s.mag_b, o.mag_b);
-  cut(s.temp_c, o.temp_c);
-  cut(s.label, o.label);
-  return o;
-}
-
-/// The recording without the samples whose label is in `cut` (held-out sections): the kept samples
-/// keep their times, so a cut leaves a time step as long as the section it removed.
-ImuSeries without_sections(const ImuSeries& s, const std::set<std::string>& cut) {
-  ImuSeries o;
-  o.fs_hz = s.fs_hz;
-  o.units = s.units;
-  o.has_mag = s.has_mag;
-  o.source = s.source;
-  std::vector<std::size_t> keep;
-  for (std::size_t k = 0; k < s.size(); ++k)
-    if (k >= s.label.size() || !cut.count(s.label[k])) keep.push_back(k);
   auto take = [&](const auto& v, auto& out) {
     if (v.size() != s.size()) return;
     out.reserve(keep.size());
@@ -76,6 +54,22 @@ ImuSeries without_sections(const ImuSeries& s, const std::set<std::string>& cut)
   take(s.temp_c, o.temp_c);
   take(s.label, o.label);
   return o;
+}
+
+/// A sub-series [b, e) of an unlabelled recording (a contiguous fold).
+ImuSeries slice(const ImuSeries& s, std::size_t b, std::size_t e) {
+  std::vector<std::size_t> keep(e - b);
+  std::iota(keep.begin(), keep.end(), b);
+  return samples_of(s, keep);
+}
+
+/// The recording without the samples whose label is in `cut` (held-out sections): the kept samples
+/// keep their times, so a cut leaves a time step as long as the section it removed.
+ImuSeries without_sections(const ImuSeries& s, const std::set<std::string>& cut) {
+  std::vector<std::size_t> keep;
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (k >= s.label.size() || !cut.count(s.label[k])) keep.push_back(k);
+  return samples_of(s, keep);
 }
 
 /// Pools training sessions into one. `group_labels`: the samples of every pose label are made
