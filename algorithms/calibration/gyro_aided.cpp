@@ -128,10 +128,7 @@ CalibResult aided_gyro_fit(const CalibSession& s, const std::vector<Vec3>& ref, 
   }
   // Bias from the initial rest (the first pose), or b(T) over every static pose (temp_order > 0).
   std::optional<TempBias> temp;
-  if (o.temp_order > 0) {
-    temp.emplace();
-    if (Status st = fit_temp_bias(s, o.temp_order, kMinTempSpanC, who, *temp); st.is_failed()) return failed(st.code, st.message);
-  }
+  if (Status st = temp_bias_model(s, o.temp_order, who, temp); st.is_failed()) return failed(st.code, st.message);
   const Vec3 bias = temp ? temp->b0 : pose_mean(s.y, poses.front());
   const std::vector<Vec3> bias_n = per_sample_bias(s, bias, temp);
   double nominal = o.nominal_sensitivity > 0.0 ? o.nominal_sensitivity : (s.unit_in == "si" ? 1.0 : 0.0);

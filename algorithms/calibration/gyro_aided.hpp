@@ -5,8 +5,8 @@
 // carry the unit reference direction of pose p onto that of pose p+1: Σ‖R_{p,p+1}ᵀ r̂_p - r̂_{p+1}‖².
 // The bias comes from the initial rest (the first pose in time); a gap with missing samples (a step
 // longer than 5 median steps: a dropout, or a section cut out of the recording) is not integrated.
-// Variant temp_order = 1 | 2 (ours): the bias is b(T) over every static pose (gyro_temp_bias's model), subtracted
-// sample by sample (refine_bias then fits a constant offset on top of it).
+// Variant temp_order = 1 | 2 (ours): the bias is b(T) over every static pose (gyro_temp_bias's
+// model), subtracted sample by sample (refine_bias then fits a constant offset on top of it).
 #pragma once
 
 #include <string>

@@ -21,12 +21,6 @@ Vec3 gyro_static_bias(const CalibSession& s) {
   return n > 0.0 ? Vec3(sum / n) : Vec3::Zero();
 }
 
-Vec3 integrate_trapezoid(const CalibSession& s, std::size_t begin, std::size_t end, const Vec3& b) {
-  Vec3 w = Vec3::Zero();
-  for (std::size_t n = begin + 1; n < end; ++n) w += 0.5 * (s.y[n - 1] + s.y[n] - 2.0 * b) * (s.t_s[n] - s.t_s[n - 1]);
-  return w;
-}
-
 Vec3 integrate_trapezoid(const CalibSession& s, std::size_t begin, std::size_t end, const std::vector<Vec3>& b) {
   Vec3 w = Vec3::Zero();
   for (std::size_t n = begin + 1; n < end; ++n) w += 0.5 * (s.y[n - 1] - b[n - 1] + s.y[n] - b[n]) * (s.t_s[n] - s.t_s[n - 1]);
@@ -89,8 +83,8 @@ Status fit_temp_bias(const CalibSession& s, int order, double min_span_c, const 
   if (T.size() < need) return Status::failed("too_few_poses", w + ": needs >= " + std::to_string(need) + " static segments");
   const auto [lo, hi] = std::minmax_element(T.begin(), T.end());
   if (*hi - *lo < min_span_c)
-    return Status::failed("insufficient_temperature_range",
-                          w + ": temperature span " + std::to_string(*hi - *lo) + " degC < min_span_c");
+    return Status::failed("insufficient_temperature_range", w + ": the static poses span " + std::to_string(*hi - *lo) +
+                                                                " degC, less than the " + std::to_string(min_span_c) + " degC a b(T) fit needs");
   double T0 = 0.0;
   for (double t : T) T0 += t;
   T0 /= static_cast<double>(T.size());
@@ -113,6 +107,15 @@ Status fit_temp_bias(const CalibSession& s, int order, double min_span_c, const 
   out.b1 = W.row(1).transpose();
   if (nc == 3) out.b2 = W.row(2).transpose();
   return Status::ok_status();
+}
+
+Status temp_bias_model(const CalibSession& s, int order, const char* who, std::optional<TempBias>& out) {
+  out.reset();
+  if (order <= 0) return Status::ok_status();
+  TempBias t;
+  const Status st = fit_temp_bias(s, order, kMinTempSpanC, who, t);
+  if (st.is_ok()) out = t;
+  return st;
 }
 
 std::vector<Vec3> per_sample_bias(const CalibSession& s, const Vec3& constant, const std::optional<TempBias>& temp) {

@@ -12,9 +12,8 @@ namespace imubench::calib {
 
 /// Sample-weighted mean of the gyro over the session's static poses.
 Vec3 gyro_static_bias(const CalibSession& s);
-/// ∫(y - b)dt over [begin, end) by the trapezoid rule on t_s.
-Vec3 integrate_trapezoid(const CalibSession& s, std::size_t begin, std::size_t end, const Vec3& b);
-/// The same with one bias per sample (b[n] for y[n], e.g. b(T_n)).
+/// ∫(y - b)dt over [begin, end) by the trapezoid rule on t_s, with one bias per sample (b[n] for
+/// y[n]: a constant, or b(T_n)).
 Vec3 integrate_trapezoid(const CalibSession& s, std::size_t begin, std::size_t end, const std::vector<Vec3>& b);
 /// failed{bad_input} when a sample in [begin, end) lies within 0.5 % of the segment's rails
 /// (the largest |value| in the whole session is taken as the rail when none is declared).
@@ -44,6 +43,10 @@ inline constexpr double kMinTempSpanC = 2.0;
 /// pose. failed{bad_input} without temp_c, failed{too_few_poses} below order + 2 poses,
 /// failed{insufficient_temperature_range} when the poses span less than min_span_c.
 Status fit_temp_bias(const CalibSession& s, int order, double min_span_c, const char* who, TempBias& out);
+
+/// fit_temp_bias of `order` (span >= kMinTempSpanC) into `out` when order > 0; else `out` stays empty
+/// (a constant bias).
+Status temp_bias_model(const CalibSession& s, int order, const char* who, std::optional<TempBias>& out);
 
 /// The bias of every sample of the session: b(T_n) when `temp` is set, else `constant`.
 std::vector<Vec3> per_sample_bias(const CalibSession& s, const Vec3& constant, const std::optional<TempBias>& temp);

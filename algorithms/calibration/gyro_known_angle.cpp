@@ -22,11 +22,8 @@ CalibResult GyroKnownAngle::calibrate(const CalibSession& s) const {
   if (s.poses.empty()) return calib::failed("too_few_poses", "gyro_known_angle: needs a static segment for the bias");
   if (s.t_s.size() != s.y.size()) return calib::failed("bad_input", "gyro_known_angle: t_s needs one time per sample");
   std::optional<calib::TempBias> temp;
-  if (p_.temp_order > 0) {
-    temp.emplace();
-    if (Status st = calib::fit_temp_bias(s, p_.temp_order, calib::kMinTempSpanC, "gyro_known_angle", *temp); st.is_failed())
-      return calib::failed(st.code, st.message);
-  }
+  if (Status st = calib::temp_bias_model(s, p_.temp_order, "gyro_known_angle", temp); st.is_failed())
+    return calib::failed(st.code, st.message);
   const Vec3 b = temp ? temp->b0 : calib::gyro_static_bias(s);
   const std::vector<Vec3> b_n = calib::per_sample_bias(s, b, temp);
   Vec3 ksum = Vec3::Zero(), k2sum = Vec3::Zero(), cnt = Vec3::Zero();
