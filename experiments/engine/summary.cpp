@@ -351,23 +351,30 @@ void write_summary_and_tables(const fs::path& dir, const ExperimentConfig& cfg, 
       }
     }
   }
-  // Every row over all its items; a table that names recordings gets its rows over those items only.
-  auto summarise = [&](const std::vector<std::string>& recordings) {
+  // Every row over the items of the given recordings (copied), or over all its items (moved: last).
+  auto summarise = [&](const std::vector<std::string>* recordings) {
     std::vector<RowSummary> out;
     for (std::size_t cell = 0; cell < cfg.cells.size(); ++cell)
       for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) {
         std::vector<ItemResult> items;
-        for (const auto& [i, r] : res[a][cell])
-          if (recordings.empty() || std::find(recordings.begin(), recordings.end(), recording_of[i]) != recordings.end())
-            items.push_back(r);
+        for (auto& [i, r] : res[a][cell]) {
+          if (recordings == nullptr) items.push_back(std::move(r));
+          else if (std::find(recordings->begin(), recordings->end(), recording_of[i]) != recordings->end()) items.push_back(r);
+        }
         if (!items.empty()) out.push_back(Summariser(cfg, study, a, cell, std::move(items), source).run());
       }
     return out;
   };
-  const std::vector<RowSummary> rows = summarise({});
+  // The tables that name recordings get their rows over those items only (one summary per list).
+  std::map<std::vector<std::string>, std::vector<RowSummary>> by_recordings;
   std::map<std::string, std::vector<RowSummary>> table_rows;
-  for (const auto& spec : cfg.tables)
-    if (!spec.recordings.empty()) table_rows[spec.stem] = summarise(spec.recordings);
+  for (const auto& spec : cfg.tables) {
+    if (spec.recordings.empty()) continue;
+    auto [it, fresh] = by_recordings.try_emplace(spec.recordings);
+    if (fresh) it->second = summarise(&spec.recordings);
+    table_rows[spec.stem] = it->second;
+  }
+  const std::vector<RowSummary> rows = summarise(nullptr);
   // summary.csv
   std::string out = csv_line({"cell", "cell_label", "algorithm", "label", "stat", "quantity", "mean", "sd", "n", "n_failed"});
   for (const auto& r : rows) {

@@ -330,7 +330,8 @@ void render_tables(const fs::path& dir, const ExperimentConfig& cfg, const std::
       for (const auto& [name, st] : r->heldout)
         if (own && name == cfg.metric) ho = st;
       std::string tp;
-      for (const auto& [k, v] : r->tagp_params) tp += (tp.empty() ? "" : ";") + k + "=" + fmt_num(v);
+      if (own)
+        for (const auto& [k, v] : r->tagp_params) tp += (tp.empty() ? "" : ";") + k + "=" + fmt_num(v);
       f.insert(f.end(), {tg.n ? fmt_num(tg.mean) : "", tg.n ? fmt_num(tg.sd) : "", tp, ho.n ? fmt_num(ho.mean) : "",
                          ho.n ? fmt_num(ho.sd) : ""});
       Stat tr, trc;
