@@ -41,6 +41,8 @@ echo "reproduce.sh: all configs took $(( $(date +%s) - t0 )) s"
 /usr/bin/python3 "$here/scripts/plot_calibration.py" "$bin" "$res/figures"
 # F4: ROC curves of the coverage check.
 [ -f "$res/runs/calib_coverage/roc.csv" ] && /usr/bin/python3 "$here/scripts/plot_coverage_roc.py" "$res/runs/calib_coverage" "$res/figures/calib_coverage_roc.png"
+# F5: held-out turn angles before (uncalibrated) and after each gyroscope procedure (docs/calibration-gyro.md).
+[ -f "$res/runs/calib_gyro/trials.csv" ] && /usr/bin/python3 "$here/scripts/plot_calib_gyro.py" "$res/runs/calib_gyro" "$res/figures/calib_gyro_turns.png"
 # Detection: input, score and marker over time at the synthetic TAGP, one figure per detector.
 /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_synthetic" "$res/figures" --bin "$bin" > /dev/null
 # The same on one PyShoe trial and one rig recording, at each real run's TAGP (full runs only).
@@ -50,6 +52,11 @@ if [ ${#quick[@]} -eq 0 ]; then
   [ -f "$res/runs/detect_real_rig/summary.csv" ] && /usr/bin/python3 "$here/scripts/plot_detection_io.py" "$res/runs/detect_real_rig" \
     "$res/figures" --bin "$bin" --dataset wagyromag_rig --recording pitch_fast_slow_01 > /dev/null
 fi
+# Detection: mean accuracy against the window and ROC at the TAGP cells, per set (from the counts).
+for spec in detect_synthetic:synthetic detect_real:pyshoe_vicon detect_real_broad:broad detect_real_rig:wagyromag_rig; do
+  run="$res/runs/${spec%%:*}"
+  if [ -f "$run/grid.csv" ]; then /usr/bin/python3 "$here/scripts/plot_detection_curves.py" "$run" "$res/figures" "${spec##*:}"; fi
+done
 # Orientation: reference vs estimates on a smooth and an intense rig segment at the per-recording
 # optimum of orient_real (full runs only).
 if [ ${#quick[@]} -eq 0 ] && [ -f "$res/runs/orient_real/trials.csv" ]; then

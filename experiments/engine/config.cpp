@@ -558,8 +558,12 @@ bool has_label(const ExperimentConfig& cfg, const std::string& label) {
   return std::any_of(cfg.algorithms.begin(), cfg.algorithms.end(), [&](const AlgorithmEntry& e) { return e.label == label; });
 }
 
-TableSpec parse_table(const Ctx& c, const toml::table& t, const std::string& path, const ExperimentConfig& cfg) {
-  c.only_keys(t, path, {"stem", "publish", "reference", "cell", "title", "footnote", "rows", "improvement", "best_variant"});
+/// One [[table]]; `listed`: the dataset's recordings as the source lists them ([quick] may run
+/// fewer: the table then shows those it has).
+TableSpec parse_table(const Ctx& c, const toml::table& t, const std::string& path, const ExperimentConfig& cfg,
+                      const std::vector<std::string>& listed) {
+  c.only_keys(t, path,
+              {"stem", "publish", "reference", "cell", "title", "footnote", "rows", "improvement", "best_variant", "metric", "recordings"});
   TableSpec ts;
   ts.stem = c.str(t, "stem", path + ".", std::nullopt);
   ts.publish = c.str(t, "publish", path + ".", "beyond");
@@ -576,6 +580,13 @@ TableSpec parse_table(const Ctx& c, const toml::table& t, const std::string& pat
   ts.title = c.str(t, "title", path + ".", ts.stem);
   ts.footnote = c.str(t, "footnote", path + ".", "");
   ts.rows = c.strings(t, "rows", path + ".");
+  ts.metric = c.str(t, "metric", path + ".", "");
+  ts.recordings = c.strings(t, "recordings", path + ".");
+  if (!ts.recordings.empty() && cfg.source_kind != "dataset")
+    c.fail(t.get("recordings"), path + ".recordings", "needs a dataset source (it names recordings of the run)");
+  for (const auto& r : ts.recordings)
+    if (!listed.empty() && std::find(listed.begin(), listed.end(), r) == listed.end())
+      c.fail(t.get("recordings"), path + ".recordings", "'" + r + "' is not among source.recordings");
   if (const toml::node* bn = t.get("best_variant")) {
     if (!bn->is_boolean()) c.fail(bn, path + ".best_variant", "must be true or false");
     ts.best_variant = *bn->value<bool>();
@@ -601,7 +612,10 @@ TableSpec parse_table(const Ctx& c, const toml::table& t, const std::string& pat
 }
 
 void parse_tables(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) {
-  for_each_table(c, root, "table", [&](const toml::table& t, const std::string& path) { cfg.tables.push_back(parse_table(c, t, path, cfg)); });
+  const toml::table* source = root["source"].as_table();
+  const std::vector<std::string> listed = cfg.source_kind == "dataset" ? c.strings(*source, "recordings", "source.") : std::vector<std::string>{};
+  for_each_table(c, root, "table",
+                 [&](const toml::table& t, const std::string& path) { cfg.tables.push_back(parse_table(c, t, path, cfg, listed)); });
 }
 
 }  // namespace

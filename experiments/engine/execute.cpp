@@ -11,13 +11,13 @@
 
 namespace imubench::engine {
 
-namespace {
-
 std::string params_text(const ParamSet& ps) {
   std::string s;
   for (const auto& [k, v] : ps) s += (s.empty() ? "" : ";") + k + "=" + param_value_str(v);
   return s;
 }
+
+namespace {
 
 /// Each row's tuned optimum on this item (empty when it failed or did not run), for the rows whose
 /// `start` reads it; filled in config order, so only earlier rows are ever read.

@@ -15,6 +15,9 @@ struct ItemOutput {
   std::string counts;  ///< counts/NNNNNN.bin: per entry and grid cell, uint32 n then n Confusion
 };
 
+/// A parameter set as trials.csv's params column writes it: k=v;k=v in name order.
+std::string params_text(const ParamSet& ps);
+
 /// The trials.csv header.
 const std::vector<std::string>& trials_header();
 

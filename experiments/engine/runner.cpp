@@ -106,7 +106,7 @@ void finish_run(const Plan& plan, const fs::path& dir) {
   in.run_id = fs::exists(dir / "manifest.json") ? manifest_id(dir) : "unknown";
   in.reference_dir = plan.workspace.reference / "thesis";
   in.poor_coverage = summary.poor_coverage;
-  write_tables(dir, build_tables(in, summary.rows));
+  write_tables(dir, build_tables(in, summary.rows, summary.table_rows));
   run_stages(plan, StudyStage::At::after_tables, dir);
 }
 
@@ -139,6 +139,18 @@ std::vector<double> run_items(const Plan& plan, const fs::path& out, const std::
   return seconds;
 }
 
+/// Every entry's grid points, in the order of trials.csv's grid_cell and of the counts sidecars
+/// (the figure scripts read them with the counts).
+std::string grid_csv(const ExperimentConfig& cfg) {
+  std::string grid = csv_line({"label", "grid_cell", "cells", "params"});
+  for (const auto& e : cfg.algorithms) {
+    std::string cells;
+    for (std::size_t c : e.cells) cells += fmt::format("{}{}", cells.empty() ? "" : ";", c);
+    for (std::size_t g = 0; g < e.grid_size(); ++g) grid += csv_line({e.label, std::to_string(g), cells, params_text(e.grid_point(g))});
+  }
+  return grid;
+}
+
 /// A fresh run never mixes with an old one; a resumed one keeps its finished items.
 void prepare_folder(const fs::path& out, bool resume) {
   if (!resume && fs::exists(out / "manifest.json"))
@@ -165,6 +177,7 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
   write_file_atomic(out / "config.resolved.toml", "# resolved configuration of " + config_path + "\n" + plan->cfg.text +
                                                       "\n# ---- resolved source\n" + plan->source->resolved_toml() +
                                                       tuner_space_toml(*plan));
+  write_file_atomic(out / "grid.csv", grid_csv(plan->cfg));
 
   const auto t_prepare = std::chrono::steady_clock::now();
   run_stages(*plan, StudyStage::At::before_items, out);
@@ -203,7 +216,8 @@ void merge_runs(const std::vector<std::string>& dirs, const std::string& out_s) 
         if (f.path().extension() == ".csv" || f.path().extension() == ".bin")
           write_file_atomic(out / sub / f.path().filename(), read_file(f.path()));
   }
-  for (const char* f : {"config.toml", "config.resolved.toml"}) write_file_atomic(out / f, read_file(fs::path(dirs.front()) / f));
+  for (const char* f : {"config.toml", "config.resolved.toml", "grid.csv"})
+    if (fs::exists(fs::path(dirs.front()) / f)) write_file_atomic(out / f, read_file(fs::path(dirs.front()) / f));
   auto m = nlohmann::json::parse(read_file(fs::path(dirs.front()) / "manifest.json"));
   m["wall_time_s"] = wall;
   m["merged_from"] = dirs;

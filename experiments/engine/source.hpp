@@ -19,6 +19,8 @@ struct SourceItem {
   std::string id;               ///< recording id, or "trial_NNNN"
   std::uint64_t data_seed = 0;  ///< synth trials (0 for recordings)
   std::vector<ImuSeries> sets;  ///< sets[0] is the signal; calibration sessions carry every set
+  /// A dataset recording's extra per-sample channels (e.g. pyshoe_vicon's stored zv_vicon_opt labels).
+  std::map<std::string, std::vector<double>> channels;
   /// The filters' shared inputs of sets[0] (OrientationFilter::shared_inputs: gating markers, QUEST
   /// attitudes, 1-D inputs) by key, filled on first use and reused by every evaluation of this item;
   /// each key's owner knows its type. No lock: one thread owns a work item.

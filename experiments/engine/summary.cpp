@@ -10,6 +10,7 @@
 
 #include "algorithms/core/detection_metrics.hpp"
 #include "experiments/engine/csv.hpp"
+#include "experiments/engine/execute.hpp"
 #include "experiments/engine/files.hpp"
 #include "experiments/engine/manifest.hpp"
 #include "experiments/engine/plan.hpp"
@@ -149,9 +150,7 @@ class Summariser {
   }
 
   std::map<std::string, double> params_of(const Global& gp) const {
-    std::string text;
-    for (const auto& [k, v] : e_.grid_point(gp.g)) text += (text.empty() ? "" : ";") + k + "=" + param_value_str(v);
-    auto out = numeric_params(text, e_);
+    auto out = numeric_params(params_text(e_.grid_point(gp.g)), e_);
     if (gp.j >= 0) out["threshold"] = study_.common_thresholds(a_, gp.g)[static_cast<std::size_t>(gp.j)];
     return out;
   }
@@ -271,12 +270,6 @@ class Summariser {
     for (const auto& [k, v] : numeric_params(params_text(rp->params), e_)) s.tagp_params[k] = v;
   }
 
-  static std::string params_text(const ParamSet& ps) {
-    std::string text;
-    for (const auto& [k, v] : ps) text += (text.empty() ? "" : ";") + k + "=" + param_value_str(v);
-    return text;
-  }
-
   const ExperimentConfig& cfg_;
   const std::string& metric_;
   const Study& study_;
@@ -293,16 +286,18 @@ class Summariser {
 
 namespace {
 
-/// trials.csv -> [algorithm][cell] -> item -> result; also the work items whose rows warned about
-/// poor coverage, per label.
+/// trials.csv -> [algorithm][cell] -> item -> result; also each item's recording and the work items
+/// whose rows warned about poor coverage, per label.
 using Results = std::vector<std::vector<std::map<std::size_t, ItemResult>>>;
 
-Results read_trials(const Plan& plan, const fs::path& dir, std::map<std::string, std::set<std::string>>& poor_coverage) {
+Results read_trials(const Plan& plan, const fs::path& dir, std::map<std::size_t, std::string>& recording_of,
+                    std::map<std::string, std::set<std::string>>& poor_coverage) {
   const ExperimentConfig& cfg = plan.cfg;
   const CsvTable trials = read_csv_file((dir / "trials.csv").string());
   const int c_item = trials.column("item"), c_cell = trials.column("cell"), c_label = trials.column("label"),
             c_stage = trials.column("stage"), c_grid = trials.column("grid_cell"), c_params = trials.column("params"),
-            c_metric = trials.column("metric"), c_value = trials.column("value"), c_status = trials.column("status");
+            c_metric = trials.column("metric"), c_value = trials.column("value"), c_status = trials.column("status"),
+            c_recording = trials.column("recording");
   std::map<std::string, std::size_t> by_label;
   for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) by_label[cfg.algorithms[a].label] = a;
   Results res(cfg.algorithms.size(), std::vector<std::map<std::size_t, ItemResult>>(cfg.cells.size()));
@@ -311,6 +306,7 @@ Results read_trials(const Plan& plan, const fs::path& dir, std::map<std::string,
     const std::size_t cell = std::stoul(row[c_cell]), item = std::stoul(row[c_item]), g = std::stoul(row[c_grid]);
     ItemResult& r = res[a][cell][item];
     r.item = item;
+    recording_of[item] = row[c_recording];
     Point* p;
     if (row[c_stage] == "tuned") {
       if (!r.tuned) r.tuned = Point{};
@@ -363,21 +359,40 @@ void read_counts(const Plan& plan, const fs::path& dir, Results& res) {
   }
 }
 
+/// Every row over the items of the given recordings (copied), or over all its items (moved: last).
+std::vector<RowSummary> summarise_rows(const Plan& plan, Results& res, const std::map<std::size_t, std::string>& recording_of,
+                                       const std::vector<std::string>* recordings, bool refine) {
+  std::vector<RowSummary> out;
+  for (std::size_t cell = 0; cell < plan.cfg.cells.size(); ++cell)
+    for (std::size_t a = 0; a < plan.cfg.algorithms.size(); ++a) {
+      std::vector<ItemResult> items;
+      for (auto& [i, r] : res[a][cell]) {
+        if (recordings == nullptr) items.push_back(std::move(r));
+        else if (std::find(recordings->begin(), recordings->end(), recording_of.at(i)) != recordings->end()) items.push_back(r);
+      }
+      if (!items.empty()) out.push_back(Summariser(plan, a, cell, std::move(items), refine).run());
+    }
+  return out;
+}
+
 }  // namespace
 
 Summary summarise(const Plan& plan, const fs::path& dir, bool refine) {
   Summary out;
   std::map<std::string, std::set<std::string>> poor;
-  Results res = read_trials(plan, dir, poor);
+  std::map<std::size_t, std::string> recording_of;
+  Results res = read_trials(plan, dir, recording_of, poor);
   for (const auto& [label, items] : poor) out.poor_coverage[label] = items.size();
   read_counts(plan, dir, res);
-  for (std::size_t cell = 0; cell < plan.cfg.cells.size(); ++cell)
-    for (std::size_t a = 0; a < plan.cfg.algorithms.size(); ++a) {
-      if (res[a][cell].empty()) continue;
-      std::vector<ItemResult> items;
-      for (auto& [i, r] : res[a][cell]) items.push_back(std::move(r));
-      out.rows.push_back(Summariser(plan, a, cell, std::move(items), refine).run());
-    }
+  // The tables that name recordings get their rows over those items only (one summary per list).
+  std::map<std::vector<std::string>, std::vector<RowSummary>> by_recordings;
+  for (const auto& spec : plan.cfg.tables) {
+    if (spec.recordings.empty()) continue;
+    auto [it, fresh] = by_recordings.try_emplace(spec.recordings);
+    if (fresh) it->second = summarise_rows(plan, res, recording_of, &spec.recordings, refine);
+    out.table_rows[spec.stem] = it->second;
+  }
+  out.rows = summarise_rows(plan, res, recording_of, nullptr, refine);
   return out;
 }
 

@@ -18,6 +18,8 @@ struct Plan;
 struct Summary {
   std::vector<RowSummary> rows;                      ///< per (source cell, algorithm entry)
   std::map<std::string, std::size_t> poor_coverage;  ///< work items whose coverage check warned, per label
+  /// The rows of the tables that summarise a subset of the recordings (TableSpec::recordings), by stem.
+  std::map<std::string, std::vector<RowSummary>> table_rows;
 };
 
 /// Reads a run folder's trials.csv and counts/ (the run must be complete). With refine = false the

@@ -169,11 +169,27 @@ void improvement_layout(TableModel& t) {
     }
 }
 
+/// The shown headline of a row: the run metric's optimum (the optimum's first quantity), or the
+/// table's metric at the same optimum.
+Stat head_of(const RowSummary& r, const TableModel& t) {
+  if (t.own) return r.optimum.empty() ? Stat{} : r.optimum.front().second;
+  for (const auto& [name, st] : r.optimum)
+    if (name == t.headline) return st;
+  return Stat{};
+}
+
 TableModel build_table(const TableInputs& in, const TableSpec& spec, const std::vector<RowSummary>& rows) {
   const ExperimentConfig& cfg = *in.cfg;
   TableModel t;
   t.spec = spec;
   t.metric = in.metric;
+  t.own = spec.metric.empty() || spec.metric == in.metric;
+  t.headline = t.own ? in.metric : spec.metric;
+  if (!t.own && std::none_of(rows.begin(), rows.end(), [&](const RowSummary& r) {
+        const Stat s = head_of(r, t);
+        return s.n + s.n_failed > 0;
+      }))
+    throw std::runtime_error(cfg.path + ": table '" + spec.stem + "': metric '" + t.headline + "' is not a metric of this run");
   t.larger_is_better = in.larger_is_better;
   t.multi_cell = !spec.cell && cfg.cells.size() > 1;
   t.split = cfg.split;
@@ -186,7 +202,7 @@ TableModel build_table(const TableInputs& in, const TableSpec& spec, const std::
   t.poor_coverage = in.poor_coverage;
   std::optional<Reference> ref;
   if (!spec.reference.empty()) ref = load_reference(in.reference_dir, spec.reference);
-  t.has_reference = ref.has_value();
+  t.has_reference = ref.has_value() && t.own;  // the reference's numbers are the run metric's
   t.key_columns = ref ? ref->key_columns : std::vector<std::string>{"algorithm"};
   std::vector<const RowSummary*> sel = selected_rows(spec, rows);
   ProposalRows proposals;
@@ -198,18 +214,20 @@ TableModel build_table(const TableInputs& in, const TableSpec& spec, const std::
   for (const RowSummary* r : sel) {
     TableRow row;
     row.summary = r;
-    if (ref) row.thesis = ref->published(r->reference_key);
+    row.head = head_of(*r, t);
+    if (t.has_reference) row.thesis = ref->published(r->reference_key);
     if (spec.best_variant) row.best_variant = proposals.best.at(r);
     if (t.any_improvement)
       if (const RowSummary* base = baseline_of(spec, *r, rows)) {
         row.improvement = improvement_of(*r, *base, t.larger_is_better);
-        if (ref) row.improvement->baseline_thesis = ref->published(base->reference_key);
+        if (t.has_reference) row.improvement->baseline_thesis = ref->published(base->reference_key);
         row.improvement->published = published_gain(row.thesis.mean, row.improvement->baseline_thesis.mean, t.larger_is_better);
       }
-    t.any_transfer = t.any_transfer || !r->transfer.empty();
-    for (std::size_t q = 1; q < r->optimum.size(); ++q)
-      if (std::find(t.quantities.begin(), t.quantities.end(), r->optimum[q].first) == t.quantities.end())
-        t.quantities.push_back(r->optimum[q].first);
+    t.any_transfer = t.any_transfer || (t.own && !r->transfer.empty());
+    for (std::size_t q = t.own ? 1 : 0; q < r->optimum.size(); ++q)
+      if (const auto& name = r->optimum[q].first;
+          (t.own || name != t.headline) && std::find(t.quantities.begin(), t.quantities.end(), name) == t.quantities.end())
+        t.quantities.push_back(name);
     t.rows.push_back(std::move(row));
   }
   if (t.any_improvement) improvement_layout(t);
@@ -218,11 +236,15 @@ TableModel build_table(const TableInputs& in, const TableSpec& spec, const std::
 
 }  // namespace
 
-std::vector<TableModel> build_tables(const TableInputs& in, const std::vector<RowSummary>& rows) {
+std::vector<TableModel> build_tables(const TableInputs& in, const std::vector<RowSummary>& rows,
+                                     const std::map<std::string, std::vector<RowSummary>>& subsets) {
   std::vector<TableSpec> specs = in.cfg->tables;
   if (specs.empty()) specs.push_back(TableSpec::named(in.cfg->name, "beyond"));
   std::vector<TableModel> out;
-  for (const auto& spec : specs) out.push_back(build_table(in, spec, rows));
+  for (const auto& spec : specs) {
+    const auto subset = subsets.find(spec.stem);
+    out.push_back(build_table(in, spec, subset == subsets.end() ? rows : subset->second));
+  }
   return out;
 }
 

@@ -51,6 +51,7 @@ struct Improvement {
 
 struct TableRow {
   const RowSummary* summary = nullptr;
+  Stat head;  ///< the shown headline: the run metric's per-trial optimum, or the table's `metric` there
   Published thesis;
   std::optional<Improvement> improvement;  ///< tables with `improvement`: this row's, when it has a baseline
   const RowSummary* best_variant = nullptr;  ///< tables with `best_variant`: the proposal's best row
@@ -61,7 +62,9 @@ struct TableModel {
   std::vector<std::string> key_columns;    ///< the reference table's key columns (default "algorithm")
   std::vector<std::string> quantities;     ///< the optimum's further quantities, in first-seen order
   std::vector<TableRow> rows;
-  std::string metric;
+  std::string metric;    ///< the run's headline metric (TAGP, held out and transfer are its)
+  std::string headline;  ///< the quantity shown as "ours": the table's `metric`, else the run's
+  bool own = true;       ///< headline == metric: the thesis's numbers, TAGP, held out and transfer apply
   bool larger_is_better = false;
   bool has_reference = false;
   bool multi_cell = false;      ///< every source cell shown, one block each
@@ -86,7 +89,10 @@ struct TableInputs {
   std::map<std::string, std::size_t> poor_coverage;
 };
 
-/// The model of every table of a run (the config's [[table]]s, or one table of every row).
-std::vector<TableModel> build_tables(const TableInputs& in, const std::vector<RowSummary>& rows);
+/// The model of every table of a run (the config's [[table]]s, or one table of every row); a table
+/// over a subset of the recordings takes its rows from `subsets` (by stem). Throws
+/// std::runtime_error when a table's `metric` is not a metric of the run.
+std::vector<TableModel> build_tables(const TableInputs& in, const std::vector<RowSummary>& rows,
+                                     const std::map<std::string, std::vector<RowSummary>>& subsets = {});
 
 }  // namespace imubench::engine

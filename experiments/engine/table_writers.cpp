@@ -24,16 +24,18 @@ Stat stat_named(const std::vector<std::pair<std::string, Stat>>& xs, const std::
   return s;
 }
 
-/// The numbers a row shows in every format.
+/// The numbers a row shows in every format (TAGP, held out and transfer only where the table shows
+/// the run's own metric).
 struct RowView {
   const RowSummary& r;
   const Stat& head;
   Stat tagp, heldout, transfer, transfer_corr;
   std::string tagp_params;
-  RowView(const TableRow& row, const std::string& metric) : r(*row.summary), head(r.optimum.front().second) {
-    tagp = stat_named(r.tagp, metric);
-    heldout = stat_named(r.heldout, metric);
-    transfer = stat_named(r.transfer, metric);
+  RowView(const TableRow& row, const TableModel& t) : r(*row.summary), head(row.head) {
+    if (!t.own) return;
+    tagp = stat_named(r.tagp, t.metric);
+    heldout = stat_named(r.heldout, t.metric);
+    transfer = stat_named(r.transfer, t.metric);
     transfer_corr = stat_named(r.transfer, "correlation");
     for (const auto& [k, v] : r.tagp_params) tagp_params += (tagp_params.empty() ? "" : ";") + k + "=" + fmt_num(v);
   }
@@ -75,7 +77,7 @@ std::string table_csv(const TableModel& t) {
     header.insert(header.end(), {"improvement_vs", "improvement_pct_mean", "improvement_pct_sd", "n_worse", "thesis_means_improvement_pct"});
   std::string csv = csv_line(header);
   for (const auto& row : t.rows) {
-    const RowView v(row, t.metric);
+    const RowView v(row, t);
     std::vector<std::string> f;
     for (std::size_t k = 0; k < t.key_columns.size(); ++k) f.push_back(k < v.r.key.size() ? v.r.key[k] : "");
     if (t.multi_cell) f.push_back(v.r.cell_label);
@@ -140,7 +142,7 @@ std::string improvement_block(const TableModel& t) {
 }
 
 std::string md_row(const TableModel& t, const TableRow& row) {
-  const RowView v(row, t.metric);
+  const RowView v(row, t);
   std::string params;
   for (const auto& q : t.quantities) {
     const Stat s = stat_named(v.r.optimum, q);
@@ -175,12 +177,17 @@ std::string md_row(const TableModel& t, const TableRow& row) {
 std::string table_markdown(const TableModel& t) {
   const TableSpec& spec = t.spec;
   std::string md = fmt::format("# {}\n\n", spec.title);
-  md += fmt::format("Metric: `{}` ({}), per-trial optimum mean ± sd over trials; TAGP = one global parameter set for all "
-                    "trials{}.\n\n",
-                    t.metric, t.larger_is_better ? "larger is better" : "smaller is better",
-                    t.split == "half"  ? "; held out: tuned on the first half of the trials, scored on the second"
-                    : t.split == "loo" ? "; held out: leave one trial out"
-                                       : "");
+  if (t.own)
+    md += fmt::format("Metric: `{}` ({}), per-trial optimum mean ± sd over trials; TAGP = one global parameter set for all "
+                      "trials{}.\n\n",
+                      t.metric, t.larger_is_better ? "larger is better" : "smaller is better",
+                      t.split == "half"  ? "; held out: tuned on the first half of the trials, scored on the second"
+                      : t.split == "loo" ? "; held out: leave one trial out"
+                                         : "");
+  else
+    md += fmt::format("Metric: `{}`, mean ± sd over trials at each trial's `{}` optimum (its parameters); TAGP, held-out and "
+                      "transfer scores are `{}`'s and not shown.\n\n",
+                      t.headline, t.metric, t.metric);
   md += "| " + fmt::format("{}", fmt::join(t.key_columns, " | ")) + (t.multi_cell ? " | cell" : "") +
         (t.has_reference ? " | ours | thesis" : " | ours") + " | optimal parameters | TAGP | held out |" +
         (t.any_transfer ? " transfer (synthetic TAGP) |" : "") + " failed/total |" +
@@ -193,6 +200,9 @@ std::string table_markdown(const TableModel& t) {
   if (t.any_improvement) md += improvement_block(t);
   md += fmt::format("\nSource: `{}` ({} trials per cell, master seed {}); run {}, config hash {}.", t.source_path, t.trials, t.master_seed,
                     t.run_id, t.config_hash);
+  if (!spec.recordings.empty())
+    md += fmt::format(" This table: the run's recordings {}, summarised on their own (TAGP and held out among them).",
+                      fmt::join(spec.recordings, ", "));
   if (t.source_kind == "synth")
     md += " Signals from the imubench synthesizer — a RECONSTRUCTION: the thesis's generator was never published.";
   if (!spec.footnote.empty()) md += "\n\n" + spec.footnote;
@@ -209,7 +219,7 @@ std::string table_tex(const TableModel& t) {
   tex += tex_escape(fmt::format("{}", fmt::join(t.key_columns, " & "))) + (t.multi_cell ? " & cell" : "") + " & ours & thesis & TAGP & failed/total" +
          (t.any_improvement ? " & improvement \\%" : "") + " \\\\\n\\hline\n";
   for (const auto& row : t.rows) {
-    const RowView v(row, t.metric);
+    const RowView v(row, t);
     std::string imp;
     if (t.any_improvement)
       imp = row.improvement ? " & " + tex_escape(fmt::format("{} vs {}", improvement_pm(*row.improvement), row.improvement->baseline->label))
