@@ -108,7 +108,7 @@ file(GLOB IMUBENCH_DATASET_SOURCES CONFIGURE_DEPENDS experiments/datasets/*.cpp)
 add_library(imubench_datasets STATIC ${IMUBENCH_DATASET_SOURCES})
 target_include_directories(imubench_datasets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imubench_datasets PRIVATE IMUBENCH_SOURCE_DIR="${IMUBENCH_SOURCE_DIR}")
-target_link_libraries(imubench_datasets PUBLIC imubench_core PRIVATE PkgConfig::MATIO fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(imubench_datasets PUBLIC imubench_core PRIVATE PkgConfig::MATIO fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
 # ---- engine: config -> plan -> OpenMP trials -> tuners -> results
 file(GLOB IMUBENCH_ENGINE_SOURCES CONFIGURE_DEPENDS experiments/engine/*.cpp)

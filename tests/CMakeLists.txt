@@ -44,3 +44,37 @@ imubench_test_dir(engine imubench_engine)
 # The command end to end (label cli: it needs the imubench binary, so the asan unit run skips it).
 add_test(NAME cli_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
 set_tests_properties(cli_end_to_end PROPERTIES LABELS "cli")
+
+# Input and output outside the repository: the bad-input reproducers, correct's round trip in every
+# unit, score of a file of known error, --frame/--euler (label cli, like cli_end_to_end).
+add_test(NAME cli_io COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/io_test.sh $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
+set_tests_properties(cli_io PROPERTIES LABELS "cli")
+
+# Fuzz targets for the CSV, .mat and MODEL.json readers (tests/fuzz). By default each links the
+# seeded mutation driver and ctest runs it for a bounded time (label unit: the asan preset runs them
+# under ASan + UBSan). With clang, -DIMUBENCH_LIBFUZZER=ON builds libFuzzer executables instead
+# (configure the whole tree with CXX=clang++; run e.g. `fuzz_csv -max_total_time=600 SEED_DIR`).
+option(IMUBENCH_LIBFUZZER "Build the fuzz targets with clang's libFuzzer" OFF)
+file(GLOB fuzz_seeds_csv CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.csv ${CMAKE_CURRENT_SOURCE_DIR}/data/*.txt)
+file(GLOB fuzz_seeds_mat CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.mat)
+file(GLOB fuzz_seeds_model CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/*.json)
+foreach(reader csv mat model)
+  if(IMUBENCH_LIBFUZZER)
+    add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp)
+    target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp fuzz/mutation_driver.cpp)
+    add_test(NAME fuzz_${reader} COMMAND fuzz_${reader} ${fuzz_seeds_${reader}} --seconds 4 --iterations 40000)
+    set_tests_properties(fuzz_${reader} PROPERTIES LABELS "unit" TIMEOUT 120)
+  endif()
+  target_include_directories(fuzz_${reader} PRIVATE ${IMUBENCH_SOURCE_DIR})
+  target_link_libraries(fuzz_${reader} PRIVATE imubench_datasets)
+endforeach()
+
+# The data manifest against the shared copies (label data: skipped without the data root, except
+# under CI=true). scripts/fetch_data.sh downloads the same files where there is a network.
+add_test(NAME data_manifest COMMAND bash -c "root=\"\${IMUBENCH_DATA:-${IMUBENCH_SOURCE_DIR}/../shared/data}\"; \
+  if [ ! -d \"$root\" ]; then [ \"\${CI:-}\" = true ] && { echo \"CI=true requires the data root $root\"; exit 1; }; echo \"SKIP: no data root $root\"; exit 0; fi; \
+  ${IMUBENCH_SOURCE_DIR}/scripts/fetch_data.sh --verify \"$root\"")
+set_tests_properties(data_manifest PROPERTIES LABELS "data")

@@ -25,7 +25,7 @@ nlohmann::json param_json(const ParamValue& v) {
 }  // namespace
 
 CalibrationOutput apply_calibrator(const std::string& name, const ParamSet& params, const ImuSeries& series, const std::string& origin) {
-  // `apply` refuses a poorly covered input (spec §6) unless --param coverage_policy says otherwise.
+  // `apply` refuses a poorly covered input (the coverage check) unless --param coverage_policy says otherwise.
   ParamSet ps = params;
   if (const AlgorithmInfo* info = find_algorithm(name); info && !ps.count("coverage_policy"))
     for (const auto& spec : info->params)
@@ -65,7 +65,8 @@ CalibrationOutput apply_calibrator(const std::string& name, const ParamSet& para
     else extra[k] = v;
   }
   j["extra"] = extra;
-  return {j.dump(2) + "\n", j["valid"].get<bool>()};
+  const bool ok = j["valid"].get<bool>();
+  return {j.dump(2) + "\n", ok, ok ? "" : r.status.str() + (r.status.message.empty() ? "" : " (" + r.status.message + ")")};
 }
 
 }  // namespace imubench::cli

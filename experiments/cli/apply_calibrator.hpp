@@ -12,6 +12,7 @@ namespace imubench::cli {
 struct CalibrationOutput {
   std::string model_json;
   bool ok = false;
+  std::string reason;  ///< status and message of a failed calibration (printed on stderr)
 };
 
 CalibrationOutput apply_calibrator(const std::string& name, const ParamSet& params, const ImuSeries& series, const std::string& origin);

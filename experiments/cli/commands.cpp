@@ -1,20 +1,22 @@
 #include "experiments/cli/commands.hpp"
 
-#include <Eigen/LU>
+#include <array>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/quaternion.hpp"
 #include "algorithms/registry.hpp"
 #include "experiments/cli/apply_calibrator.hpp"
+#include "experiments/datasets/calibration_model.hpp"
 #include "experiments/datasets/dataset.hpp"
+#include "experiments/datasets/earth_frame.hpp"
 #include "experiments/datasets/generic_recording.hpp"
 #include "experiments/engine/csv.hpp"
 #include "experiments/engine/files.hpp"
@@ -25,37 +27,16 @@ using engine::fmt_num;
 
 namespace {
 
-/// Writes to --out atomically, or to stdout.
-void emit(const std::string& out, const std::string& text) {
-  if (out.empty()) std::fwrite(text.data(), 1, text.size(), stdout);
-  else engine::write_file_atomic(out, text);
-}
-
 datasets::RecordingOptions recording_options(const ApplyArgs& a, Family f) {
-  datasets::RecordingOptions o;
-  o.gyr_unit = datasets::parse_gyr_unit(a.gyr_unit);
-  o.acc_unit = datasets::parse_acc_unit(a.acc_unit);
-  o.mag_unit = datasets::parse_mag_unit(a.mag_unit);
-  o.fs_hz = a.fs_hz;
-  if (!a.mat_vars.empty()) o.mat_vars = datasets::parse_mat_vars(a.mat_vars);
+  datasets::RecordingOptions o = a.in.options();
   if (f == Family::calibrator) {  // a calibrator reads whichever triads are present; the session builder checks its own
     o.need_gyr = o.need_acc = o.need_mag = false;
   }
   return o;
 }
 
-/// The recording of --dataset: its exact id, or the one id that ends with the given text ("01").
-datasets::Recording dataset_recording(const ApplyArgs& a) {
-  const auto ds = datasets::make_dataset(a.dataset);
-  const auto ids = ds->recordings();
-  std::vector<std::string> hits;
-  for (const auto& id : ids) {
-    if (id == a.recording) return ds->load(id);
-    if (id.size() > a.recording.size() && id.compare(id.size() - a.recording.size(), a.recording.size(), a.recording) == 0) hits.push_back(id);
-  }
-  if (hits.size() == 1) return ds->load(hits.front());
-  throw std::invalid_argument(fmt::format("--recording '{}': {} of dataset {} (recordings: {})", a.recording,
-                                          hits.empty() ? "no recording" : "ambiguous suffix", a.dataset, fmt::join(ids, ", ")));
+void print_warnings(const datasets::LoadedRecording& r) {
+  for (const auto& w : r.warnings) std::fprintf(stderr, "imubench: warning: %s\n", w.c_str());
 }
 
 /// Reference columns a dataset recording carries, appended to the output so a plot needs no second
@@ -82,6 +63,39 @@ ReferenceColumns reference_columns(const datasets::Recording& r) {
 
 }  // namespace
 
+void write_output(const std::string& out, const std::string& text) {
+  if (out.empty()) std::fwrite(text.data(), 1, text.size(), stdout);
+  else engine::write_file_atomic(out, text);
+}
+
+datasets::Recording load_dataset_recording(const std::string& dataset, const std::string& recording) {
+  const auto ds = datasets::make_dataset(dataset);
+  const auto ids = ds->recordings();
+  std::vector<std::string> hits;
+  for (const auto& id : ids) {
+    if (id == recording) return ds->load(id);
+    if (id.size() > recording.size() && id.compare(id.size() - recording.size(), recording.size(), recording) == 0) hits.push_back(id);
+  }
+  if (hits.size() == 1) return ds->load(hits.front());
+  throw std::invalid_argument(fmt::format("--recording '{}': {} of dataset {} (recordings: {})", recording,
+                                          hits.empty() ? "no recording" : "ambiguous suffix", dataset, fmt::join(ids, ", ")));
+}
+
+datasets::RecordingOptions InputArgs::options() const {
+  datasets::RecordingOptions o;
+  if (!gyr_unit.empty()) o.gyr_unit = datasets::parse_gyr_unit(gyr_unit);
+  if (!acc_unit.empty()) o.acc_unit = datasets::parse_acc_unit(acc_unit);
+  if (!mag_unit.empty()) o.mag_unit = datasets::parse_mag_unit(mag_unit);
+  if (!time_unit.empty()) o.time_unit = datasets::parse_time_unit(time_unit);
+  o.fs_hz = fs_hz;
+  if (!mat_vars.empty()) o.mat_vars = datasets::parse_mat_vars(mat_vars);
+  if (!columns.empty()) o.columns = datasets::parse_columns(columns);
+  o.delimiter = datasets::parse_delimiter(delimiter);
+  o.nonfinite = datasets::parse_nonfinite(nonfinite);
+  o.check_units = !trust_units;
+  return o;
+}
+
 int cmd_apply(const ApplyArgs& a) {
   const AlgorithmInfo* info = find_algorithm(a.algorithm);
   if (info == nullptr) {
@@ -94,10 +108,10 @@ int cmd_apply(const ApplyArgs& a) {
   ImuSeries loaded;
   if (a.dataset.empty()) {
     auto rec = datasets::read_recording(a.input, recording_options(a, info->family));
-    for (const auto& w : rec.warnings) std::fprintf(stderr, "imubench: warning: %s\n", w.c_str());
+    print_warnings(rec);
     loaded = std::move(rec.series);
   } else {
-    from_dataset = dataset_recording(a);
+    from_dataset = load_dataset_recording(a.dataset, a.recording);
     loaded = from_dataset.series;
     ref = reference_columns(from_dataset);
   }
@@ -119,14 +133,20 @@ int cmd_apply(const ApplyArgs& a) {
     const FilterOutput out = f->run(s);
     // A dataset recording with a reference angle gets the angle the studies score, for 3-D filters too.
     const bool angle = (f->is_limb_angle() || !ref.names.empty()) && out.angle_rad.size() == s.size();
-    std::string text = std::string(angle ? "t,qw,qx,qy,qz,angle_deg" : "t,qw,qx,qy,qz") + ref_header() + "\n";
+    const datasets::EarthFrame frame = datasets::parse_earth_frame(a.frame);
+    std::string text = std::string(angle ? "t,qw,qx,qy,qz,angle_deg" : "t,qw,qx,qy,qz") + (a.euler ? ",roll_deg,pitch_deg,yaw_deg" : "") +
+                       ref_header() + "\n";
     for (std::size_t k = 0; k < s.size(); ++k) {
-      const Quat q = quat_canonical(out.q_eb[k]);
+      const Quat q = quat_canonical(datasets::from_enu(out.q_eb[k], frame));
       text += fmt::format("{},{},{},{},{}", fmt_num(s.t_s[k]), fmt_num(q.w()), fmt_num(q.x()), fmt_num(q.y()), fmt_num(q.z()));
       if (angle) text += fmt::format(",{}", fmt_num(rad2deg(out.angle_rad[k])));
+      if (a.euler) {
+        const Vec3 e = quat_to_euler_zyx(q);
+        text += fmt::format(",{},{},{}", fmt_num(rad2deg(e.x())), fmt_num(rad2deg(e.y())), fmt_num(rad2deg(e.z())));
+      }
       text += ref_fields(k) + '\n';
     }
-    emit(a.out, text);
+    write_output(a.out, text);
     return 0;
   }
   if (info->family == Family::detector) {
@@ -143,69 +163,78 @@ int cmd_apply(const ApplyArgs& a) {
       if (with_ref) text += fmt::format(",{}", static_cast<int>(s.truth->active[k]));
       text += '\n';
     }
-    emit(a.out, text);
+    write_output(a.out, text);
     return 0;
   }
   const CalibrationOutput out = apply_calibrator(a.algorithm, a.params, s, source);
-  emit(a.out, out.model_json);
+  write_output(a.out, out.model_json);
+  if (!out.ok) std::fprintf(stderr, "imubench: error: %s: calibration failed: %s\n", a.algorithm.c_str(), out.reason.c_str());
   return out.ok ? 0 : 1;
 }
 
 int cmd_correct(const CorrectArgs& a) {
-  const auto model = nlohmann::json::parse(engine::read_file(a.model));
-  const std::string sensor = model.at("sensor").get<std::string>();
-  if (!model.value("valid", false) || model.value("status", std::string("failed")).rfind("failed", 0) == 0)
-    throw std::runtime_error(a.model + ": the model is not valid (status " + model.value("status", std::string("?")) + "); refusing to apply it");
-  Eigen::Matrix3d A;
-  Eigen::Vector3d b;
-  for (int i = 0; i < 3; ++i) {
-    b(i) = model.at("b").at(i).get<double>();
-    for (int j = 0; j < 3; ++j) A(i, j) = model.at("A").at(i).at(j).get<double>();
+  // One model per sensor; each must match the unit its input is read in (raw counts or SI).
+  std::array<std::optional<datasets::CalibrationModelFile>, 3> models;  // by SensorKind
+  for (const auto& path : a.models) {
+    auto m = datasets::read_calibration_model(path);
+    auto& slot = models[static_cast<std::size_t>(m.sensor)];
+    if (slot) throw std::invalid_argument(fmt::format("--model {}: a {} model is already given ({})", path, sensor_kind_name(m.sensor), slot->file));
+    slot = std::move(m);
   }
-  const Eigen::Matrix3d C = A.inverse();
-  Eigen::Matrix3d K_ga = Eigen::Matrix3d::Zero();
-  bool has_kga = false;
-  if (model.contains("extra") && model["extra"].is_object()) {
-    for (const auto& [k, v] : model["extra"].items()) {
-      if (k == "K_ga") {
-        has_kga = true;
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) K_ga(i, j) = v.at(i).at(j).get<double>();
-      } else {
-        throw std::runtime_error(a.model + ": extra term '" + k + "' is not supported by correct yet");
-      }
+  const auto& acc_model = models[static_cast<std::size_t>(SensorKind::acc)];
+  const auto& gyr_model = models[static_cast<std::size_t>(SensorKind::gyr)];
+  const auto& mag_model = models[static_cast<std::size_t>(SensorKind::mag)];
+  datasets::RecordingOptions o = a.in.options();
+  o.need_acc = acc_model.has_value() || (gyr_model && gyr_model->K_ga);
+  o.need_gyr = gyr_model.has_value();
+  o.need_mag = mag_model.has_value();
+  const auto rec = datasets::read_recording(a.input, o);
+  print_warnings(rec);
+  const ImuSeries& s = rec.series;
+  auto check_unit = [&](const std::optional<datasets::CalibrationModelFile>& m, TriadUnits read_as, const char* flag) {
+    if (!m) return;
+    const bool counts = m->unit_in == "counts";
+    if (counts != (read_as == TriadUnits::counts))
+      throw std::invalid_argument(fmt::format("{}: the {} model takes {} input, but {} is read in {} ({})", m->file, sensor_kind_name(m->sensor),
+                                              counts ? "raw counts" : "SI", a.input, counts ? "SI" : "counts",
+                                              counts ? std::string(flag) + " counts reads raw counts" : std::string("give the unit with ") + flag));
+  };
+  check_unit(acc_model, s.units.acc, "--acc-unit");
+  check_unit(gyr_model, s.units.gyr, "--gyr-unit");
+  check_unit(mag_model, s.units.mag, "--mag-unit");
+
+  // Header: the triads with their units as suffixes (what `apply` reads back without flags).
+  struct Triad {
+    const char* name;
+    const std::vector<Vec3>* v;
+    const std::optional<datasets::CalibrationModelFile>* model;
+    std::string unit;
+  };
+  auto si_or_counts = [](TriadUnits u, const char* si) { return std::string(u == TriadUnits::counts ? "counts" : si); };
+  std::vector<Triad> triads;
+  if (rec.has_gyr) triads.push_back({"gyr", &s.gyr_b, &gyr_model, gyr_model ? gyr_model->unit_out : si_or_counts(s.units.gyr, "rad_s")});
+  if (rec.has_acc) triads.push_back({"acc", &s.acc_b, &acc_model, acc_model ? acc_model->unit_out : si_or_counts(s.units.acc, "m_s2")});
+  if (s.has_mag) triads.push_back({"mag", &s.mag_b, &mag_model, mag_model ? mag_model->unit_out : si_or_counts(s.units.mag, "ut")});
+  std::vector<std::string> header{"t"};
+  for (const auto& tr : triads)
+    for (const char* ax : {"_x_", "_y_", "_z_"}) header.push_back(std::string(tr.name) + ax + tr.unit);
+  if (!s.temp_c.empty()) header.push_back("temp_c");
+  if (!s.label.empty()) header.push_back("label");
+  for (const auto& n : rec.other_names) header.push_back(n);
+  std::string out = engine::csv_line(header);
+  std::vector<std::string> row;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    row.assign(1, fmt_num(s.t_s[k]));
+    for (const auto& tr : triads) {
+      const Vec3 v = *tr.model ? (*tr.model)->correct((*tr.v)[k], rec.has_acc ? s.acc_b[k] : Vec3::Zero()) : (*tr.v)[k];
+      for (int i = 0; i < 3; ++i) row.push_back(fmt_num(v(i)));
     }
-  }
-  const engine::CsvTable t = engine::read_csv_file(a.input);
-  std::array<int, 3> col{}, acc{};
-  for (int i = 0; i < 3; ++i) {
-    const std::string name = sensor + "_" + "xyz"[i];
-    col[i] = t.column(name);
-    if (col[i] < 0) throw std::runtime_error(a.input + ":1: column '" + name + "' is missing (the model is for " + sensor + ")");
-    acc[i] = t.column(std::string("acc_") + "xyz"[i]);
-    if (has_kga && acc[i] < 0) throw std::runtime_error(a.input + ":1: the gyroscope model's K_ga needs acc_x..z columns");
-  }
-  std::string out = engine::csv_line(t.header);
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    auto row = t.rows[r];
-    auto num = [&](int c) {
-      try {
-        std::size_t used = 0;
-        const double v = std::stod(row[static_cast<std::size_t>(c)], &used);
-        if (used != row[static_cast<std::size_t>(c)].size()) throw std::invalid_argument("");
-        return v;
-      } catch (const std::exception&) {
-        throw std::runtime_error(fmt::format("{}:{}: column '{}' is not a number: '{}'", a.input, r + 2, t.header[static_cast<std::size_t>(c)],
-                                             row[static_cast<std::size_t>(c)]));
-      }
-    };
-    Eigen::Vector3d y(num(col[0]), num(col[1]), num(col[2]));
-    if (has_kga) y -= K_ga * Eigen::Vector3d(num(acc[0]), num(acc[1]), num(acc[2]));
-    const Eigen::Vector3d u = C * (y - b);
-    for (int i = 0; i < 3; ++i) row[static_cast<std::size_t>(col[i])] = fmt_num(u(i));
+    if (!s.temp_c.empty()) row.push_back(fmt_num(s.temp_c[k]));
+    if (!s.label.empty()) row.push_back(s.label[k]);
+    for (const auto& c : rec.other) row.push_back(c[k]);
     out += engine::csv_line(row);
   }
-  emit(a.out, out);
+  write_output(a.out, out);
   return 0;
 }
 

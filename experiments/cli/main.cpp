@@ -1,9 +1,11 @@
-// The `imubench` command: list, run, merge, report, synth, apply, correct (architecture.md).
+// The `imubench` command: list, run, merge, report, synth, apply, correct, score, rig-calibration.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <malloc.h>
 
+#include <cctype>
+#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -61,12 +63,50 @@ int cmd_list(const std::string& what) {
   return 0;
 }
 
+// "k/N" with 1 <= k <= N: two plain decimal numbers, nothing else (no sign, no fraction, one slash).
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& s) {
+  auto number = [&](std::string_view part) {
+    std::size_t v = 0;
+    const auto r = std::from_chars(part.data(), part.data() + part.size(), v);
+    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !std::isdigit(static_cast<unsigned char>(part[0])))
+      throw std::invalid_argument("--shard '" + s + "': expected k/N with whole numbers 1 <= k <= N, e.g. 2/4");
+    return v;
+  };
   const auto slash = s.find('/');
-  if (slash == std::string::npos) throw CLI::ValidationError("--shard", "expected k/N, e.g. 2/4");
-  const std::size_t k = std::stoul(s.substr(0, slash)), n = std::stoul(s.substr(slash + 1));
-  if (n < 1 || k < 1 || k > n) throw CLI::ValidationError("--shard", "need 1 <= k <= N (1-based)");
+  if (slash == std::string::npos) throw std::invalid_argument("--shard '" + s + "': expected k/N, e.g. 2/4");
+  const std::string_view v(s);
+  const std::size_t k = number(v.substr(0, slash)), n = number(v.substr(slash + 1));
+  if (n < 1 || k < 1 || k > n) throw std::invalid_argument("--shard '" + s + "': need 1 <= k <= N (1-based)");
   return {k, n};
+}
+
+// The input flags apply, correct and score share (generic_recording.hpp says what each does).
+void add_input_flags(CLI::App* cmd, cli::InputArgs& in, bool with_mat = true) {
+  cmd->add_option("--gyr-unit", in.gyr_unit, "rad_s | dps | counts (default: the column's unit suffix, else rad_s)")
+      ->check(CLI::IsMember({"rad_s", "dps", "counts"}));
+  cmd->add_option("--acc-unit", in.acc_unit, "m_s2 | g | counts (default: the suffix, else m_s2)")->check(CLI::IsMember({"m_s2", "g", "counts"}));
+  cmd->add_option("--mag-unit", in.mag_unit, "ut | gauss | nt | counts (default: the suffix, else ut)")
+      ->check(CLI::IsMember({"ut", "gauss", "nt", "counts"}));
+  cmd->add_option("--time-unit", in.time_unit, "s | ms | us | ns: unit of the time column (default: its suffix, else s)")
+      ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+  cmd->add_option("--columns", in.columns, "CSV column of each role, e.g. t=timestamp,gyr_x=gx,gyr_y=gy,gyr_z=gz");
+  cmd->add_option("--delimiter", in.delimiter, "CSV delimiter: one character, or tab, space, comma, semicolon (default ,)");
+  cmd->add_option("--fs", in.fs_hz, "sampling rate (Hz) when the input has no time column (it must agree with one)")->check(CLI::PositiveNumber);
+  cmd->add_option("--nonfinite", in.nonfinite, "error | skip | hold: a NaN/inf sample is an error (default), dropped, or held at the previous value")
+      ->check(CLI::IsMember({"error", "skip", "hold"}));
+  cmd->add_flag("--trust-units", in.trust_units, "skip the unit plausibility checks (|w| range, median |a| and |m|)");
+  if (with_mat) cmd->add_option("--mat-vars", in.mat_vars, "gyr=..,acc=..,mag=..,t=.. variable names of a .mat input");
+}
+
+// CLI11 reports an unknown first word as a missing subcommand; name it instead.
+bool unknown_subcommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->get_name() == argv[1]) return false;
+  std::string known;
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) known += (known.empty() ? "" : ", ") + sub->get_name();
+  std::fprintf(stderr, "imubench: error: unknown subcommand '%s' (known: %s; imubench --help)\n", argv[1], known.c_str());
+  return true;
 }
 
 }  // namespace
@@ -125,25 +165,40 @@ int main(int argc, char** argv) {
   apply->add_flag("--inputs", aa.inputs, "detectors: append |a| (m/s^2), |w| (rad/s) and the reference marker (active_ref) when the recording has one");
   apply->add_option("--param", params, "k=v parameter (repeatable)");
   apply->add_option("--out", aa.out, "output file (default stdout)");
-  apply->add_option("--gyr-unit", aa.gyr_unit, "rad_s | dps | counts")->check(CLI::IsMember({"rad_s", "dps", "counts"}));
-  apply->add_option("--acc-unit", aa.acc_unit, "m_s2 | g | counts")->check(CLI::IsMember({"m_s2", "g", "counts"}));
-  apply->add_option("--mag-unit", aa.mag_unit, "ut | gauss | nt | counts")->check(CLI::IsMember({"ut", "gauss", "nt", "counts"}));
-  apply->add_option("--fs", aa.fs_hz, "sampling rate (Hz) when the input has no time column")->check(CLI::PositiveNumber);
-  apply->add_option("--mat-vars", aa.mat_vars, "gyr=..,acc=..,mag=..,t=.. variable names of a .mat input");
+  apply->add_option("--frame", aa.frame, "earth frame of the output quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  apply->add_flag("--euler", aa.euler, "filters: also write roll_deg, pitch_deg, yaw_deg (ZYX, in --frame)");
+  add_input_flags(apply, aa.in);
 
   cli::CorrectArgs ca;
-  auto* correct = app.add_subcommand("correct", "apply a saved calibration (MODEL.json) to a recording");
-  correct->add_option("input", ca.input, "recording (generic CSV)")->required()->check(CLI::ExistingFile);
-  correct->add_option("--model", ca.model, "MODEL.json written by `imubench apply CALIBRATOR`")->required()->check(CLI::ExistingFile);
-  correct->add_option("--out", ca.out, "output CSV (default stdout)");
-  correct->add_option("--gyr-unit", ca.gyr_unit, "rad_s | dps | counts");
-  correct->add_option("--acc-unit", ca.acc_unit, "m_s2 | g | counts");
-  correct->add_option("--mag-unit", ca.mag_unit, "ut | gauss | nt | counts");
+  auto* correct = app.add_subcommand("correct", "apply saved calibrations (MODEL.json, one per sensor) to a recording");
+  correct->add_option("input", ca.input, "recording (generic CSV or .mat)")->required()->check(CLI::ExistingFile);
+  correct->add_option("--model", ca.models, "MODEL.json written by `imubench apply CALIBRATOR` (repeatable: acc, gyr, mag)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  correct->add_option("--out", ca.out, "output CSV (default stdout); triad columns carry their units (gyr_x_rad_s, acc_x_m_s2, mag_x_ut)");
+  add_input_flags(correct, ca.in);
+
+  cli::ScoreArgs sc;
+  auto* score = app.add_subcommand("score", "score an estimate made by any tool: orientation, 1-D angle, detection or calibration metrics");
+  score->add_option("estimate", sc.estimate, "CSV with qw,qx,qy,qz | angle_deg | active[,score] columns, or a MODEL.json")
+      ->required()
+      ->check(CLI::ExistingFile);
+  score->add_option("--truth", sc.truth, "reference CSV (qw..qz, angle_ref_deg, active_ref, movement; or a synth CSV), or a session for a MODEL.json")
+      ->check(CLI::ExistingFile);
+  score->add_option("--dataset", sc.dataset, "score against a dataset recording's truth (e.g. broad, wagyromag_rig)");
+  score->add_option("--recording", sc.recording, "recording id of --dataset, or a unique suffix");
+  score->add_option("--json", sc.json_out, "also write the metrics as JSON to this file (- for stdout)");
+  score->add_option("--frame", sc.frame, "earth frame of the estimate's quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  score->add_option("--truth-frame", sc.truth_frame, "earth frame of the --truth quaternions (default enu)")->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  score->add_option("--warmup-s", sc.warmup_s, "seconds at the start not scored (default: the dataset's rule, else 0)")->check(CLI::NonNegativeNumber);
+  score->add_flag("--remove-heading-offset", sc.remove_heading_offset, "remove the mean heading error first (6D filters, BROAD's rule)");
+  add_input_flags(score, sc.in, false);
 
   std::string rig_out = "results/real";
   auto* rig = app.add_subcommand("rig-calibration", "the Wagyromag rig's own calibration in the S T M form (no fit)");
   rig->add_option("--out", rig_out, "output folder (default results/real)");
 
+  if (unknown_subcommand(app, argc, argv)) return 2;
   CLI11_PARSE(app, argc, argv);
   try {
     if (*list) return cmd_list(list_what);
@@ -176,6 +231,7 @@ int main(int argc, char** argv) {
       return cli::cmd_apply(aa);
     }
     if (*correct) return cli::cmd_correct(ca);
+    if (*score) return cli::cmd_score(sc);
     if (*rig) return cli::cmd_rig_calibration(rig_out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imubench: error: %s\n", e.what());

@@ -6,6 +6,8 @@
 
 #include "experiments/datasets/broad.hpp"
 #include "experiments/datasets/calibration_sessions.hpp"
+#include "experiments/datasets/data_root.hpp"
+#include "experiments/datasets/folder_dataset.hpp"
 #include "experiments/datasets/pyshoe_vicon.hpp"
 #include "experiments/datasets/wagyromag_rig.hpp"
 
@@ -31,6 +33,11 @@ const std::vector<std::pair<std::string, Factory>>& factories() {
 }  // namespace
 
 std::unique_ptr<Dataset> make_dataset(const std::string& name) {
+  if (name.rfind(kFolderDatasetPrefix, 0) == 0) {
+    const std::filesystem::path p = name.substr(std::string(kFolderDatasetPrefix).size());
+    if (p.empty()) throw std::invalid_argument("dataset \"" + name + "\": give a folder, folder:PATH");
+    return make_folder_dataset(p.is_absolute() ? p : require_data_root("dataset " + name) / p);
+  }
   for (const auto& [n, f] : factories())
     if (n == name) return f();
   std::string known;
@@ -38,7 +45,7 @@ std::unique_ptr<Dataset> make_dataset(const std::string& name) {
     if (!known.empty()) known += ", ";
     known += n;
   }
-  throw std::invalid_argument("unknown dataset \"" + name + "\" (known: " + known + ")");
+  throw std::invalid_argument("unknown dataset \"" + name + "\" (known: " + known + ", or folder:PATH with a dataset.toml)");
 }
 
 std::vector<std::string> dataset_names() {

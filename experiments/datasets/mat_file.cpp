@@ -84,6 +84,49 @@ void check_v5_structure(const std::filesystem::path& path, const std::string& na
   }
 }
 
+// A v7.3 file is HDF5 after a 512-byte user block. Its superblock states where the file ends; a
+// shorter file was cut (a partial copy or download), and HDF5 would print a screenful of
+// diagnostics before failing, so it is refused here with one message.
+void check_hdf5_length(const std::filesystem::path& path, const std::string& name) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const auto file_size = static_cast<std::uint64_t>(std::filesystem::file_size(path, ec));
+  char sb[64] = {};
+  if (ec || !in.seekg(512) || !in.read(sb, 8) || std::memcmp(sb, "\x89HDF\r\n\x1a\n", 8) != 0) return;  // not HDF5: matio decides
+  in.read(sb + 8, 56);
+  const auto got = static_cast<std::size_t>(8 + in.gcount());
+  const int version = static_cast<unsigned char>(sb[8]);
+  // Offsets of "size of offsets" and of the end-of-file address (superblock versions 0-1 and 2-3).
+  const std::size_t size_at = version <= 1 ? 13 : 9;
+  const std::size_t offsets = got > size_at ? static_cast<unsigned char>(sb[size_at]) : 0;
+  const std::size_t eof_at = version == 0 ? 24 + 2 * offsets : version == 1 ? 28 + 2 * offsets : 12 + 2 * offsets;
+  if (offsets != 8 || eof_at + 8 > got) throw std::runtime_error(name + ": truncated or corrupt MATLAB v7.3 file (incomplete HDF5 superblock)");
+  std::uint64_t eof = 0;
+  std::memcpy(&eof, sb + eof_at, 8);  // HDF5 is little-endian
+  if (std::endian::native != std::endian::little) eof = __builtin_bswap64(eof);
+  if (file_size < eof)
+    throw std::runtime_error(fmt::format("{}: truncated MATLAB v7.3 file (its HDF5 superblock says {} bytes; the file has {})", name, eof, file_size));
+}
+
+std::size_t class_bytes(matio_classes c) {
+  switch (c) {
+    case MAT_C_DOUBLE:
+    case MAT_C_INT64:
+    case MAT_C_UINT64: return 8;
+    case MAT_C_SINGLE:
+    case MAT_C_INT32:
+    case MAT_C_UINT32: return 4;
+    case MAT_C_INT16:
+    case MAT_C_UINT16:
+    case MAT_C_CHAR: return 2;
+    default: return 1;
+  }
+}
+
+// zlib's largest compression ratio (about 1032:1): a compressed variable cannot hold more data
+// than this many times its file's size.
+constexpr std::uint64_t kMaxInflation = 1032;
+
 }  // namespace
 
 std::vector<double> MatMatrix::column(std::size_t c) const {
@@ -95,6 +138,8 @@ std::vector<double> MatMatrix::column(std::size_t c) const {
 struct MatFile::Impl {
   mat_t* mat = nullptr;
   std::vector<std::string> names;  ///< scanned once at open: has() must not re-inflate the file
+  /// Declared data bytes of each variable (saturated on overflow), and the most the file can hold.
+  std::vector<std::uint64_t> declared_bytes, max_bytes;
   ~Impl() {
     if (mat != nullptr) Mat_Close(mat);
   }
@@ -113,13 +158,26 @@ MatFile::MatFile(const std::filesystem::path& path) : impl_(std::make_unique<Imp
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw std::runtime_error(path_ + ": file not found");
   if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path_ + ": is a directory, not a MATLAB file");
+  check_hdf5_length(path, path_);
   impl_->mat = Mat_Open(path_.c_str(), MAT_ACC_RDONLY);
   if (impl_->mat == nullptr)
     throw std::runtime_error(path_ + ": not a readable MATLAB .mat file (v5 or v7.3/HDF5 expected)");
   if (Mat_GetVersion(impl_->mat) == MAT_FT_MAT5) check_v5_structure(path, path_);
+  const auto file_size = static_cast<std::uint64_t>(std::filesystem::file_size(path, ec));
+  const bool v5 = Mat_GetVersion(impl_->mat) == MAT_FT_MAT5;
   Mat_Rewind(impl_->mat);
   while (matvar_t* v = Mat_VarReadNextInfo(impl_->mat)) {
-    if (v->name != nullptr) impl_->names.emplace_back(v->name);
+    if (v->name != nullptr) {
+      impl_->names.emplace_back(v->name);
+      // The dimensions as declared, before anything is allocated for them: a damaged header can
+      // declare 2^31 x 3 in an 80 KB file.
+      std::uint64_t bytes = class_bytes(v->class_type);
+      for (int d = 0; d < v->rank; ++d)
+        bytes = __builtin_mul_overflow(bytes, static_cast<std::uint64_t>(v->dims[d]), &bytes) ? UINT64_MAX : bytes;
+      impl_->declared_bytes.push_back(bytes);
+      const bool packed = !v5 || v->compression != MAT_COMPRESSION_NONE;
+      impl_->max_bytes.push_back(packed ? file_size * kMaxInflation : file_size);
+    }
     Mat_VarFree(v);
   }
   Mat_Rewind(impl_->mat);
@@ -153,6 +211,7 @@ MatMatrix MatFile::matrix(const std::string& name) const {
     }
     throw std::runtime_error(fmt::format("{}: variable \"{}\" not found (the file has: {})", path_, name, known));
   }
+  check_size(name);
   VarPtr v = impl_->read(path_, name);
   if (v->rank != 2)
     throw std::runtime_error(fmt::format("{}: variable \"{}\" has {} dimensions, expected a 2-D matrix", path_, name, v->rank));
@@ -181,6 +240,14 @@ MatMatrix MatFile::matrix(const std::string& name) const {
                                            path_, name, class_name(v->class_type)));
   }
   return m;
+}
+
+void MatFile::check_size(const std::string& name) const {
+  const auto i = static_cast<std::size_t>(std::find(impl_->names.begin(), impl_->names.end(), name) - impl_->names.begin());
+  if (impl_->declared_bytes[i] > impl_->max_bytes[i])
+    throw std::runtime_error(fmt::format("{}: variable \"{}\" declares {} bytes of data, more than the file can hold (at most {}); the file is corrupt",
+                                         path_, name, impl_->declared_bytes[i] == UINT64_MAX ? std::string("over 2^64") : std::to_string(impl_->declared_bytes[i]),
+                                         impl_->max_bytes[i]));
 }
 
 MatMatrix MatFile::matrix_cols(const std::string& name, std::size_t cols, bool allow_transpose) const {
@@ -214,6 +281,7 @@ double MatFile::scalar(const std::string& name) const {
 
 std::string MatFile::string(const std::string& name) const {
   if (!has(name)) throw std::runtime_error(fmt::format("{}: variable \"{}\" not found", path_, name));
+  check_size(name);
   VarPtr v = impl_->read(path_, name);
   if (v->class_type != MAT_C_CHAR)
     throw std::runtime_error(fmt::format("{}: variable \"{}\" is of class {}, expected char", path_, name, class_name(v->class_type)));

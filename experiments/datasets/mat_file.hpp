@@ -48,6 +48,8 @@ class MatFile {
   std::string string(const std::string& name) const;
 
  private:
+  /// Throws when the variable's declared dimensions need more bytes than the file can hold.
+  void check_size(const std::string& name) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string path_;

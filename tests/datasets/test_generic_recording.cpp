@@ -50,6 +50,7 @@ TEST(GenericCsv, ReadsAllColumnsInSiAndWarnsOnceAboutExtra) {
 
 TEST(GenericCsv, UnitFlagsConvertToSiOrMarkCounts) {
   ds::RecordingOptions o;
+  o.check_units = false;  // the fixture is SI: read as g and gauss it is implausible (test_input_checks.cpp)
   o.gyr_unit = ds::GyrUnit::dps;
   o.acc_unit = ds::AccUnit::g;
   o.mag_unit = ds::MagUnit::gauss;
