@@ -129,8 +129,11 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(imubench PRIVATE CLI11::CLI11)
 endif()
 
+include(cmake/install.cmake)
+
 enable_testing()
 add_subdirectory(tests)
 if(IMUBENCH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(python)

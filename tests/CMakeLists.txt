@@ -78,3 +78,8 @@ add_test(NAME data_manifest COMMAND bash -c "root=\"\${IMUBENCH_DATA:-${IMUBENCH
   if [ ! -d \"$root\" ]; then [ \"\${CI:-}\" = true ] && { echo \"CI=true requires the data root $root\"; exit 1; }; echo \"SKIP: no data root $root\"; exit 0; fi; \
   ${IMUBENCH_SOURCE_DIR}/scripts/fetch_data.sh --verify \"$root\"")
 set_tests_properties(data_manifest PROPERTIES LABELS "data")
+
+# The installed CMake package: cmake --install into a scratch prefix, then a project outside the
+# tree (tests/package/consumer) builds with find_package(imubench) and runs a filter and a detector.
+add_test(NAME package_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh ${CMAKE_BINARY_DIR} ${IMUBENCH_SOURCE_DIR})
+set_tests_properties(package_consumer PROPERTIES LABELS "cli" TIMEOUT 600)

@@ -12,6 +12,7 @@
 // matched by time (or by position when either file has no t column).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -40,6 +41,9 @@ struct Truth {
   std::vector<double> angle_rad;
   std::vector<std::uint8_t> active, movement;
   std::size_t skip = 0;  ///< the dataset's own warm-up rule, in samples
+  std::size_t size() const {
+    return std::max({t_s.size(), q_eb.size(), angle_rad.size(), active.size()});
+  }
 };
 
 struct Metric {
@@ -111,10 +115,10 @@ Truth truth_from_dataset(const std::string& dataset, const std::string& recordin
 
 // The estimate's rows against the truth's: same count, and the same times when both have them.
 void match_rows(const CsvTable& est, const std::vector<double>& est_t, const Truth& truth) {
-  const std::size_t n = truth.t_s.empty() ? 0 : truth.t_s.size();
-  if (n != 0 && est.rows() != n)
+  const std::size_t n = truth.size();
+  if (est.rows() != n)
     throw std::runtime_error(fmt::format("{}: {} rows, but the truth {} has {} samples", est.file(), est.rows(), truth.origin, n));
-  if (est_t.empty() || truth.t_s.empty()) return;
+  if (est_t.empty() || truth.t_s.size() != n) return;
   for (std::size_t k = 0; k < n; ++k)
     if (std::abs(est_t[k] - truth.t_s[k]) > 1e-6 + 1e-9 * std::abs(truth.t_s[k]))
       throw std::runtime_error(fmt::format("{}: t = {} does not match the truth's t = {} (sample {} of {})", est.where(k), est_t[k],
@@ -133,16 +137,12 @@ std::vector<Metric> score_series(const CsvTable& est, const Truth& truth, const 
   match_rows(est, est_t, truth);
   const std::vector<double>& t = est_t.empty() ? truth.t_s : est_t;
   const std::size_t n0 = first_scored(t, a.warmup_s, truth.skip);
-  auto need = [&](bool have, const char* what) {
-    if (!have) throw std::runtime_error(fmt::format("{}: the truth has no {} to score {} against", truth.origin, what, est.file()));
-  };
+  // Each kind the estimate and the truth both carry is scored.
   std::vector<Metric> m;
-  if (est.has_column("qw")) {
-    kind = "orientation";
-    need(!truth.q_eb.empty(), "orientation (qw,qx,qy,qz)");
+  auto add_kind = [&](const char* k) { kind += (kind.empty() ? "" : "+") + std::string(k); };
+  if (est.has_column("qw") && !truth.q_eb.empty()) {
+    add_kind("orientation");
     const auto q = quaternions(est, "q", "", datasets::parse_earth_frame(a.frame));
-    if (q.size() != truth.q_eb.size())
-      throw std::runtime_error(fmt::format("{}: {} rows, but the truth {} has {} quaternions", est.file(), q.size(), truth.origin, truth.q_eb.size()));
     const OrientationRmse e = broad_rmse(q, truth.q_eb, truth.movement, a.remove_heading_offset, n0);
     m.push_back({"total_rmse", "deg", e.total_deg});
     m.push_back({"heading_rmse", "deg", e.heading_deg});
@@ -150,20 +150,18 @@ std::vector<Metric> score_series(const CsvTable& est, const Truth& truth, const 
     m.push_back({"scored_samples", "", static_cast<double>(e.samples)});
   }
   if (est.has_column("angle_deg") && !truth.angle_rad.empty()) {
-    if (kind.empty()) kind = "angle";
+    add_kind("angle");
     std::vector<double> ang;
     for (double x : est.numeric("angle_deg")) ang.push_back(deg2rad(x));
     m.push_back({"angle_rmse", "deg", angle_rmse_deg(ang, truth.angle_rad, n0)});
-  } else if (est.has_column("angle_deg") && kind.empty()) {
-    need(false, "reference angle");
   }
-  if (est.has_column("active")) {
-    kind = kind.empty() ? "detection" : kind + "+detection";
-    need(!truth.active.empty(), "reference marker (active)");
-    auto act = flags(est, "active");
-    auto ref = truth.active;
-    act.erase(act.begin(), act.begin() + static_cast<std::ptrdiff_t>(std::min(n0, act.size())));
-    ref.erase(ref.begin(), ref.begin() + static_cast<std::ptrdiff_t>(std::min(n0, ref.size())));
+  if (est.has_column("active") && !truth.active.empty()) {
+    add_kind("detection");
+    auto from_n0 = [&](std::vector<std::uint8_t> v) {
+      v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(n0, v.size())));
+      return v;
+    };
+    const auto act = from_n0(flags(est, "active")), ref = from_n0(truth.active);
     const DetectionMetrics d = detection_metrics(confusion(act, ref));
     m.push_back({"accuracy", "", d.accuracy});
     m.push_back({"f1", "", d.f1});
@@ -177,8 +175,11 @@ std::vector<Metric> score_series(const CsvTable& est, const Truth& truth, const 
     }
   }
   if (kind.empty())
-    throw std::runtime_error(fmt::format("{}:1: nothing to score: expected qw,qx,qy,qz (orientation), angle_deg (1-D angle) or active "
-                                         "(detection) columns", est.file()));
+    throw std::runtime_error(fmt::format(
+        "{}:1: nothing to score against {}: the estimate needs qw,qx,qy,qz (orientation), angle_deg (1-D angle) or active (detection) "
+        "columns, and the truth the matching reference (it has:{}{}{})",
+        est.file(), truth.origin, truth.q_eb.empty() ? "" : " orientation", truth.angle_rad.empty() ? "" : " angle",
+        truth.active.empty() ? "" : " marker"));
   return m;
 }
 

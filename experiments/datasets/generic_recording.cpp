@@ -143,7 +143,7 @@ void set_rate(LoadedRecording& out, const RecordingOptions& o, const std::string
   if (s.size() < 2 && o.fs_hz <= 0.0)
     throw std::runtime_error(fmt::format("{}: {} sample: at least 2 are needed to estimate the sampling rate (or give --fs)", file, s.size()));
   if (has_time && s.size() >= 2) {
-    const double dt = median_dt(s.t_s), rate = 1.0 / dt;
+    const double dt = median_dt(s.t_s), rate = rate_from_times(s.t_s);
     if (!(rate >= kMinRateHz && rate <= kMaxRateHz))
       throw std::runtime_error(fmt::format(
           "{}: the time column's median step is {:.6g} s (time unit {}), a rate of {:.6g} Hz, outside [1 Hz, 100 kHz]; "
@@ -276,6 +276,8 @@ std::map<std::string, std::string> parse_assignments(const std::string& spec, co
 }
 
 }  // namespace
+
+double rate_from_times(const std::vector<double>& t_s) { return t_s.size() < 2 ? 0.0 : 1.0 / median_dt(t_s); }
 
 GyrUnit parse_gyr_unit(const std::string& s) {
   if (s == "rad_s") return GyrUnit::rad_s;

@@ -90,6 +90,10 @@ struct LoadedRecording {
   std::size_t nonfinite_handled = 0;           ///< samples skipped or held (NonFinite::skip / hold)
 };
 
+/// The nominal rate of a time column: 1 / its median step (what the readers store in fs_hz when no
+/// --fs is given; the Python module uses it so that its results equal the CLI's).
+double rate_from_times(const std::vector<double>& t_s);
+
 /// Parses --columns "t=timestamp,gyr_x=gx,..."; throws std::invalid_argument on an unknown role,
 /// a malformed item or a role given twice.
 std::map<std::string, std::string> parse_columns(const std::string& spec);

@@ -11,7 +11,7 @@ grep -q '^  kf ' "$tmp/list.txt" || fail "list lacks the filter kf"
 grep -q '^  amvd ' "$tmp/list.txt" || fail "list lacks the detector amvd"
 grep -q '^  ferraris1995 ' "$tmp/list.txt" || fail "list lacks the calibrator ferraris1995"
 grep -q '^  anms ' "$tmp/list.txt" || fail "list lacks the tuner anms"
-for sub in list run merge report synth apply correct; do "$bin" "$sub" --help > /dev/null || fail "$sub --help"; done
+for sub in list run merge report synth apply correct score; do "$bin" "$sub" --help > /dev/null || fail "$sub --help"; done
 
 # synth -> apply a filter and a detector: one output row per input row
 "$bin" synth "$src/experiments/configs/smoke.toml" --out "$tmp/sig.csv" --cell 1 --trial 2
@@ -49,7 +49,7 @@ grep -q '"status": "ok"' "$tmp/model.json" || fail "model status: $(cat "$tmp/mo
 python3 - "$tmp/corrected.csv" <<'PY'
 import csv, math, sys
 rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["label"] in ("x_p", "x_a", "y_p", "y_a", "z_p", "z_a")]
-norms = [math.sqrt(sum(float(r["acc_" + a]) ** 2 for a in "xyz")) for r in rows]
+norms = [math.sqrt(sum(float(r["acc_" + a + "_m_s2"]) ** 2 for a in "xyz")) for r in rows]  # correct writes its units
 mean = sum(norms) / len(norms)
 assert abs(mean - 9.80665) < 0.05, f"corrected static |acc| = {mean}"
 PY

@@ -192,7 +192,7 @@ assert abs(m["accuracy"] - 0.9) < 1e-12 and abs(m["f1"] - 0.9) < 1e-12, m
 assert 0.5 < m["auc"] <= 1.0, m
 PY
 expect_error "nothing to score" "$bin" score "$tmp/good.csv" --truth "$tmp/ref.csv"
-expect_error "the truth has no orientation" "$bin" score "$tmp/est.csv" --truth "$tmp/good.csv"
+expect_error "nothing to score" "$bin" score "$tmp/est.csv" --truth "$tmp/good.csv"
 cut -d, -f1-5 "$tmp/est.csv" | head -500 > "$tmp/short.csv"
 expect_error "499 rows, but the truth" "$bin" score "$tmp/short.csv" --truth "$tmp/ref.csv"
 echo "io_test: all checks passed"
