@@ -133,6 +133,14 @@ std::size_t first_scored(const std::vector<double>& t, double warmup_s, std::siz
 }
 
 std::vector<Metric> score_series(const CsvTable& est, const Truth& truth, const ScoreArgs& a, std::string& kind) {
+  const bool orientation = est.has_column("qw") && !truth.q_eb.empty(), angle = est.has_column("angle_deg") && !truth.angle_rad.empty(),
+             detection = est.has_column("active") && !truth.active.empty();
+  if (!orientation && !angle && !detection)
+    throw std::runtime_error(fmt::format(
+        "{}:1: nothing to score against {}: the estimate needs qw,qx,qy,qz (orientation), angle_deg (1-D angle) or active (detection) "
+        "columns, and the truth the matching reference (it has:{}{}{})",
+        est.file(), truth.origin, truth.q_eb.empty() ? "" : " orientation", truth.angle_rad.empty() ? "" : " angle",
+        truth.active.empty() ? "" : " marker"));
   const std::vector<double> est_t = est.has_column("t") ? est.numeric("t") : std::vector<double>{};
   match_rows(est, est_t, truth);
   const std::vector<double>& t = est_t.empty() ? truth.t_s : est_t;
@@ -140,7 +148,7 @@ std::vector<Metric> score_series(const CsvTable& est, const Truth& truth, const 
   // Each kind the estimate and the truth both carry is scored.
   std::vector<Metric> m;
   auto add_kind = [&](const char* k) { kind += (kind.empty() ? "" : "+") + std::string(k); };
-  if (est.has_column("qw") && !truth.q_eb.empty()) {
+  if (orientation) {
     add_kind("orientation");
     const auto q = quaternions(est, "q", "", datasets::parse_earth_frame(a.frame));
     const OrientationRmse e = broad_rmse(q, truth.q_eb, truth.movement, a.remove_heading_offset, n0);
@@ -149,13 +157,13 @@ std::vector<Metric> score_series(const CsvTable& est, const Truth& truth, const 
     m.push_back({"inclination_rmse", "deg", e.inclination_deg});
     m.push_back({"scored_samples", "", static_cast<double>(e.samples)});
   }
-  if (est.has_column("angle_deg") && !truth.angle_rad.empty()) {
+  if (angle) {
     add_kind("angle");
     std::vector<double> ang;
     for (double x : est.numeric("angle_deg")) ang.push_back(deg2rad(x));
     m.push_back({"angle_rmse", "deg", angle_rmse_deg(ang, truth.angle_rad, n0)});
   }
-  if (est.has_column("active") && !truth.active.empty()) {
+  if (detection) {
     add_kind("detection");
     auto from_n0 = [&](std::vector<std::uint8_t> v) {
       v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(n0, v.size())));
@@ -174,12 +182,6 @@ std::vector<Metric> score_series(const CsvTable& est, const Truth& truth, const 
       m.push_back({"auc", "", auc_mann_whitney(sc, ref)});
     }
   }
-  if (kind.empty())
-    throw std::runtime_error(fmt::format(
-        "{}:1: nothing to score against {}: the estimate needs qw,qx,qy,qz (orientation), angle_deg (1-D angle) or active (detection) "
-        "columns, and the truth the matching reference (it has:{}{}{})",
-        est.file(), truth.origin, truth.q_eb.empty() ? "" : " orientation", truth.angle_rad.empty() ? "" : " angle",
-        truth.active.empty() ? "" : " marker"));
   return m;
 }
 

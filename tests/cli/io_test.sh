@@ -121,10 +121,15 @@ assert worst < 1e-12, f"{sys.argv[3]}: round trip error {worst}"
 print(f"io_test: correct round trip in {sys.argv[3]}: max relative error {worst:.2e}")
 PY
 done
-# The corrected file reads back without flags (units from the header): apply on it equals apply on the truth.
-"$bin" apply madgwick "$tmp/corr_dps.csv" 2> /dev/null | cut -d, -f2- | awk -F, '{printf "%.9f %.9f %.9f %.9f\n",$1,$2,$3,$4}' > "$tmp/a.txt"
-"$bin" apply madgwick "$tmp/truth.csv" 2> /dev/null | cut -d, -f2- | awk -F, '{printf "%.9f %.9f %.9f %.9f\n",$1,$2,$3,$4}' > "$tmp/b.txt"
-cmp -s "$tmp/a.txt" "$tmp/b.txt" || fail "apply on the corrected file differs from apply on the truth"
+# The corrected file reads back without flags (units from the header): a detector on it gives the
+# truth's scores (to rounding: the corrected values differ from the truth by ~1e-16).
+"$bin" apply amvd "$tmp/corr_dps.csv" --out "$tmp/a.csv" 2> /dev/null
+"$bin" apply amvd "$tmp/truth.csv" --out "$tmp/b.csv" 2> /dev/null
+python3 - "$tmp/a.csv" "$tmp/b.csv" <<'PY'
+import csv, sys
+a = list(csv.DictReader(open(sys.argv[1]))); b = list(csv.DictReader(open(sys.argv[2])))
+assert len(a) == len(b) and max(abs(float(x["score"]) - float(y["score"])) for x, y in zip(a, b)) < 1e-9
+PY
 expect_error "a acc model is already given" "$bin" correct "$tmp/truth.csv" --model "$tmp/model_acc.json" --model "$tmp/model_acc.json"
 expect_error "contradicts the header's unit suffix" "$bin" correct "$tmp/corr_dps.csv" --gyr-unit dps --model "$tmp/model_gyr.json"
 python3 -c "
@@ -193,6 +198,6 @@ assert 0.5 < m["auc"] <= 1.0, m
 PY
 expect_error "nothing to score" "$bin" score "$tmp/good.csv" --truth "$tmp/ref.csv"
 expect_error "nothing to score" "$bin" score "$tmp/est.csv" --truth "$tmp/good.csv"
-cut -d, -f1-5 "$tmp/est.csv" | head -500 > "$tmp/short.csv"
+head -500 "$tmp/est.csv" | cut -d, -f1-5 > "$tmp/short.csv"
 expect_error "499 rows, but the truth" "$bin" score "$tmp/short.csv" --truth "$tmp/ref.csv"
 echo "io_test: all checks passed"
