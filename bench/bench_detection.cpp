@@ -50,7 +50,7 @@ const ImuSeries& bench_signal() {
 void run_score(benchmark::State& state, const std::string& name, const ParamSet& params) {
   const auto det = imubench::make_detector(name, params);
   const auto& s = bench_signal();
-  // One untimed pass: FFTW plans (process-wide, made once per size) and caches are not per-sample cost.
+  // One untimed pass: first-touch allocations and caches are not per-sample cost.
   benchmark::DoNotOptimize(det->score(s).data());
   for (auto _ : state) {
     auto score = det->score(s);

@@ -1,11 +1,10 @@
 #include "algorithms/detection/spectral_common.hpp"
 
-#include <fftw3.h>
+#include <unsupported/Eigen/FFT>
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <mutex>
+#include <complex>
 #include <stdexcept>
 
 #include "algorithms/core/conventions.hpp"
@@ -15,44 +14,6 @@
 namespace imubench::detection {
 
 namespace {
-
-// FFTW planning is not thread-safe: plans are created once per size under this mutex and then
-// executed with the new-array interface on per-call fftw_alloc buffers (same SIMD alignment as the
-// planning arrays, so no FFTW_UNALIGNED and its loss of SIMD codelets), which is thread-safe.
-// FFTW_ESTIMATE, not MEASURE: a measured plan is chosen by timing, so two processes may pick
-// different algorithms and round differently (same seed, different bytes); the estimated plan is
-// fixed, and measured plans were at most ~8 % faster on the 512-point transform here.
-struct Plan {
-  fftw_plan plan = nullptr;
-};
-
-fftw_plan r2c_plan(std::size_t n) {
-  static std::mutex mutex;
-  static std::map<std::size_t, Plan> plans;
-  std::lock_guard<std::mutex> lock(mutex);
-  auto it = plans.find(n);
-  if (it != plans.end()) return it->second.plan;
-  double* in = fftw_alloc_real(n);
-  fftw_complex* out = fftw_alloc_complex(n / 2 + 1);
-  fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_ESTIMATE | FFTW_PRESERVE_INPUT);
-  fftw_free(in);
-  fftw_free(out);
-  if (p == nullptr) throw std::runtime_error("fftw: cannot plan a real FFT of size " + std::to_string(n));
-  plans[n].plan = p;
-  return p;
-}
-
-struct FftBuffers {
-  explicit FftBuffers(std::size_t n) : in(fftw_alloc_real(n)), out(fftw_alloc_complex(n / 2 + 1)) {}
-  ~FftBuffers() {
-    fftw_free(in);
-    fftw_free(out);
-  }
-  FftBuffers(const FftBuffers&) = delete;
-  FftBuffers& operator=(const FftBuffers&) = delete;
-  double* in;
-  fftw_complex* out;
-};
 
 float max_of(const float* x, std::size_t n) {
   float lane[8];
@@ -132,18 +93,21 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
   std::vector<double> h(w_);
   for (std::size_t n = 0; n < w_; ++n)
     h[n] = w_ > 1 ? 0.54 - 0.46 * std::cos(2.0 * kPi * static_cast<double>(n) / static_cast<double>(w_ - 1)) : 1.0;
-  const fftw_plan plan = r2c_plan(c.nfft);
+  // Eigen's FFT module on its kissfft backend (MPL-2.0 / BSD: no GPL dependency): a real transform of
+  // even size as a half-size complex one. The object keeps its twiddles and plans, so one per call
+  // is thread-safe; the input is only read, so the zero padding is written once and each frame
+  // rewrites the first W values.
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
   const auto magnitudes = detection_kernels().magnitudes;
-  FftBuffers buf(c.nfft);
-  std::fill(buf.in, buf.in + c.nfft, 0.0);
+  std::vector<double> in(c.nfft, 0.0);
+  std::vector<std::complex<double>> out(c.nfft / 2 + 1);
   x_.reset(new float[frames_ * bins_]);
-  // The zero padding is written once: the plan preserves its input (FFTW_PRESERVE_INPUT), so each
-  // frame only rewrites the first W values.
   for (std::size_t f = 0; f < frames_; ++f) {
     const std::size_t s0 = f * c.hop;
-    for (std::size_t n = 0; n < w_; ++n) buf.in[n] = h[n] * x[s0 + n];
-    fftw_execute_dft_r2c(plan, buf.in, buf.out);
-    magnitudes(reinterpret_cast<const double*>(buf.out), &x_[f * bins_], bins_);
+    for (std::size_t n = 0; n < w_; ++n) in[n] = h[n] * x[s0 + n];
+    fft.fwd(out.data(), in.data(), static_cast<Eigen::Index>(c.nfft));
+    magnitudes(reinterpret_cast<const double*>(out.data()), &x_[f * bins_], bins_);
   }
   if (c.order > 0) envelope(c.order, c.symmetric);
   // Frame of each sample.

@@ -200,4 +200,51 @@ expect_error "nothing to score" "$bin" score "$tmp/good.csv" --truth "$tmp/ref.c
 expect_error "nothing to score" "$bin" score "$tmp/est.csv" --truth "$tmp/good.csv"
 head -500 "$tmp/est.csv" | cut -d, -f1-5 > "$tmp/short.csv"
 expect_error "499 rows, but the truth" "$bin" score "$tmp/short.csv" --truth "$tmp/ref.csv"
+# ---- issue 17 item 5: a folder dataset (dataset.toml) in apply, score and a config
+mkdir -p "$tmp/lab"
+python3 - "$tmp/lab" <<'PY'
+import math, sys
+for r in ("walk_01", "walk_02"):
+    with open(f"{sys.argv[1]}/{r}.csv", "w") as f:
+        f.write("ms;gx;gy;gz;ax;ay;az;moving\n")
+        for k in range(1200):
+            mov = (k // 200) % 2
+            s = math.sin(k / 7.0) if mov else 0.0
+            f.write(f"{k * 10};{30 * s};{10 * s};0;{0.3 * s};0.02;{1.0 + 0.2 * s};{mov}\n")
+PY
+cat > "$tmp/lab/dataset.toml" <<'TOML'
+delimiter = ";"
+time_unit = "ms"
+[units]
+gyr = "dps"
+acc = "g"
+[columns]
+t = "ms"
+gyr_x = "gx"
+gyr_y = "gy"
+gyr_z = "gz"
+acc_x = "ax"
+acc_y = "ay"
+acc_z = "az"
+[truth]
+active = "moving"
+TOML
+"$bin" apply amvd --dataset "folder:$tmp/lab" --recording 01 --out "$tmp/lab_amvd.csv"
+"$bin" score "$tmp/lab_amvd.csv" --dataset "folder:$tmp/lab" --recording walk_01 --json "$tmp/lab_score.json" > /dev/null
+python3 -c "import json, sys; m = json.load(open('$tmp/lab_score.json'))['metrics']; assert m['accuracy'] > 0.8, m"
+cat > "$tmp/lab.toml" <<TOML
+name = "lab"
+study = "detection"
+[source]
+kind = "dataset"
+dataset = "folder:$tmp/lab"
+[metric]
+name = "accuracy"
+[[algorithm]]
+name = "amvd"
+label = "AMVD"
+grid = { window = [5, 10] }
+TOML
+"$bin" run "$tmp/lab.toml" --out "$tmp/lab_run" --quiet
+grep -q "walk_02" "$tmp/lab_run/trials.csv" || fail "the folder dataset's recordings are not in the run"
 echo "io_test: all checks passed"
