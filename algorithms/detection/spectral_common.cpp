@@ -1,15 +1,13 @@
 #include "algorithms/detection/spectral_common.hpp"
 
-#include <unsupported/Eigen/FFT>
-
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <stdexcept>
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/detection/detection_input.hpp"
 #include "algorithms/detection/detection_kernels.hpp"
+#include "algorithms/detection/real_fft.hpp"
 
 namespace imubench::detection {
 
@@ -93,21 +91,17 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
   std::vector<double> h(w_);
   for (std::size_t n = 0; n < w_; ++n)
     h[n] = w_ > 1 ? 0.54 - 0.46 * std::cos(2.0 * kPi * static_cast<double>(n) / static_cast<double>(w_ - 1)) : 1.0;
-  // Eigen's FFT module on its kissfft backend (MPL-2.0 / BSD: no GPL dependency): a real transform of
-  // even size as a half-size complex one. The object keeps its twiddles and plans, so one per call
-  // is thread-safe; the input is only read, so the zero padding is written once and each frame
-  // rewrites the first W values.
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  // Our real FFT (real_fft.hpp: no GPL dependency). The input is only read, so the zero padding
+  // is written once and each frame rewrites the first W values; one transform object per call.
+  RealFft fft(c.nfft);
   const auto magnitudes = detection_kernels().magnitudes;
-  std::vector<double> in(c.nfft, 0.0);
-  std::vector<std::complex<double>> out(c.nfft / 2 + 1);
+  std::vector<double> in(c.nfft, 0.0), out(c.nfft);
   x_.reset(new float[frames_ * bins_]);
   for (std::size_t f = 0; f < frames_; ++f) {
     const std::size_t s0 = f * c.hop;
     for (std::size_t n = 0; n < w_; ++n) in[n] = h[n] * x[s0 + n];
-    fft.fwd(out.data(), in.data(), static_cast<Eigen::Index>(c.nfft));
-    magnitudes(reinterpret_cast<const double*>(out.data()), &x_[f * bins_], bins_);
+    fft.forward(in.data(), out.data());
+    magnitudes(out.data(), &x_[f * bins_], bins_);
   }
   if (c.order > 0) envelope(c.order, c.symmetric);
   // Frame of each sample.

@@ -1,6 +1,6 @@
 // Common engine of the spectral proposals fsd and ltsd (thesis of A. Olivares, after Ramírez et
 // al.'s long-term spectral divergence VAD, Speech Communication 42, 2004), spec-detection §2.4:
-// Hamming-windowed frames, NFFT-point magnitude spectra (Eigen FFT, kissfft), a noise spectrum initialised on
+// Hamming-windowed frames, NFFT-point magnitude spectra (real_fft.hpp), a noise spectrum initialised on
 // the first frames and, with `gated` update, adapted on every inactive frame, so the score depends
 // on the threshold: the spectra (and the ltsd envelope) are cached once per signal and only the
 // O(F NFFT/2) recursion runs per threshold.
