@@ -1,8 +1,8 @@
 # The Python module `imubench` (pybind11 from Debian's pybind11-dev; numpy and pytest from
 # python3-numpy and python3-pytest). Built into build/PRESET/python/; `PYTHONPATH=build/release/python`.
 # Debian's interpreter, not one earlier on PATH, so that the module matches the packages it uses.
-if(IMUBENCH_SANITIZE)  # a sanitized module would need libasan preloaded into python
-  message(STATUS "Python module not built (IMUBENCH_SANITIZE=ON)")
+if(NOT IMUBENCH_PIC OR IMUBENCH_SANITIZE)  # a sanitized module would need libasan preloaded into python
+  message(STATUS "Python module not built (it needs IMUBENCH_PIC=ON and IMUBENCH_SANITIZE=OFF)")
   return()
 endif()
 find_program(IMUBENCH_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -18,11 +18,6 @@ endif()
 pybind11_add_module(imubench_python MODULE imubench_module.cpp)
 set_target_properties(imubench_python PROPERTIES OUTPUT_NAME imubench LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(imubench_python PRIVATE imubench_algorithms imubench_datasets)
-if(NOT IMUBENCH_PIC)
-  # Position-independent executables' objects (the toolchain's default) link into a module whose
-  # definitions bind locally.
-  target_link_options(imubench_python PRIVATE -Wl,-Bsymbolic)
-endif()
 add_test(NAME python_module COMMAND ${IMUBENCH_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set_tests_properties(python_module PROPERTIES LABELS "cli"
                      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;IMUBENCH_BIN=$<TARGET_FILE:imubench>;IMUBENCH_SOURCE_DIR=${IMUBENCH_SOURCE_DIR}")

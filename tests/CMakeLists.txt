@@ -51,8 +51,7 @@ add_test(NAME cli_io COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/io_test.sh $<TARGET
 set_tests_properties(cli_io PROPERTIES LABELS "cli")
 
 # Fuzz targets for the CSV, .mat and MODEL.json readers (tests/fuzz). By default each links the
-# seeded mutation driver and ctest runs it for a bounded time (label unit: the asan preset runs them
-# under ASan + UBSan). With clang, -DIMUBENCH_LIBFUZZER=ON builds libFuzzer executables instead
+# seeded mutation driver and ctest runs it for a bounded time (label fuzz). With clang, -DIMUBENCH_LIBFUZZER=ON builds libFuzzer executables instead
 # (configure the whole tree with CXX=clang++; run e.g. `fuzz_csv -max_total_time=600 SEED_DIR`).
 option(IMUBENCH_LIBFUZZER "Build the fuzz targets with clang's libFuzzer" OFF)
 file(GLOB fuzz_seeds_csv CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.csv ${CMAKE_CURRENT_SOURCE_DIR}/data/*.txt)
@@ -66,7 +65,7 @@ foreach(reader csv mat model)
   else()
     add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp fuzz/mutation_driver.cpp)
     add_test(NAME fuzz_${reader} COMMAND fuzz_${reader} ${fuzz_seeds_${reader}} --seconds 4 --iterations 40000)
-    set_tests_properties(fuzz_${reader} PROPERTIES LABELS "unit" TIMEOUT 120)
+    set_tests_properties(fuzz_${reader} PROPERTIES LABELS "fuzz" TIMEOUT 120)
   endif()
   target_include_directories(fuzz_${reader} PRIVATE ${IMUBENCH_SOURCE_DIR})
   target_link_libraries(fuzz_${reader} PRIVATE imubench_datasets)
@@ -74,9 +73,7 @@ endforeach()
 
 # The data manifest against the shared copies (label data: skipped without the data root, except
 # under CI=true). scripts/fetch_data.sh downloads the same files where there is a network.
-add_test(NAME data_manifest COMMAND bash -c "root=\"\${IMUBENCH_DATA:-${IMUBENCH_SOURCE_DIR}/../shared/data}\"; \
-  if [ ! -d \"$root\" ]; then [ \"\${CI:-}\" = true ] && { echo \"CI=true requires the data root $root\"; exit 1; }; echo \"SKIP: no data root $root\"; exit 0; fi; \
-  ${IMUBENCH_SOURCE_DIR}/scripts/fetch_data.sh --verify \"$root\"")
+add_test(NAME data_manifest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_manifest_test.sh ${IMUBENCH_SOURCE_DIR})
 set_tests_properties(data_manifest PROPERTIES LABELS "data")
 
 # The installed CMake package: cmake --install into a scratch prefix, then a project outside the

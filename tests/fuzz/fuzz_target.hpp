@@ -1,8 +1,8 @@
 // A fuzz target: LLVMFuzzerTestOneInput runs one reader on arbitrary bytes. A reader may refuse the
 // input with any std::exception (a clear error); it must never crash, hang, leak or read out of
-// bounds (the ASan build and libFuzzer find those). Built either with clang's -fsanitize=fuzzer
+// bounds (an ASan build and libFuzzer find those). Built either with clang's -fsanitize=fuzzer
 // (IMUBENCH_LIBFUZZER=ON) or with mutation_driver.cpp, the seeded mutation driver that ctest runs
-// for a bounded time.
+// for a bounded time (label fuzz).
 #pragma once
 
 #include <cstddef>

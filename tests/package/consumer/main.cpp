@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "algorithms/core/conventions.hpp"
 #include "algorithms/core/quaternion.hpp"
 #include "algorithms/registry.hpp"
 
