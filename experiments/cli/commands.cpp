@@ -74,11 +74,13 @@ datasets::Recording load_dataset_recording(const std::string& dataset, const std
   std::vector<std::string> hits;
   for (const auto& id : ids) {
     if (id == recording) return ds->load(id);
-    if (id.size() > recording.size() && id.compare(id.size() - recording.size(), recording.size(), recording) == 0) hits.push_back(id);
+    const bool prefix = id.rfind(recording, 0) == 0;
+    const bool suffix = id.size() > recording.size() && id.compare(id.size() - recording.size(), recording.size(), recording) == 0;
+    if (!recording.empty() && (prefix || suffix)) hits.push_back(id);
   }
   if (hits.size() == 1) return ds->load(hits.front());
   throw std::invalid_argument(fmt::format("--recording '{}': {} of dataset {} (recordings: {})", recording,
-                                          hits.empty() ? "no recording" : "ambiguous suffix", dataset, fmt::join(ids, ", ")));
+                                          hits.empty() ? "no recording" : "ambiguous prefix or suffix", dataset, fmt::join(ids, ", ")));
 }
 
 datasets::RecordingOptions InputArgs::options() const {

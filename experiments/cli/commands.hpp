@@ -12,7 +12,7 @@ namespace imubench::cli {
 
 /// Writes to `out` atomically, or to stdout when it is empty.
 void write_output(const std::string& out, const std::string& text);
-/// The recording of a dataset: its exact id, or the one id that ends with the given text ("01").
+/// The recording of a dataset: its exact id, or the one id that starts or ends with the given text ("01").
 datasets::Recording load_dataset_recording(const std::string& dataset, const std::string& recording);
 
 struct SynthArgs {

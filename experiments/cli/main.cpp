@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
   apply->add_option("algorithm", aa.algorithm, "registry name (imubench list)")->required();
   apply->add_option("input", aa.input, "recording: generic CSV t,gyr_x..z,acc_x..z[,mag_x..z] or MATLAB .mat")->check(CLI::ExistingFile);
   apply->add_option("--dataset", aa.dataset, "read the recording through a dataset adapter instead (e.g. wagyromag_rig)");
-  apply->add_option("--recording", aa.recording, "recording id of --dataset, or a unique suffix of one (e.g. 01)");
+  apply->add_option("--recording", aa.recording, "recording id of --dataset, or a unique prefix or suffix of one (e.g. 01)");
   apply->add_flag("--inputs", aa.inputs, "detectors: append |a| (m/s^2), |w| (rad/s) and the reference marker (active_ref) when the recording has one");
   apply->add_option("--param", params, "k=v parameter (repeatable)");
   apply->add_option("--out", aa.out, "output file (default stdout)");
@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
   score->add_option("--truth", sc.truth, "reference CSV (qw..qz, angle_ref_deg, active_ref, movement; or a synth CSV), or a session for a MODEL.json")
       ->check(CLI::ExistingFile);
   score->add_option("--dataset", sc.dataset, "score against a dataset recording's truth (e.g. broad, wagyromag_rig)");
-  score->add_option("--recording", sc.recording, "recording id of --dataset, or a unique suffix");
+  score->add_option("--recording", sc.recording, "recording id of --dataset, or a unique prefix or suffix");
   score->add_option("--json", sc.json_out, "also write the metrics as JSON to this file (- for stdout)");
   score->add_option("--frame", sc.frame, "earth frame of the estimate's quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
   score->add_option("--truth-frame", sc.truth_frame, "earth frame of the --truth quaternions (default enu)")->check(CLI::IsMember({"enu", "ned", "nwu"}));
