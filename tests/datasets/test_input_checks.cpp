@@ -244,3 +244,37 @@ TEST(InputChecks, TruncatedV73FileGivesOneMessage) {
   EXPECT_HAS(e, "truncated MATLAB v7.3 file");
   EXPECT_EQ(diag, "");
 }
+
+TEST(InputChecks, CorruptedCompressedStreamNeverGivesNonFiniteRows) {
+  // A v5 compressed file with bytes flipped inside its zlib streams: each read is an error or a
+  // recording whose every sample is finite (the reproducer gave NaN rows without a word).
+  const auto p = tmp("z.mat");
+  std::vector<double> gyr, acc, t;
+  for (int k = 0; k < 400; ++k) {
+    gyr.insert(gyr.end(), {0.01, 0.02, -0.01});
+    acc.insert(acc.end(), {0.1, 0.2, 9.8});
+    t.push_back(k / 100.0);
+  }
+  ds::write_mat(p, {{"gyr", ds::MatWriteVar::Kind::real, 400, 3, gyr, {}}, {"acc", ds::MatWriteVar::Kind::real, 400, 3, acc, {}},
+                    {"t", ds::MatWriteVar::Kind::real, 400, 1, t, {}}},
+                ds::MatVersion::v5_compressed);
+  std::string good;
+  {
+    std::ifstream in(p, std::ios::binary);
+    good.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  int errors = 0;
+  for (std::size_t off = 140; off + 8 < good.size(); off += 37) {
+    std::string bad = good;
+    for (std::size_t i = 0; i < 8; ++i) bad[off + i] = static_cast<char>(bad[off + i] ^ 0x5A);
+    const auto q = write("zc.mat", bad);
+    try {
+      const auto r = ds::read_generic_mat(q);
+      for (std::size_t k = 0; k < r.series.size(); ++k)
+        ASSERT_TRUE(r.series.gyr_b[k].allFinite() && r.series.acc_b[k].allFinite() && std::isfinite(r.series.t_s[k])) << "offset " << off;
+    } catch (const std::exception&) {
+      ++errors;
+    }
+  }
+  EXPECT_GT(errors, 0);
+}
