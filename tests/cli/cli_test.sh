@@ -72,7 +72,11 @@ rows = list(csv.DictReader(open(sys.argv[1])))[300:]
 e = [float(r["angle_deg"]) - float(r["angle_ref_deg"]) for r in rows if r["angle_ref_deg"] != "nan"]
 rmse = math.sqrt(sum(x * x for x in e) / len(e))
 assert 3.0 < rmse < 3.4, f"rig recording 01, kf alpha=5e5: RMSE {rmse} deg (orient_real: 3.19)"
+open(sys.argv[1] + ".rmse", "w").write(repr(rmse))
 PY
+  # score computes the same RMSE with the study's metric and the rig's 300-sample warm-up
+  "$bin" score "$tmp/rig_kf.csv" --dataset wagyromag_rig --recording 01 --json "$tmp/rig_score.json" > /dev/null
+  python3 -c "import json; m = json.load(open('$tmp/rig_score.json'))['metrics']; r = float(open('$tmp/rig_kf.csv.rmse').read()); assert abs(m['angle_rmse'] - r) < 1e-9, (m, r)"
   "$bin" apply fsd --dataset wagyromag_rig --recording pitch_fast_slow_01 --param threshold=6 --param align=authors --out "$tmp/rig_fsd.csv"
   head -1 "$tmp/rig_fsd.csv" | grep -qx 't,score,active,angle_ref_deg,rate_rms_deg_s' || fail "rig fsd header"
   if "$bin" apply kf --dataset wagyromag_rig --recording 1 2> "$tmp/err.txt"; then fail "an ambiguous --recording was accepted"; fi
