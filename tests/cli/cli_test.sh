@@ -53,6 +53,13 @@ norms = [math.sqrt(sum(float(r["acc_" + a + "_m_s2"]) ** 2 for a in "xyz")) for 
 mean = sum(norms) / len(norms)
 assert abs(mean - 9.80665) < 0.05, f"corrected static |acc| = {mean}"
 PY
+# score: the calibration metrics of the model on its own session (a few mg: noise and the fit)
+"$bin" score "$tmp/model.json" --truth "$tmp/set0.csv" --json "$tmp/model_score.json" > /dev/null
+python3 - "$tmp/model_score.json" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))["metrics"]
+assert m["poses"] >= 6 and 0 < m["element_error"] < 0.02 and 0 < m["norm_rms"] < 0.02, m
+PY
 
 # a broken input names FILE:LINE
 printf 't,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z\n0,0,0,0,0,0,9.8\n0.025,0,0,zero,0,0,9.8\n' > "$tmp/bad.csv"
