@@ -222,7 +222,9 @@ MatMatrix MatFile::matrix(const std::string& name) const {
   m.cols = v->dims[1];
   m.data.assign(m.rows * m.cols, 0.0);
   if (m.data.empty()) return m;
-  if (v->data == nullptr)
+  // matio's buffer as read, not the header's claim: a damaged file can hold fewer bytes than its dimensions say.
+  const bool numeric = v->class_type >= MAT_C_DOUBLE && v->class_type <= MAT_C_UINT64;
+  if (v->data == nullptr || (numeric && v->nbytes < m.data.size() * class_bytes(v->class_type)))
     throw std::runtime_error(fmt::format("{}: variable \"{}\" could not be read (corrupt file?)", path_, name));
   switch (v->class_type) {
     case MAT_C_DOUBLE: copy_cols<double>(v->data, m.rows, m.cols, m.data); break;
@@ -288,7 +290,11 @@ std::string MatFile::string(const std::string& name) const {
   if (v->rank != 2) throw std::runtime_error(fmt::format("{}: char variable \"{}\" is not 2-D", path_, name));
   const std::size_t rows = v->dims[0], cols = v->dims[1];
   if (rows * cols == 0) return {};
-  if (v->data == nullptr) throw std::runtime_error(fmt::format("{}: variable \"{}\" could not be read", path_, name));
+  const std::size_t unit = v->data_type == MAT_T_UINT16 || v->data_type == MAT_T_UTF16 || v->data_type == MAT_T_INT16   ? 2
+                           : v->data_type == MAT_T_UINT32 || v->data_type == MAT_T_UTF32 || v->data_type == MAT_T_INT32 ? 4
+                                                                                                                        : 1;
+  if (v->data == nullptr || v->nbytes < rows * cols * unit)
+    throw std::runtime_error(fmt::format("{}: variable \"{}\" could not be read (corrupt file?)", path_, name));
   auto code_at = [&](std::size_t k) -> unsigned {
     switch (v->data_type) {
       case MAT_T_UINT16:
