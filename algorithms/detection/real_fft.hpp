@@ -2,8 +2,9 @@
 // half-size complex radix-2 transform (decimation in frequency, pruned where a zero-padded frame is
 // still zero; the even samples as real parts, the odd as imaginary) and
 // the usual split into the real input's spectrum; any other even size through Eigen's FFT module
-// (kissfft). Our own code, so that the detectors link no GPL library (FFTW3), at about FFTW's
-// speed on the 512-point frames the studies use (a generic kissfft costs five times as much).
+// (kissfft). Our own code, so that the detectors link no GPL library (FFTW3): on the 512-point
+// frames of the studies it takes about half the time of Eigen's kissfft and 2.7 times FFTW's
+// (1.29 / 2.59 / 0.47 us of CPU time here).
 // Plain scalar IEEE arithmetic (no FMA contraction): the same bits on every x86-64.
 #pragma once
 
