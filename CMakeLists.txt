@@ -34,7 +34,6 @@ find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(CLI11 QUIET CONFIG)
 
@@ -51,7 +50,7 @@ target_include_directories(imubench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imubench_core PUBLIC Eigen3::Eigen fmt::fmt)
 
 set(IMUBENCH_FAMILY_DEPS_calibration Ceres::ceres NLopt::nlopt)
-set(IMUBENCH_FAMILY_DEPS_detection PkgConfig::FFTW3)
+set(IMUBENCH_FAMILY_DEPS_detection)
 set(IMUBENCH_FAMILY_DEPS_fusion)
 foreach(family calibration detection fusion)
   file(GLOB family_sources CONFIGURE_DEPENDS algorithms/${family}/*.cpp)
@@ -144,7 +143,8 @@ target_link_libraries(imubench_workspace PRIVATE tomlplusplus::tomlplusplus)
 file(GLOB IMUBENCH_DATASET_SOURCES CONFIGURE_DEPENDS experiments/datasets/*.cpp)
 add_library(imubench_datasets STATIC ${IMUBENCH_DATASET_SOURCES})
 target_include_directories(imubench_datasets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imubench_datasets PUBLIC imubench_core imubench_workspace PRIVATE PkgConfig::MATIO fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(imubench_datasets PUBLIC imubench_core imubench_workspace PRIVATE PkgConfig::MATIO fmt::fmt nlohmann_json::nlohmann_json
+                      tomlplusplus::tomlplusplus)
 
 # ---- engine: config -> plan -> OpenMP trials -> tuners -> results
 file(GLOB IMUBENCH_ENGINE_SOURCES CONFIGURE_DEPENDS experiments/engine/*.cpp)
@@ -172,8 +172,11 @@ foreach(variant "" "_extra")
   endif()
 endforeach()
 
+include(cmake/install.cmake)
+
 enable_testing()
 add_subdirectory(tests)
 if(IMUBENCH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(python)

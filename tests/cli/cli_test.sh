@@ -11,7 +11,7 @@ grep -q '^  kf ' "$tmp/list.txt" || fail "list lacks the filter kf"
 grep -q '^  amvd ' "$tmp/list.txt" || fail "list lacks the detector amvd"
 grep -q '^  ferraris1995 ' "$tmp/list.txt" || fail "list lacks the calibrator ferraris1995"
 grep -q '^  anms ' "$tmp/list.txt" || fail "list lacks the tuner anms"
-for sub in list run merge report synth apply correct; do "$bin" "$sub" --help > /dev/null || fail "$sub --help"; done
+for sub in list run merge report synth apply correct score; do "$bin" "$sub" --help > /dev/null || fail "$sub --help"; done
 
 # synth -> apply a filter and a detector: one output row per input row
 "$bin" synth "$src/experiments/configs/smoke.toml" --out "$tmp/sig.csv" --cell 1 --trial 2
@@ -49,9 +49,16 @@ grep -q '"status": "ok"' "$tmp/model.json" || fail "model status: $(cat "$tmp/mo
 python3 - "$tmp/corrected.csv" <<'PY'
 import csv, math, sys
 rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["label"] in ("x_p", "x_a", "y_p", "y_a", "z_p", "z_a")]
-norms = [math.sqrt(sum(float(r["acc_" + a]) ** 2 for a in "xyz")) for r in rows]
+norms = [math.sqrt(sum(float(r["acc_" + a + "_m_s2"]) ** 2 for a in "xyz")) for r in rows]  # correct writes its units
 mean = sum(norms) / len(norms)
 assert abs(mean - 9.80665) < 0.05, f"corrected static |acc| = {mean}"
+PY
+# score: the calibration metrics of the model on its own session (a few mg: noise and the fit)
+"$bin" score "$tmp/model.json" --truth "$tmp/set0.csv" --json "$tmp/model_score.json" > /dev/null
+python3 - "$tmp/model_score.json" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))["metrics"]
+assert m["poses"] >= 6 and 0 < m["element_error"] < 0.02 and 0 < m["norm_rms"] < 0.02, m
 PY
 
 # a broken input names FILE:LINE
@@ -72,7 +79,11 @@ rows = list(csv.DictReader(open(sys.argv[1])))[300:]
 e = [float(r["angle_deg"]) - float(r["angle_ref_deg"]) for r in rows if r["angle_ref_deg"] != "nan"]
 rmse = math.sqrt(sum(x * x for x in e) / len(e))
 assert 3.0 < rmse < 3.4, f"rig recording 01, kf alpha=5e5: RMSE {rmse} deg (orient_real: 3.19)"
+open(sys.argv[1] + ".rmse", "w").write(repr(rmse))
 PY
+  # score computes the same RMSE with the study's metric and the rig's 300-sample warm-up
+  "$bin" score "$tmp/rig_kf.csv" --dataset wagyromag_rig --recording 01 --json "$tmp/rig_score.json" > /dev/null
+  python3 -c "import json; m = json.load(open('$tmp/rig_score.json'))['metrics']; r = float(open('$tmp/rig_kf.csv.rmse').read()); assert abs(m['angle_rmse'] - r) < 1e-9, (m, r)"
   "$bin" apply fsd --dataset wagyromag_rig --recording pitch_fast_slow_01 --param threshold=6 --param align=authors --out "$tmp/rig_fsd.csv"
   head -1 "$tmp/rig_fsd.csv" | grep -qx 't,score,active,angle_ref_deg,rate_rms_deg_s' || fail "rig fsd header"
   if "$bin" apply kf --dataset wagyromag_rig --recording 1 2> "$tmp/err.txt"; then fail "an ambiguous --recording was accepted"; fi
