@@ -106,7 +106,8 @@ class OrientationStudy final : public Study {
       }
       const double rmse = n ? std::sqrt(sum / static_cast<double>(n)) : NAN;
       ev.metrics.push_back({"rmse_deg", std::isfinite(rmse) ? rmse : NAN});
-      if (!std::isfinite(rmse)) ev.status = Status::failed("diverged", "non-finite angle estimate");
+      if (n == 0) ev.status = no_samples(s);
+      else if (!std::isfinite(rmse)) ev.status = Status::failed("diverged", "non-finite angle estimate");
       return ev;
     }
     if (tr.q_eb.size() != s.size()) {
@@ -147,11 +148,19 @@ class OrientationStudy final : public Study {
     ev.metrics.push_back({metric_, headline});
     for (const auto& [name, v] : {std::pair{"total_deg", total}, {"heading_deg", heading}, {"inclination_deg", incl}})
       if (name != metric_) ev.metrics.push_back({name, v});
-    if (!std::isfinite(headline)) ev.status = Status::failed("diverged", "non-finite orientation estimate");
+    if (n == 0) ev.status = no_samples(s);
+    else if (!std::isfinite(headline)) ev.status = Status::failed("diverged", "non-finite orientation estimate");
     return ev;
   }
 
  private:
+  /// No sample is scored (the warm-up covers the signal, the mask or the rate band leaves nothing, or
+  /// the reference is never finite): a status of its own, not a divergence, and no residual reaches a tuner.
+  Status no_samples(const ImuSeries& s) const {
+    const double dur = s.t_s.empty() ? 0.0 : s.t_s.back() - s.t_s.front();
+    return Status::failed("no_samples", fmt::format("no sample is scored ({} s signal, warm-up {} s, mask {})", dur, warmup_s_, mask_));
+  }
+
   std::string metric_;
   double warmup_s_ = 0.0;
   std::string mask_ = "active";

@@ -312,9 +312,12 @@ struct ResidualFunctor {
 
 TuneResult run_ceres(bool lm, const TuneProblem& p) {
   TuneProblem q = p;
-  if (!q.residuals) q.residuals = [&p](const std::vector<double>& x) { return std::vector<double>{std::sqrt(std::max(0.0, p.objective(x)))}; };
   std::vector<double> x = p.x0;
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], p.lo[i], p.hi[i]);
+  // No residual vector (a study without per-sample errors, or a metric with no scored sample): the
+  // square root of the objective is the one residual. Ceres aborts the process on zero residuals.
+  if (!q.residuals || q.residuals(x).empty())
+    q.residuals = [&p](const std::vector<double>& u) { return std::vector<double>{std::sqrt(std::max(0.0, p.objective(u)))}; };
   const std::size_t m = q.residuals(x).size();
   int evals = 1;
   auto* cost = new ceres::DynamicNumericDiffCostFunction<ResidualFunctor>(new ResidualFunctor{&q, &evals, m});
