@@ -5,6 +5,8 @@
 #include <malloc.h>
 
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
@@ -110,9 +112,7 @@ bool unknown_subcommand(const CLI::App& app, int argc, char** argv) {
   return true;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run_main(int argc, char** argv) {
   // Keep freed memory in the process: the spectral detectors' per-signal caches (~2 MB) would
   // otherwise be returned to the kernel and faulted in again for every signal (5x slower ltsd).
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
   std::size_t trials = 0;
   auto* run = app.add_subcommand("run", "run an experiment config");
   run->add_option("config", run_config, "experiment config (TOML)")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", ro.out, "output folder (default results/runs/NAME)");
+  auto* run_out = run->add_option("--out", ro.out, "output folder (default results/runs/NAME); a run folder there is replaced (--resume: continued)");
   run->add_option("--threads", ro.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run->add_option("--trials", trials, "override the Monte Carlo trial count")->check(CLI::PositiveNumber);
   run->add_option("--shard", shard, "run the deterministic slice k of N (1-based): work item i belongs to shard (i mod N) + 1");
@@ -216,6 +216,7 @@ int main(int argc, char** argv) {
     if (*merge) Workspace::install(Workspace::discover(merge_dirs.front()));
     if (*report) Workspace::install(Workspace::discover(report_dir));
     if (*run) {
+      if (run_out->count() > 0 && ro.out.empty()) throw std::invalid_argument("--out is empty: give a folder");
       std::tie(ro.shard_k, ro.shard_n) = parse_shard(shard);
       ro.progress = progress;
       if (trials > 0) ro.trials = trials;
@@ -246,9 +247,22 @@ int main(int argc, char** argv) {
     if (*correct) return cli::cmd_correct(ca);
     if (*score) return cli::cmd_score(sc);
     if (*rig) return cli::cmd_rig_calibration(rig_out);
+    return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imubench: error: %s\n", e.what());
     return 2;
   }
   return 0;
+}
+
+}  // namespace
+
+// Output to stdout is an output too: a full device or a closed pipe is an error, not exit 0.
+int main(int argc, char** argv) {
+  const int rc = run_main(argc, argv);
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::fprintf(stderr, "imubench: error: writing to standard output failed (%s)\n", std::strerror(errno));
+    return rc != 0 ? rc : 2;
+  }
+  return rc;
 }

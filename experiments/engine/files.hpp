@@ -1,5 +1,5 @@
 // Output files are written to a temporary name and renamed, so an interrupted run never leaves a
-// half-written file (and --resume can trust every file it finds).
+// half-written file; every write error (a full device included) is an exception naming the file.
 #pragma once
 
 #include <filesystem>
@@ -7,6 +7,8 @@
 
 namespace imubench::engine {
 
+/// A regular file (or none) at `path` is replaced through PATH.tmpPID; a symlink writes its target; a
+/// FIFO or a device is written to as it is, never replaced by a file; a folder is an error.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 std::string read_file(const std::filesystem::path& path);
 /// FNV-1a 64 of a string, as 16 hex digits (config and manifest hashes).

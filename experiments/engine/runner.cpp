@@ -1,6 +1,8 @@
 #include "experiments/engine/runner.hpp"
 
+#include <fcntl.h>
 #include <omp.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -17,6 +19,7 @@
 #include "experiments/engine/files.hpp"
 #include "experiments/engine/manifest.hpp"
 #include "experiments/engine/plan.hpp"
+#include "experiments/engine/run_folder.hpp"
 #include "experiments/engine/summary.hpp"
 #include "experiments/engine/table_writers.hpp"
 
@@ -25,10 +28,6 @@ namespace fs = std::filesystem;
 namespace imubench::engine {
 
 namespace {
-
-std::string item_name(std::size_t item) { return fmt::format("{:06d}", item); }
-fs::path item_file(const fs::path& dir, std::size_t i) { return dir / "items" / (item_name(i) + ".csv"); }
-fs::path counts_file(const fs::path& dir, std::size_t i) { return dir / "counts" / (item_name(i) + ".bin"); }
 
 /// config.resolved.toml's record of each continuous tuner's search space.
 std::string tuner_space_toml(const Plan& plan) {
@@ -73,25 +72,66 @@ class Progress {
   std::mutex m_;
 };
 
-/// trials.csv = header + every item fragment in index order; false when some item is missing.
-bool assemble_trials(const fs::path& out, std::size_t items) {
-  std::string all = csv_line(trials_header());
-  for (std::size_t i = 0; i < items; ++i) {
-    const fs::path f = item_file(out, i);
-    if (!fs::exists(f)) return false;
-    all += read_file(f);
+/// Every work item of a run folder checked (run_folder.hpp check_item): the missing ones and the
+/// damaged ones, each named; the rows of trials.csv when none is either.
+struct Assembly {
+  std::vector<std::size_t> missing;
+  std::vector<std::string> damaged;
+  std::string trials;
+};
+
+Assembly check_items(const Plan& plan, const fs::path& dir) {
+  Assembly a;
+  a.trials = csv_line(trials_header());
+  for (std::size_t i = 0; i < plan.items; ++i) {
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(item_file(dir, i), ec))) {
+      a.missing.push_back(i);
+      continue;
+    }
+    ItemCheck c = check_item(plan, dir, i);
+    if (!c.problem.empty()) a.damaged.push_back(std::move(c.problem));
+    else if (a.damaged.empty()) a.trials += c.rows;
   }
-  write_file_atomic(out / "trials.csv", all);
-  return true;
+  return a;
 }
 
-/// The config a run folder ran, validated as it was (its manifest's quick flag and trial count).
-ExperimentConfig config_of_run(const fs::path& dir) {
-  const auto m = nlohmann::json::parse(read_file(dir / "manifest.json"));
+/// Throws naming the damaged items (at most 10) of a folder, with what recomputes them.
+void refuse_damaged(const fs::path& dir, const Assembly& a, const std::string& remedy) {
+  if (a.damaged.empty()) return;
+  std::string list;
+  for (std::size_t k = 0; k < a.damaged.size() && k < 10; ++k) list += "\n  " + a.damaged[k];
+  if (a.damaged.size() > 10) list += fmt::format("\n  ... and {} more", a.damaged.size() - 10);
+  throw std::runtime_error(fmt::format("{}: {} damaged work item{}, nothing written:{}\n{}", dir.string(), a.damaged.size(),
+                                       a.damaged.size() == 1 ? "" : "s", list, remedy));
+}
+
+/// The config a run folder ran, validated as it was (its binding's quick flag and trial count).
+ExperimentConfig config_of_run(const fs::path& dir, const RunBinding& b) {
   LoadOptions lo;
-  lo.quick = m.at("quick").get<bool>();
-  lo.trials = m.at("trials").get<std::size_t>();
-  return parse_config(read_file(dir / "config.toml"), m.at("config").get<std::string>(), lo);
+  lo.quick = b.quick;
+  lo.trials = b.trials;
+  return parse_config(read_file(dir / "config.toml"), b.config, lo);
+}
+
+/// A folder's binding, or an error saying it is not a run folder of this imubench.
+RunBinding binding_or_refuse(const fs::path& dir, const std::string& what) {
+  if (auto b = read_binding(dir)) return *b;
+  throw std::runtime_error(fmt::format("{}: {} has no run.json: not a run folder, or written by an imubench before run.json "
+                                       "(run its config again)", what, dir.string()));
+}
+
+/// The body of config.resolved.toml: the config, every resolved source key, the tuners' spaces.
+std::string resolved_toml(const Plan& plan) {
+  return plan.cfg.text + "\n# ---- resolved source\n" + plan.source->resolved_toml() + tuner_space_toml(plan);
+}
+
+/// A run folder's plan, checked against the folder's binding (the binary must resolve the same).
+std::unique_ptr<const Plan> plan_of_run(const fs::path& dir, const RunBinding& b, const std::string& what) {
+  std::unique_ptr<const Plan> plan = make_plan(config_of_run(dir, b), Workspace::current());
+  const std::string why = binding_mismatch(b, binding_of(*plan, b.config, resolved_toml(*plan), b.shard_k, b.shard_n));
+  if (!why.empty()) throw std::runtime_error(fmt::format("{}: {}: {}", what, dir.string(), why));
+  return plan;
 }
 
 /// The stages after the work items: summary.csv, the tables, the study's passes over them.
@@ -125,7 +165,7 @@ std::vector<double> run_items(const Plan& plan, const fs::path& out, const std::
       const SourceItem it = plan.source->load(i);
       const ItemOutput r = run_item(plan, it, per_thread[static_cast<std::size_t>(omp_get_thread_num())]);
       write_file_atomic(counts_file(out, i), r.counts);
-      write_file_atomic(item_file(out, i), r.rows);  // last: marks the item done
+      write_file_atomic(item_file(out, i), item_text(i, r.rows, r.counts));  // last: marks the item done
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(err_m);
       if (first_error.empty()) first_error = fmt::format("work item {}: {}", i, e.what());
@@ -151,12 +191,81 @@ std::string grid_csv(const ExperimentConfig& cfg) {
   return grid;
 }
 
-/// A fresh run never mixes with an old one; a resumed one keeps its finished items.
-void prepare_folder(const fs::path& out, bool resume) {
-  if (!resume && fs::exists(out / "manifest.json"))
-    for (const char* sub : {"items", "counts"}) fs::remove_all(out / sub);
+/// A fresh run replaces the run it finds (every file but the lock); a resumed one must be the same
+/// run: same binding, every finished item in the shard resumed, a damaged item run again.
+void prepare_folder(const Plan& plan, const fs::path& out, const RunBinding& now, bool resume) {
+  if (!resume) clear_run_folder(out);
+  if (const auto old = resume ? read_binding(out) : std::nullopt) {
+    if (const std::string why = binding_mismatch(*old, now); !why.empty())
+      throw std::runtime_error(fmt::format("--resume: {}: {}; run without --resume to replace it, or give another --out", out.string(), why));
+    for (std::size_t i : items_present(out)) {
+      if (i >= plan.items || !now.holds(i))
+        throw std::runtime_error(fmt::format("--resume: {} holds work item {}, which is not in shard {} (it ran as shard {}): resume it "
+                                             "with --shard {}, or merge it", out.string(), i, now.shard(), old->shard(), old->shard()));
+      if (const ItemCheck c = check_item(plan, out, i); !c.problem.empty()) {
+        std::fprintf(stderr, "imubench: warning: %s; running work item %zu again\n", c.problem.c_str(), i);
+        fs::remove(item_file(out, i));
+        fs::remove(counts_file(out, i));
+      }
+    }
+  }
   fs::create_directories(out / "items");
   fs::create_directories(out / "counts");
+}
+
+/// Swaps a finished staging folder into place: `out` is replaced in one step (renameat2's exchange)
+/// and only then is the old content removed; without one, the old folder is renamed away first.
+void commit_folder(const fs::path& staging, const fs::path& out) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(out, ec))) {
+    fs::rename(staging, out);
+    return;
+  }
+  const FolderLock lock(out, true);
+  if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, out.c_str(), RENAME_EXCHANGE) != 0) {
+    const fs::path old = staging.string() + ".old";
+    fs::rename(out, old);
+    fs::rename(staging, out);
+    fs::remove_all(old);
+    return;
+  }
+  fs::remove_all(staging);  // now the old content
+}
+
+/// The merge's inputs, checked: distinct folders (none the output), the same run in each, every work
+/// item in exactly one of them and in its shard, every item whole. Returns the plan and each item's folder.
+std::pair<std::unique_ptr<const Plan>, std::vector<fs::path>> check_merge_inputs(const std::vector<std::string>& dirs, const fs::path& out,
+                                                                              const RunBinding& first) {
+  std::vector<RunBinding> b;
+  for (std::size_t d = 0; d < dirs.size(); ++d) {
+    std::error_code ec;
+    for (std::size_t e = 0; e < d; ++e)
+      if (fs::equivalent(dirs[d], dirs[e], ec)) throw std::runtime_error(fmt::format("merge: {} is given twice ({})", dirs[d], dirs[e]));
+    if (fs::exists(out, ec) && fs::equivalent(dirs[d], out, ec)) throw std::runtime_error("merge: --out " + out.string() + " is one of the inputs");
+    b.push_back(binding_or_refuse(dirs[d], "merge"));
+    if (const std::string why = binding_mismatch(b.back(), first); !why.empty())
+      throw std::runtime_error(fmt::format("merge: {} is not a shard of the run in {}: {}", dirs[d], dirs.front(), why));
+  }
+  std::unique_ptr<const Plan> plan = plan_of_run(dirs.front(), first, "merge");
+  std::vector<fs::path> owner(plan->items);
+  for (std::size_t d = 0; d < dirs.size(); ++d)
+    for (std::size_t i : items_present(dirs[d])) {
+      if (i >= plan->items || !b[d].holds(i))
+        throw std::runtime_error(fmt::format("merge: {} holds work item {}, which is not in its shard {}", dirs[d], i, b[d].shard()));
+      if (!owner[i].empty()) throw std::runtime_error(fmt::format("merge: work item {} is in both {} and {}", i, owner[i].string(), dirs[d]));
+      owner[i] = dirs[d];
+    }
+  std::vector<std::size_t> missing;
+  for (std::size_t i = 0; i < plan->items; ++i)
+    if (owner[i].empty()) missing.push_back(i);
+  if (!missing.empty())
+    throw std::runtime_error(fmt::format("merge: {} of {} work items are missing (first: item {}): run every shard first", missing.size(),
+                                         plan->items, missing.front()));
+  std::vector<std::string> damaged;
+  for (std::size_t i = 0; i < plan->items; ++i)
+    if (const ItemCheck c = check_item(*plan, owner[i], i); !c.problem.empty()) damaged.push_back(owner[i].string() + "/" + c.problem);
+  refuse_damaged(out, Assembly{{}, damaged, {}}, "Run the shard again with --resume, then merge.");
+  return {std::move(plan), std::move(owner)};
 }
 
 }  // namespace
@@ -172,11 +281,18 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const fs::path out = o.out.empty() ? plan->workspace.run_dir(plan->cfg.name, o.quick) : fs::path(o.out);
 
-  prepare_folder(out, o.resume);
+  const FolderState state = check_output_folder(out, "--out");
+  if (o.resume && state == FolderState::old_run)
+    throw std::runtime_error("--resume: " + out.string() + " was written by an imubench before run.json: run it again without --resume");
+  fs::create_directories(out);
+  const FolderLock lock(out, true);
+  remove_temporaries(out);
+  const std::string resolved = resolved_toml(*plan);
+  const RunBinding binding = binding_of(*plan, config_path, resolved, o.shard_k, o.shard_n);
+  prepare_folder(*plan, out, binding, o.resume && state == FolderState::run);
+  write_binding(out, binding);
   write_file_atomic(out / "config.toml", plan->cfg.text);
-  write_file_atomic(out / "config.resolved.toml", "# resolved configuration of " + config_path + "\n" + plan->cfg.text +
-                                                      "\n# ---- resolved source\n" + plan->source->resolved_toml() +
-                                                      tuner_space_toml(*plan));
+  write_file_atomic(out / "config.resolved.toml", "# resolved configuration of " + config_path + "\n" + resolved);
   write_file_atomic(out / "grid.csv", grid_csv(plan->cfg));
 
   const auto t_prepare = std::chrono::steady_clock::now();
@@ -186,50 +302,74 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
 
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < plan->items; ++i) {
-    if (i % o.shard_n + 1 != o.shard_k) continue;
-    if (o.resume && fs::exists(item_file(out, i))) continue;
+    std::error_code ec;
+    if (!binding.holds(i) || fs::exists(item_file(out, i), ec)) continue;
     todo.push_back(i);
   }
   const std::vector<double> seconds = run_items(*plan, out, todo, o);
   for (std::size_t a = 0; a < plan->cfg.algorithms.size(); ++a) times.algorithm_s.emplace_back(plan->cfg.algorithms[a].label, seconds[a]);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   write_manifest(out, *plan, config_path, todo.size(), o.shard_k, o.shard_n, wall, times);
-  if (assemble_trials(out, plan->items)) finish_run(*plan, out);
+  const Assembly a = check_items(*plan, out);
+  refuse_damaged(out, a, "Run again with --resume to recompute them.");
+  if (a.missing.empty()) {
+    write_file_atomic(out / "trials.csv", a.trials);
+    finish_run(*plan, out);
+  }
   return out.string();
 }
 
 void merge_runs(const std::vector<std::string>& dirs, const std::string& out_s) {
   if (dirs.empty()) throw std::invalid_argument("merge: give at least one run folder");
   const fs::path out = out_s;
-  const ExperimentConfig first = config_of_run(dirs.front());
-  fs::create_directories(out / "items");
-  fs::create_directories(out / "counts");
-  double wall = 0;
-  std::size_t items = 0;
-  for (const auto& d : dirs) {
-    const auto m = nlohmann::json::parse(read_file(fs::path(d) / "manifest.json"));
-    if (read_file(fs::path(d) / "config.toml") != first.text) throw std::runtime_error("merge: " + d + " ran a different config");
-    wall += m.at("wall_time_s").get<double>();
-    items = m.at("work_items").get<std::size_t>();
-    for (const char* sub : {"items", "counts"})
-      for (const auto& f : fs::directory_iterator(fs::path(d) / sub))
-        if (f.path().extension() == ".csv" || f.path().extension() == ".bin")
-          write_file_atomic(out / sub / f.path().filename(), read_file(f.path()));
+  check_output_folder(out, "merge --out");  // refuses a symlink, a file, a folder that holds no run
+  std::vector<std::unique_ptr<FolderLock>> locks;  // no shard may be written while it is merged
+  for (const auto& d : dirs) locks.push_back(std::make_unique<FolderLock>(d, false));
+  RunBinding first = binding_or_refuse(dirs.front(), "merge");
+  const auto [plan, owner] = check_merge_inputs(dirs, out, first);
+
+  // Everything is built in a staging folder beside the output and swapped in when complete.
+  const fs::path staging = out.parent_path() / fmt::format(".{}.merge.tmp{}", out.filename().string(), static_cast<long>(::getpid()));
+  fs::remove_all(staging);
+  try {
+    fs::create_directories(staging / "items");
+    fs::create_directories(staging / "counts");
+    for (std::size_t i = 0; i < plan->items; ++i) {
+      fs::copy_file(item_file(owner[i], i), item_file(staging, i));
+      fs::copy_file(counts_file(owner[i], i), counts_file(staging, i));
+    }
+    for (const char* f : {"config.toml", "config.resolved.toml", "grid.csv"})
+      write_file_atomic(staging / f, read_file(fs::path(dirs.front()) / f));
+    first.shard_k = first.shard_n = 1;
+    write_binding(staging, first);
+    double wall = 0;
+    for (const auto& d : dirs) wall += nlohmann::json::parse(read_file(fs::path(d) / "manifest.json")).at("wall_time_s").get<double>();
+    auto m = nlohmann::json::parse(read_file(fs::path(dirs.front()) / "manifest.json"));
+    m["wall_time_s"] = wall;
+    m["merged_from"] = dirs;
+    m["shard"] = "merged";
+    write_file_atomic(staging / "manifest.json", m.dump(2) + "\n");
+    report_run(staging.string());
+    commit_folder(staging, out);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    throw;
   }
-  for (const char* f : {"config.toml", "config.resolved.toml", "grid.csv"})
-    if (fs::exists(fs::path(dirs.front()) / f)) write_file_atomic(out / f, read_file(fs::path(dirs.front()) / f));
-  auto m = nlohmann::json::parse(read_file(fs::path(dirs.front()) / "manifest.json"));
-  m["wall_time_s"] = wall;
-  m["merged_from"] = dirs;
-  m["shard"] = "merged";
-  write_file_atomic(out / "manifest.json", m.dump(2) + "\n");
-  if (!assemble_trials(out, items)) throw std::runtime_error("merge: some work items are missing (run every shard first)");
-  report_run(out_s);
 }
 
-void report_run(const std::string& dir) {
-  const std::unique_ptr<const Plan> plan = make_plan(config_of_run(dir), Workspace::current());
-  if (!assemble_trials(dir, plan->items)) throw std::runtime_error(dir + ": the run is incomplete (some work items are missing)");
+void report_run(const std::string& dir_s) {
+  const fs::path dir = dir_s;
+  const FolderLock lock(dir, true);
+  remove_temporaries(dir);
+  const RunBinding b = binding_or_refuse(dir, "report");
+  const std::unique_ptr<const Plan> plan = plan_of_run(dir, b, "report");
+  const Assembly a = check_items(*plan, dir);
+  refuse_damaged(dir, a, "Run `imubench run CONFIG --out " + dir.string() + " --resume` to recompute them.");
+  if (!a.missing.empty())
+    throw std::runtime_error(fmt::format("{}: the run is incomplete: {} of {} work items are missing (first: item {})", dir.string(),
+                                         a.missing.size(), plan->items, a.missing.front()));
+  write_file_atomic(dir / "trials.csv", a.trials);
   run_stages(*plan, StudyStage::At::before_items, dir);  // deterministic: the same common thresholds as the run
   finish_run(*plan, dir);
 }

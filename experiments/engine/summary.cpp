@@ -14,6 +14,7 @@
 #include "experiments/engine/files.hpp"
 #include "experiments/engine/manifest.hpp"
 #include "experiments/engine/plan.hpp"
+#include "experiments/engine/run_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -293,7 +294,10 @@ using Results = std::vector<std::vector<std::map<std::size_t, ItemResult>>>;
 Results read_trials(const Plan& plan, const fs::path& dir, std::map<std::size_t, std::string>& recording_of,
                     std::map<std::string, std::set<std::string>>& poor_coverage) {
   const ExperimentConfig& cfg = plan.cfg;
-  const CsvTable trials = read_csv_file((dir / "trials.csv").string());
+  const std::string origin = (dir / "trials.csv").string();
+  const CsvTable trials = read_csv_file(origin);
+  TrialRows check(plan);  // a row that does not belong to the plan is named, never summarised
+  check.header(trials.header, origin);
   const int c_item = trials.column("item"), c_cell = trials.column("cell"), c_label = trials.column("label"),
             c_stage = trials.column("stage"), c_grid = trials.column("grid_cell"), c_params = trials.column("params"),
             c_metric = trials.column("metric"), c_value = trials.column("value"), c_status = trials.column("status"),
@@ -301,7 +305,9 @@ Results read_trials(const Plan& plan, const fs::path& dir, std::map<std::size_t,
   std::map<std::string, std::size_t> by_label;
   for (std::size_t a = 0; a < cfg.algorithms.size(); ++a) by_label[cfg.algorithms[a].label] = a;
   Results res(cfg.algorithms.size(), std::vector<std::map<std::size_t, ItemResult>>(cfg.cells.size()));
-  for (const auto& row : trials.rows) {
+  for (std::size_t k = 0; k < trials.rows.size(); ++k) {
+    const auto& row = trials.rows[k];
+    check.row(row, fmt::format("{}:{}", origin, k + 2));  // line k + 2: after the header
     const std::size_t a = by_label.at(row[c_label]);
     const std::size_t cell = std::stoul(row[c_cell]), item = std::stoul(row[c_item]), g = std::stoul(row[c_grid]);
     ItemResult& r = res[a][cell][item];
@@ -324,6 +330,7 @@ Results read_trials(const Plan& plan, const fs::path& dir, std::map<std::size_t,
     if (row[c_status].rfind("failed", 0) == 0) p->failed = true;
     if (row[c_status].rfind("warning:poor_coverage", 0) == 0) poor_coverage[row[c_label]].insert(row[c_item]);
   }
+  check.complete(origin);
   return res;
 }
 
