@@ -36,6 +36,12 @@ def read_csv(path):
 
 
 def col(rows, name):
+    """A column by name, or by name with a unit suffix (`imubench correct` writes acc_x_m_s2)."""
+    if rows and name not in rows[0]:
+        match = [k for k in rows[0] if k.startswith(name + "_")]
+        if len(match) != 1:
+            raise KeyError(f"no column {name} (or {name}_UNIT) in {list(rows[0])}")
+        name = match[0]
     return np.array([float(r[name]) if r[name] not in ("", "nan") else np.nan for r in rows])
 
 

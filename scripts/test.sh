@@ -17,9 +17,11 @@ if [ "$asan" = 1 ]; then
   # AddressSanitizer + UBSan over the unit tests of the libraries below the algorithm families
   # (core math, synthesizer, readers): their targets alone are built, so the sanitizer pass fits
   # CI's budget; ASAN_ALL=1 scripts/test.sh runs every unit-test target under the sanitizers.
-  unit_targets="test_core test_synth test_datasets"
+  # The fuzz targets of the readers are labelled unit too: ctest fails on a labelled test whose
+  # executable was not built, so they are always in the list.
+  unit_targets="test_core test_synth test_datasets fuzz_csv fuzz_mat fuzz_model"
   if [ "${ASAN_ALL:-0}" = 1 ]; then
-    unit_targets=$(cd "$here/tests" && for d in */; do d=${d%/}; case "$d" in support|data|configs|cli) continue ;; esac; ls "$d"/*.cpp 2>/dev/null | grep -vq '_data\.cpp$' && echo "test_$d"; done | sort -u)
+    unit_targets="$(cd "$here/tests" && for d in */; do d=${d%/}; case "$d" in support|data|configs|cli|fuzz) continue ;; esac; ls "$d"/*.cpp 2>/dev/null | grep -vq '_data\.cpp$' && echo "test_$d"; done | sort -u) fuzz_csv fuzz_mat fuzz_model"
   fi
   # shellcheck disable=SC2086
   "$here/scripts/build.sh" asan $unit_targets

@@ -6,33 +6,28 @@
 // carries it as extra "temp_bias".
 #pragma once
 
-#include <string>
-
 #include "algorithms/core/calibrator.hpp"
 #include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/params.hpp"
 
 namespace imubench {
 
-class GyroKnownAngle final : public Calibrator {
+struct GyroKnownAngleParams {
+  /// Fewest turns in total (default 4); every axis needs at least one.
+  int min_turns = 4;
+  /// Angle told for turns whose session carries none (deg); 0 (default): the session's told_rad is required.
+  double told_angle_deg = 0.0;
+  /// Bias model: 0 (default) the mean of the static poses; 1 or 2 a b(T) polynomial of that order
+  /// over the poses' temperatures (needs temp_c and a span >= 2 degC).
+  int temp_order = 0;
+};
+
+class GyroKnownAngle final : public TriadCalibrator<GyroKnownAngleParams, SensorKind::gyr> {
  public:
-  struct Params {
-    /// Fewest turns in total (default 4); every axis needs at least one.
-    int min_turns = 4;
-    /// Angle told for turns whose session carries none (deg); 0 (default): the session's told_rad is required.
-    double told_angle_deg = 0.0;
-    /// Bias model: 0 (default) the mean of the static poses; 1 or 2 a b(T) polynomial of that order
-    /// over the poses' temperatures (needs temp_c and a span >= 2 degC).
-    int temp_order = 0;
-  };
+  using TriadCalibrator::TriadCalibrator;
   static const ParamTable<Params>& param_table();
-  explicit GyroKnownAngle(const Params& p) : p_(p) {}
   static Descriptor describe();
   CalibResult calibrate(const CalibSession& session) const override;
-  SensorKind sensor() const override { return SensorKind::gyr; }
-
- private:
-  Params p_;
 };
 
 }  // namespace imubench

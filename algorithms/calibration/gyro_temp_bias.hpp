@@ -9,22 +9,19 @@
 
 namespace imubench {
 
-class GyroTempBias final : public Calibrator {
+struct GyroTempBiasParams {
+  /// Polynomial order in T: 1 (default, >= 3 segments) or 2 (>= 4 segments).
+  int order = 1;
+  /// Smallest accepted temperature span over the segments (°C, default 2).
+  double min_span_c = 2.0;
+};
+
+class GyroTempBias final : public TriadCalibrator<GyroTempBiasParams, SensorKind::gyr> {
  public:
-  struct Params {
-    /// Polynomial order in T: 1 (default, >= 3 segments) or 2 (>= 4 segments).
-    int order = 1;
-    /// Smallest accepted temperature span over the segments (°C, default 2).
-    double min_span_c = 2.0;
-  };
+  using TriadCalibrator::TriadCalibrator;
   static const ParamTable<Params>& param_table();
-  explicit GyroTempBias(const Params& p) : p_(p) {}
   static Descriptor describe();
   CalibResult calibrate(const CalibSession& session) const override;
-  SensorKind sensor() const override { return SensorKind::gyr; }
-
- private:
-  Params p_;
 };
 
 }  // namespace imubench

@@ -90,4 +90,16 @@ class Calibrator {
   virtual SensorKind sensor() const = 0;
 };
 
+/// Base of a calibrator of one fixed triad with parameters P: the constructor and sensor() once.
+template <class P, SensorKind Kind>
+class TriadCalibrator : public Calibrator {
+ public:
+  using Params = P;
+  explicit TriadCalibrator(const Params& p) : p_(p) {}
+  SensorKind sensor() const override { return Kind; }
+
+ protected:
+  Params p_;
+};
+
 }  // namespace imubench
