@@ -6,9 +6,9 @@
 
 #include <cctype>
 #include <cerrno>
-#include <cstring>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -130,7 +130,8 @@ int run_main(int argc, char** argv) {
   std::size_t trials = 0;
   auto* run = app.add_subcommand("run", "run an experiment config");
   run->add_option("config", run_config, "experiment config (TOML)")->required()->check(CLI::ExistingFile);
-  auto* run_out = run->add_option("--out", ro.out, "output folder (default results/runs/NAME); a run folder there is replaced (--resume: continued)");
+  auto* run_out =
+      run->add_option("--out", ro.out, "output folder (default results/runs/NAME); a run folder there is replaced (--resume: continued)");
   run->add_option("--threads", ro.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run->add_option("--trials", trials, "override the Monte Carlo trial count")->check(CLI::PositiveNumber);
   run->add_option("--shard", shard, "run the deterministic slice k of N (1-based): work item i belongs to shard (i mod N) + 1");

@@ -5,11 +5,11 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -176,7 +176,8 @@ FolderState check_output_folder(const fs::path& out, const std::string& what) {
     if (m.contains("config_hash") && m.contains("work_items")) return FolderState::old_run;
   } catch (const std::exception&) {
   }
-  throw std::runtime_error(fmt::format("{} {} holds files but no imubench run (no run.json): give an empty or new folder", what, out.string()));
+  throw std::runtime_error(
+      fmt::format("{} {} holds files but no imubench run (no run.json): give an empty or new folder", what, out.string()));
 }
 
 void clear_run_folder(const fs::path& dir) {
@@ -257,13 +258,15 @@ ItemCheck check_item(const Plan& plan, const fs::path& dir, std::size_t item) {
   if (end.rfind(kEndLine + item_name(item) + ": ", 0) != 0) return {name + ": its end line names another item: " + end, {}};
   if (std::string why = check_item_rows(plan, rows, item, name); !why.empty()) return {std::move(why), {}};
   const fs::path cf = counts_file(dir, item);
-  if (!fs::is_regular_file(fs::symlink_status(cf, ec))) return {name + ": its counts file counts/" + item_name(item) + ".bin is missing", {}};
+  if (!fs::is_regular_file(fs::symlink_status(cf, ec)))
+    return {name + ": its counts file counts/" + item_name(item) + ".bin is missing", {}};
   const std::string counts = read_file(cf);
   if (end != end_line(item, rows, counts)) {
     const auto n = std::count(rows.begin(), rows.end(), '\n');
     if (end.find(fmt::format(": {} rows, ", n)) == std::string::npos)
       return {fmt::format("{}: {} rows where its end line says otherwise (truncated or edited)", name, n), {}};
-    if (end.find("rows " + hash_hex(rows) + ",") == std::string::npos) return {name + ": its rows do not match their hash (corrupted or edited)", {}};
+    if (end.find("rows " + hash_hex(rows) + ",") == std::string::npos)
+      return {name + ": its rows do not match their hash (corrupted or edited)", {}};
     return {"counts/" + item_name(item) + ".bin: does not match the hash in " + name + " (corrupted or edited)", {}};
   }
   return {{}, std::move(rows)};
@@ -291,9 +294,11 @@ void TrialRows::row(const std::vector<std::string>& r, const std::string& where)
   const std::uint64_t item = number(0), cell = number(1), trial = number(3), seed = number(5), g = number(9);
   if (item >= plan_.items) throw bad(fmt::format("item {} is not one of the {} work items", item, plan_.items));
   if (cell != item / plan_.trials) throw bad(fmt::format("cell {} is not item {}'s cell ({})", cell, item, item / plan_.trials));
-  if (r[2] != plan_.cfg.cells[cell].label) throw bad(fmt::format("cell label '{}' is not cell {}'s ('{}')", r[2], cell, plan_.cfg.cells[cell].label));
+  if (r[2] != plan_.cfg.cells[cell].label)
+    throw bad(fmt::format("cell label '{}' is not cell {}'s ('{}')", r[2], cell, plan_.cfg.cells[cell].label));
   if (trial != item % plan_.trials) throw bad(fmt::format("trial {} is not item {}'s trial ({})", trial, item, item % plan_.trials));
-  if (r[4] != plan_.source->trial_id(trial)) throw bad(fmt::format("recording '{}' is not trial {}'s ('{}')", r[4], trial, plan_.source->trial_id(trial)));
+  if (r[4] != plan_.source->trial_id(trial))
+    throw bad(fmt::format("recording '{}' is not trial {}'s ('{}')", r[4], trial, plan_.source->trial_id(trial)));
   const std::uint64_t want_seed = plan_.cfg.source_kind == "synth" ? trial_seed(plan_.cfg.master_seed, cell, trial) : 0;
   if (seed != want_seed) throw bad(fmt::format("data seed {} is not item {}'s ({})", seed, item, want_seed));
   const auto it = by_label_.find(r[7]);
@@ -308,7 +313,8 @@ void TrialRows::row(const std::vector<std::string>& r, const std::string& where)
   if (r[11].empty()) throw bad("the metric is empty");
   if (!is_number_text(r[12])) throw bad("value '" + r[12] + "' is not a number");
   const std::string& st = r[13];
-  if (st != "ok" && st.rfind("warning:", 0) != 0 && st.rfind("failed:", 0) != 0) throw bad("status '" + st + "' is not ok, warning:… or failed:…");
+  if (st != "ok" && st.rfind("warning:", 0) != 0 && st.rfind("failed:", 0) != 0)
+    throw bad("status '" + st + "' is not ok, warning:… or failed:…");
   auto& seen = seen_[item];
   if (seen.empty()) seen.resize(plan_.cfg.algorithms.size());
   Seen& s = seen[it->second];

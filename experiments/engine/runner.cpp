@@ -90,8 +90,10 @@ Assembly check_items(const Plan& plan, const fs::path& dir) {
       continue;
     }
     ItemCheck c = check_item(plan, dir, i);
-    if (!c.problem.empty()) a.damaged.push_back(std::move(c.problem));
-    else if (a.damaged.empty()) a.trials += c.rows;
+    if (!c.problem.empty())
+      a.damaged.push_back(std::move(c.problem));
+    else if (a.damaged.empty())
+      a.trials += c.rows;
   }
   return a;
 }
@@ -117,8 +119,10 @@ ExperimentConfig config_of_run(const fs::path& dir, const RunBinding& b) {
 /// A folder's binding, or an error saying it is not a run folder of this imubench.
 RunBinding binding_or_refuse(const fs::path& dir, const std::string& what) {
   if (auto b = read_binding(dir)) return *b;
-  throw std::runtime_error(fmt::format("{}: {} has no run.json: not a run folder, or written by an imubench before run.json "
-                                       "(run its config again)", what, dir.string()));
+  throw std::runtime_error(
+      fmt::format("{}: {} has no run.json: not a run folder, or written by an imubench before run.json "
+                  "(run its config again)",
+                  what, dir.string()));
 }
 
 /// The body of config.resolved.toml: the config, every resolved source key, the tuners' spaces.
@@ -197,11 +201,14 @@ void prepare_folder(const Plan& plan, const fs::path& out, const RunBinding& now
   if (!resume) clear_run_folder(out);
   if (const auto old = resume ? read_binding(out) : std::nullopt) {
     if (const std::string why = binding_mismatch(*old, now); !why.empty())
-      throw std::runtime_error(fmt::format("--resume: {}: {}; run without --resume to replace it, or give another --out", out.string(), why));
+      throw std::runtime_error(
+          fmt::format("--resume: {}: {}; run without --resume to replace it, or give another --out", out.string(), why));
     for (std::size_t i : items_present(out)) {
       if (i >= plan.items || !now.holds(i))
-        throw std::runtime_error(fmt::format("--resume: {} holds work item {}, which is not in shard {} (it ran as shard {}): resume it "
-                                             "with --shard {}, or merge it", out.string(), i, now.shard(), old->shard(), old->shard()));
+        throw std::runtime_error(
+            fmt::format("--resume: {} holds work item {}, which is not in shard {} (it ran as shard {}): resume it "
+                        "with --shard {}, or merge it",
+                        out.string(), i, now.shard(), old->shard(), old->shard()));
       if (const ItemCheck c = check_item(plan, out, i); !c.problem.empty()) {
         std::fprintf(stderr, "imubench: warning: %s; running work item %zu again\n", c.problem.c_str(), i);
         fs::remove(item_file(out, i));
@@ -235,13 +242,14 @@ void commit_folder(const fs::path& staging, const fs::path& out) {
 /// The merge's inputs, checked: distinct folders (none the output), the same run in each, every work
 /// item in exactly one of them and in its shard, every item whole. Returns the plan and each item's folder.
 std::pair<std::unique_ptr<const Plan>, std::vector<fs::path>> check_merge_inputs(const std::vector<std::string>& dirs, const fs::path& out,
-                                                                              const RunBinding& first) {
+                                                                                 const RunBinding& first) {
   std::vector<RunBinding> b;
   for (std::size_t d = 0; d < dirs.size(); ++d) {
     std::error_code ec;
     for (std::size_t e = 0; e < d; ++e)
       if (fs::equivalent(dirs[d], dirs[e], ec)) throw std::runtime_error(fmt::format("merge: {} is given twice ({})", dirs[d], dirs[e]));
-    if (fs::exists(out, ec) && fs::equivalent(dirs[d], out, ec)) throw std::runtime_error("merge: --out " + out.string() + " is one of the inputs");
+    if (fs::exists(out, ec) && fs::equivalent(dirs[d], out, ec))
+      throw std::runtime_error("merge: --out " + out.string() + " is one of the inputs");
     b.push_back(binding_or_refuse(dirs[d], "merge"));
     if (const std::string why = binding_mismatch(b.back(), first); !why.empty())
       throw std::runtime_error(fmt::format("merge: {} is not a shard of the run in {}: {}", dirs[d], dirs.front(), why));
@@ -252,7 +260,8 @@ std::pair<std::unique_ptr<const Plan>, std::vector<fs::path>> check_merge_inputs
     for (std::size_t i : items_present(dirs[d])) {
       if (i >= plan->items || !b[d].holds(i))
         throw std::runtime_error(fmt::format("merge: {} holds work item {}, which is not in its shard {}", dirs[d], i, b[d].shard()));
-      if (!owner[i].empty()) throw std::runtime_error(fmt::format("merge: work item {} is in both {} and {}", i, owner[i].string(), dirs[d]));
+      if (!owner[i].empty())
+        throw std::runtime_error(fmt::format("merge: work item {} is in both {} and {}", i, owner[i].string(), dirs[d]));
       owner[i] = dirs[d];
     }
   std::vector<std::size_t> missing;
@@ -322,7 +331,7 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
 void merge_runs(const std::vector<std::string>& dirs, const std::string& out_s) {
   if (dirs.empty()) throw std::invalid_argument("merge: give at least one run folder");
   const fs::path out = out_s;
-  check_output_folder(out, "merge --out");  // refuses a symlink, a file, a folder that holds no run
+  check_output_folder(out, "merge --out");         // refuses a symlink, a file, a folder that holds no run
   std::vector<std::unique_ptr<FolderLock>> locks;  // no shard may be written while it is merged
   for (const auto& d : dirs) locks.push_back(std::make_unique<FolderLock>(d, false));
   RunBinding first = binding_or_refuse(dirs.front(), "merge");

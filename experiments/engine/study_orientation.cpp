@@ -106,8 +106,10 @@ class OrientationStudy final : public Study {
       }
       const double rmse = n ? std::sqrt(sum / static_cast<double>(n)) : NAN;
       ev.metrics.push_back({"rmse_deg", std::isfinite(rmse) ? rmse : NAN});
-      if (n == 0) ev.status = no_samples(s);
-      else if (!std::isfinite(rmse)) ev.status = Status::failed("diverged", "non-finite angle estimate");
+      if (n == 0)
+        ev.status = no_samples(s);
+      else if (!std::isfinite(rmse))
+        ev.status = Status::failed("diverged", "non-finite angle estimate");
       return ev;
     }
     if (tr.q_eb.size() != s.size()) {
@@ -148,8 +150,10 @@ class OrientationStudy final : public Study {
     ev.metrics.push_back({metric_, headline});
     for (const auto& [name, v] : {std::pair{"total_deg", total}, {"heading_deg", heading}, {"inclination_deg", incl}})
       if (name != metric_) ev.metrics.push_back({name, v});
-    if (n == 0) ev.status = no_samples(s);
-    else if (!std::isfinite(headline)) ev.status = Status::failed("diverged", "non-finite orientation estimate");
+    if (n == 0)
+      ev.status = no_samples(s);
+    else if (!std::isfinite(headline))
+      ev.status = Status::failed("diverged", "non-finite orientation estimate");
     return ev;
   }
 

@@ -58,11 +58,16 @@ std::string key_text(const TableModel& t, const RowSummary& r, const char* sep) 
 std::string tex_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '\\') o += "\\textbackslash{}";
-    else if (c == '~') o += "\\textasciitilde{}";
-    else if (c == '^') o += "\\textasciicircum{}";
-    else if (c == '_' || c == '%' || c == '&' || c == '#' || c == '$' || c == '{' || c == '}') o += std::string("\\") + c;
-    else o += c;
+    if (c == '\\')
+      o += "\\textbackslash{}";
+    else if (c == '~')
+      o += "\\textasciitilde{}";
+    else if (c == '^')
+      o += "\\textasciicircum{}";
+    else if (c == '_' || c == '%' || c == '&' || c == '#' || c == '$' || c == '{' || c == '}')
+      o += std::string("\\") + c;
+    else
+      o += c;
   }
   return o;
 }
