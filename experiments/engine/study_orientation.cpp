@@ -40,12 +40,13 @@ class OrientationStudy final : public Study {
     }
     for (auto [key, dst] : {std::pair{"rate_rms_above_dps", &rate_above_}, {"rate_rms_below_dps", &rate_below_}})
       if (const auto* n = o.get(key)) {
-        if (!n->is_number() || *n->value<double>() < 0)
-          throw ConfigError(where(cfg.path, n) + "metric." + key + ": must be a number >= 0 (deg/s)");
+        if (!n->is_number() || !(*n->value<double>() >= 0) || std::isinf(*n->value<double>()))
+          throw ConfigError(where(cfg.path, n) + "metric." + key + ": must be a finite number >= 0 (deg/s)");
         *dst = *n->value<double>();
       }
     if (const auto* n = o.get("warmup_s")) {
-      if (!n->is_number() || *n->value<double>() < 0) throw ConfigError(where(cfg.path, n) + "metric.warmup_s: must be a number >= 0");
+      if (!n->is_number() || !(*n->value<double>() >= 0) || std::isinf(*n->value<double>()))
+        throw ConfigError(where(cfg.path, n) + "metric.warmup_s: must be a finite number >= 0");
       warmup_s_ = *n->value<double>();
     }
     if (const auto* n = o.get("mask")) {

@@ -121,6 +121,10 @@ TEST(Robustness, QuickOverridesAndTableReferencesAreCheckedBeforeAnyTrial) {
   EXPECT_NE(e.find("table[0].reference"), std::string::npos) << e;
   e = error_of(with(base, "stem = \"smoke\"", "stem = \"../../x\""));
   EXPECT_NE(e.find("table[0].stem"), std::string::npos) << e;
+  for (const char* v : {"nan", "inf", "-1.0"}) {  // the campaign (tests/campaign) found nan and inf accepted
+    e = error_of(with(base, "warmup_s = 7.5", std::string("warmup_s = ") + v));
+    EXPECT_NE(e.find("metric.warmup_s: must be a finite number >= 0"), std::string::npos) << v << ": " << e;
+  }
   e = error_of(with(base, "name = \"rmse_deg\"", "name = \"rmse_deg\"\nbogus = 1"));
   EXPECT_NE(e.find("cfg.toml:"), std::string::npos) << e;
   EXPECT_NE(e.find("metric.bogus"), std::string::npos) << e;
