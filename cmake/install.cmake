@@ -8,6 +8,9 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+if(IMUBENCH_FAMILIES_FROM)  # the families are another build's archives: nothing to install here
+  return()
+endif()
 set(IMUBENCH_EXPORTED imubench_core imubench_calibration imubench_detection imubench_fusion imubench_families imubench_algorithms)
 # Position-independent code, so that the static libraries also link into shared objects (the Python
 # module, a user's plugin); OFF builds neither the module nor PIC (a faster local rebuild).

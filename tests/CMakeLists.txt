@@ -12,6 +12,7 @@ function(imubench_add_test target label sources)
                              IMUBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
   target_link_libraries(${target} PRIVATE ${ARGN} imubench_datasets GTest::gtest_main)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${label}")
+  set_property(GLOBAL APPEND PROPERTY IMUBENCH_${label}_TEST_TARGETS ${target})
 endfunction()
 
 function(imubench_test_dir dir)
@@ -88,7 +89,15 @@ foreach(reader csv mat model)
   endif()
   target_include_directories(fuzz_${reader} PRIVATE ${IMUBENCH_SOURCE_DIR})
   target_link_libraries(fuzz_${reader} PRIVATE imubench_datasets)
+  set_property(GLOBAL APPEND PROPERTY IMUBENCH_unit_TEST_TARGETS fuzz_${reader})
 endforeach()
+
+# What scripts/test.sh builds: `unit_tests` (every executable of a unit-labelled test, which the
+# asan preset runs under the sanitizers) and `data_tests` (the executables of the data-labelled ones).
+get_property(unit_targets GLOBAL PROPERTY IMUBENCH_unit_TEST_TARGETS)
+get_property(data_targets GLOBAL PROPERTY IMUBENCH_data_TEST_TARGETS)
+add_custom_target(unit_tests DEPENDS ${unit_targets})
+add_custom_target(data_tests DEPENDS ${data_targets})
 
 # The data manifest against the shared copies (label data: skipped without the data root, except
 # under CI=true). scripts/fetch_data.sh downloads the same files where there is a network.
