@@ -10,6 +10,7 @@ packages=(
   libfmt-dev libtomlplusplus-dev libcli11-dev libmatio-dev libhdf5-dev nlohmann-json3-dev
   python3 python3-numpy python3-scipy python3-matplotlib
   pybind11-dev python3-pybind11 python3-pytest python3-dev
+  slurm-wlm munge
 )
 
 missing=()

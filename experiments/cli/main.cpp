@@ -112,6 +112,49 @@ bool unknown_subcommand(const CLI::App& app, int argc, char** argv) {
   return true;
 }
 
+/// apply's --param k=v list into aa.params, and its input given one way.
+void finish_apply_args(cli::ApplyArgs& aa, const std::vector<std::string>& params) {
+  for (const auto& p : params) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--param '" + p + "': expected k=v");
+    aa.params[p.substr(0, eq)] = parse_param_text(p.substr(eq + 1));
+  }
+  if (aa.input.empty() == aa.dataset.empty()) throw std::invalid_argument("apply: give either an input file or --dataset (not both)");
+  if (!aa.dataset.empty() && aa.recording.empty()) throw std::invalid_argument("apply: --dataset needs --recording");
+  if (aa.dataset.empty() && !aa.recording.empty()) throw std::invalid_argument("apply: --recording needs --dataset");
+}
+
+/// `imubench correct`: its options into `ca`.
+CLI::App* add_correct(CLI::App& app, cli::CorrectArgs& ca) {
+  auto* correct = app.add_subcommand("correct", "apply saved calibrations (MODEL.json, one per sensor) to a recording");
+  correct->add_option("input", ca.input, "recording (generic CSV or .mat)")->required()->check(CLI::ExistingFile);
+  correct->add_option("--model", ca.models, "MODEL.json written by `imubench apply CALIBRATOR` (repeatable: acc, gyr, mag)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  correct->add_option("--out", ca.out, "output CSV (default stdout); triad columns carry their units (gyr_x_rad_s, acc_x_m_s2, mag_x_ut)");
+  add_input_flags(correct, ca.in);
+  return correct;
+}
+
+/// `imubench score`: its options into `sc`.
+CLI::App* add_score(CLI::App& app, cli::ScoreArgs& sc) {
+  auto* score = app.add_subcommand("score", "score an estimate made by any tool: orientation, 1-D angle, detection or calibration metrics");
+  score->add_option("estimate", sc.estimate, "CSV with qw,qx,qy,qz | angle_deg | active[,score] columns, or a MODEL.json")
+      ->required()
+      ->check(CLI::ExistingFile);
+  score->add_option("--truth", sc.truth, "reference CSV (qw..qz, angle_ref_deg, active_ref, movement; or a synth CSV), or a session for a MODEL.json")
+      ->check(CLI::ExistingFile);
+  score->add_option("--dataset", sc.dataset, "score against a dataset recording's truth (e.g. broad, wagyromag_rig)");
+  score->add_option("--recording", sc.recording, "recording id of --dataset, or a unique prefix or suffix");
+  score->add_option("--json", sc.json_out, "also write the metrics as JSON to this file (- for stdout)");
+  score->add_option("--frame", sc.frame, "earth frame of the estimate's quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  score->add_option("--truth-frame", sc.truth_frame, "earth frame of the --truth quaternions (default enu)")->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  score->add_option("--warmup-s", sc.warmup_s, "seconds at the start not scored (default: the dataset's rule, else 0)")->check(CLI::NonNegativeNumber);
+  score->add_flag("--remove-heading-offset", sc.remove_heading_offset, "remove the mean heading error first (6D filters, BROAD's rule)");
+  add_input_flags(score, sc.in, false);
+  return score;
+}
+
 int run_main(int argc, char** argv) {
   // Keep freed memory in the process: the spectral detectors' per-signal caches (~2 MB) would
   // otherwise be returned to the kernel and faulted in again for every signal (5x slower ltsd).
@@ -176,29 +219,10 @@ int run_main(int argc, char** argv) {
   add_input_flags(apply, aa.in);
 
   cli::CorrectArgs ca;
-  auto* correct = app.add_subcommand("correct", "apply saved calibrations (MODEL.json, one per sensor) to a recording");
-  correct->add_option("input", ca.input, "recording (generic CSV or .mat)")->required()->check(CLI::ExistingFile);
-  correct->add_option("--model", ca.models, "MODEL.json written by `imubench apply CALIBRATOR` (repeatable: acc, gyr, mag)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  correct->add_option("--out", ca.out, "output CSV (default stdout); triad columns carry their units (gyr_x_rad_s, acc_x_m_s2, mag_x_ut)");
-  add_input_flags(correct, ca.in);
+  auto* correct = add_correct(app, ca);
 
   cli::ScoreArgs sc;
-  auto* score = app.add_subcommand("score", "score an estimate made by any tool: orientation, 1-D angle, detection or calibration metrics");
-  score->add_option("estimate", sc.estimate, "CSV with qw,qx,qy,qz | angle_deg | active[,score] columns, or a MODEL.json")
-      ->required()
-      ->check(CLI::ExistingFile);
-  score->add_option("--truth", sc.truth, "reference CSV (qw..qz, angle_ref_deg, active_ref, movement; or a synth CSV), or a session for a MODEL.json")
-      ->check(CLI::ExistingFile);
-  score->add_option("--dataset", sc.dataset, "score against a dataset recording's truth (e.g. broad, wagyromag_rig)");
-  score->add_option("--recording", sc.recording, "recording id of --dataset, or a unique prefix or suffix");
-  score->add_option("--json", sc.json_out, "also write the metrics as JSON to this file (- for stdout)");
-  score->add_option("--frame", sc.frame, "earth frame of the estimate's quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
-  score->add_option("--truth-frame", sc.truth_frame, "earth frame of the --truth quaternions (default enu)")->check(CLI::IsMember({"enu", "ned", "nwu"}));
-  score->add_option("--warmup-s", sc.warmup_s, "seconds at the start not scored (default: the dataset's rule, else 0)")->check(CLI::NonNegativeNumber);
-  score->add_flag("--remove-heading-offset", sc.remove_heading_offset, "remove the mean heading error first (6D filters, BROAD's rule)");
-  add_input_flags(score, sc.in, false);
+  auto* score = add_score(app, sc);
 
   std::string rig_out = "results/real";
   auto* rig = app.add_subcommand("rig-calibration", "the Wagyromag rig's own calibration in the S T M form (no fit)");
@@ -235,14 +259,7 @@ int run_main(int argc, char** argv) {
     }
     if (*syn) return cli::cmd_synth(sa);
     if (*apply) {
-      for (const auto& p : params) {
-        const auto eq = p.find('=');
-        if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--param '" + p + "': expected k=v");
-        aa.params[p.substr(0, eq)] = parse_param_text(p.substr(eq + 1));
-      }
-      if (aa.input.empty() == aa.dataset.empty()) throw std::invalid_argument("apply: give either an input file or --dataset (not both)");
-      if (!aa.dataset.empty() && aa.recording.empty()) throw std::invalid_argument("apply: --dataset needs --recording");
-      if (aa.dataset.empty() && !aa.recording.empty()) throw std::invalid_argument("apply: --recording needs --dataset");
+      finish_apply_args(aa, params);
       return cli::cmd_apply(aa);
     }
     if (*correct) return cli::cmd_correct(ca);
