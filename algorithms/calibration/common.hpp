@@ -1,5 +1,6 @@
-// Shared helpers of the calibrators (spec-calibration §3): failed results that never look like an
-// identity model, pose lookup by label, pose means, and the norm-only model form (M dropped).
+// Shared helpers of the calibrators (docs/studies/calibration.md#sessions-and-statuses): failed
+// results that never look like an identity model, pose lookup by label, pose means, and the
+// norm-only model form (M dropped).
 #pragma once
 
 #include <string>
@@ -36,7 +37,9 @@ Status check_finite(const std::vector<Vec3>& y, const char* who);
 std::vector<Vec3> norm_input(const CalibSession& s, const std::string& input);
 
 /// Norm-only model from an estimate u = C (y - b): A = C^-1 split by LQ and M dropped (A = S·T),
-/// phi/theta/psi marked not identified (spec §2.3). Invalid when C is singular or not finite.
+/// phi/theta/psi marked not identified
+/// (docs/studies/calibration.md#norm-only-methods-and-alignment). Invalid when C is singular or not
+/// finite.
 SensorModel norm_only_model(const Mat3& C, const Vec3& b);
 
 /// Condition number (sigma_max / sigma_min) of a 3x3 matrix.

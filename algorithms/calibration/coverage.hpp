@@ -1,7 +1,8 @@
-// Input-data optimizer (spec-calibration §6, the thesis's proposal): how well the sample directions
-// cover the sphere, as the number of empty bins of an 80 (theta) x 100 (phi) = 8000-bin histogram
-// around a linear sphere-fit centre. Valid iff empty < threshold; the threshold is ROC-tuned per
-// N bucket by the engine (calib_coverage) and passed in, never read from a file here.
+// Input-data optimizer (the thesis's proposal, docs/studies/calibration.md#coverage-check): how
+// well the sample directions cover the sphere, as the number of empty bins of an 80 (theta) x 100
+// (phi) = 8000-bin histogram around a linear sphere-fit centre. Valid iff empty < threshold; the
+// threshold is ROC-tuned per N bucket by the engine (calib_coverage) and passed in, never read from
+// a file here.
 #pragma once
 
 #include <array>
@@ -28,8 +29,9 @@ CoverageReport coverage(const std::vector<Vec3>& y, const CoverageParams& p = {}
 /// E_N = sum_i (1 - a_i)^N, a_i the area fraction of bin i.
 double expected_empty_bins(std::size_t n, const CoverageParams& p = {});
 
-/// ROC of the empty-bin indicator (spec §6 ROC tuning): a subset is flagged when empty >= t (the
-/// check passes iff empty < t), the positives are the subsets whose fit missed the target.
+/// ROC of the empty-bin indicator (docs/studies/calibration.md#roc-tuning): a subset is flagged
+/// when empty >= t (the check passes iff empty < t), the positives are the subsets whose fit missed
+/// the target.
 struct CoverageRoc {
   std::size_t n_pos = 0, n_neg = 0;
   double auc = NAN;        ///< P(empty_pos > empty_neg) + P(tie)/2; NaN without both classes

@@ -1,9 +1,10 @@
 // ferraris1995 — Ferraris, Grimaldi & Parvis, "Procedure for effortless in-field calibration of
-// three-axial rate gyro and accelerometers", Sensors and Materials 7(5), 1995 (spec-calibration §4,
-// §5.1). Built: the closed-form six-position accelerometer fit (U_d = 2g·K·R, unit-row R) and the
-// three-rotation gyroscope fit with the acceleration sensitivity K_ga, in the FerrarisForm
-// K_a R_a b_a K_g R_g K_ga b_g; `compat = "imucal"` reproduces mad-lab-fau/imucal exactly
-// (diag(B) bias, rectangle sum / fs, fixed expected angle, g = 9.81, degrees).
+// three-axial rate gyro and accelerometers", Sensors and Materials 7(5), 1995
+// (docs/studies/calibration.md#ferraris1995, #known-angle-ferraris-rotations). Built: the
+// closed-form six-position accelerometer fit (U_d = 2g·K·R, unit-row R) and the three-rotation
+// gyroscope fit with the acceleration sensitivity K_ga, in the FerrarisForm K_a R_a b_a K_g R_g
+// K_ga b_g; `compat = "imucal"` reproduces mad-lab-fau/imucal exactly (diag(B) bias, rectangle sum
+// / fs, fixed expected angle, g = 9.81, degrees).
 #pragma once
 
 #include <string>
@@ -21,11 +22,13 @@ class Ferraris1995 final : public Calibrator {
     /// session's acc_y, then the three rotations). Default "acc".
     std::string sensor = "acc";
     /// Accelerometer bias: "column_mean" (mean of the three columns of B, uses all poses; default)
-    /// or "imucal_diag" (diag(B), as imucal). Spec §4, decision 6.
+    /// or "imucal_diag" (diag(B), as imucal); see "Ferraris bias" in
+    /// docs/studies/calibration.md#reconstructions-and-decisions.
     std::string bias_form = "column_mean";
     /// "none" (default) or "imucal": imucal_diag bias, rectangle sum / fs_hz, fixed expected angle
     /// (default -360 deg), gravity 9.81, gyro output in deg/s; an improper R_g is kept in the
-    /// FerrarisForm and the gyro model is failed{improper_axes} (spec §5.1, decision 12).
+    /// FerrarisForm and the gyro model is failed{improper_axes}
+    /// (docs/studies/calibration.md#known-angle-ferraris-rotations).
     std::string compat = "none";
     /// Rotation angle told for each of x_rot, y_rot, z_rot (deg). 0 (default): 360 deg with the sign
     /// taken from the data (sign of W_jj); imucal compat: -360 when 0.
@@ -34,7 +37,7 @@ class Ferraris1995 final : public Calibrator {
     double fs_hz = 0.0;
     /// Gravity used by the fit (m/s^2); 0 (default): the session's ref_norm (imucal compat: 9.81).
     double gravity_m_s2 = 0.0;
-    /// Largest accepted cond(U_d) (default 1e3, spec §4).
+    /// Largest accepted cond(U_d) (default 1e3, docs/studies/calibration.md#ferraris1995).
     double max_cond = 1e3;
     /// Nominal gyro sensitivity (raw units per rad/s) for the 25 % angle check; 0 (default):
     /// 1 when the session is SI, else the check is skipped.

@@ -1,7 +1,8 @@
 // fong2008 — Fong, Ong & Nee, "Methods for in-field user calibration of an inertial measurement unit without
-// external equipment", Meas. Sci. Technol. 19, 2008. RECONSTRUCTION of the form (spec decision 11):
+// external equipment", Meas. Sci. Technol. 19, 2008. RECONSTRUCTION of the form
+// (docs/studies/calibration.md#reconstructions-and-decisions):
 // LM on J1, C = U·diag(k) with U upper unit-diagonal (imu_tk's body-frame form). Its gyro part is
-// gyro_acc_aided (spec §5.2).
+// gyro_acc_aided (docs/studies/calibration.md#accelerometer-aided).
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
 // frosio2009 — Frosio, Pedersini & Borghese, "Autocalibration of MEMS accelerometers", IEEE TIM 58(6), 2009.
 // Built: J2 on >= 9 static pose means with 9 parameters (symmetric C, b) and the noise-bias
-// correction tr(CΣCᵀ)/n_p (RECONSTRUCTION of the correction, spec decision 11).
+// correction tr(CΣCᵀ)/n_p (RECONSTRUCTION of the correction,
+// docs/studies/calibration.md#reconstructions-and-decisions).
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
 // gebre2006 — Gebre-Egziabher et al., "Calibration of strapdown magnetometers in magnetic field domain",
 // J. Aerosp. Eng. 19, 2006. Built: step 1 pseudo-linear LS of the axis-aligned ellipsoid
-// (RECONSTRUCTION of its exact form, spec §4 decision 11), step 2 LM on J1 with C lower-triangular.
+// (RECONSTRUCTION of its exact form, docs/studies/calibration.md#reconstructions-and-decisions),
+// step 2 LM on J1 with C lower-triangular.
 #pragma once
 
 #include <string>

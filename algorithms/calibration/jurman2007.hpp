@@ -1,6 +1,7 @@
 // jurman2007 — Jurman et al., "Calibration and data fusion solution for the miniature attitude and heading
-// reference system", Sens. Actuators A 138, 2007. RECONSTRUCTION (spec §4): linear LS quadric fit
-// with the trace constraint a + b + c = 1 (c substituted, 9 unknowns), eigen-decomposition of Q̂.
+// reference system", Sens. Actuators A 138, 2007. RECONSTRUCTION
+// (docs/studies/calibration.md#jurman2007): linear LS quadric fit with the trace constraint a + b +
+// c = 1 (c substituted, 9 unknowns), eigen-decomposition of Q̂.
 #pragma once
 
 #include <string>

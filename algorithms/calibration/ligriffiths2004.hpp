@@ -1,6 +1,7 @@
 // ligriffiths2004 — Li & Griffiths, "Least squares ellipsoid specific fitting", GMP 2004. Built: the quadric fit with
 // the ellipsoid constraint 4J - I² = 1 (largest generalised eigenvalue), symmetric extraction; also
-// the common initial guess of every iterative method (spec §3).
+// the common initial guess of every iterative method
+// (docs/studies/calibration.md#common-initial-guess).
 #pragma once
 
 #include <string>

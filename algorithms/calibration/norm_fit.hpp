@@ -1,4 +1,4 @@
-// Nonlinear least squares of the norm methods (spec-calibration §3 "Solvers"): the correction
+// Nonlinear least squares of the norm methods (docs/studies/calibration.md#solvers): the correction
 // u = C(p)(y - b) in one of the published parameterisations of C, the residuals
 //   J1: r = ref - ‖h‖,  J2: r = ref² - ‖h‖² (+ tr(CΣCᵀ)/n, Frosio's noise-bias term),  h = C(y - b),
 // with analytic Jacobians chained through dC/dp (dual numbers for the parameterisation only, once
@@ -71,8 +71,9 @@ struct NormFit {
 /// warning{ill_conditioned}; no convergence -> failed{no_convergence}.
 NormFit norm_fit(const NormData& d, const Mat3& C0, const Vec3& b0, const NormFitOptions& o);
 
-/// The common initial guess (§3): ligriffiths2004 scaled to ref; if non-PD the axis-pair start
-/// when the six Ferraris labels exist, else centroid + isotropic scale.
+/// The common initial guess (docs/studies/calibration.md#common-initial-guess): ligriffiths2004
+/// scaled to ref; if non-PD the axis-pair start when the six Ferraris labels exist, else centroid +
+/// isotropic scale.
 struct Start {
   Mat3 C = Mat3::Identity();
   Vec3 b = Vec3::Zero();

@@ -79,7 +79,8 @@ bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, b
     return false;
   }
   out.directions = distinct_directions(out.y);
-  // Coverage (§6): skipped for labelled six-position data, and when switched off.
+  // Coverage (docs/studies/calibration.md#plug-in-policy): skipped for labelled six-position data,
+  // and when switched off.
   if (c.coverage_policy != "off" && !has_six_labels(s)) {
     CoverageParams cp;
     // A threshold set on the method wins over the session's tuned buckets; pose means (a few dozen

@@ -1,6 +1,8 @@
-// What every norm-only (9-parameter) calibrator shares (spec-calibration §2.3, §3, §6): the common
-// parameters (sensor, input, ref_norm, solver, coverage policy), the input checks (sensor kind,
-// finite samples, enough points, one-plane data, coverage), and the result form (A = S·T, M dropped).
+// What every norm-only (9-parameter) calibrator shares
+// (docs/studies/calibration.md#norm-only-methods-and-alignment, #common-machinery,
+// #coverage-check): the common parameters (sensor, input, ref_norm, solver, coverage policy), the
+// input checks (sensor kind, finite samples, enough points, one-plane data, coverage), and the
+// result form (A = S·T, M dropped).
 #pragma once
 
 #include <functional>
@@ -15,7 +17,8 @@
 namespace imubench::calib {
 
 struct NormCommon {
-  /// Triad: "auto" (default: the session's kind), "acc" or "mag" (spec §4, conclusion (e)).
+  /// Triad: "auto" (default: the session's kind), "acc" or "mag" (the thesis found acc and mag
+  /// algorithms interchangeable, docs/studies/calibration.md#the-thesiss-study).
   std::string sensor = "auto";
   /// "auto" (default: pose means for acc, samples for mag), "pose_means" or "samples".
   std::string input = "auto";
@@ -23,7 +26,8 @@ struct NormCommon {
   double ref_norm = 0.0;
   /// Nonlinear solver: "lm" (Ceres LM, default), "subplex" or "bobyqa" (NLopt cross-check).
   std::string solver = "lm";
-  /// Coverage check before fitting (§6): "warn" (default, experiments), "refuse" (imubench apply), "off".
+  /// Coverage check before fitting (docs/studies/calibration.md#plug-in-policy): "warn" (default,
+  /// experiments), "refuse" (imubench apply), "off".
   std::string coverage_policy = "warn";
   /// Empty-bin threshold of the coverage check (of 8000), any N; 0 (default): the session's
   /// ROC-tuned buckets (CalibSession::coverage_thresholds), else reported, not enforced.
@@ -31,15 +35,15 @@ struct NormCommon {
 };
 
 /// The NormCommon fields of a ParamTable (P derives from NormCommon).
-#define IMUBENCH_NORM_COMMON_FIELDS(P)                                                                        \
-  choice<P>("sensor", &P::sensor, {"auto", "acc", "mag"}, "triad: auto (session kind), acc or mag"),        \
-      choice<P>("input", &P::input, {"auto", "pose_means", "samples"},                                       \
-                "fitted points: auto (acc pose means, mag samples), pose_means or samples"),                 \
-      real<P>("ref_norm", &P::ref_norm, 0.0, 1e9, "", "reference norm; 0 = the session's ref_norm"),        \
-      choice<P>("solver", &P::solver, {"lm", "subplex", "bobyqa"}, "Ceres LM or NLopt cross-check"),        \
-      choice<P>("coverage_policy", &P::coverage_policy, {"warn", "refuse", "off"},                           \
-                "input-data coverage check before the fit (spec §6)"),                                      \
-      real<P>("coverage_threshold", &P::coverage_threshold, 0.0, 8000.0, "bins",                             \
+#define IMUBENCH_NORM_COMMON_FIELDS(P)                                                               \
+  choice<P>("sensor", &P::sensor, {"auto", "acc", "mag"}, "triad: auto (session kind), acc or mag"), \
+      choice<P>("input", &P::input, {"auto", "pose_means", "samples"},                               \
+                "fitted points: auto (acc pose means, mag samples), pose_means or samples"),         \
+      real<P>("ref_norm", &P::ref_norm, 0.0, 1e9, "", "reference norm; 0 = the session's ref_norm"), \
+      choice<P>("solver", &P::solver, {"lm", "subplex", "bobyqa"}, "Ceres LM or NLopt cross-check"), \
+      choice<P>("coverage_policy", &P::coverage_policy, {"warn", "refuse", "off"},                   \
+                "input-data coverage check before the fit (docs/studies/calibration.md)"),           \
+      real<P>("coverage_threshold", &P::coverage_threshold, 0.0, 8000.0, "bins",                     \
               "empty-bin threshold of the coverage check; 0 = report only")
 
 /// The common parameters' table (a method without parameters of its own uses it as is).

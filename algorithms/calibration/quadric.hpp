@@ -1,4 +1,4 @@
-// Algebraic ellipsoid fits (spec-calibration §4, "Quadric notation"): the design rows
+// Algebraic ellipsoid fits (docs/studies/calibration.md#quadric-notation): the design rows
 // d = [x², y², z², 2yz, 2xz, 2xy, 2x, 2y, 2z, 1] on data centred and scaled to unit RMS, the
 // extraction of (C, b) from the coefficients v = [a b c f g h p q r d], and the fits shared by
 // several calibrators (ligriffiths2004 is also the common initial guess of every iterative method).
@@ -41,8 +41,9 @@ struct EllipsoidFit {
 
 enum class RootForm { symmetric, upper_cholesky };
 
-/// Extraction (§4): c0 = -Q^-1 q, kappa = c0ᵀQc0 - d, Q̂ = Q/kappa must be PD (else
-/// failed{non_pd_quadric}); C = ref·root(Q̂)/scale, b = centre + scale·c0.
+/// Extraction (docs/studies/calibration.md#quadric-notation): c0 = -Q^-1 q, kappa = c0ᵀQc0 - d, Q̂
+/// = Q/kappa must be PD (else failed{non_pd_quadric}); C = ref·root(Q̂)/scale, b = centre +
+/// scale·c0.
 EllipsoidFit extract_ellipsoid(const Vec10& v, const Normalisation& nz, double ref, RootForm form);
 
 /// Li & Griffiths (2004) constrained fit 4J - I² = 1 (largest generalised eigenvalue).

@@ -1,6 +1,7 @@
 // Session builder: turns a recording (ImuSeries) into the CalibSession of one triad, from its
 // per-sample `label` column (x_p..z_a, pose_NN poses; x_rot.., turn_NN rotations) or, without
-// labels, from the static-interval detector (spec-calibration §3). Used by `imubench apply`.
+// labels, from the static-interval detector (docs/studies/calibration.md#static-interval-detector).
+// Used by `imubench apply`.
 #pragma once
 
 #include "algorithms/calibration/static_detector.hpp"

@@ -1,6 +1,7 @@
 // Static-interval detector in the imu_tk form (Tedaldi, Pretto & Menegatti, ICRA 2014;
-// imu_tk src/filters.cpp), spec-calibration §3: a centred window of w samples, static while the norm
-// of the unbiased per-axis variance stays below k·tau, tau = that norm over the initial rest.
+// imu_tk src/filters.cpp), docs/studies/calibration.md#static-interval-detector: a centred window
+// of w samples, static while the norm of the unbiased per-axis variance stays below k·tau, tau =
+// that norm over the initial rest.
 #pragma once
 
 #include <vector>

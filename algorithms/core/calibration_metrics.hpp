@@ -1,6 +1,7 @@
-// Calibration scores (spec-calibration §2.3, §7, §8). Everything here works on calibrated vectors
-// already divided by the reference norm (g for the accelerometer, |B| for the magnetometer, 1 for a
-// normalised run), so a score of 0.01 reads "0.01 g" or "0.01 |B|"; the caller converts units.
+// Calibration scores (docs/studies/calibration.md#norm-only-methods-and-alignment, #configs,
+// #tables-and-figures). Everything here works on calibrated vectors already divided by the
+// reference norm (g for the accelerometer, |B| for the magnetometer, 1 for a normalised run), so a
+// score of 0.01 reads "0.01 g" or "0.01 |B|"; the caller converts units.
 //   - Part-1 element error: per pose and axis, the error against r_p (±1 along the vertical axis of a
 //     six-position label, 0 on the other two), mean over 3 axes × poses. "per_sample" (default) is the
 //     sqrt of the mean over the pose's samples of (r − û)², noise included; "static_mean" is |r − ū|.
@@ -42,8 +43,9 @@ std::vector<Vec3> calibrate_samples(const SensorModel& m, const std::vector<Vec3
 /// two pairs; `ok` (optional) false when the pairs span less than a plane (R then not unique).
 Mat3 kabsch_rotation(const std::vector<Vec3>& from, const std::vector<Vec3>& to, bool* ok = nullptr);
 
-/// The alignment of spec §2.3: Kabsch of the six-labelled poses' means onto their references
-/// (poses without a six label are ignored). Identity and ok = false without two such poses.
+/// The alignment of docs/studies/calibration.md#norm-only-methods-and-alignment: Kabsch of the
+/// six-labelled poses' means onto their references (poses without a six label are ignored).
+/// Identity and ok = false without two such poses.
 Mat3 six_position_alignment(const std::vector<ScoredPose>& training, bool* ok = nullptr);
 
 /// Part-1 element error of the six-labelled poses after rotating by R (NaN without such a pose).

@@ -1,5 +1,6 @@
-// Calibrators (spec-calibration §3): calibrate(session) -> CalibResult. A failure is a Status with
-// a code and a message and model.valid = false — never a silent identity model.
+// Calibrators (docs/studies/calibration.md#common-machinery): calibrate(session) -> CalibResult. A
+// failure is a Status with a code and a message and model.valid = false — never a silent identity
+// model.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +30,8 @@ struct RotationSection {
   Vec3 axis_b = Vec3::Zero();  ///< nominal axis when known
 };
 
-/// Input-data coverage check (spec-calibration §6): spherical histogram of the sample directions.
+/// Input-data coverage check (docs/studies/calibration.md#coverage-check): spherical histogram of
+/// the sample directions.
 struct CoverageReport {
   bool computed = false;
   int bins_total = 0;
@@ -65,8 +67,9 @@ struct CalibSession {
   const SensorModel* aiding = nullptr;    ///< calibrated model of the aiding triad
   std::vector<double> temp_c;             ///< optional
   std::string unit_in = "si";
-  /// ROC-tuned empty-bin thresholds of the coverage check, (N, threshold) sorted by N (spec §6):
-  /// filled by the engine and the CLI from experiments/coverage_thresholds.toml; empty: none.
+  /// ROC-tuned empty-bin thresholds of the coverage check, (N, threshold) sorted by N
+  /// (docs/studies/calibration.md#plug-in-policy): filled by the engine and the CLI from
+  /// experiments/coverage_thresholds.toml; empty: none.
   std::vector<std::pair<double, double>> coverage_thresholds;
 };
 

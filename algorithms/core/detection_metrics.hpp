@@ -1,8 +1,8 @@
-// Metrics of the detection study (spec-detection §3), positive = active (reference 1): accuracy
-// (the thesis's "Precisión"), correlation (Pearson between binary marker and reference = phi = MCC,
-// NaN when either is constant), TPR, FPR, F1, Mann-Whitney ROC AUC (ties count 1/2), trapezoidal
-// AUC over evaluated thresholds (threshold-dependent fsd/ltsd), and the exact per-signal
-// best-threshold sweep.
+// Metrics of the detection study (docs/studies/detection.md#metrics), positive = active (reference
+// 1): accuracy (the thesis's "Precisión"), correlation (Pearson between binary marker and reference
+// = phi = MCC, NaN when either is constant), TPR, FPR, F1, Mann-Whitney ROC AUC (ties count 1/2),
+// trapezoidal AUC over evaluated thresholds (threshold-dependent fsd/ltsd), and the exact
+// per-signal best-threshold sweep.
 #pragma once
 
 #include <cstdint>
@@ -52,10 +52,11 @@ struct BestThreshold {
   double accuracy = 0.0;
 };
 
-/// Exact per-signal sweep (spec-detection §3): sort the score with its labels, evaluate every cut
-/// between distinct values (plus all-active and all-rest), keep the maximum accuracy; ties go to
-/// the lower threshold interval. Interior cuts give the midpoint of adjacent distinct values; the
-/// all-active / all-rest cuts sit half a mean gap (or 0.5 for a constant score) beyond the extremes.
+/// Exact per-signal sweep (docs/studies/detection.md#exact-per-signal-sweep): sort the score with
+/// its labels, evaluate every cut between distinct values (plus all-active and all-rest), keep the
+/// maximum accuracy; ties go to the lower threshold interval. Interior cuts give the midpoint of
+/// adjacent distinct values; the all-active / all-rest cuts sit half a mean gap (or 0.5 for a
+/// constant score) beyond the extremes.
 BestThreshold best_threshold(const std::vector<double>& score, const std::vector<std::uint8_t>& reference);
 
 /// A score ranked once against its reference (the sorted scores of the active samples and of the

@@ -1,5 +1,5 @@
-// Motion-intensity / rest detectors (spec-detection §2): a continuous score per sample,
-// active = score > threshold (1 = activity / intense motion, 0 = rest / smooth).
+// Motion-intensity / rest detectors (docs/studies/detection.md#common-conventions): a continuous
+// score per sample, active = score > threshold (1 = activity / intense motion, 0 = rest / smooth).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Orientation filters (spec-orientation §2): causal, sample by sample.
+// Orientation filters (docs/studies/orientation.md#common-conventions): causal, sample by sample.
 //   prepare(series)  optional, records whole-record statistics for the non-causal forms the thesis used
 //   reset(fs_hz, initial)  derived coefficients; initial == nullptr: initialise from the first sample
 //   update(gyr_b, acc_b, mag_b or nullptr, dt)   SI inputs
@@ -34,7 +34,8 @@ struct SharedInput {
 };
 
 /// The 1-D angle convention of every filter: the accelerometer projection atan2(-v_x, v_z) applied to
-/// the filter's gravity direction in body axes v = R(q_eb)^T e_z (spec-orientation §2).
+/// the filter's gravity direction in body axes v = R(q_eb)^T e_z
+/// (docs/studies/orientation.md#common-conventions).
 double limb_angle_of(const Quat& q_eb);
 
 class OrientationFilter {

@@ -1,4 +1,4 @@
-// Orientation metrics (spec-orientation §2, §6.2).
+// Orientation metrics (docs/studies/orientation.md#common-conventions, #broad).
 //   1-D: RMSE in degrees of an angle estimate against a reference over samples n ≥ n0 (warm-up),
 //        NaN reference samples skipped.
 //   3-D: the BROAD errors (Laidig et al. 2021): q_e = q_est ⊗ q_ref⁻¹, total / heading / inclination
@@ -24,7 +24,7 @@ struct OrientationRmse {
 
 /// BROAD RMS errors over samples k ≥ n0 with mask[k] != 0 (empty mask: all). When remove_heading_offset,
 /// the circular mean δ of the signed heading error 2 atan2(z_e, w_e) (w_e ≥ 0) is removed first:
-/// q_est ← q_z(−δ) ⊗ q_est (spec §6.2, 6D filters; acausal, documented).
+/// q_est ← q_z(−δ) ⊗ q_est (6D filters; acausal, docs/studies/orientation.md#broad).
 OrientationRmse broad_rmse(const std::vector<Quat>& q_est, const std::vector<Quat>& q_ref,
                            const std::vector<std::uint8_t>& mask, bool remove_heading_offset = false,
                            std::size_t n0 = 0);

@@ -1,5 +1,6 @@
-// The sensor model y = S·T·M·u + b of one triad (spec-calibration §2), shared by the synthesizer
-// (the truth it applies) and the calibrators (what they estimate), so errors compare like with like.
+// The sensor model y = S·T·M·u + b of one triad (docs/studies/calibration.md#sensor-model), shared
+// by the synthesizer (the truth it applies) and the calibrators (what they estimate), so errors
+// compare like with like.
 //   S = diag(s) > 0 scale; T lower-triangular with unit rows (non-orthogonality angles
 //   alpha = angle(x,y), beta = angle(x,z), gamma = angle(y,z)); M = Rz(psi) Ry(theta) Rx(phi) misalignment.
 // A = S·T·M is stored; S, T, M come from the LQ split of A (from_affine).
@@ -39,7 +40,7 @@ struct SensorModel {
   Eigen::Vector3d invert(const Eigen::Vector3d& y) const;
   /// LQ decomposition A = S T M. Status failed{improper_axes} when det M < 0.
   Status parts(Parts& out) const;
-  /// The literature's unit-diagonal T_lit = diag(L)^-1 L (spec-calibration §2.1).
+  /// The literature's unit-diagonal T_lit = diag(L)^-1 L (docs/studies/calibration.md#form).
   Eigen::Matrix3d t_literal() const;
 
   /// Builds A = S T M from the 12 parameters (angles in radians).

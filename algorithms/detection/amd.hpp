@@ -1,7 +1,8 @@
 // AMD: acceleration magnitude detector (Skog et al., IEEE TBME 57(11), 2010; thesis AMD).
 // Built: windowed sum T = (1/(sigma_a^2 W)) sum_Omega (|a_k| - g)^2 (default), and `form =
 // "olivares2015"`, the authors' 2015 per-sample form T(k) = (|a_k| - 1 g)^2 / (N sigma_a^2), N = W+1
-// (spec-detection §2.2); only the latter reaches the thesis's thresholds (~0.001).
+// (docs/studies/detection.md#magnitude-detectors-amvd-amd-ared-and-shod); only the latter reaches
+// the thesis's thresholds (~0.001).
 #pragma once
 
 #include "algorithms/detection/magnitude_window.hpp"

@@ -2,7 +2,9 @@
 // detection — an algorithm evaluation", IEEE TBME 57(11), 2010; thesis of A. Olivares, ch. 4).
 // Built: the windowed sum T = (1/(sigma_a^2 W)) sum_Omega |a_k - abar|^2 (default, var_acc = 1 as
 // the thesis formula has no sigma), and `form = "olivares2015"`, the per-sample form of the authors'
-// 2015 MATLAB code as described in spec-detection §2.2. Blind to a constant tilt by construction.
+// 2015 MATLAB code as described in
+// docs/studies/detection.md#magnitude-detectors-amvd-amd-ared-and-shod. Blind to a constant tilt by
+// construction.
 #pragma once
 
 #include "algorithms/detection/magnitude_window.hpp"

@@ -1,7 +1,7 @@
 // ARED: angular rate energy detector (Skog et al., IEEE TBME 57(11), 2010; thesis ARED).
 // Built: windowed sum T = (1/(sigma_w^2 W)) sum_Omega |w_k|^2 (default, var_gyr = 1 (deg/s)^2), and
 // `form = "olivares2015"`, the authors' per-sample form T(k) = |w_k|^2 / N, N = W+1, unscaled as in
-// their code (spec-detection §2.2).
+// their code (docs/studies/detection.md#magnitude-detectors-amvd-amd-ared-and-shod).
 #pragma once
 
 #include "algorithms/detection/magnitude_window.hpp"

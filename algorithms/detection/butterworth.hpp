@@ -1,7 +1,8 @@
 // Digital Butterworth filters in second-order sections and zero-phase filtering, for frd
-// (spec-detection §2.3). Designed by the bilinear transform with pre-warping, like
-// scipy.signal.butter(..., output="sos"); filtfilt like scipy.signal.sosfiltfilt (odd padding of
-// 3 (2 sections + 1) samples, steady-state initial conditions scaled by the edge sample).
+// (docs/studies/detection.md#filter-rectify-detect-frd). Designed by the bilinear transform with
+// pre-warping, like scipy.signal.butter(..., output="sos"); filtfilt like scipy.signal.sosfiltfilt
+// (odd padding of 3 (2 sections + 1) samples, steady-state initial conditions scaled by the edge
+// sample).
 #pragma once
 
 #include <array>

@@ -1,7 +1,8 @@
-// Shared border code of the motion-intensity detectors (spec-detection §2.1): conversion of the SI
-// series into the detector's units, the scalar inputs acc/sum/prod/gyr, and the window/frame
-// alignment rules. Detectors compute in g and deg/s by default because the published thresholds
-// are defined in those units (the declared exception of conventions.hpp).
+// Shared border code of the motion-intensity detectors
+// (docs/studies/detection.md#common-conventions): conversion of the SI series into the detector's
+// units, the scalar inputs acc/sum/prod/gyr, and the window/frame alignment rules. Detectors
+// compute in g and deg/s by default because the published thresholds are defined in those units
+// (the declared exception of conventions.hpp).
 #pragma once
 
 #include <cstddef>

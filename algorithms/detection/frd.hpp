@@ -1,7 +1,8 @@
 // FRD: filter, rectify, detect (thesis of A. Olivares, v(n) = LPF{REC[HPF(x)]}). RECONSTRUCTION:
-// the thesis gives only that chain; spec-detection §2.3 fixes Butterworth high-pass (order 4,
-// 0.3 Hz), full-wave rectification (abs or square), Butterworth low-pass (order 2, 1 Hz), both
-// zero-phase as scipy.signal.sosfiltfilt. Score = filter output; no window. O(L).
+// the thesis gives only that chain; docs/studies/detection.md#filter-rectify-detect-frd fixes
+// Butterworth high-pass (order 4, 0.3 Hz), full-wave rectification (abs or square), Butterworth
+// low-pass (order 2, 1 Hz), both zero-phase as scipy.signal.sosfiltfilt. Score = filter output; no
+// window. O(L).
 #pragma once
 
 #include <string>

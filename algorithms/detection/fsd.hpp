@@ -1,5 +1,6 @@
 // FSD: frame spectral divergence (thesis proposal of A. Olivares, after the spectral-divergence
-// voice activity detectors of Ramírez et al., Speech Communication 42, 2004), spec-detection §2.4:
+// voice activity detectors of Ramírez et al., Speech Communication 42, 2004),
+// docs/studies/detection.md#spectral-detectors-fsd-and-ltsd:
 // V(f) = 10 log10((2/NFFT) sum_l X^2(l,f) / N^2(l)) on Hamming frames of the scalar input, with the
 // noise spectrum N gated-updated on inactive frames (default; the score then depends on the
 // threshold, see prepare()/sweep()) or frozen. The engine is shared with ltsd (spectral_common).

@@ -1,9 +1,10 @@
 // LTSD: long-term spectral divergence (thesis proposal of A. Olivares, after Ramírez et al.,
 // "Efficient voice activity detection algorithms using long-term speech information", Speech
-// Communication 42, 2004), spec-detection §2.4: V(f) = 10 log10((2/NFFT) sum_l E^2(l,f)/N^2(l)) with
-// the long-term envelope E(l,f) = max_{j in J(f)} X(l,j) of order 8, causal J = [f-8, f] by default
-// (the authors' no-delay choice), symmetric [f-8, f+8] (the thesis formula) as an option; gated
-// noise update by default (the score depends on the threshold). The engine is shared with fsd.
+// Communication 42, 2004), docs/studies/detection.md#spectral-detectors-fsd-and-ltsd: V(f) = 10
+// log10((2/NFFT) sum_l E^2(l,f)/N^2(l)) with the long-term envelope E(l,f) = max_{j in J(f)} X(l,j)
+// of order 8, causal J = [f-8, f] by default (the authors' no-delay choice), symmetric [f-8, f+8]
+// (the thesis formula) as an option; gated noise update by default (the score depends on the
+// threshold). The engine is shared with fsd.
 #pragma once
 
 #include <string>

@@ -1,4 +1,5 @@
-// Common engine of the Skog-family magnitude detectors amvd, amd, ared, shod (spec-detection §2.2):
+// Common engine of the Skog-family magnitude detectors amvd, amd, ared, shod
+// (docs/studies/detection.md#magnitude-detectors-amvd-amd-ared-and-shod):
 // O(1)-per-sample sliding window sums (cost independent of W) for the windowed-sum form, and the
 // per-sample `olivares2015` form of the authors' 2015 MATLAB code.
 #pragma once

@@ -20,7 +20,7 @@ const ParamTable<Mbcd::Params>& Mbcd::param_table() {
       real("threshold", &Params::threshold, -1e30, 1e30, "nats", "decision threshold (default 3.5e-6, thesis MBCD-ACC)"),
       choice("form", &Params::form, {"published", "olivares2015"}, "published CUSUM or the authors' 2015 variant"),
       choice("input", &Params::input, {"acc", "sum", "prod", "gyr"}, "scalar input |a|, |a|+|w|, |a||w|, |w|"),
-      choice("align", &Params::align, {"centre", "authors"}, "buffer-to-sample mapping (spec-detection §2.5)"),
+      choice("align", &Params::align, {"centre", "authors"}, "buffer-to-sample mapping (docs/studies/detection.md)"),
       choice("units", &Params::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")};
   return t;
 }

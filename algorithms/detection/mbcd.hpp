@@ -1,5 +1,6 @@
 // MBCD: memory-based CUSUM detector with a Gaussian kernel (thesis proposal of A. Olivares, after
-// Nikovski & Jain, IEEE INDIN 2007), spec-detection §2.5. Built: the published form
+// Nikovski & Jain, IEEE INDIN 2007),
+// docs/studies/detection.md#memory-based-detectors-mbgtd-and-mbcd. Built: the published form
 // T = max_{i<j} sum_{l=j}^N log(mean_{k in after} w_lk / mean_{k in before} w_lk) (the slide's exponent
 // sign typo fixed, no clipping), and `form = "olivares2015"`, the authors' 2015 variant (per-point
 // before/after windows, max(0, .), buffer-start alignment).

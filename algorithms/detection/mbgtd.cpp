@@ -22,7 +22,7 @@ const ParamTable<Mbgtd::Params>& Mbgtd::param_table() {
       choice("norm", &Params::norm, {"sum", "mean", "pyshoe"}, "unnormalised sum, normalised C_ij, or pyshoe's form"),
       choice("space", &Params::space, {"scalar", "vec3"}, "distances on the scalar input or on the acceleration vector"),
       choice("input", &Params::input, {"acc", "sum", "prod", "gyr"}, "scalar input |a|, |a|+|w|, |a||w|, |w|"),
-      choice("align", &Params::align, {"centre", "authors"}, "buffer-to-sample mapping (spec-detection §2.5)"),
+      choice("align", &Params::align, {"centre", "authors"}, "buffer-to-sample mapping (docs/studies/detection.md)"),
       choice("units", &Params::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")};
   return t;
 }

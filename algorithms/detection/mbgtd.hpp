@@ -1,8 +1,9 @@
 // MBGTD: memory-based graph-theoretic detector (thesis proposal of A. Olivares, after Nikovski &
 // Jain, "Memory-based algorithms for abrupt change detection in sensor data streams", IEEE INDIN
-// 2007), spec-detection §2.5. Built: `norm = "sum"` (default, the unnormalised sum the thesis
-// thresholds and the authors' code belong to) T = max_j sum_{p<j} sum_{q>=j} d_pq, O(N) per sample;
-// `norm = "mean"` (the slide's normalised C_ij) and `norm = "pyshoe"` (utiasSTARS/pyshoe's MBGTD).
+// 2007), docs/studies/detection.md#memory-based-detectors-mbgtd-and-mbcd. Built: `norm = "sum"`
+// (default, the unnormalised sum the thesis thresholds and the authors' code belong to) T = max_j
+// sum_{p<j} sum_{q>=j} d_pq, O(N) per sample; `norm = "mean"` (the slide's normalised C_ij) and
+// `norm = "pyshoe"` (utiasSTARS/pyshoe's MBGTD).
 #pragma once
 
 #include <string>

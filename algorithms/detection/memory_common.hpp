@@ -1,7 +1,7 @@
 // Common engine of the memory-based proposals mbgtd and mbcd (thesis of A. Olivares, after Nikovski
 // & Jain, "Memory-based algorithms for abrupt change detection in sensor data streams", 2007),
-// spec-detection §2.5. Each function returns one value per buffer start s = 0 .. L-N (N clipped
-// to L); buffers are x[s .. s+N-1].
+// docs/studies/detection.md#memory-based-detectors-mbgtd-and-mbcd. Each function returns one value
+// per buffer start s = 0 .. L-N (N clipped to L); buffers are x[s .. s+N-1].
 #pragma once
 
 #include <cstddef>
@@ -25,7 +25,9 @@ std::vector<double> mbgtd_normalised(const std::vector<Vec3>& x, std::size_t n, 
 /// mbcd, published Gaussian-kernel CUSUM: T = max_{i<j} sum_{l=j}^N log(mean_{k in [j,N]} w_lk /
 /// mean_{k in [i,j-1]} w_lk), w_lk = exp(-((x_l - x_k)/lambda)^2 / 2).
 std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n, double lambda);
-/// mbcd, the authors' 2015 variant (spec-detection §2.5): max(0, max_{i<j} sum_{m>=j} log(mu_m / nu_m(i))).
+/// mbcd, the authors' 2015 variant
+/// (docs/studies/detection.md#memory-based-detectors-mbgtd-and-mbcd): max(0, max_{i<j} sum_{m>=j}
+/// log(mu_m / nu_m(i))).
 std::vector<double> mbcd_olivares2015(const std::vector<double>& x, std::size_t n, double lambda);
 
 /// Buffer values -> samples. "centre": clamped centred buffer; "end": buffer ending at the sample

@@ -1,7 +1,8 @@
 // SHOD: stance hypothesis optimal detector / SHOE (Skog et al., IEEE TBME 57(11), 2010; thesis SHOD).
 // Built: windowed sum T = (1/W) sum_Omega [|a_k - g abar/|abar||^2/sigma_a^2 + |w_k|^2/sigma_w^2]
 // (default), and `form = "olivares2015"`, the authors' per-sample form with N = W+1 and g = 1 g
-// (spec-detection §2.2). With units = "si", align = "block", W = 5 it is pyshoe's SHOE.
+// (docs/studies/detection.md#magnitude-detectors-amvd-amd-ared-and-shod). With units = "si", align
+// = "block", W = 5 it is pyshoe's SHOE.
 #pragma once
 
 #include "algorithms/detection/magnitude_window.hpp"

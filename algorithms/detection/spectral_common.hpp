@@ -1,5 +1,6 @@
 // Common engine of the spectral proposals fsd and ltsd (thesis of A. Olivares, after Ramírez et
-// al.'s long-term spectral divergence VAD, Speech Communication 42, 2004), spec-detection §2.4:
+// al.'s long-term spectral divergence VAD, Speech Communication 42, 2004),
+// docs/studies/detection.md#spectral-detectors-fsd-and-ltsd:
 // Hamming-windowed frames, NFFT-point magnitude spectra (real_fft.hpp), a noise spectrum initialised on
 // the first frames and, with `gated` update, adapted on every inactive frame, so the score depends
 // on the threshold: the spectra (and the ltsd envelope) are cached once per signal and only the
@@ -93,11 +94,11 @@ struct SpectralParams {
 /// The ParamTable fields of SpectralParams, for a Params struct P derived from it.
 #define IMUBENCH_SPECTRAL_FIELDS(P)                                                                                 \
   choice<P>("input", &P::input, {"acc", "sum", "prod", "gyr"}, "scalar input |a|, |a|+|w|, |a||w|, |w|"),           \
-      integer<P, int>("nfft", &P::nfft, 2, 1 << 20, "bins", "FFT size, even, >= W (default 512)"),                       \
-      integer<P, int>("init_frames", &P::init_frames, 1, 1e6, "frames", "initial noise frames (default 1)"),             \
+      integer<P, int>("nfft", &P::nfft, 2, 1 << 20, "bins", "FFT size, even, >= W (default 512)"),                  \
+      integer<P, int>("init_frames", &P::init_frames, 1, 1e6, "frames", "initial noise frames (default 1)"),        \
       real<P>("alpha", &P::alpha, 0.0, 1.0, "", "noise update factor (default 0.98)"),                              \
       choice<P>("noise_update", &P::noise_update, {"gated", "frozen"}, "noise update on inactive frames, or none"), \
-      choice<P>("align", &P::align, {"centre", "authors"}, "frame-to-sample mapping (spec-detection §2.4)"),        \
+      choice<P>("align", &P::align, {"centre", "authors"}, "frame-to-sample mapping (docs/studies/detection.md)"),  \
       choice<P>("units", &P::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")
 
 /// fsd and ltsd: one engine, configured by window, hop, envelope order and the shared parameters.

@@ -1,8 +1,9 @@
-// Adaptive-filter kernels of the thesis's 1-D fusion scheme (spec-orientation §3.5): one sample in
-// (regressor u, desired d), the a-priori output y = wᵀu out, the weights updated.
+// Adaptive-filter kernels of the thesis's 1-D fusion scheme
+// (docs/studies/orientation.md#adaptive-filters): one sample in (regressor u, desired d), the
+// a-priori output y = wᵀu out, the weights updated.
 //   lms    w ← w + μ e u                                    (Widrow & Hoff)
 //   nlms   w ← w + μ e u / (ε + uᵀu)
-//   mnlms  w ← w + μ e u / (ε + L σ²), σ² a running power of u₀  (RECONSTRUCTION, spec §3.5)
+//   mnlms  w ← w + μ e u / (ε + L σ²), σ² a running power of u₀  (RECONSTRUCTION)
 //   rls    conventional RLS with P(0) = δI (Haykin, Adaptive Filter Theory, ch. 10)
 //   hrls   inverse-QR RLS with one Householder reflection per sample on the square root of P
 //   qrdrls QR-decomposition RLS with L Givens rotations on R = P^{-1/2} and back substitution

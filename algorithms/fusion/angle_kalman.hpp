@@ -1,14 +1,15 @@
 // The two-state angle/bias Kalman filter shared by kf, kf_dynamic, kf_quest and kf_quest_dynamic
-// (spec-orientation §3.3): x = [θ, b] (deg, deg/s), x_k = Φ x_{k−1} + B ω_k with Φ = [[1, −dt], [0, 1]],
-// B = [dt, 0]ᵀ, z = measured angle, H = [1, 0]. Not an algorithm itself (no registry line).
+// (docs/studies/orientation.md#kalman-filter): x = [θ, b] (deg, deg/s), x_k = Φ x_{k−1} + B ω_k
+// with Φ = [[1, −dt], [0, 1]], B = [dt, 0]ᵀ, z = measured angle, H = [1, 0]. Not an algorithm
+// itself (no registry line).
 //
 // Steady state: P and the gains do not depend on the data, and with constant (dt, Q, R) the Riccati
 // recursion converges. Once a step changes every entry of P by at most kFreezeTol relative, P and
 // the gains are frozen while (dt, Q, R) stay the same, and a step is the state update alone (no
 // division, no covariance chain: the kf's batch cost halves; written as a linear map, see steady()). Without freezing, P would not settle
 // anyway: the P⁻ − K S Kᵀ form random-walks in its last bits (≈ 1e-14 relative per step, measured)
-// and follows the last-bit jitter of dt (≈ 1e-12 relative at t ≈ 1000 s, hence the tolerance). dt may differ from the frozen step's by kDtTol relative (timestamps k/fs give
-// differences that vary in their last bits; the state update always uses the sample's own dt); a
+// and follows the last-bit jitter of dt (≈ 1e-12 relative at t ≈ 1000 s, hence the tolerance). dt may differ from the frozen step's by
+// kDtTol relative (timestamps k/fs give differences that vary in their last bits; the state update always uses the sample's own dt); a
 // larger change of dt or any change of the noise terms (kf_dynamic's switch) unfreezes.
 // tests/fusion/test_speed_paths.cpp bounds the angle difference to a never-frozen recursion.
 #pragma once

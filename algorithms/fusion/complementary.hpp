@@ -1,5 +1,5 @@
-// complementary — complementary attitude filter (spec-orientation §3.8; the classic form, e.g.
-// Higgins 1975, Euston et al. 2008): q⁻ = q ⊗ exp(½ ω dt), k = τ/(τ + dt);
+// complementary — complementary attitude filter (docs/studies/orientation.md#complementary-filter;
+// the classic form, e.g. Higgins 1975, Euston et al. 2008): q⁻ = q ⊗ exp(½ ω dt), k = τ/(τ + dt);
 // 9d: q = slerp(q⁻, q_triad, 1 − k) (TRIAD sign-aligned to q⁻); 6d: tilt-only correction, q⁻ rotated
 // by the fraction 1 − k of the shortest rotation bringing R(q⁻)ᵀe_z onto â.
 // The 1-D form θ ← k(θ + ω dt) + (1 − k)θa is what this filter's angle() gives for a pure pitch motion.

@@ -1,11 +1,12 @@
 // ekf — quaternion extended Kalman filter on the gyro with the accelerometer and magnetometer unit
-// vectors as measurements (spec-orientation §3.10; the INMED 2014 "EKF" row, Olivares et al., "Using
-// frequency analysis to improve the precision of human body posture algorithms", after the
-// quaternion EKFs of Sabatini, IEEE TBME 53(7) 2006, without his bias/disturbance states). State q,
-// exact gyro propagation, h(q) = [R(q)ᵀe_z; R(q)ᵀm_e] with analytic Jacobian, R = σ_obs² I.
-// RECONSTRUCTION of the defaults: the spec gives INMED's optimiser start (σ_w, σ_obs) = (0.02, 100);
-// at σ_obs/σ_w = 5000 the correction time constant is ~10⁴ s (gyro integration), so the defaults
-// here are a working filter (0.02, 0.01) and INMED's start belongs in the tuning config.
+// vectors as measurements (docs/studies/orientation.md#quaternion-ekf; the INMED 2014 "EKF" row,
+// Olivares et al., "Using frequency analysis to improve the precision of human body posture
+// algorithms", after the quaternion EKFs of Sabatini, IEEE TBME 53(7) 2006, without his
+// bias/disturbance states). State q, exact gyro propagation, h(q) = [R(q)ᵀe_z; R(q)ᵀm_e] with
+// analytic Jacobian, R = σ_obs² I. RECONSTRUCTION of the defaults: INMED's optimiser start is (σ_w,
+// σ_obs) = (0.02, 100); at σ_obs/σ_w = 5000 the correction time constant is ~10⁴ s (gyro
+// integration), so the defaults here are a working filter (0.02, 0.01) and INMED's start belongs in
+// the tuning config.
 #pragma once
 
 #include "algorithms/fusion/ekf_common.hpp"

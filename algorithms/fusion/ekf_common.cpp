@@ -149,7 +149,8 @@ void EkfAttitude::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b
   } else {
     // Without a field, QUEST would report zero heading; measure instead the predicted attitude with
     // its tilt corrected (shortest rotation taking the predicted earth-frame gravity onto e_z), so
-    // the quaternion measurement carries no heading information (our choice; spec §3.10 is silent).
+    // the quaternion measurement carries no heading information (our choice; the sources are
+    // silent).
     const Vec3 up_e = qp * a;
     z = Quat::FromTwoVectors(up_e, Vec3::UnitZ()) * qp;
   }

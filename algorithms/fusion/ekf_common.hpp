@@ -1,9 +1,10 @@
-// The quaternion EKF shared by ekf, ekf_quest, ekf_gated and ekf_quest_gated (spec-orientation
-// §3.10): state q = [w x y z] (q_eb, ENU), covariance P (4×4). Not an algorithm itself (no registry
-// line). Predict q⁻ = Φ q with the exact rotation Φ = cos(|ω|dt/2) I4 + sin(|ω|dt/2)/|ω| Ω(ω),
-// Q = σ_w² (dt/2)² Ξ(q)Ξ(q)ᵀ; measurement either the unit vectors [â; m̂] with h(q) = [R(q)ᵀe_z;
-// R(q)ᵀm_e] and its analytic Jacobian, or a QUEST quaternion with H = I4; after each update q is
-// normalised and P ← J P Jᵀ with the normalisation Jacobian J = (I − q̂q̂ᵀ)/|q|.
+// The quaternion EKF shared by ekf, ekf_quest, ekf_gated and ekf_quest_gated
+// (docs/studies/orientation.md#quaternion-ekf): state q = [w x y z] (q_eb, ENU), covariance P
+// (4×4). Not an algorithm itself (no registry line). Predict q⁻ = Φ q with the exact rotation Φ =
+// cos(|ω|dt/2) I4 + sin(|ω|dt/2)/|ω| Ω(ω), Q = σ_w² (dt/2)² Ξ(q)Ξ(q)ᵀ; measurement either the unit
+// vectors [â; m̂] with h(q) = [R(q)ᵀe_z; R(q)ᵀm_e] and its analytic Jacobian, or a QUEST quaternion
+// with H = I4; after each update q is normalised and P ← J P Jᵀ with the normalisation Jacobian J =
+// (I − q̂q̂ᵀ)/|q|.
 #pragma once
 
 #include <memory>
@@ -39,13 +40,14 @@ struct QuatEkf {
   void normalise();
 };
 
-/// Options of every EKF variant (spec §3.10).
+/// Options of every EKF variant (docs/studies/orientation.md#quaternion-ekf).
 struct EkfCommonParams : Filter3DCommonParams {
-  /// Initial covariance P0 = p0 I4 (ukf: p0 I3 in rad² of the error rotation), default 0.1 (spec §3.10, §3.11).
+  /// Initial covariance P0 = p0 I4 (ukf: p0 I3 in rad² of the error rotation), default 0.1
+  /// (docs/studies/orientation.md#quaternion-ekf).
   double p0 = 0.1;
   /// Magnetic dip I (deg); NaN (default) = mean of angle(â, m̂) − 90° over the first dip_window_s.
   double dip_deg = std::numeric_limits<double>::quiet_NaN();
-  /// Dip estimation window (s), default 1 (spec §3.9).
+  /// Dip estimation window (s), default 1 (docs/studies/orientation.md#triad-and-quest).
   double dip_window_s = 1.0;
 };
 
@@ -56,7 +58,8 @@ struct EkfCommonParams : Filter3DCommonParams {
       real<P>("dip_window_s", &P::dip_window_s, 0.0, 1e6, "s", "dip estimation window; default 1")
 
 /// Earth-frame field reference m_e = [0, cos I, −sin I] (ENU) for the vector measurements: the dip I
-/// given, or (NaN) the running mean of angle(â, m̂) − 90° over the first window_s seconds (spec §3.9).
+/// given, or (NaN) the running mean of angle(â, m̂) − 90° over the first window_s seconds
+/// (docs/studies/orientation.md#triad-and-quest).
 class DipReference {
  public:
   DipReference(double dip_deg, double window_s) : dip_deg_(dip_deg), window_s_(window_s) {}

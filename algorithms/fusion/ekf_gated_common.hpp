@@ -1,5 +1,6 @@
-// The two (σ_w, σ_obs) sets and the marker of ekf_gated and ekf_quest_gated (spec-orientation §3.10:
-// "two (σ_w, σ_obs) sets switched by the marker as §3.4"). Not an algorithm itself (no registry line).
+// The two (σ_w, σ_obs) sets and the marker of ekf_gated and ekf_quest_gated: two (σ_w, σ_obs) sets
+// switched by the gating marker (docs/studies/orientation.md#gated-fusion-inmed-2014). Not an
+// algorithm itself (no registry line).
 #pragma once
 
 #include "algorithms/fusion/ekf_common.hpp"

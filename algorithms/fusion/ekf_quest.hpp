@@ -1,8 +1,9 @@
-// ekf_quest — quaternion EKF whose measurement is the QUEST attitude (spec-orientation §3.10, §3.9):
-// z = QUEST quaternion sign-aligned with q⁻, H = I4, R = σ_obs² I4 (the INMED 2014 "EKF (QUEST)" row,
-// Olivares et al.; QUEST after Shuster & Oh 1981). Defaults (σ_w, σ_obs) = (0.1, 0.01), INMED's start.
-// In 6d mode (or without a field) the measurement is the predicted attitude with its tilt corrected
-// to the accelerometer, so no heading is imposed (our choice; the spec is silent).
+// ekf_quest — quaternion EKF whose measurement is the QUEST attitude
+// (docs/studies/orientation.md#quaternion-ekf): z = QUEST quaternion sign-aligned with q⁻, H = I4,
+// R = σ_obs² I4 (the INMED 2014 "EKF (QUEST)" row, Olivares et al.; QUEST after Shuster & Oh 1981).
+// Defaults (σ_w, σ_obs) = (0.1, 0.01), INMED's start. In 6d mode (or without a field) the
+// measurement is the predicted attitude with its tilt corrected to the accelerometer, so no heading
+// is imposed (our choice; the sources are silent).
 #pragma once
 
 #include "algorithms/fusion/ekf_common.hpp"

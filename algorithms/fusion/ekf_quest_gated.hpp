@@ -1,7 +1,7 @@
-// ekf_quest_gated — ekf_quest (spec-orientation §3.10) with two (σ_w, σ_obs) sets switched by the
-// marker of §3.4: the INMED 2014 "G-EKF (QUEST)" row (Olivares et al.). RECONSTRUCTION of the
-// defaults: smooth = ekf_quest's (0.1, 0.01), intense = (0.1, 0.1). Without prepare() the smooth set
-// is used.
+// ekf_quest_gated — ekf_quest with two (σ_w, σ_obs) sets switched by the gating marker
+// (docs/studies/orientation.md#gated-fusion-inmed-2014): the INMED 2014 "G-EKF (QUEST)" row
+// (Olivares et al.). RECONSTRUCTION of the defaults: smooth = ekf_quest's (0.1, 0.01), intense =
+// (0.1, 0.1). Without prepare() the smooth set is used.
 #pragma once
 
 #include "algorithms/fusion/ekf_gated_common.hpp"

@@ -1,5 +1,6 @@
-// Options and base shared by the 3-D attitude filters (spec-orientation §2, §3): `mode` 6d/9d and
-// the 1-D angle convention their angle() uses (project the estimated gravity axis, spec §2).
+// Options and base shared by the 3-D attitude filters (docs/studies/orientation.md#filters): `mode`
+// 6d/9d and the 1-D angle convention their angle() uses (project the estimated gravity axis,
+// docs/studies/orientation.md#common-conventions).
 // Not an algorithm itself (no registry line).
 #pragma once
 

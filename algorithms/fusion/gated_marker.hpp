@@ -1,8 +1,8 @@
 // The smooth/intense marker of the gated (dynamic) filters kf_dynamic, kf_quest_dynamic, ekf_gated
-// and ekf_quest_gated (spec-orientation §3.4, §3.10): m(n) ∈ {0 smooth, 1 intense} per sample, from
-// any registered MotionDetector (built through the DetectorFactory the registry hands the filter)
-// run over the whole record in prepare() (the detectors' windows are non-causal anyway), or the
-// synthesizer's intensity class ("oracle", synthetic data only).
+// and ekf_quest_gated (docs/studies/orientation.md#gated-fusion-inmed-2014): m(n) ∈ {0 smooth, 1
+// intense} per sample, from any registered MotionDetector (built through the DetectorFactory the
+// registry hands the filter) run over the whole record in prepare() (the detectors' windows are
+// non-causal anyway), or the synthesizer's intensity class ("oracle", synthetic data only).
 // Not an algorithm itself (no registry line).
 #pragma once
 
@@ -22,13 +22,14 @@ namespace imubench {
 
 struct MarkerParams {
   /// Marker source: a registered detector (default "fsd", the thesis/INMED gating) or "oracle"
-  /// (truth.intensity of a synthesized series; spec §3.4's `marker = "oracle"`).
+  /// (truth.intensity of a synthesized series, synthetic data only).
   std::string detector = "fsd";
-  /// Detector threshold in the detector's own units; NaN (default) = 6 dB for fsd (spec §3.4, γ)
+  /// Detector threshold in the detector's own units; NaN (default) = 6 dB for fsd (INMED 2014's γ)
   /// and the detector's own default otherwise.
   double detector_threshold = std::numeric_limits<double>::quiet_NaN();
-  /// Window/frame-to-sample mapping passed to detectors that have one: "authors" (default, spec
-  /// §3.4: the frame decision written to all its samples, later frames overwrite) or "centre".
+  /// Window/frame-to-sample mapping passed to detectors that have one: "authors" (default, as
+  /// INMED 2014: the frame decision written to all its samples, later frames overwrite) or
+  /// "centre".
   std::string align = "authors";
 };
 

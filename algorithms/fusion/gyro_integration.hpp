@@ -1,4 +1,4 @@
-// gyro_integration — pure strapdown integration (spec-orientation §3.2).
+// gyro_integration — pure strapdown integration (docs/studies/orientation.md#gyro-integration).
 // 1-D: θg(n) = θ0 + Σ_{i≤n} ω(i) dt(i) (rectangular), θ0 = θa(1) (init "acc") or the truth angle.
 // 3-D: q ← q ⊗ exp(½ ω dt), q(0) = TRIAD of the first sample (init "acc") or the given initial
 // attitude (init "truth": the caller passes it to reset()).

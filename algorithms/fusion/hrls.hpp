@@ -1,5 +1,6 @@
-// hrls, hrls_r — inverse-QR (Householder) RLS on the square root of P (Haykin; Sayed & Kailath 1994), in the thesis's 1-D fusion scheme (spec-orientation §3.5): input the
-// integrated gyro angle, desired the accelerometer angle, output y = wᵀu, w(0) = e₁.
+// hrls, hrls_r — inverse-QR (Householder) RLS on the square root of P (Haykin; Sayed & Kailath
+// 1994), in the thesis's 1-D fusion scheme (docs/studies/orientation.md#adaptive-filters): input
+// the integrated gyro angle, desired the accelerometer angle, output y = wᵀu, w(0) = e₁.
 // hrls_r: the (R) variant (RECONSTRUCTION): desired = gyro drift θg − θa, angle = θg − y.
 // Unit exception: computes in deg and deg/s (the thesis's step sizes); inputs/outputs SI.
 #pragma once

@@ -1,7 +1,7 @@
-// kf — 1-D limb-angle Kalman filter (spec-orientation §3.3), after Olivares et al., "Using frequency
-// analysis to improve the precision of human body posture algorithms", INMED 2014 (scaled form) and
-// the MST 2011 driver (absolute form). State [θ, b] (deg, deg/s), measurement θa = accelerometer
-// projection angle. The parameterisations:
+// kf — 1-D limb-angle Kalman filter (docs/studies/orientation.md#kalman-filter), after Olivares et
+// al., "Using frequency analysis to improve the precision of human body posture algorithms", INMED
+// 2014 (scaled form) and the MST 2011 driver (absolute form). State [θ, b] (deg, deg/s),
+// measurement θa = accelerometer projection angle. The parameterisations:
 //   form = "scaled" (default): R = α var(z), Q = β diag(var(ω), var(z)) with record variances;
 //   form = "absolute": R = sz, Q = diag(var_angle, var_bias);
 //   form = "inmed2014": the INMED 2014 author's fusionKF as his published scripts run it (wagLibrary.m):
@@ -39,7 +39,7 @@ struct KfCommonParams {
   double var_bias = 0.005;
   /// "first": θ0 = z(1), b0 = 0 (default); "zero": x0 = 0 (the 2015 code). P0 = I either way.
   std::string init = "first";
-  /// Joseph-form covariance update (numerically safer); default false (the spec's P⁻ − K S Kᵀ).
+  /// Joseph-form covariance update (numerically safer); default false (P⁻ − K S Kᵀ).
   bool joseph = false;
   /// "record": population variances over the whole input record (prepare; as the authors did);
   /// "causal": the first causal_s seconds, online (prepare is then a no-op).

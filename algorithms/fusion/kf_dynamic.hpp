@@ -1,14 +1,15 @@
-// kf_dynamic — the dynamic (gated) 1-D limb-angle Kalman filter (spec-orientation §3.4): the kf model
-// of §3.3 (scaled noise form, record variances) with two parameter sets, one for smooth and one for
-// intense motion, switched per sample by a marker. After Olivares et al., "Using frequency analysis
-// to improve the precision of human body posture algorithms", INMED 2014 (gating by the FSD
-// detector) and the thesis's dynamic Kalman (α1, α2 with β = 1 = `switch = "R"`, the default;
-// `switch = "RQ"` = INMED's (α1, β1, α2, β2)). The marker comes from any registered detector run
-// over the record in prepare() (default fsd, γ = 6 dB, align = "authors"), or from the synthesizer's
-// intensity class (`detector = "oracle"`). Without prepare() the smooth set is used throughout
-// (reported by the diagnostic marker_missing). `form = "inmed2014"` is kf's form of that name (the
-// author's fusionGKF; with switch = "RQ" and the parameter order (α1, α2, β1, β2) his G-KF).
-// Unit exception: computes in deg and deg/s like kf; inputs/outputs SI.
+// kf_dynamic — the dynamic (gated) 1-D limb-angle Kalman filter
+// (docs/studies/orientation.md#gated-fusion-inmed-2014): the kf model (scaled noise form, record
+// variances) with two parameter sets, one for smooth and one for intense motion, switched per
+// sample by a marker. After Olivares et al., "Using frequency analysis to improve the precision of
+// human body posture algorithms", INMED 2014 (gating by the FSD detector) and the thesis's dynamic
+// Kalman (α1, α2 with β = 1 = `switch = "R"`, the default; `switch = "RQ"` = INMED's (α1, β1, α2,
+// β2)). The marker comes from any registered detector run over the record in prepare() (default
+// fsd, γ = 6 dB, align = "authors"), or from the synthesizer's intensity class (`detector =
+// "oracle"`). Without prepare() the smooth set is used throughout (reported by the diagnostic
+// marker_missing). `form = "inmed2014"` is kf's form of that name (the author's fusionGKF; with
+// switch = "RQ" and the parameter order (α1, α2, β1, β2) his G-KF). Unit exception: computes in deg
+// and deg/s like kf; inputs/outputs SI.
 #pragma once
 
 #include <string>

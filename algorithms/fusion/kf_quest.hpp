@@ -1,9 +1,9 @@
-// kf_quest — the kf of spec-orientation §3.3 with z = the limb angle of the QUEST attitude (§3.9,
-// §3.10) instead of the accelerometer projection: the INMED 2014 "KF (QUEST)" row (Olivares et al.,
-// "Using frequency analysis to improve the precision of human body posture algorithms"). Record
-// variances are those of the QUEST angle. In 6d mode (or without magnetometer data) QUEST reduces
-// to the accelerometer tilt, so kf_quest equals kf.
-// Unit exception: computes in deg and deg/s like kf; inputs/outputs SI.
+// kf_quest — the kf of docs/studies/orientation.md#kalman-filter with z = the limb angle of the
+// QUEST attitude (docs/studies/orientation.md#triad-and-quest) instead of the accelerometer
+// projection: the INMED 2014 "KF (QUEST)" row (Olivares et al., "Using frequency analysis to
+// improve the precision of human body posture algorithms"). Record variances are those of the QUEST
+// angle. In 6d mode (or without magnetometer data) QUEST reduces to the accelerometer tilt, so
+// kf_quest equals kf. Unit exception: computes in deg and deg/s like kf; inputs/outputs SI.
 #pragma once
 
 #include "algorithms/fusion/kf.hpp"

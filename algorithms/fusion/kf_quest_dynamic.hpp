@@ -1,6 +1,6 @@
-// kf_quest_dynamic — kf_dynamic (spec-orientation §3.4) with z = the limb angle of the QUEST attitude
-// (§3.10): the INMED 2014 "G-KF (QUEST)" row (Olivares et al., INMED 2014). Marker, switch and sets
-// as kf_dynamic; QUEST weights and dip as kf_quest.
+// kf_quest_dynamic — kf_dynamic (docs/studies/orientation.md#gated-fusion-inmed-2014) with z = the
+// limb angle of the QUEST attitude: the INMED 2014 "G-KF (QUEST)" row (Olivares et al., INMED
+// 2014). Marker, switch and sets as kf_dynamic; QUEST weights and dip as kf_quest.
 // Unit exception: computes in deg and deg/s like kf; inputs/outputs SI.
 #pragma once
 

@@ -1,6 +1,6 @@
-// Shared pieces of the 1-D limb-angle filters (spec-orientation §2): the accelerometer projection
-// angle, the rate about the segment axis, record/causal variances, and the quaternion a 1-D
-// estimate stands for. Not an algorithm itself (no registry line).
+// Shared pieces of the 1-D limb-angle filters (docs/studies/orientation.md#common-conventions): the
+// accelerometer projection angle, the rate about the segment axis, record/causal variances, and the
+// quaternion a 1-D estimate stands for. Not an algorithm itself (no registry line).
 //
 // Unit exception (declared in every 1-D filter's Params doc): the 1-D filters compute in deg and
 // deg/s because the thesis defined their variance-scaled parameters and step sizes in degrees;
@@ -19,8 +19,9 @@
 namespace imubench {
 
 /// "pitch": thesis projection θ = atan2(−u_x, √(u_y² + u_z²)), rate = gyro y (rotation about body y).
-/// "rig": Wagyromag convention θ_rig = atan2(√(u_y² + u_z²), −u_x) = 90° − θ (spec §3.1, §6.1); the
-///        rig preprocessing makes gyro y equal dθ_ref/dt, so the rate is gyro y there too.
+/// "rig": Wagyromag convention θ_rig = atan2(√(u_y² + u_z²), −u_x) = 90° − θ; the rig
+///        preprocessing makes gyro y equal dθ_ref/dt, so the rate is gyro y there too
+///        (docs/studies/orientation.md#preprocessing).
 enum class LimbConvention { pitch, rig };
 LimbConvention parse_limb_convention(const std::string& s);
 inline const std::vector<std::string>& limb_convention_choices() {
@@ -32,7 +33,8 @@ inline const std::vector<std::string>& limb_convention_choices() {
 double limb_projection_deg(const Vec3& up_b, LimbConvention c);
 /// Rate about the segment axis (deg/s).
 inline double limb_rate_dps(const Vec3& gyr_b, LimbConvention /*c*/) { return gyr_b.y() * 57.29577951308232; }
-/// The 1-D angle of a 3-D attitude in a convention (spec §2: project its gravity axis), deg.
+/// The 1-D angle of a 3-D attitude in a convention (project its gravity axis,
+/// docs/studies/orientation.md#common-conventions), deg.
 double limb_angle_of_quat_deg(const Quat& q_eb, LimbConvention c);
 /// A zero-heading attitude whose limb angle (in convention c) is angle_deg.
 Quat limb_quat(double angle_deg, LimbConvention c);

@@ -1,7 +1,8 @@
-// lms, lms_r — Widrow & Hoff LMS (Haykin, Adaptive Filter Theory), in the thesis's 1-D fusion scheme (spec-orientation §3.5): input the
-// integrated gyro angle, desired the accelerometer angle, output y = wᵀu, w(0) = e₁.
-// lms_r: the (R) variant (RECONSTRUCTION): desired = gyro drift θg − θa, angle = θg − y.
-// Unit exception: computes in deg and deg/s (the thesis's step sizes); inputs/outputs SI.
+// lms, lms_r — Widrow & Hoff LMS (Haykin, Adaptive Filter Theory), in the thesis's 1-D fusion
+// scheme (docs/studies/orientation.md#adaptive-filters): input the integrated gyro angle, desired
+// the accelerometer angle, output y = wᵀu, w(0) = e₁. lms_r: the (R) variant (RECONSTRUCTION):
+// desired = gyro drift θg − θa, angle = θg − y. Unit exception: computes in deg and deg/s (the
+// thesis's step sizes); inputs/outputs SI.
 #pragma once
 
 #include "algorithms/fusion/adaptive_filter.hpp"

@@ -26,7 +26,7 @@ template <class T>
     // Reciprocal square roots times components (as the C code; a third of the divisions).
     const T ra = T(1) / std::sqrt(an2);
     ax *= ra, ay *= ra, az *= ra;
-    // Accelerometer residual f_g = R(q)ᵀe_z − â and its Jacobian rows (spec §3.6).
+    // Accelerometer residual f_g = R(q)ᵀe_z − â and its Jacobian rows (ICORR 2011).
     const T fg0 = two * (q1 * q3 - q0 * q2) - ax;
     const T fg1 = two * (q0 * q1 + q2 * q3) - ay;
     const T fg2 = two * (half - q1 * q1 - q2 * q2) - az;

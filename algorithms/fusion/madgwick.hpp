@@ -1,14 +1,15 @@
 // madgwick — Madgwick, Harrison & Vaidyanathan, "Estimation of IMU and MARG orientation using a
-// gradient descent algorithm", ICORR 2011 (and the 2010 report). IMU and MARG forms, spec §3.6:
-// q_eb in the filter's native NWU frame, output q_ENU = q_z(+90°) ⊗ q. Objective f = [R(q)ᵀe_z − â;
-// R(q)ᵀb − m̂], b = [√(h_x² + h_y²), 0, h_z], h = R(q) m̂; ∇ = Jᵀf normalised; q̇ = ½ q ⊗ ω − β ∇/|∇|.
-// mag_ref = "correct" (default) follows those equations; "xio2011" reproduces the widely copied C
-// code, whose reference field is half its size (used only for the BROAD regression). precision =
-// "float32" runs every operation in single precision in the C code's order (default double: the same
-// equations rearranged for speed, see madgwick_step_d in madgwick.cpp — an unnormalised homogeneous
-// state and the gradient Jᵀf in vector form; equal to the textbook step to round-off). `init` picks
-// the start (XioInit below): init = broad_example, mag_ref = xio2011, precision = float32 and
-// beta = 0.12 reproduce BROAD's published numbers (tests/fusion/test_broad_data.cpp).
+// gradient descent algorithm", ICORR 2011 (and the 2010 report). IMU and MARG forms,
+// docs/studies/orientation.md#madgwick: q_eb in the filter's native NWU frame, output q_ENU =
+// q_z(+90°) ⊗ q. Objective f = [R(q)ᵀe_z − â; R(q)ᵀb − m̂], b = [√(h_x² + h_y²), 0, h_z], h = R(q)
+// m̂; ∇ = Jᵀf normalised; q̇ = ½ q ⊗ ω − β ∇/|∇|. mag_ref = "correct" (default) follows those
+// equations; "xio2011" reproduces the widely copied C code, whose reference field is half its size
+// (used only for the BROAD regression). precision = "float32" runs every operation in single
+// precision in the C code's order (default double: the same equations rearranged for speed, see
+// madgwick_step_d in madgwick.cpp — an unnormalised homogeneous state and the gradient Jᵀf in
+// vector form; equal to the textbook step to round-off). `init` picks the start (XioInit below):
+// init = broad_example, mag_ref = xio2011, precision = float32 and beta = 0.12 reproduce BROAD's
+// published numbers (tests/fusion/test_broad_data.cpp).
 #pragma once
 
 #include "algorithms/fusion/filter3d_common.hpp"

@@ -17,10 +17,10 @@ class Mahony : public Filter3D {
   struct Params : XioFilterParams {
     /// Proportional gain Kp (rad/s), default 0.5 (BROAD TAGP 0.74).
     double kp = 0.5;
-    /// Integral gain Ki (rad/s²), default 0.1 (BROAD TAGP 0.0012). Deviation from spec §3.7 (Ki = 0):
+    /// Integral gain Ki (rad/s²), default 0.1 (BROAD TAGP 0.0012). Ki = 0.1 rather than 0:
     /// without the integral term a constant gyro bias b leaves an error ≈ |b|/Kp (2.7 deg at
-    /// 0.5 deg/s per axis, the static acceptance scenario of §8.2); Ki = 0.1 cancels it (error
-    /// dynamics s² + Kp s + Ki: decay time 2/Kp = 4 s at Kp = 0.5).
+    /// 0.5 deg/s per axis, the static scenario of docs/studies/orientation.md#tests); Ki = 0.1
+    /// cancels it (error dynamics s² + Kp s + Ki: decay time 2/Kp = 4 s at Kp = 0.5).
     double ki = 0.1;
   };
   static const ParamTable<Params>& param_table();

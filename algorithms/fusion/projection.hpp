@@ -1,4 +1,5 @@
-// projection — accelerometer/magnetometer projection angles (spec-orientation §3.1; thesis "Acc-Mag").
+// projection — accelerometer/magnetometer projection angles (thesis "Acc-Mag";
+// docs/studies/orientation.md#projections).
 // 1-D angle: the thesis projection (pitch atan2(−u_x, √(u_y² + u_z²)), or the rig form 90° − pitch);
 // 3-D output: the TRIAD attitude of (acc, mag) (6d: zero heading). No parameters beyond mode/convention.
 #pragma once

@@ -1,11 +1,12 @@
 // quest — QUEST single-frame attitude (Shuster & Oh, "Three-axis attitude determination from
-// vector observations", J. Guidance Control 4(1) 1981), spec-orientation §3.9. Observations â, m̂
-// (weights a1, a2), references e_z and m_e = [0, cos I, −sin I] (ENU), dip I estimated as the mean of
-// angle(â, m̂) − 90° over the first second, or given. Davenport K; the largest eigenpair is taken
-// with the symmetric eigen-solver (the spec's fallback path, used always: exact, and the cost is
-// irrelevant at these sizes). 6d / no mag: TRIAD zero-heading attitude. Sign-aligned outputs.
-// `form = "inmed2014"`: the closed form of the INMED 2014 author's quest() (wagLibrary.m), for
-// reproducing his rig results only: the Gibbs vector Y of his expression — with his elementwise
+// vector observations", J. Guidance Control 4(1) 1981),
+// docs/studies/orientation.md#triad-and-quest. Observations â, m̂ (weights a1, a2), references e_z
+// and m_e = [0, cos I, −sin I] (ENU), dip I estimated as the mean of angle(â, m̂) − 90° over the
+// first second, or given. Davenport K; the largest eigenpair is taken with the symmetric
+// eigen-solver (rather than Newton's iteration on the characteristic polynomial: exact, and the
+// cost is irrelevant at these sizes). 6d / no mag: TRIAD zero-heading attitude. Sign-aligned
+// outputs. `form = "inmed2014"`: the closed form of the INMED 2014 author's quest() (wagLibrary.m),
+// for reproducing his rig results only: the Gibbs vector Y of his expression — with his elementwise
 // products and his fixed references, gravity [−1, 0, 0] and Granada's field [0.27195, −0.00634,
 // −0.33741] G in the rig's body axes — from the unnormalised accelerometer (in g of 9.797024 m/s²)
 // and magnetometer (in Gauss), q = [Y, 1]/√(1 + |Y|²) read in his component order, and his pitch

@@ -1,6 +1,7 @@
-// The QUEST measurement of kf_quest and kf_quest_dynamic (spec-orientation §3.10): z = the limb
-// angle (spec §2: projection of the gravity axis) of the QUEST attitude of §3.9, and its record
-// variance for the scaled noise form. Not an algorithm itself (no registry line).
+// The QUEST measurement of kf_quest and kf_quest_dynamic
+// (docs/studies/orientation.md#gated-fusion-inmed-2014): z = the limb angle (projection of the
+// gravity axis) of the QUEST attitude, and its record variance for the scaled noise form. Not an
+// algorithm itself (no registry line).
 #pragma once
 
 #include <limits>
@@ -20,7 +21,8 @@ struct QuestAngleParams {
   double a1 = 0.3;
   /// QUEST magnetometer weight a2, default 0.9 (INMED 2014 start).
   double a2 = 0.9;
-  /// Magnetic dip I (deg); NaN (default) = estimated over the first second (spec §3.9).
+  /// Magnetic dip I (deg); NaN (default) = estimated over the first second
+  /// (docs/studies/orientation.md#triad-and-quest).
   double dip_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -39,7 +41,8 @@ class QuestAngle {
   void reset() { quest_.reset(0.0, nullptr); }
   /// Feeds one sample; returns the limb angle (deg) of the QUEST attitude.
   double update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt);
-  /// Record variances (spec §2) with z = this QUEST angle: a fresh QUEST over the whole series.
+  /// Record variances (docs/studies/orientation.md#common-conventions) with z = this QUEST angle: a
+  /// fresh QUEST over the whole series.
   LimbVariances record_variances(const ImuSeries& s) const;
   /// The batch inputs with z = this QUEST angle (the same loop as record_variances, kept per sample).
   LimbInputs inputs(const ImuSeries& s) const;

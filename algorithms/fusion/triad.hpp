@@ -1,6 +1,7 @@
-// triad — single-frame TRIAD attitude (Black 1964; Shuster & Oh 1981), spec-orientation §3.9:
-// up = â, east = normalise(m̂ × up), north = up × east; R_eb has rows eastᵀ, northᵀ, upᵀ (ENU).
-// 6d (or no magnetometer): zero heading. Outputs are sign-aligned with the previous sample.
+// triad — single-frame TRIAD attitude (Black 1964; Shuster & Oh 1981),
+// docs/studies/orientation.md#triad-and-quest: up = â, east = normalise(m̂ × up), north = up ×
+// east; R_eb has rows eastᵀ, northᵀ, upᵀ (ENU). 6d (or no magnetometer): zero heading. Outputs are
+// sign-aligned with the previous sample.
 #pragma once
 
 #include "algorithms/fusion/filter3d_common.hpp"

@@ -1,15 +1,16 @@
-// ukf — error-state unscented Kalman filter on the attitude (spec-orientation §3.11), after the
-// unscented quaternion estimators of Crassidis & Markley, "Unscented filtering for spacecraft
-// attitude estimation", J. Guid. Control Dyn. 26(4) 2003 (error parameters on a nominal
+// ukf — error-state unscented Kalman filter on the attitude (docs/studies/orientation.md#ukf),
+// after the unscented quaternion estimators of Crassidis & Markley, "Unscented filtering for
+// spacecraft attitude estimation", J. Guid. Control Dyn. 26(4) 2003 (error parameters on a nominal
 // quaternion), here without their bias states, with the scaled unscented transform of Julier 2002
 // and van der Merwe's weights. Nominal q (q_eb, ENU), error rotation vector δθ (3), P (3×3).
 // Sigma points δθ_i = 0, ±columns of chol((n+λ)P); q_i = q ⊗ exp(δθ_i); each propagated with the
 // gyro (in error coordinates, exactly: the right-multiplied gyro step rotates the error vectors by
-// R(dq)ᵀ), mean by averaging the error rotations (one pass suffices; spec: 3); measurement as `ekf`:
-// z = [â; m̂] (6d: â), h(q) = [R(q)ᵀe_z; R(q)ᵀm_e], m_e from the dip (spec §3.9), R = σ_obs² I.
-// Q = σ_w² dt² I3. Variant built (RECONSTRUCTION where the spec is silent): fresh sigma points are
-// drawn from the predicted P for the measurement step, and δθ is folded into q after each update
-// (P is not rotated by the reset, a second-order effect at these step sizes).
+// R(dq)ᵀ), mean by averaging the error rotations (one pass suffices, not an iterated mean);
+// measurement as `ekf`: z = [â; m̂] (6d: â), h(q) = [R(q)ᵀe_z; R(q)ᵀm_e], m_e from the dip
+// (docs/studies/orientation.md#triad-and-quest), R = σ_obs² I. Q = σ_w² dt² I3. Variant built
+// (RECONSTRUCTION where the sources are silent): fresh sigma points are drawn from the predicted P
+// for the measurement step, and δθ is folded into q after each update (P is not rotated by the
+// reset, a second-order effect at these step sizes).
 #pragma once
 
 #include <Eigen/Core>
@@ -21,17 +22,18 @@ namespace imubench {
 class Ukf : public Filter3D {
  public:
   struct Params : EkfCommonParams {
-    /// Gyro noise σ_w (rad/s), default 0.02 (spec §3.11).
+    /// Gyro noise σ_w (rad/s), default 0.02 (docs/studies/orientation.md#ukf).
     double sigma_w = 0.02;
-    /// Unit-vector measurement noise σ_obs (dimensionless), default 0.01. RECONSTRUCTION: the spec's
+    /// Unit-vector measurement noise σ_obs (dimensionless), default 0.01. RECONSTRUCTION: σ_obs =
     /// 0.1 gives a correction time constant σ_obs/σ_w = 5 s, which leaves ≈ 4 deg of inclination
-    /// error under a 0.5 deg/s gyro bias (the static acceptance scenario, §8.2); 0.01 is ekf's value.
+    /// error under a 0.5 deg/s gyro bias (the static scenario of
+    /// docs/studies/orientation.md#tests); 0.01 is ekf's value.
     double sigma_obs = 0.01;
-    /// Sigma-point spread α of the scaled transform, default 1e-3 (spec §3.11).
+    /// Sigma-point spread α of the scaled transform, default 1e-3 (Julier's scaled transform).
     double alpha = 1e-3;
-    /// Prior-distribution factor β, default 2 (Gaussian optimum; spec §3.11).
+    /// Prior-distribution factor β, default 2 (the Gaussian optimum).
     double beta = 2.0;
-    /// Secondary scaling κ, default 0 (spec §3.11).
+    /// Secondary scaling κ, default 0.
     double kappa = 0.0;
   };
   static const ParamTable<Params>& param_table();
