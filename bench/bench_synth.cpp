@@ -1,5 +1,5 @@
-// Synthesizer throughput (spec-synth §6): samples per second on one core, all channels and truth,
-// per scenario and preset. Targets: daily_activity + wagyromag >= 2e6 samples/s,
+// Synthesizer throughput (docs/synth.md#performance): samples per second on one core, all channels
+// and truth, per scenario and preset. Targets: daily_activity + wagyromag >= 2e6 samples/s,
 // calib_random_static + mems16 >= 4e6.
 #include <benchmark/benchmark.h>
 

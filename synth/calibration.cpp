@@ -1,7 +1,8 @@
-// Calibration sessions (spec-synth §3.4): six-position (+ Ferraris turns), random static poses,
-// the sphere sweep and gyroscope rotations, as a list of pieces: holds, quintic slerps and turns
-// q = q_start ⊗ exp(½ angle s(τ) axis_b), whose rate angle·ṡ·axis_b is exact, so ∫ω along the
-// axis equals the commanded angle. RECONSTRUCTION (our design; poses follow imucal's order).
+// Calibration sessions (docs/synth.md#calibration-sessions): six-position (+ Ferraris turns),
+// random static poses, the sphere sweep and gyroscope rotations, as a list of pieces: holds,
+// quintic slerps and turns q = q_start ⊗ exp(½ angle s(τ) axis_b), whose rate angle·ṡ·axis_b is
+// exact, so ∫ω along the axis equals the commanded angle. RECONSTRUCTION (our design; poses follow
+// imucal's order).
 #include <algorithm>
 #include <cstdio>
 

@@ -1,6 +1,6 @@
-// Reading and validating the synthesizer's TOML keys (spec-synth §2.3): every constant is a key
-// with a unit suffix and a default; unknown keys, wrong types and out-of-range values are errors
-// naming "ORIGIN:LINE: key.path". The same reading code runs in documentation mode for
+// Reading and validating the synthesizer's TOML keys (docs/synth.md#configuration): every constant
+// is a key with a unit suffix and a default; unknown keys, wrong types and out-of-range values are
+// errors naming "ORIGIN:LINE: key.path". The same reading code runs in documentation mode for
 // `imubench list synth`, so the key list cannot drift from what is parsed.
 #pragma once
 

@@ -1,5 +1,6 @@
-// The sensor error model of one triad (spec-synth §4.1-4.2): a drawn static device plus the
-// per-sample stochastic terms, y = S·T·M·(W u + h) + b0 + β(t) + n [+ G f], saturation, ADC.
+// The sensor error model of one triad (docs/synth.md#static-model, #stochastic-terms): a drawn
+// static device plus the per-sample stochastic terms, y = S·T·M·(W u + h) + b0 + β(t) + n [+ G f],
+// saturation, ADC.
 #pragma once
 
 #include "synth/params.hpp"

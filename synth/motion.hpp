@@ -1,6 +1,6 @@
-// Analytic trajectories (spec-synth §3): q_eb(t), omega_b(t), acc_lin_e(t) and labels in
-// continuous time. Attitudes are products of elementary rotations with C^2 angle functions, so
-// omega_b is their exact derivative. RECONSTRUCTION (our design).
+// Analytic trajectories (docs/synth.md#motion-scenarios): q_eb(t), omega_b(t), acc_lin_e(t) and
+// labels in continuous time. Attitudes are products of elementary rotations with C^2 angle
+// functions, so omega_b is their exact derivative. RECONSTRUCTION (our design).
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,6 @@
 // The resolved synthesizer configuration (SI inside), read from `[source]` and `[synth.*]` by
-// params.cpp. RECONSTRUCTION: every default is our choice, calibrated per spec-synth §4.6.
+// params.cpp. RECONSTRUCTION: every default is our choice, calibrated on the recordings of
+// docs/synth.md#realism-targets.
 #pragma once
 
 #include <array>

@@ -1,6 +1,7 @@
-// random_rotation_3d (spec-synth §3.3): q_eb = q0 ⊗ Π_j exp(½ θ_j n_j) for a random orthonormal
-// triad n_j, θ_j sums of sinusoids rescaled to a target rms rate (BROAD's slow / fast), optional
-// pauses and translation. RECONSTRUCTION (our design, rates from BROAD §4.6).
+// random_rotation_3d (docs/synth.md#random_rotation_3d): q_eb = q0 ⊗ Π_j exp(½ θ_j n_j) for a
+// random orthonormal triad n_j, θ_j sums of sinusoids rescaled to a target rms rate (BROAD's slow /
+// fast), optional pauses and translation. RECONSTRUCTION (our design, rates from BROAD:
+// docs/synth.md#realism-targets).
 #include <algorithm>
 
 #include "synth/motion.hpp"

@@ -1,4 +1,5 @@
-// Counter-based random streams of the synthesizer (spec-synth §2.1). RECONSTRUCTION (own design).
+// Counter-based random streams of the synthesizer (docs/synth.md#determinism-and-seeds).
+// RECONSTRUCTION (own design).
 //
 // Philox4x32-10 (Salmon, Moraes, Dror, Shaw, "Parallel random numbers: as easy as 1, 2, 3", SC'11)
 // is stateless: output = f(key, counter), so any sample's draw can be computed in any order, by any

@@ -1,4 +1,4 @@
-// The signal synthesizer's public entry point (spec-synth.md). RECONSTRUCTION: the thesis's
+// The signal synthesizer's public entry point (docs/synth.md). RECONSTRUCTION: the thesis's
 // generator was never published; this is our design, calibrated on real recordings.
 //
 // A `Scenario` is a validated, resolved source configuration (the `[source]` and `[synth.*]`

@@ -247,7 +247,7 @@ void write_synth_sidecar(std::ostream& out, const SynthResult& r, const Scenario
             {"trial_seed", std::to_string(trial_seed)},
             {"cell_seed", std::to_string(cell_seed)},
             {"config_hash", hash_resolved(scenario.resolved())},
-            {"generator", "imubench synth (RECONSTRUCTION, spec-synth.md)"},
+            {"generator", "imubench synth (RECONSTRUCTION, docs/synth.md)"},
             {"sets", sets}};
   out << j.dump(1) << "\n";
 }

@@ -1,7 +1,8 @@
-// `imubench synth` output (spec-synth §2.3): one CSV with one header line (the columns `imubench
-// apply` reads, then temp_c, label, set for calibration sessions, and true_* truth columns) plus a
-// sidecar JSON (scenario, preset, units, fs, seeds, config hash, and the non-per-sample truth), and
-// the reader that turns both back into equal ImuSeries (the round-trip test, §5.6).
+// `imubench synth` output (docs/synth.md#output-series-and-truth): one CSV with one header line
+// (the columns `imubench apply` reads, then temp_c, label, set for calibration sessions, and true_*
+// truth columns) plus a sidecar JSON (scenario, preset, units, fs, seeds, config hash, and the
+// non-per-sample truth), and the reader that turns both back into equal ImuSeries (the round-trip
+// test, property test 6 of docs/synth.md#property-tests).
 #pragma once
 
 #include <cstdint>
