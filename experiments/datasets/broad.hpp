@@ -1,8 +1,8 @@
-// BROAD benchmark (Laidig et al., Data 6(7):72, 2021; data README and spec-orientation §6.2): 9
-// trials, v5-compressed .mat: imu_gyr rad/s, imu_acc m/s², imu_mag µT, opt_quat (w x y z, IMU to
-// ENU, NaN where markers were lost) -> truth.q_eb, movement -> truth.active, sampling_rate;
-// trials.json groups -> attributes (group name -> "1"/"0", category -> group, "description").
-// opt_pos is not loaded.
+// BROAD benchmark (Laidig et al., Data 6(7):72, 2021; data README and
+// docs/studies/orientation.md#broad): 9 trials, v5-compressed .mat: imu_gyr rad/s, imu_acc m/s²,
+// imu_mag µT, opt_quat (w x y z, IMU to ENU, NaN where markers were lost) -> truth.q_eb, movement
+// -> truth.active, sampling_rate; trials.json groups -> attributes (group name -> "1"/"0", category
+// -> group, "description"). opt_pos is not loaded.
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,5 @@
-// The real calibration sessions of spec-calibration §7 (data README "calibration"):
+// The real calibration sessions of docs/studies/calibration.md#real-data (data README
+// "calibration"):
 //   imucal_ferraris  "example_ferraris_session" (102.4 Hz, deg/s and m/s² -> SI, sections from
 //                    _list.json) and "annotated_session" (204.8 Hz raw counts, `part` labels;
 //                    t = samples / 204.8, so the gaps between parts are kept);

@@ -1,9 +1,10 @@
 // Wagyromag rig (the thesis author's MIMU on a one-axis pitch rig, INMED 2014; data README and
-// spec-orientation §6.1): 40 Hz raw 10-bit recordings, the author's calibration, a potentiometer
-// reference angle. Three datasets: `wagyromag_rig` (calibrated, the authors' preprocessing, SI, every
-// recorded sample), `wagyromag_rig_inmed2014` (the same without each file's first data row, as the
-// INMED 2014 author's reader loads them; RigFirstRow) and `wagyromag_rig_raw` (the samples of
-// `wagyromag_rig` in raw counts, units = counts, for calibration studies).
+// docs/studies/orientation.md#preprocessing): 40 Hz raw 10-bit recordings, the author's
+// calibration, a potentiometer reference angle. Three datasets: `wagyromag_rig` (calibrated, the
+// authors' preprocessing, SI, every recorded sample), `wagyromag_rig_inmed2014` (the same without
+// each file's first data row, as the INMED 2014 author's reader loads them; RigFirstRow) and
+// `wagyromag_rig_raw` (the samples of `wagyromag_rig` in raw counts, units = counts, for
+// calibration studies).
 #pragma once
 
 #include <filesystem>
@@ -38,7 +39,7 @@ class AngleLut {
 /// Constants of the authors' preprocessing.
 inline constexpr double kWagyromagGravity = 9.797024;  ///< m/s², local gravity (Granada)
 inline constexpr double kWagyromagFs = 40.0;            ///< Hz
-inline constexpr double kRigIntenseRateDegS = 35.0;     ///< spec-detection §4.2
+inline constexpr double kRigIntenseRateDegS = 35.0;     ///< deg/s, the rig's intensity rule
 
 /// Options for reading one rig file directly (tests and tools).
 struct RigFiles {
