@@ -14,8 +14,8 @@
 
 namespace imubench::test {
 
-/// A model drawn as in spec §7 (acc: scale 2 %, non-orthogonality 0.5 deg, misalignment 1 deg,
-/// bias 0.03 g), from a seeded engine.
+/// A model drawn as the synthetic device of docs/studies/calibration.md#synthetic-device (acc:
+/// scale 2 %, non-orthogonality 0.5 deg, misalignment 1 deg, bias 0.03 g), from a seeded engine.
 inline SensorModel random_model(std::uint64_t seed, double scale_sd = 0.02, double nonorth_deg = 0.5,
                                 double misalign_deg = 1.0, double bias_sd = 0.2942) {
   std::mt19937_64 rng(seed);

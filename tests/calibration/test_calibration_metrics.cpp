@@ -1,5 +1,6 @@
-// Calibration scores (spec-calibration §2.3, §7): element error, Kabsch alignment, norm scores,
-// parameter errors; and the label convention checked against the synthesizer's truth.
+// Calibration scores (docs/studies/calibration.md#norm-only-methods-and-alignment, #configs):
+// element error, Kabsch alignment, norm scores, parameter errors; and the label convention checked
+// against the synthesizer's truth.
 #include <gtest/gtest.h>
 
 #include <cmath>

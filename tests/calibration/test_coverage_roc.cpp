@@ -1,5 +1,6 @@
-// Spec-calibration §6: the ROC of the empty-bin indicator, and the plug-in of the tuned thresholds
-// (CalibSession::coverage_thresholds) under the three coverage policies.
+// docs/studies/calibration.md#roc-tuning, #plug-in-policy: the ROC of the empty-bin indicator, and
+// the plug-in of the tuned thresholds (CalibSession::coverage_thresholds) under the three coverage
+// policies.
 #include <gtest/gtest.h>
 
 #include "algorithms/calibration/coverage.hpp"

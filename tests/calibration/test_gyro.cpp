@@ -1,4 +1,5 @@
-// Gyroscope procedures of spec-calibration §5 on clean synthetic sessions built here.
+// Gyroscope procedures of docs/studies/calibration.md#gyroscope-procedures on clean synthetic
+// sessions built here.
 #include <gtest/gtest.h>
 
 #include "algorithms/calibration/coverage.hpp"

@@ -1,5 +1,6 @@
-// Real-data regression (spec-calibration §9.4): ferraris1995 with compat = "imucal" on imucal's
-// annotated_session.csv against the reference/example_cal.json shipped with imucal.
+// Real-data regression (docs/studies/calibration.md#tests, item 4): ferraris1995 with compat =
+// "imucal" on imucal's annotated_session.csv against the reference/example_cal.json shipped with
+// imucal.
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -1,5 +1,5 @@
 // Analytic Jacobians of the norm residuals J1 / J2 (and Frosio's term) in every parameterisation
-// against central differences (spec-calibration §9.6).
+// against central differences (docs/studies/calibration.md#tests, item 5).
 #include <gtest/gtest.h>
 
 #include "algorithms/calibration/norm_fit.hpp"

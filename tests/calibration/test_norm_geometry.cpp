@@ -1,7 +1,7 @@
-// Norm-only calibrators on the geometries of the thesis's study (spec-calibration §3 "Solvers",
-// §7 Part 1, §9.1-9.3): six positions (24 labelled poses of four sets) return their fit with
-// warning{ill_conditioned}; noisy random poses recover a known model; twostep2002's full step 1
-// works with a constant reference norm.
+// Norm-only calibrators on the geometries of the thesis's study
+// (docs/studies/calibration.md#solvers, #configs, #tests items 1-3): six positions (24 labelled
+// poses of four sets) return their fit with warning{ill_conditioned}; noisy random poses recover a
+// known model; twostep2002's full step 1 works with a constant reference norm.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -101,7 +101,8 @@ TEST(Dorveaux2009, SixPositionsStallAtContractionAbove0999ButConvergeAfter1e4Ite
   EXPECT_GT(rho, 0.999) << "a slow linear mode, not a divergence: " << r.status.message;
   EXPECT_LT(rho, 1.0);
   // The same data iterated long enough reach the fixed point (so it exists, set by the placement
-  // error alone), and well-spread poses converge within the spec's 500 iterations.
+  // error alone), and well-spread poses converge within dorveaux2009's 500 iterations
+  // (docs/studies/calibration.md#dorveaux2009).
   const CalibResult longer =
       make_calibrator("dorveaux2009", {{"max_iterations", 100000}, {"tolerance", 1e-10}})->calibrate(six);
   ASSERT_FALSE(longer.status.is_failed()) << longer.status.message;

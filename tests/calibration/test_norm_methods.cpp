@@ -1,5 +1,5 @@
-// Registry-looped behaviour of the norm-only calibrators (spec-calibration §9.1, §9.3): clean
-// recovery of a known model, loud failures on degenerate data.
+// Registry-looped behaviour of the norm-only calibrators (docs/studies/calibration.md#tests, items
+// 1 and 3): clean recovery of a known model, loud failures on degenerate data.
 #include <gtest/gtest.h>
 
 #include <set>

@@ -1,4 +1,5 @@
-// Calibration-session loaders on the real files: the file facts of spec-calibration §7.
+// Calibration-session loaders on the real files: the file facts of
+// docs/studies/calibration.md#facts-of-the-recordings.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -68,7 +69,8 @@ TEST(CalibrationSessionsData, ImucalExampleSectionsAndTurnAngles) {
   EXPECT_EQ(s.label[1270], "x_p");
   EXPECT_EQ(s.label[1271], "");
   ASSERT_EQ(s.truth->turns.size(), 3u);
-  // spec-calibration §7's integrals are after removing the expected Ferraris gyro bias b_g.
+  // The integrals of docs/studies/calibration.md#facts-of-the-recordings are after removing the
+  // expected Ferraris gyro bias b_g.
   const double expect[3] = {-370.1, -353.7, -359.4};
   const double bias_dps[3] = {-0.600, -0.370, 0.059};
   for (const auto& t : s.truth->turns) {

@@ -1,6 +1,7 @@
 // PyShoe VICON loader on the 28 real trials: shapes, 200 Hz, |acc| ≈ g at rest, the vicon_speed
-// reference (spec-detection §4.2: rest fraction 20–55 %, mean 34 %; 87 % agreement with
-// zv_shoe_opt), and the builder at G_vicon_opt against the stored zv_vicon_opt (reported).
+// reference (docs/studies/detection.md#reference-statistics: rest fraction 20–55 %, mean 34 %; 87 %
+// agreement with zv_shoe_opt), and the builder at G_vicon_opt against the stored zv_vicon_opt
+// (reported).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,5 +63,5 @@ TEST(PyshoeViconData, ShapesReferenceRuleAndStoredLabels) {
               rest_sum / m, shoe_sum / m, vicon_opt_sum / m, vicon_opt_min);
   EXPECT_NEAR(rest_sum / m, 0.34, 0.01 + 0.005);
   EXPECT_NEAR(shoe_sum / m, 0.87, 0.01 + 0.005);
-  EXPECT_GE(vicon_opt_min, 0.999);  // spec-detection test 6 asks for 100 %
+  EXPECT_GE(vicon_opt_min, 0.999);  // 100 % expected (see the header)
 }

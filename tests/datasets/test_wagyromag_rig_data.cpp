@@ -1,6 +1,7 @@
 // Wagyromag rig loader on the real recordings: shapes, rate, calibration sanity (|a| ≈ g at rest),
-// the reference angle range, the intensity reference statistics of spec-detection §4.2 and the
-// preprocessing numbers of spec-orientation §6.1.
+// the reference angle range, the intensity reference statistics of
+// docs/studies/detection.md#reference-statistics and the preprocessing numbers of
+// docs/studies/orientation.md#preprocessing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,7 +45,7 @@ TEST(WagyromagRigData, ShapesRatesAndRestGravityWithinSpec) {
     }
     an /= 40;
     off /= 40;
-    EXPECT_GE(an, 0.985) << id;  // spec: 0.99-1.03 (two decimals)
+    EXPECT_GE(an, 0.985) << id;  // measured 0.99-1.03 (two decimals)
     EXPECT_LE(an, 1.035) << id;
     if (id == "pitch_fast_slow_12") {
       EXPECT_NEAR(off, 0.81, 0.05) << id;
@@ -75,8 +76,8 @@ TEST(WagyromagRigData, ShapesRatesAndRestGravityWithinSpec) {
     const double nn = static_cast<double>(n);
     const double corr = (sgr - sg * sr / nn) / std::sqrt((srr - sr * sr / nn) * (sgg - sg * sg / nn));
     const double gain = sgr / srr;
-    // spec-orientation §6.1: from sample 300 on, the accelerometer angle alone has RMSE 14.8-22.9 deg
-    // and the integral of the rig gyro (y) alone 9-323 deg.
+    // docs/studies/orientation.md#preprocessing: from sample 300 on, the accelerometer angle alone
+    // has RMSE 14.8-22.9 deg and the integral of the rig gyro (y) alone 9-323 deg.
     double se_acc = 0, se_gyr = 0, theta_g = ang[0];
     std::size_t ne = 0;
     for (std::size_t k = 0; k < s.size(); ++k) {
@@ -120,7 +121,7 @@ TEST(WagyromagRigData, RawSeriesIsCountsAndCalibrationInvertsIt) {
   const auto& a = cal.series.acc_b[100];
   const imubench::Vec3 u(a.z(), a.y(), a.x());
   EXPECT_LT((c.acc.apply(u) - raw.series.acc_b[100]).norm(), 1e-9);
-  // ~0.022 g per count (spec-calibration §7)
+  // ~0.022 g per count (docs/studies/calibration.md#synthetic-device)
   EXPECT_NEAR(1.0 / c.acc.A(0, 0), 0.022 * 9.797024, 0.003 * 9.797024);
   EXPECT_THROW((void)ds::make_dataset("wagyromag_rig")->load("pitch_fast_slow_99"), std::invalid_argument);
 }

@@ -1,6 +1,6 @@
-// Behavioural test over the registry (spec-detection §6 test 1): every detector and each of its
-// input / form variants, at default non-threshold parameters, finds the rest windows of a clean
-// rest - walking-like motion - rest signal at 40 Hz.
+// Behavioural test over the registry (docs/studies/detection.md#tests, the first item): every
+// detector and each of its input / form variants, at default non-threshold parameters, finds the
+// rest windows of a clean rest - walking-like motion - rest signal at 40 Hz.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
-// frd (reconstruction, spec-detection §2.3, §6 test 3): Butterworth sections at their cut-off and
-// the zero-phase filtering.
+// frd (reconstruction, docs/studies/detection.md#filter-rectify-detect-frd): Butterworth sections
+// at their cut-off and the zero-phase filtering.
 #include <gtest/gtest.h>
 
 #include <cmath>

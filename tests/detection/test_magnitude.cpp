@@ -1,5 +1,6 @@
 // Magnitude detectors (amvd, amd, ared, shod): exact cases, sliding sums vs naive, invariances,
-// olivares2015 and block forms against hand computations (spec-detection §2.2, §6 tests 2-4).
+// olivares2015 and block forms against hand computations
+// (docs/studies/detection.md#magnitude-detectors-amvd-amd-ared-and-shod, #tests).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,5 @@
-// Memory-based detectors mbgtd / mbcd (spec-detection §2.5, §6 tests 2 and 3): exact cases and
+// Memory-based detectors mbgtd / mbcd
+// (docs/studies/detection.md#memory-based-detectors-mbgtd-and-mbcd, #tests): exact cases and
 // the fast forms against brute-force evaluations of the defining formulas.
 #include <gtest/gtest.h>
 
@@ -25,7 +26,8 @@ std::vector<double> random_walkish(std::size_t n, unsigned seed, double scale = 
   return x;
 }
 
-// Brute force of the definitions on the buffer x[s .. s+n-1] (1-based formulas of the spec).
+// Brute force of the definitions on the buffer x[s .. s+n-1] (1-based formulas of
+// docs/studies/detection.md#memory-based-detectors-mbgtd-and-mbcd).
 double brute_mbgtd(const std::vector<double>& x, std::size_t s, std::size_t n, const std::string& norm) {
   auto d = [&](std::size_t p, std::size_t q) { return std::abs(x[s + p - 1] - x[s + q - 1]); };
   double best = 0;

@@ -1,5 +1,5 @@
-// detection_metrics (spec-detection §3) on hand-computed confusion tables, and the exact sweep
-// against brute force.
+// detection_metrics (docs/studies/detection.md#metrics, #exact-per-signal-sweep) on hand-computed
+// confusion tables, and the exact sweep against brute force.
 #include <gtest/gtest.h>
 
 #include <cmath>

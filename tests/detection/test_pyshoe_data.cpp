@@ -1,6 +1,7 @@
-// Cross-check on the PyShoe VICON trials (spec-detection §6 tests 6 and 7): at pyshoe's stored
-// per-trial thresholds G_*_opt, the SI block-window forms reproduce pyshoe's stored zero-velocity
-// labels zv_*_opt, and the default centred sliding windows agree with them to the stated levels.
+// Cross-check on the PyShoe VICON trials (docs/studies/detection.md#tests, PyShoe cross-check): at
+// pyshoe's stored per-trial thresholds G_*_opt, the SI block-window forms reproduce pyshoe's stored
+// zero-velocity labels zv_*_opt, and the default centred sliding windows agree with them to the
+// stated levels.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +24,7 @@ const std::vector<datasets::Recording>& trials() {
   return all;
 }
 
-// pyshoe's detector configuration (spec-detection §2.2, §6 test 6).
+// pyshoe's detector configuration (docs/studies/detection.md#tests, PyShoe cross-check).
 ParamSet pyshoe_params(const std::string& det, const std::string& align) {
   const double sigma_a = 0.00098, sigma_w = 8.7266463e-5;
   ParamSet p{{"units", std::string("si")}, {"window", std::int64_t{5}}, {"align", align}};

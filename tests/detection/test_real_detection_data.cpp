@@ -1,5 +1,6 @@
-// Real-data checks of spec-detection §6 test 8: ared and shod per-signal optimum accuracy on the
-// BROAD with-breaks trials, ared on the Wagyromag rig (smooth / intense reference).
+// Real-data checks of docs/studies/detection.md#tests (BROAD with breaks, rig): ared and shod
+// per-signal optimum accuracy on the BROAD with-breaks trials, ared on the Wagyromag rig (smooth /
+// intense reference).
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,4 +1,5 @@
-// Spectral detectors fsd / ltsd (spec-detection §2.4, §6 tests 2 and 4).
+// Spectral detectors fsd / ltsd (docs/studies/detection.md#spectral-detectors-fsd-and-ltsd,
+// #tests).
 #include <gtest/gtest.h>
 
 #include <cmath>

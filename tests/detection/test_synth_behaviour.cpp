@@ -1,11 +1,11 @@
-// Registry-looped behavioural test on the synthesizer's daily_activity scenario (spec-detection
-// §4.1 signals: 40 Hz, 60 s, thesis_white noise): with default non-threshold parameters and the
-// per-signal best threshold, every detector separates rest from activity on 8 signals. The bounds
-// are below the thesis's per-signal optima (which also tune the window), so they test that the
-// detectors work on realistic activity mixes, not the study's numbers. Inputs on |a| alone (amd,
-// and the proposals with input = acc) cannot see the rotations of sit-stand / lie-down, whose |a|
-// barely changes, hence the lower common bound; a detector's best input must reach the bound its
-// descriptor states (TestHints::min_daily_accuracy).
+// Registry-looped behavioural test on the synthesizer's daily_activity scenario
+// (docs/studies/detection.md#synthetic-signals: 40 Hz, 60 s, thesis_white noise): with default
+// non-threshold parameters and the per-signal best threshold, every detector separates rest from
+// activity on 8 signals. The bounds are below the thesis's per-signal optima (which also tune the
+// window), so they test that the detectors work on realistic activity mixes, not the study's
+// numbers. Inputs on |a| alone (amd, and the proposals with input = acc) cannot see the rotations
+// of sit-stand / lie-down, whose |a| barely changes, hence the lower common bound; a detector's
+// best input must reach the bound its descriptor states (TestHints::min_daily_accuracy).
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -160,7 +160,8 @@ TEST(Config, SynthKeysAreValidatedBeforeAnyTrial) {
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(o.out) / "items" / "000000.csv"));
 }
 
-// `start`: a tuned parameter starting from an earlier row's tuned optimum (spec-orientation §5).
+// `start`: a tuned parameter starting from an earlier row's tuned optimum
+// (docs/studies/orientation.md#starts-from-another-row).
 const char* kStart = R"(study = "orientation"
 [source]
 kind = "synth"

@@ -1,6 +1,7 @@
 // `start = { P = "LABEL.Q" }`: a continuous tuner starts from an earlier row's tuned optimum on the
-// same work item (spec-orientation §5, G-KF from (α_KF, α_KF)), and fails with a status saying why
-// when that value is outside its bounds or the earlier row has no optimum.
+// same work item (docs/studies/orientation.md#starts-from-another-row, G-KF from (α_KF, α_KF)), and
+// fails with a status saying why when that value is outside its bounds or the earlier row has no
+// optimum.
 #include <gtest/gtest.h>
 
 #include <cmath>

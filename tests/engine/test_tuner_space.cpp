@@ -1,6 +1,6 @@
 // Which space each continuous tuner searches, as the engine records it in config.resolved.toml:
 // log10 for a real parameter whose bounds are positive and span two decades, linear otherwise and
-// for every integer parameter (spec-orientation §5, "log10 space for scales").
+// for every integer parameter (docs/studies/orientation.md#search-space).
 #include <gtest/gtest.h>
 
 #include <filesystem>

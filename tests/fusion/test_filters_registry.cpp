@@ -1,5 +1,6 @@
-// Behavioural tests looped over every registered filter (spec-orientation §8.2), on signals built
-// from analytic rotations: static attitudes with noise and a constant gyro bias, and a slow rotation.
+// Behavioural tests looped over every registered filter (docs/studies/orientation.md#tests,
+// "Static and slow rotation"), on signals built from analytic rotations: static attitudes with
+// noise and a constant gyro bias, and a slow rotation.
 #include <gtest/gtest.h>
 
 #include <algorithm>

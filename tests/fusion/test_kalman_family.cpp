@@ -1,6 +1,6 @@
-// The Kalman family beyond kf (spec-orientation §3.4, §3.10): kf_dynamic against kf on mixed
-// smooth/intense synthetic motion, kf_quest, and the quaternion EKFs (Jacobian, static convergence,
-// slow rotation).
+// The Kalman family beyond kf (docs/studies/orientation.md#gated-fusion-inmed-2014,
+// #quaternion-ekf): kf_dynamic against kf on mixed smooth/intense synthetic motion, kf_quest, and
+// the quaternion EKFs (Jacobian, static convergence, slow rotation).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
-// ukf (spec-orientation §3.11, §8.6): the unscented measurement linearisation equals the Jacobian of
-// h, the prediction keeps the mean and adds Q exactly, gyro-only propagation is strapdown, and the
-// filter tracks static and moving attitudes with noise.
+// ukf (docs/studies/orientation.md#ukf, #tests): the unscented measurement linearisation equals the
+// Jacobian of h, the prediction keeps the mean and adds Q exactly, gyro-only propagation is
+// strapdown, and the filter tracks static and moving attitudes with noise.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,5 @@
-// Property tests of spec-synth §5 (fixed seeds). Tolerances are named in the test names.
+// Property tests of docs/synth.md#property-tests (fixed seeds; "test N" below is its item N).
+// Tolerances are named in the test names.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,7 +39,7 @@ Quat axpy(const Quat& q, double h, const Quat& d) {
   return Quat(q.w() + h * d.w(), q.x() + h * d.x(), q.y() + h * d.y(), q.z() + h * d.z());
 }
 
-// §5.1: RK4 on the analytic omega_b(t), step 1e-4 s over 10 s, stays within 1e-9 rad of q_eb(t);
+// Test 1: RK4 on the analytic omega_b(t), step 1e-4 s over 10 s, stays within 1e-9 rad of q_eb(t);
 // omega_b equals the central difference of q_eb (h = 1e-6 s) within 1e-6 rad/s.
 void check_attitude(const std::string& scen, const std::string& tables, double t_start) {
   const Scenario s = scenario_from(src(scen, "ideal", "", tables));
@@ -112,7 +113,7 @@ TEST(SynthAttitude, LimbAngleRateAndAccelerationAreExactDerivativesTo1e6) {
   EXPECT_LE(max_f, 1e-4);  // θ̈ by finite difference of the rate (h = 1e-5 s)
 }
 
-// §5.2
+// Test 2
 TEST(SynthGravity, RestSpecificForceIsGravityTo1e12AndModelInverts) {
   for (const char* scen : {"daily_activity", "calib_six_position", "random_rotation_3d"}) {
     const Scenario s = scenario_from(src(scen, "ideal", "", "[synth.random_rotation_3d]\nbreaks = true\n"));
@@ -152,7 +153,7 @@ TEST(SynthGravity, RestSpecificForceIsGravityTo1e12AndModelInverts) {
   EXPECT_LE((again.b - T.acc.b).norm(), 1e-12);
 }
 
-// §5.3
+// Test 3
 TEST(SynthNoise, WhiteNoiseSdWithinHalfPercentAt1e6Samples) {
   // 1e6 static samples at 1 kHz (limb_pitch with zero amplitude), gyro density 0.01 dps/√Hz.
   const Scenario s = scenario_from(src("limb_pitch", "ideal", "fs_hz = 1000.0\nduration_s = 1000.0\n",
@@ -233,7 +234,7 @@ TEST(SynthNoise, GaussMarkovSdWithin3PercentAndLagTauAutocorrWithin003) {
   EXPECT_NEAR(c / v, std::exp(-1.0), 0.03);
 }
 
-// §5.4
+// Test 4
 TEST(SynthLabels, RestIsExactlyStillAndBoutsMoveOver100Signals) {
   const Scenario s = scenario_from(src("daily_activity", "ideal"));
   for (int trial = 0; trial < 100; ++trial) {
@@ -290,7 +291,7 @@ TEST(SynthLabels, MixedLimbHighSegmentsAreFasterIn50Of50) {
   }
 }
 
-// §5.5
+// Test 5
 TEST(SynthDeterminism, SameSeedSameBytesAndChunkSizesAgree) {
   const Scenario s = scenario_from(src("daily_activity", "mems16", "",
                                        "[synth.sensor.mag]\nmag_dist_rate_per_min = 3.0\n[synth.timing]\njitter_s = 0.002\n"
@@ -339,7 +340,7 @@ TEST(SynthDeterminism, AnotherSeedChangesEveryNoiseChannelAndDisturbancesLeaveNo
   EXPECT_GT(disturbed, 0u);
 }
 
-// §5.6
+// Test 6
 void expect_equal(const ImuSeries& a, const ImuSeries& b) {
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(a.fs_hz, b.fs_hz);
@@ -409,7 +410,7 @@ TEST(SynthCsv, RoundTripIsBitExactForEveryScenario) {
   std::filesystem::remove_all(dir);
 }
 
-// §5.7
+// Test 7
 TEST(SynthScenario, SixPositionMeansAreGravityAlongEachAxisWithinPlacement) {
   const Scenario s = scenario_from(src("calib_six_position", "ideal"));
   const SynthResult r = s.generate(8, 8);

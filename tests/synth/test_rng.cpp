@@ -38,7 +38,8 @@ TEST(SynthRng, As241QuantileInvertsTheNormalCdfTo1e14) {
   EXPECT_NEAR(normal_quantile(0.975), 1.959963984540054, 1e-14);
 }
 
-// Spec §5.3 for the raw transform: N = 1e6 normals from one stream.
+// Property test 3 of docs/synth.md#property-tests for the raw transform: N = 1e6 normals from one
+// stream.
 TEST(SynthRng, As241NormalsPassMomentAndKsBoundsAt1e6) {
   const std::size_t N = 1000000;
   const CounterRng r(derive(12345, 20));
