@@ -1,12 +1,13 @@
 #!/usr/bin/python3
-"""Calibration figures of spec-calibration §8 (the slides' "Señales recogidas / calibradas"):
+"""Calibration figures of docs/studies/calibration.md#tables-and-figures (the slides' "Señales
+recogidas / calibradas"):
   F1 calib_raw_vs_calibrated.png  raw vs calibrated accelerometer of a synthetic six-position set
                                   (ferraris1995 fitted by `imubench apply`, applied by `imubench correct`);
   F2 calib_mag_magnitude.png      estimated vs true magnitude per magnetometer sample (camps2009);
-  F3 calib_coverage_*.png         phi/theta histograms (80 x 100 equal-angle bins, spec §6) with the
-                                  empty bins marked: a good and a poor synthetic sphere, ck-tumble.
+  F3 calib_coverage_*.png         phi/theta histograms (80 x 100 equal-angle bins) with the empty
+                                  bins marked: a good and a poor synthetic sphere, ck-tumble.
 Every signal comes from running imubench (synth / apply / correct); the histograms bin those
-samples with the spec's formulas (centre from the linear sphere fit).
+samples as docs/studies/calibration.md#coverage-check states (centre from the linear sphere fit).
     /usr/bin/python3 scripts/plot_calibration.py BIN OUT_DIR [DATA_ROOT]
 """
 import csv
@@ -59,7 +60,8 @@ def synth(bin_, tmp, name, body):
 
 
 def histogram(y):
-    """Empty-bin histogram of spec §6: linear sphere-fit centre, 80 theta x 100 phi equal-angle bins."""
+    """Empty-bin histogram of docs/studies/calibration.md#coverage-check: linear sphere-fit centre,
+    80 theta x 100 phi equal-angle bins."""
     A = np.hstack([2 * y, np.ones((len(y), 1))])
     sol, *_ = np.linalg.lstsq(A, (y ** 2).sum(axis=1), rcond=None)
     v = y - sol[:3]
@@ -138,8 +140,8 @@ def main():
         fig.savefig(os.path.join(out, "calib_mag_magnitude.png"), dpi=130)
         plt.close(fig)
 
-        # F3: coverage histograms of the ROC base sphere (spec §6: 500 s at 40 Hz, 200 turns) and of
-        # the same path with four random 40-60 deg caps removed.
+        # F3: coverage histograms of the ROC base sphere (docs/studies/calibration.md#roc-tuning:
+        # 500 s at 40 Hz, 200 turns) and of the same path with four random 40-60 deg caps removed.
         dense = '[source]\nkind = "synth"\nscenario = "calib_sphere"\npreset = "calib_thesis"\noutput_units = "si"\n' \
                 'fs_hz = 40.0\n[synth.calib_sphere]\nsets = 1\nduration_s = 500.0\nlead_rest_s = 0.0\nn_turns = 200\n'
         good = synth(bin_, tmp, "good", dense)

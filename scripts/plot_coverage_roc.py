@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""F4 (spec-calibration §8): ROC curves of the coverage check, one panel per N bucket, from a
-calib_coverage run's roc.csv (base, n, threshold, tpr, fpr; written by the engine).
+"""F4 (docs/studies/calibration.md#tables-and-figures): ROC curves of the coverage check, one
+panel per N bucket, from a calib_coverage run's roc.csv (base, n, threshold, tpr, fpr; written by
+the engine).
   plot_coverage_roc.py RUN_DIR OUT.png"""
 import csv
 import sys

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""Detector input and output over time (spec-detection §5, the thesis slides' "input and output of
-AMVD / LTSD"): for each detector row of a detection run, one signal at the run's TAGP — three panels
-on one time axis: the input magnitudes |a| (g) and |w| (deg/s), the score with the threshold line,
-and the detected marker as a step over the grey-shaded reference (truth.active).
+"""Detector input and output over time (docs/studies/detection.md#tables-and-figures, the thesis
+slides' "input and output of AMVD / LTSD"): for each detector row of a detection run, one signal at
+the run's TAGP — three panels on one time axis: the input magnitudes |a| (g) and |w| (deg/s), the
+score with the threshold line, and the detected marker as a step over the grey-shaded reference (truth.active).
 Everything is computed by the imubench binary (`synth`, `apply`); nothing is hard-coded.
 
 usage: scripts/plot_detection_io.py RUN_DIR OUT_DIR --bin IMUBENCH [--trial K] [--labels A,B,...]

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Reference angle vs the estimates over time on a smooth and an intense segment of one Wagyromag
-rig recording (spec-orientation §7, as the thesis slides show), with the FSD marker the gated
-filters switch on shaded.
+rig recording (docs/studies/orientation.md#tables-and-figures, as the thesis slides show), with
+the FSD marker the gated filters switch on shaded.
 
 Every curve is recomputed by `imubench apply ALG --dataset wagyromag_rig --recording ID` at the
 filter's per-recording optimum for that recording in an orient_real run (the tuned point where the
