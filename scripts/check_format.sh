@@ -18,7 +18,7 @@ if [ -n "$cpp" ]; then
     status=1
   fi
 fi
-for f in $(git diff --name-only --diff-filter=AM "$base" | grep -vE '\.(png|mat|bin|json)$|^tests/data/' || true); do
+for f in $(git diff --name-only --diff-filter=AM "$base" | grep -vE '\.(png|mat|bin|json)$|^tests/data/|^results/' || true); do
   [ -f "$f" ] || continue
   if grep -nE '[[:space:]]+$' "$f" | grep -v '\.md:' > /dev/null && [[ "$f" != *.md ]]; then
     echo "check_format: $f has trailing whitespace" >&2

@@ -114,4 +114,34 @@ class AdaptiveLimbFilter : public LimbFilter {
   double line_a_ = 0.0, line_b_ = 0.0;  // b(n) ≈ a + b n (n = sample index)
 };
 
+/// One member of the adaptive family: kernel K, the (R) variant when Drift, parameters P (the
+/// family's AdaptiveParams with the member's defaults). Each member's .cpp instantiates it once.
+template <AdaptiveKind K, bool Drift, class P>
+class AdaptiveMember : public AdaptiveLimbFilter {
+ public:
+  using Params = P;
+  static constexpr bool kRlsFamily = K == AdaptiveKind::rls || K == AdaptiveKind::hrls || K == AdaptiveKind::qrdrls;
+  static const ParamTable<Params>& param_table();
+  explicit AdaptiveMember(const Params& p) : AdaptiveLimbFilter(p, K, Drift) {}
+  /// The RLS family adds its ramp lag and, without the (R) detrend, the long-L benchmarks.
+  static Descriptor describe() { return kRlsFamily ? describe_rls(!Drift) : AdaptiveLimbFilter::describe(); }
+};
+
+template <AdaptiveKind K, bool Drift, class P>
+const ParamTable<P>& AdaptiveMember<K, Drift, P>::param_table() {
+  if constexpr (kRlsFamily && Drift) {
+    static const ParamTable<P> t{IMUBENCH_RLS_FIELDS(P), IMUBENCH_DETREND_FIELD(P)};
+    return t;
+  } else if constexpr (kRlsFamily) {
+    static const ParamTable<P> t{IMUBENCH_RLS_FIELDS(P)};
+    return t;
+  } else if constexpr (Drift) {
+    static const ParamTable<P> t{IMUBENCH_LMS_FIELDS(P), IMUBENCH_DETREND_FIELD(P)};
+    return t;
+  } else {
+    static const ParamTable<P> t{IMUBENCH_LMS_FIELDS(P)};
+    return t;
+  }
+}
+
 }  // namespace imubench

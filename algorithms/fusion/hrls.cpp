@@ -2,14 +2,7 @@
 
 namespace imubench {
 
-const ParamTable<Hrls::Params>& Hrls::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_RLS_FIELDS(Params)};
-  return t;
-}
-
-const ParamTable<HrlsR::Params>& HrlsR::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_RLS_FIELDS(Params), IMUBENCH_DETREND_FIELD(Params)};
-  return t;
-}
+template class AdaptiveMember<AdaptiveKind::hrls, false, HrlsParams>;
+template class AdaptiveMember<AdaptiveKind::hrls, true, HrlsParams>;
 
 }  // namespace imubench

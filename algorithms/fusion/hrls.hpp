@@ -9,22 +9,13 @@
 
 namespace imubench {
 
-class Hrls : public AdaptiveLimbFilter {
- public:
-  struct Params : AdaptiveParams {
-    Params() { delta = 10.0; }
-  };
-  static const ParamTable<Params>& param_table();
-  explicit Hrls(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::hrls, false) {}
-  static Descriptor describe() { return describe_rls(true); }
+struct HrlsParams : AdaptiveParams {
+  HrlsParams() { delta = 10.0; }
 };
 
-class HrlsR : public AdaptiveLimbFilter {
- public:
-  using Params = Hrls::Params;
-  static const ParamTable<Params>& param_table();
-  explicit HrlsR(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::hrls, true) {}
-  static Descriptor describe() { return describe_rls(false); }
-};
+using Hrls = AdaptiveMember<AdaptiveKind::hrls, false, HrlsParams>;
+using HrlsR = AdaptiveMember<AdaptiveKind::hrls, true, HrlsParams>;
+extern template class AdaptiveMember<AdaptiveKind::hrls, false, HrlsParams>;
+extern template class AdaptiveMember<AdaptiveKind::hrls, true, HrlsParams>;
 
 }  // namespace imubench

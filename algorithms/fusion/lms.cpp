@@ -2,14 +2,7 @@
 
 namespace imubench {
 
-const ParamTable<Lms::Params>& Lms::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_LMS_FIELDS(Params)};
-  return t;
-}
-
-const ParamTable<LmsR::Params>& LmsR::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_LMS_FIELDS(Params), IMUBENCH_DETREND_FIELD(Params)};
-  return t;
-}
+template class AdaptiveMember<AdaptiveKind::lms, false, LmsParams>;
+template class AdaptiveMember<AdaptiveKind::lms, true, LmsParams>;
 
 }  // namespace imubench

@@ -9,20 +9,13 @@
 
 namespace imubench {
 
-class Lms : public AdaptiveLimbFilter {
- public:
-  struct Params : AdaptiveParams {
-    Params() { mu = 1e-6; }
-  };
-  static const ParamTable<Params>& param_table();
-  explicit Lms(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::lms, false) {}
+struct LmsParams : AdaptiveParams {
+  LmsParams() { mu = 1e-6; }
 };
 
-class LmsR : public AdaptiveLimbFilter {
- public:
-  using Params = Lms::Params;
-  static const ParamTable<Params>& param_table();
-  explicit LmsR(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::lms, true) {}
-};
+using Lms = AdaptiveMember<AdaptiveKind::lms, false, LmsParams>;
+using LmsR = AdaptiveMember<AdaptiveKind::lms, true, LmsParams>;
+extern template class AdaptiveMember<AdaptiveKind::lms, false, LmsParams>;
+extern template class AdaptiveMember<AdaptiveKind::lms, true, LmsParams>;
 
 }  // namespace imubench

@@ -2,14 +2,7 @@
 
 namespace imubench {
 
-const ParamTable<Mnlms::Params>& Mnlms::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_LMS_FIELDS(Params)};
-  return t;
-}
-
-const ParamTable<MnlmsR::Params>& MnlmsR::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_LMS_FIELDS(Params), IMUBENCH_DETREND_FIELD(Params)};
-  return t;
-}
+template class AdaptiveMember<AdaptiveKind::mnlms, false, MnlmsParams>;
+template class AdaptiveMember<AdaptiveKind::mnlms, true, MnlmsParams>;
 
 }  // namespace imubench

@@ -9,23 +9,16 @@
 
 namespace imubench {
 
-class Mnlms : public AdaptiveLimbFilter {
- public:
-  // μ default 0.1, not 1e-3: this reconstruction divides by L σ² ≈ uᵀu, so μ has the NLMS
-  // meaning and 1e-3 adapts 100x slower than nlms (9.4 deg static error after 20 s under a
-  // 0.5 deg/s gyro bias, tests/fusion/test_filters_registry.cpp); tuned runs use the grid anyway.
-  struct Params : AdaptiveParams {
-    Params() { mu = 0.1; }
-  };
-  static const ParamTable<Params>& param_table();
-  explicit Mnlms(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::mnlms, false) {}
+// μ default 0.1, not 1e-3: this reconstruction divides by L σ² ≈ uᵀu, so μ has the NLMS
+// meaning and 1e-3 adapts 100x slower than nlms (9.4 deg static error after 20 s under a
+// 0.5 deg/s gyro bias, tests/fusion/test_filters_registry.cpp); tuned runs use the grid anyway.
+struct MnlmsParams : AdaptiveParams {
+  MnlmsParams() { mu = 0.1; }
 };
 
-class MnlmsR : public AdaptiveLimbFilter {
- public:
-  using Params = Mnlms::Params;
-  static const ParamTable<Params>& param_table();
-  explicit MnlmsR(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::mnlms, true) {}
-};
+using Mnlms = AdaptiveMember<AdaptiveKind::mnlms, false, MnlmsParams>;
+using MnlmsR = AdaptiveMember<AdaptiveKind::mnlms, true, MnlmsParams>;
+extern template class AdaptiveMember<AdaptiveKind::mnlms, false, MnlmsParams>;
+extern template class AdaptiveMember<AdaptiveKind::mnlms, true, MnlmsParams>;
 
 }  // namespace imubench

@@ -2,14 +2,7 @@
 
 namespace imubench {
 
-const ParamTable<Nlms::Params>& Nlms::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_LMS_FIELDS(Params)};
-  return t;
-}
-
-const ParamTable<NlmsR::Params>& NlmsR::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_LMS_FIELDS(Params), IMUBENCH_DETREND_FIELD(Params)};
-  return t;
-}
+template class AdaptiveMember<AdaptiveKind::nlms, false, NlmsParams>;
+template class AdaptiveMember<AdaptiveKind::nlms, true, NlmsParams>;
 
 }  // namespace imubench

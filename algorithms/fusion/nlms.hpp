@@ -9,20 +9,13 @@
 
 namespace imubench {
 
-class Nlms : public AdaptiveLimbFilter {
- public:
-  struct Params : AdaptiveParams {
-    Params() { mu = 0.1; }
-  };
-  static const ParamTable<Params>& param_table();
-  explicit Nlms(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::nlms, false) {}
+struct NlmsParams : AdaptiveParams {
+  NlmsParams() { mu = 0.1; }
 };
 
-class NlmsR : public AdaptiveLimbFilter {
- public:
-  using Params = Nlms::Params;
-  static const ParamTable<Params>& param_table();
-  explicit NlmsR(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::nlms, true) {}
-};
+using Nlms = AdaptiveMember<AdaptiveKind::nlms, false, NlmsParams>;
+using NlmsR = AdaptiveMember<AdaptiveKind::nlms, true, NlmsParams>;
+extern template class AdaptiveMember<AdaptiveKind::nlms, false, NlmsParams>;
+extern template class AdaptiveMember<AdaptiveKind::nlms, true, NlmsParams>;
 
 }  // namespace imubench

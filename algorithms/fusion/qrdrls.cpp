@@ -2,14 +2,7 @@
 
 namespace imubench {
 
-const ParamTable<QrdRls::Params>& QrdRls::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_RLS_FIELDS(Params)};
-  return t;
-}
-
-const ParamTable<QrdRlsR::Params>& QrdRlsR::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_RLS_FIELDS(Params), IMUBENCH_DETREND_FIELD(Params)};
-  return t;
-}
+template class AdaptiveMember<AdaptiveKind::qrdrls, false, QrdRlsParams>;
+template class AdaptiveMember<AdaptiveKind::qrdrls, true, QrdRlsParams>;
 
 }  // namespace imubench

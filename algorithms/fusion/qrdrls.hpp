@@ -9,22 +9,13 @@
 
 namespace imubench {
 
-class QrdRls : public AdaptiveLimbFilter {
- public:
-  struct Params : AdaptiveParams {
-    Params() { delta = 10.0; }
-  };
-  static const ParamTable<Params>& param_table();
-  explicit QrdRls(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::qrdrls, false) {}
-  static Descriptor describe() { return describe_rls(true); }
+struct QrdRlsParams : AdaptiveParams {
+  QrdRlsParams() { delta = 10.0; }
 };
 
-class QrdRlsR : public AdaptiveLimbFilter {
- public:
-  using Params = QrdRls::Params;
-  static const ParamTable<Params>& param_table();
-  explicit QrdRlsR(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::qrdrls, true) {}
-  static Descriptor describe() { return describe_rls(false); }
-};
+using QrdRls = AdaptiveMember<AdaptiveKind::qrdrls, false, QrdRlsParams>;
+using QrdRlsR = AdaptiveMember<AdaptiveKind::qrdrls, true, QrdRlsParams>;
+extern template class AdaptiveMember<AdaptiveKind::qrdrls, false, QrdRlsParams>;
+extern template class AdaptiveMember<AdaptiveKind::qrdrls, true, QrdRlsParams>;
 
 }  // namespace imubench

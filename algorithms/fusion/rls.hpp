@@ -9,22 +9,13 @@
 
 namespace imubench {
 
-class Rls : public AdaptiveLimbFilter {
- public:
-  struct Params : AdaptiveParams {
-    Params() { delta = 100.0; }
-  };
-  static const ParamTable<Params>& param_table();
-  explicit Rls(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::rls, false) {}
-  static Descriptor describe() { return describe_rls(true); }
+struct RlsParams : AdaptiveParams {
+  RlsParams() { delta = 100.0; }
 };
 
-class RlsR : public AdaptiveLimbFilter {
- public:
-  using Params = Rls::Params;
-  static const ParamTable<Params>& param_table();
-  explicit RlsR(const Params& p) : AdaptiveLimbFilter(p, AdaptiveKind::rls, true) {}
-  static Descriptor describe() { return describe_rls(false); }
-};
+using Rls = AdaptiveMember<AdaptiveKind::rls, false, RlsParams>;
+using RlsR = AdaptiveMember<AdaptiveKind::rls, true, RlsParams>;
+extern template class AdaptiveMember<AdaptiveKind::rls, false, RlsParams>;
+extern template class AdaptiveMember<AdaptiveKind::rls, true, RlsParams>;
 
 }  // namespace imubench
