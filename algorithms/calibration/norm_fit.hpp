@@ -2,7 +2,7 @@
 // u = C(p)(y - b) in one of the published parameterisations of C, the residuals
 //   J1: r = ref - ‖h‖,  J2: r = ref² - ‖h‖² (+ tr(CΣCᵀ)/n, Frosio's noise-bias term),  h = C(y - b),
 // with analytic Jacobians chained through dC/dp (dual numbers for the parameterisation only, once
-// per evaluation, so the cost stays linear in the sample count), solved by Ceres LM (DENSE_QR) or
+// per evaluation, so the cost stays linear in the sample count), solved by Ceres LM (normal equations) or
 // NLopt (subplex / bobyqa) as a derivative-free cross-check, plus the post-checks and the common
 // algebraic start (ligriffiths2004) every iterative method uses.
 #pragma once
