@@ -36,6 +36,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(CLI11 QUIET CONFIG)
+# Boost.Math (header-only, Debian libboost-dev): the distributions and quadrature of the tables'
+# statistics (experiments/engine/statistics.hpp).
+find_package(Boost 1.74 REQUIRED)
 
 # Tests find their fixtures in the source tree; the libraries and the binary never do (they resolve
 # a workspace at run time: experiments/workspace/workspace.hpp).
@@ -155,7 +158,7 @@ target_compile_definitions(imubench_engine PRIVATE
   IMUBENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 target_link_libraries(imubench_engine PUBLIC imubench_families imubench_synth imubench_datasets imubench_workspace
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX fmt::fmt
-  PRIVATE NLopt::nlopt Ceres::ceres)
+  PRIVATE NLopt::nlopt Ceres::ceres Boost::headers)
 
 file(GLOB IMUBENCH_CLI_SOURCES CONFIGURE_DEPENDS experiments/cli/*.cpp)
 add_library(imubench_cli OBJECT ${IMUBENCH_CLI_SOURCES})

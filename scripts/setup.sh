@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libceres-dev libnlopt-dev libnlopt-cxx-dev libomp-dev
   libbenchmark-dev libgtest-dev libgmock-dev
-  libfmt-dev libtomlplusplus-dev libcli11-dev libmatio-dev libhdf5-dev nlohmann-json3-dev
+  libboost-dev libfmt-dev libtomlplusplus-dev libcli11-dev libmatio-dev libhdf5-dev nlohmann-json3-dev
   python3 python3-numpy python3-scipy python3-matplotlib
   pybind11-dev python3-pybind11 python3-pytest python3-dev
 )

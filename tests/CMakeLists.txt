@@ -56,6 +56,13 @@ add_test(NAME synth_realism_bands COMMAND /usr/bin/python3 ${IMUBENCH_SOURCE_DIR
          --imubench $<TARGET_FILE:imubench>)
 set_tests_properties(synth_realism_bands PROPERTIES LABELS "cli")
 
+# The tables' statistics (experiments/engine/statistics.hpp) against scipy.stats on fixed vectors:
+# stats_probe answers JSON requests, the pytest compares (label cli: it runs python3 with scipy).
+add_executable(stats_probe stats/stats_probe.cpp)
+target_link_libraries(stats_probe PRIVATE imubench_engine nlohmann_json::nlohmann_json)
+add_test(NAME statistics_vs_scipy COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/stats)
+set_tests_properties(statistics_vs_scipy PROPERTIES LABELS "cli" ENVIRONMENT "STATS_PROBE=$<TARGET_FILE:stats_probe>")
+
 # Input and output outside the repository: the bad-input reproducers, correct's round trip in every
 # unit, score of a file of known error, --frame/--euler (label cli, like cli_end_to_end).
 add_test(NAME cli_io COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/io_test.sh $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})

@@ -1,4 +1,4 @@
-// The `imubench` command: list, run, merge, report, synth, apply, correct, score, rig-calibration.
+// The `imubench` command: list, run, merge, report, compare, synth, apply, correct, score, rig-calibration.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -13,10 +13,12 @@
 
 #include "algorithms/registry.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/engine/added_row.hpp"
+#include "experiments/engine/compare.hpp"
 #include "experiments/engine/config.hpp"
 #include "experiments/engine/runner.hpp"
-#include "experiments/workspace/workspace.hpp"
 #include "experiments/engine/tuners.hpp"
+#include "experiments/workspace/workspace.hpp"
 #include "synth/synth.hpp"
 
 using namespace imubench;
@@ -110,6 +112,40 @@ bool unknown_subcommand(const CLI::App& app, int argc, char** argv) {
   return true;
 }
 
+// run --with NAME and the flags that describe its row (experiments/engine/added_row.hpp).
+void add_with_flags(CLI::App* run, engine::AddedRow& with) {
+  run->add_option("--with", with.name, "add a row for this registered algorithm, run on the base run's work items (docs/statistics.md)");
+  auto row_flag = [&](CLI::Option* o) { o->needs(run->get_option("--with")); };
+  row_flag(run->add_option("--label", with.label, "--with: the row's label (default: the algorithm's name)"));
+  row_flag(run->add_option("--param", with.params, "--with: k=v fixed parameter (repeatable)"));
+  row_flag(
+      run->add_option("--grid", with.grid, "--with: k=v1,v2,.. | k=linspace:a:b:n | k=logspace:a:b:n | k=range:a:b:step (repeatable)"));
+  row_flag(run->add_option("--tuner", with.tuner, "--with: a continuous tuner from the best grid point (imubench list tuners)"));
+  row_flag(run->add_option("--tune", with.tune, "--with: k=lo:hi (or k for its whole range), a parameter the tuner moves (repeatable)"));
+  row_flag(run->add_option("--base", with.base, "--with: the base run folder (default: the workspace's run of the config)")
+               ->check(CLI::ExistingDirectory));
+}
+
+struct CompareArgs {
+  std::string a, b, metric, json;
+};
+
+CLI::App* add_compare(CLI::App& app, CompareArgs& c) {
+  auto* cmd = app.add_subcommand("compare", "paired differences of the rows two runs share, with intervals and p-values");
+  cmd->add_option("run_a", c.a, "run folder A")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("run_b", c.b, "run folder B (the difference is B - A)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--metric", c.metric, "metric to compare (default: the runs' headline metric)");
+  cmd->add_option("--json", c.json, "also write the comparison as JSON to this file (- : to stdout, instead of the table)");
+  return cmd;
+}
+
+int cmd_compare(const CompareArgs& a) {
+  const engine::Comparison c = engine::compare_runs(a.a, a.b, a.metric);
+  if (a.json != "-") std::fputs(engine::comparison_markdown(c).c_str(), stdout);
+  if (!a.json.empty()) cli::write_output(a.json == "-" ? "" : a.json, engine::comparison_json(c));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,6 +174,8 @@ int main(int argc, char** argv) {
   run->add_flag("--quick", ro.quick, "apply the config's [quick] overrides");
   run->add_flag("--quiet", ro.quiet, "no progress line");
   run->add_option("--progress", progress, "auto | plain | none")->check(CLI::IsMember({"auto", "plain", "none"}));
+  engine::AddedRow with;
+  add_with_flags(run, with);
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;
@@ -148,6 +186,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> order_configs;
   auto* order = app.add_subcommand("order", "print config files so that each follows the configs it needs (`needs`)");
   order->add_option("configs", order_configs, "config files")->required()->check(CLI::ExistingFile);
+
+  CompareArgs ca_args;
+  auto* compare = add_compare(app, ca_args);
 
   std::string report_dir;
   auto* report = app.add_subcommand("report", "re-render the summary and tables of a run folder");
@@ -215,11 +256,12 @@ int main(int argc, char** argv) {
     if (*run) Workspace::install(Workspace::discover(run_config));
     if (*merge) Workspace::install(Workspace::discover(merge_dirs.front()));
     if (*report) Workspace::install(Workspace::discover(report_dir));
+    if (*compare) Workspace::install(Workspace::discover(ca_args.a));
     if (*run) {
       std::tie(ro.shard_k, ro.shard_n) = parse_shard(shard);
       ro.progress = progress;
       if (trials > 0) ro.trials = trials;
-      const std::string out = engine::run_experiment(run_config, ro);
+      const std::string out = with.name.empty() ? engine::run_experiment(run_config, ro) : engine::run_with_row(run_config, with, ro);
       if (!ro.quiet) std::fprintf(stderr, "run written to %s\n", out.c_str());
       return 0;
     }
@@ -231,6 +273,7 @@ int main(int argc, char** argv) {
       engine::report_run(report_dir);
       return 0;
     }
+    if (*compare) return cmd_compare(ca_args);
     if (*syn) return cli::cmd_synth(sa);
     if (*apply) {
       for (const auto& p : params) {

@@ -302,8 +302,9 @@ std::size_t cell_index(const Ctx& c, const toml::node& x, const std::string& pat
 
 AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::string& path, const std::vector<SourceCell>& cells,
                                std::size_t grid_stride) {
-  c.only_keys(t, path, {"name", "label", "key", "reference_key", "params", "grid", "skip_invalid", "tuner", "tune", "bounds",
-                        "start", "max_evaluations", "xtol", "long_l", "long_l_steps", "cells"});
+  c.only_keys(t, path,
+              {"name", "label", "key", "reference_key", "params", "grid", "skip_invalid", "tuner", "tune", "bounds", "start",
+               "max_evaluations", "xtol", "long_l", "long_l_steps", "cells", "in_every_table"});
   AlgorithmEntry e;
   e.where = where(c.origin, &t);
   e.name = c.str(t, "name", path + ".", std::nullopt);
@@ -329,6 +330,10 @@ AlgorithmEntry parse_algorithm(const Ctx& c, const toml::table& t, const std::st
     const toml::array* a = n->as_array();
     if (a == nullptr) c.fail(n, path + ".cells", "must be an array of cell labels or indices");
     for (const auto& x : *a) e.cells.push_back(cell_index(c, x, path + ".cells", cells));
+  }
+  if (const toml::node* n = t.get("in_every_table")) {
+    if (!n->is_boolean()) c.fail(n, path + ".in_every_table", "must be true or false");
+    e.in_every_table = *n->value<bool>();
   }
   return e;
 }
@@ -616,6 +621,10 @@ void parse_tables(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) 
   const std::vector<std::string> listed = cfg.source_kind == "dataset" ? c.strings(*source, "recordings", "source.") : std::vector<std::string>{};
   for_each_table(c, root, "table",
                  [&](const toml::table& t, const std::string& path) { cfg.tables.push_back(parse_table(c, t, path, cfg, listed)); });
+  for (const auto& e : cfg.algorithms)  // a table that lists its rows shows an added row after them
+    if (e.in_every_table)
+      for (auto& ts : cfg.tables)
+        if (!ts.rows.empty() && std::find(ts.rows.begin(), ts.rows.end(), e.label) == ts.rows.end()) ts.rows.push_back(e.label);
 }
 
 }  // namespace

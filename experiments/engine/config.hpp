@@ -62,6 +62,8 @@ struct AlgorithmEntry {
   int long_l_steps = 1;                    ///< tuner long_l: grid steps either side of the anchor
   std::vector<TunedStart> start;           ///< starts from earlier rows' optima (the rest: the best grid point)
   std::vector<std::size_t> cells;          ///< source cells it runs on (empty: all)
+  /// Shown in every [[table]], after a table's `rows` (the row `imubench run CONFIG --with` adds).
+  bool in_every_table = false;
   std::string where;                       ///< "FILE:LINE" of the entry, for messages
 
   /// Number of grid cells (1 without a grid).

@@ -199,9 +199,9 @@ const std::vector<std::string>& trials_header() {
   return h;
 }
 
-ItemOutput run_item(const Plan& plan, const SourceItem& item, std::vector<double>& seconds) {
+ItemOutput run_item(const Plan& plan, const SourceItem& item, std::vector<double>& seconds, std::size_t first_entry) {
   ItemRunner runner(plan, item);
-  for (std::size_t a = 0; a < plan.cfg.algorithms.size(); ++a) {
+  for (std::size_t a = first_entry; a < plan.cfg.algorithms.size(); ++a) {
     const AlgorithmEntry& e = plan.cfg.algorithms[a];
     if (!e.cells.empty() && std::find(e.cells.begin(), e.cells.end(), item.cell) == e.cells.end()) continue;
     const auto t0 = std::chrono::steady_clock::now();

@@ -21,7 +21,8 @@ std::string params_text(const ParamSet& ps);
 /// The trials.csv header.
 const std::vector<std::string>& trials_header();
 
-/// Runs the item; adds each entry's wall time to `seconds` (indexed like plan.cfg.algorithms).
-ItemOutput run_item(const Plan& plan, const SourceItem& item, std::vector<double>& seconds);
+/// Runs the item's entries from `first_entry` on (run --with: only the added row); adds each
+/// entry's wall time to `seconds` (indexed like plan.cfg.algorithms).
+ItemOutput run_item(const Plan& plan, const SourceItem& item, std::vector<double>& seconds, std::size_t first_entry = 0);
 
 }  // namespace imubench::engine

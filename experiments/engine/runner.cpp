@@ -85,7 +85,8 @@ bool assemble_trials(const fs::path& out, std::size_t items) {
   return true;
 }
 
-/// The config a run folder ran, validated as it was (its manifest's quick flag and trial count).
+}  // namespace
+
 ExperimentConfig config_of_run(const fs::path& dir) {
   const auto m = nlohmann::json::parse(read_file(dir / "manifest.json"));
   LoadOptions lo;
@@ -93,6 +94,8 @@ ExperimentConfig config_of_run(const fs::path& dir) {
   lo.trials = m.at("trials").get<std::size_t>();
   return parse_config(read_file(dir / "config.toml"), m.at("config").get<std::string>(), lo);
 }
+
+namespace {
 
 /// The stages after the work items: summary.csv, the tables, the study's passes over them.
 void finish_run(const Plan& plan, const fs::path& dir) {
@@ -123,7 +126,11 @@ std::vector<double> run_items(const Plan& plan, const fs::path& out, const std::
     const std::size_t i = todo[j];
     try {
       const SourceItem it = plan.source->load(i);
-      const ItemOutput r = run_item(plan, it, per_thread[static_cast<std::size_t>(omp_get_thread_num())]);
+      ItemOutput r = run_item(plan, it, per_thread[static_cast<std::size_t>(omp_get_thread_num())], o.reuse_from_entry);
+      if (!o.reuse_items.empty()) {  // run --with: the base run's rows of the earlier entries, then the new ones
+        r.rows = read_file(item_file(o.reuse_items, i)) + r.rows;
+        r.counts = read_file(counts_file(o.reuse_items, i)) + r.counts;
+      }
       write_file_atomic(counts_file(out, i), r.counts);
       write_file_atomic(item_file(out, i), r.rows);  // last: marks the item done
     } catch (const std::exception& e) {
@@ -168,7 +175,8 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
   LoadOptions lo;
   lo.quick = o.quick;
   lo.trials = o.trials;
-  const std::unique_ptr<const Plan> plan = make_plan(load_config(config_path, lo), Workspace::current());
+  const std::unique_ptr<const Plan> plan =
+      make_plan(o.config_text.empty() ? load_config(config_path, lo) : parse_config(o.config_text, config_path, lo), Workspace::current());
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const fs::path out = o.out.empty() ? plan->workspace.run_dir(plan->cfg.name, o.quick) : fs::path(o.out);
 

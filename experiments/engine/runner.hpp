@@ -5,9 +5,12 @@
 // thread count and sharding. Paths come from the process's workspace (Workspace::current()).
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "experiments/engine/config.hpp"
 
 namespace imubench::engine {
 
@@ -20,6 +23,10 @@ struct RunOptions {
   bool quick = false;                   ///< apply the config's [quick] overrides
   bool quiet = false;
   std::string progress = "auto";        ///< auto (a terminal line when stderr is a tty) | plain | none
+  /// `run --with` (added_row.hpp): the config's text with the added row, run instead of the file's,
+  /// and a finished run of the same work items whose rows are kept: only entries from `reuse_from_entry` run.
+  std::string config_text, reuse_items;
+  std::size_t reuse_from_entry = 0;
 };
 
 /// Runs a config; returns the output folder. Throws ConfigError / std::runtime_error.
@@ -28,5 +35,7 @@ std::string run_experiment(const std::string& config_path, const RunOptions& opt
 void merge_runs(const std::vector<std::string>& dirs, const std::string& out);
 /// Re-renders summary and tables from a finished run folder.
 void report_run(const std::string& dir);
+/// The config a run folder ran, validated as it was (its manifest's quick flag and trial count).
+ExperimentConfig config_of_run(const std::filesystem::path& dir);
 
 }  // namespace imubench::engine

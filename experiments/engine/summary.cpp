@@ -76,9 +76,18 @@ Stat stat_of(const std::vector<double>& xs) {
 
 class Summariser {
  public:
-  Summariser(const Plan& plan, std::size_t a, std::size_t cell, std::vector<ItemResult> items, bool refine)
-      : cfg_(plan.cfg), metric_(plan.metric), study_(*plan.study), a_(a), e_(plan.cfg.algorithms[a]), cell_(cell),
-        items_(std::move(items)), max_(plan.maximize), source_(*plan.source), refine_(refine) {}
+  Summariser(const Plan& plan, std::size_t a, std::size_t cell, std::vector<ItemResult> items, bool refine, bool global)
+      : cfg_(plan.cfg),
+        metric_(plan.metric),
+        study_(*plan.study),
+        a_(a),
+        e_(plan.cfg.algorithms[a]),
+        cell_(cell),
+        items_(std::move(items)),
+        max_(plan.maximize),
+        source_(*plan.source),
+        refine_(refine),
+        global_(global) {}
 
   bool better(double v, double best) const { return std::isfinite(v) && (!std::isfinite(best) || (max_ ? v > best : v < best)); }
 
@@ -181,6 +190,7 @@ class Summariser {
       for (const auto& [m, v] : p->metrics) {
         if (std::find(metric_names.begin(), metric_names.end(), m) == metric_names.end()) metric_names.push_back(m);
         vals[m].push_back(v);
+        if (m != metric_) s.metric_by_item[m][r.item] = p->failed ? NAN : v;
       }
       for (auto [k, v] : numeric_params(p->params, e_)) {
         if (std::find(param_names.begin(), param_names.end(), k) == param_names.end()) param_names.push_back(k);
@@ -209,7 +219,7 @@ class Summariser {
     // TAGP over all trials
     std::vector<const ItemResult*> all;
     for (const auto& r : items_) all.push_back(&r);
-    if (!items_.empty() && e_.grid_size() > 0) {
+    if (global_ && !items_.empty() && e_.grid_size() > 0) {
       const Global gp = choose(all);
       std::vector<double> v;
       for (const auto* r : all) v.push_back(value_at(*r, gp, metric_));
@@ -279,7 +289,7 @@ class Summariser {
   std::vector<ItemResult> items_;
   bool max_;
   const Source& source_;
-  bool refine_;
+  bool refine_, global_;
 };
 
 }  // namespace
@@ -361,7 +371,7 @@ void read_counts(const Plan& plan, const fs::path& dir, Results& res) {
 
 /// Every row over the items of the given recordings (copied), or over all its items (moved: last).
 std::vector<RowSummary> summarise_rows(const Plan& plan, Results& res, const std::map<std::size_t, std::string>& recording_of,
-                                       const std::vector<std::string>* recordings, bool refine) {
+                                       const std::vector<std::string>* recordings, bool refine, bool global) {
   std::vector<RowSummary> out;
   for (std::size_t cell = 0; cell < plan.cfg.cells.size(); ++cell)
     for (std::size_t a = 0; a < plan.cfg.algorithms.size(); ++a) {
@@ -370,14 +380,14 @@ std::vector<RowSummary> summarise_rows(const Plan& plan, Results& res, const std
         if (recordings == nullptr) items.push_back(std::move(r));
         else if (std::find(recordings->begin(), recordings->end(), recording_of.at(i)) != recordings->end()) items.push_back(r);
       }
-      if (!items.empty()) out.push_back(Summariser(plan, a, cell, std::move(items), refine).run());
+      if (!items.empty()) out.push_back(Summariser(plan, a, cell, std::move(items), refine, global).run());
     }
   return out;
 }
 
 }  // namespace
 
-Summary summarise(const Plan& plan, const fs::path& dir, bool refine) {
+Summary summarise(const Plan& plan, const fs::path& dir, bool refine, bool global) {
   Summary out;
   std::map<std::string, std::set<std::string>> poor;
   std::map<std::size_t, std::string> recording_of;
@@ -389,10 +399,10 @@ Summary summarise(const Plan& plan, const fs::path& dir, bool refine) {
   for (const auto& spec : plan.cfg.tables) {
     if (spec.recordings.empty()) continue;
     auto [it, fresh] = by_recordings.try_emplace(spec.recordings);
-    if (fresh) it->second = summarise_rows(plan, res, recording_of, &spec.recordings, refine);
+    if (fresh) it->second = summarise_rows(plan, res, recording_of, &spec.recordings, refine, global);
     out.table_rows[spec.stem] = it->second;
   }
-  out.rows = summarise_rows(plan, res, recording_of, nullptr, refine);
+  out.rows = summarise_rows(plan, res, recording_of, nullptr, refine, global);
   return out;
 }
 

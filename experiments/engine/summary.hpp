@@ -23,8 +23,10 @@ struct Summary {
 };
 
 /// Reads a run folder's trials.csv and counts/ (the run must be complete). With refine = false the
-/// TAGP and held-out points stay the grid's (Study::refine_global is not asked; tests compare).
-Summary summarise(const Plan& plan, const std::filesystem::path& run_dir, bool refine = true);
+/// TAGP and held-out points stay the grid's (Study::refine_global is not asked; tests compare); with
+/// global = false there are none, only the per-trial optimum (`imubench compare`: no study stage
+/// needs to run first).
+Summary summarise(const Plan& plan, const std::filesystem::path& run_dir, bool refine = true, bool global = true);
 void write_summary_csv(const std::filesystem::path& run_dir, const Summary& summary);
 
 }  // namespace imubench::engine

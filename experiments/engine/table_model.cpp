@@ -5,6 +5,7 @@
 #include <set>
 
 #include "experiments/engine/files.hpp"
+#include "experiments/engine/table_stats.hpp"
 
 namespace fs = std::filesystem;
 
@@ -231,6 +232,10 @@ TableModel build_table(const TableInputs& in, const TableSpec& spec, const std::
     t.rows.push_back(std::move(row));
   }
   if (t.any_improvement) improvement_layout(t);
+  for (const auto& e : cfg.algorithms)
+    if (e.in_every_table && std::any_of(t.rows.begin(), t.rows.end(), [&](const TableRow& r) { return r.summary->label == e.label; }))
+      t.added_rows.push_back(e.label);
+  add_statistics(t);
   return t;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "experiments/engine/files.hpp"
+#include "experiments/engine/table_stats.hpp"
 
 namespace fs = std::filesystem;
 
@@ -53,6 +54,47 @@ std::string key_text(const TableModel& t, const RowSummary& r, const char* sep) 
   return s;
 }
 
+std::string num_or_empty(double v) { return std::isfinite(v) ? fmt_num(v) : ""; }
+std::string g4(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "—"; }
+std::string interval_text(const stats::Interval& ci) { return std::isfinite(ci.lo) ? fmt::format("[{}, {}]", g4(ci.lo), g4(ci.hi)) : ""; }
+std::string p_text(double p) { return std::isfinite(p) ? fmt::format("{:.2g}", p) : "—"; }
+
+const std::vector<std::string>& uncertainty_header() {
+  static const std::vector<std::string> h{"ci95_lo",
+                                          "ci95_hi",
+                                          "median",
+                                          "q1",
+                                          "q3",
+                                          "best_row",
+                                          "diff_vs_best_mean",
+                                          "diff_vs_best_ci95_lo",
+                                          "diff_vs_best_ci95_hi",
+                                          "n_paired",
+                                          "wilcoxon_p",
+                                          "wilcoxon_p_holm",
+                                          "vs_best"};
+  return h;
+}
+
+std::vector<std::string> uncertainty_fields(const TableRow& row) {
+  const RowUncertainty& u = row.uncertainty;
+  const PairedDifference& d = u.vs_best;
+  const bool paired = u.best != nullptr && u.best != row.summary;
+  return {num_or_empty(u.ci.lo),
+          num_or_empty(u.ci.hi),
+          num_or_empty(u.spread.median),
+          num_or_empty(u.spread.q1),
+          num_or_empty(u.spread.q3),
+          u.best ? u.best->label : "",
+          paired ? num_or_empty(d.mean) : "",
+          paired ? num_or_empty(d.ci.lo) : "",
+          paired ? num_or_empty(d.ci.hi) : "",
+          paired ? std::to_string(d.paired) : "",
+          paired ? num_or_empty(d.test.p) : "",
+          paired ? num_or_empty(u.p_holm) : "",
+          u.mark};
+}
+
 }  // namespace
 
 std::string tex_escape(const std::string& s) {
@@ -72,6 +114,7 @@ std::string table_csv(const TableModel& t) {
   header.insert(header.end(), {"tagp_mean", "tagp_sd", "tagp_params", "heldout_mean", "heldout_sd"});
   if (t.any_transfer) header.insert(header.end(), {"transfer_mean", "transfer_sd", "transfer_corr_mean", "transfer_params"});
   header.insert(header.end(), {"n_trials", "n_failed", "thesis_mean", "thesis_sd"});
+  header.insert(header.end(), uncertainty_header().begin(), uncertainty_header().end());
   if (t.spec.best_variant) header.insert(header.end(), {"best_variant", "best_variant_mean", "best_variant_sd"});
   if (t.any_improvement)
     header.insert(header.end(), {"improvement_vs", "improvement_pct_mean", "improvement_pct_sd", "n_worse", "thesis_means_improvement_pct"});
@@ -93,6 +136,7 @@ std::string table_csv(const TableModel& t) {
       f.insert(f.end(), {if_n(v.transfer, v.transfer.mean), if_n(v.transfer, v.transfer.sd),
                          if_n(v.transfer_corr, v.transfer_corr.mean), v.r.transfer_params});
     f.insert(f.end(), {std::to_string(v.r.n_trials), std::to_string(v.head.n_failed), row.thesis.mean, row.thesis.sd});
+    for (auto& x : uncertainty_fields(row)) f.push_back(std::move(x));
     if (t.spec.best_variant) {
       const RowSummary& b = *row.best_variant;
       const Stat& bs = b.optimum.front().second;
@@ -139,6 +183,54 @@ std::string improvement_block(const TableModel& t) {
                        with_thesis(r, row->thesis), improvement_pm(imp), imp.worse, imp.paired);
   }
   return out;
+}
+
+/// Each row's interval, median and quartiles, and its paired comparison with its block's best row.
+std::string uncertainty_block(const TableModel& t) {
+  std::string md = fmt::format(
+      "\nUncertainty over trials (docs/statistics.md): the mean with its 95 % BCa bootstrap interval ({} resamples seeded from "
+      "the master seed); median [quartiles]; Δ = row − best row{} on the trials both have (n), with its 95 % interval; p: two-sided "
+      "Wilcoxon signed-rank test of Δ, Holm-adjusted over the other rows{}; tied: not distinguishable from the best at α = {}.\n\n",
+      stats::kBootstrapResamples, t.multi_cell ? " of the same cell" : "", t.multi_cell ? " of the cell" : "", kStatsAlpha);
+  md += "| " + fmt::format("{}", fmt::join(t.key_columns, " | ")) + (t.multi_cell ? " | cell" : "") +
+        " | mean [95 % CI] | median [IQR] | Δ vs best [95 % CI] (n) | p (Holm) | vs best |\n|";
+  for (std::size_t i = 0; i < t.key_columns.size() + (t.multi_cell ? 1 : 0) + 5; ++i) md += "---|";
+  md += "\n";
+  for (const auto& row : t.rows) {
+    const RowUncertainty& u = row.uncertainty;
+    const bool paired = u.best != nullptr && u.best != row.summary;
+    const std::string diff =
+        paired && u.vs_best.paired ? fmt::format("{:+.4g} {} ({})", u.vs_best.mean, interval_text(u.vs_best.ci), u.vs_best.paired) : "—";
+    md += fmt::format("| {}{} | {} {} | {} [{}, {}] | {} | {} | {} |\n", key_text(t, *row.summary, " | "),
+                      t.multi_cell ? " | " + row.summary->cell_label : "", g4(row.head.mean), interval_text(u.ci), g4(u.spread.median),
+                      g4(u.spread.q1), g4(u.spread.q3), diff, paired ? p_text(u.p_holm) : "—",
+                      u.mark.empty()     ? "—"
+                      : u.mark == "best" ? "best"
+                      : u.mark == "tied" ? "tied (≈ " + u.best->label + ")"
+                                         : u.mark);
+  }
+  return md;
+}
+
+/// Average ranks, Friedman's test and Nemenyi's critical difference of each qualifying block.
+std::string ranks_text(const TableModel& t) {
+  std::string md;
+  for (const RankBlock& b : t.ranks) {
+    const stats::Friedman& f = b.friedman;
+    std::vector<std::size_t> order(b.rows.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return f.average_rank[x] < f.average_rank[y]; });
+    std::string list;
+    for (std::size_t k : order)
+      list += fmt::format("{}{} {:.2f}", list.empty() ? "" : ", ", t.rows[b.rows[k]].summary->label, f.average_rank[k]);
+    md += fmt::format(
+        "\nRanks{} over the {} trials all {} rows have (1 = best; docs/statistics.md): Friedman χ²({}) = {:.4g}, p = {}; Nemenyi "
+        "critical difference at α = {}: CD = {:.3g} (q_α = {:.4g}): two rows whose average ranks differ by less than CD are not "
+        "distinguishable (figure `{}_ranks.png`). Average ranks: {}.\n",
+        b.cell_label.empty() ? "" : " (" + b.cell_label + ")", f.blocks, f.methods, f.methods - 1, f.chi2, p_text(f.p), kStatsAlpha, f.cd,
+        f.q_alpha, t.spec.stem, list);
+  }
+  return md;
 }
 
 std::string md_row(const TableModel& t, const TableRow& row) {
@@ -198,6 +290,7 @@ std::string table_markdown(const TableModel& t) {
   md += "\n";
   for (const auto& row : t.rows) md += md_row(t, row);
   if (t.any_improvement) md += improvement_block(t);
+  md += uncertainty_block(t) + ranks_text(t);
   md += fmt::format("\nSource: `{}` ({} trials per cell, master seed {}); run {}, config hash {}.", t.source_path, t.trials, t.master_seed,
                     t.run_id, t.config_hash);
   if (!spec.recordings.empty())
@@ -205,6 +298,12 @@ std::string table_markdown(const TableModel& t) {
                       fmt::join(spec.recordings, ", "));
   if (t.source_kind == "synth")
     md += " Signals from the imubench synthesizer — a RECONSTRUCTION: the thesis's generator was never published.";
+  if (!t.added_rows.empty())
+    md += fmt::format(" Row{} {} added by `imubench run --with` on the base run's work items (the same signals and seeds).",
+                      t.added_rows.size() > 1 ? "s" : "", fmt::join(t.added_rows, ", "));
+  if (t.vs_thesis)
+    md += fmt::format(" Ranking against the thesis: Kendall τ-b = {:.3f} between our means and the thesis's over the {} rows with both.",
+                      t.vs_thesis->tau_b, t.vs_thesis->rows);
   if (!spec.footnote.empty()) md += "\n\n" + spec.footnote;
   if (!t.poor_coverage.empty()) {
     md += "\n\nwarning{poor_coverage} (coverage check with the needed calib_coverage run's thresholds; the fit still ran), work items per row:";
@@ -215,30 +314,69 @@ std::string table_markdown(const TableModel& t) {
 
 std::string table_tex(const TableModel& t) {
   std::string tex = "\\begin{tabular}{l" + std::string(t.key_columns.size() + (t.multi_cell ? 1 : 0), 'l') +
-                    (t.any_improvement ? "lllll" : "llll") + "}\n\\hline\n";
-  tex += tex_escape(fmt::format("{}", fmt::join(t.key_columns, " & "))) + (t.multi_cell ? " & cell" : "") + " & ours & thesis & TAGP & failed/total" +
-         (t.any_improvement ? " & improvement \\%" : "") + " \\\\\n\\hline\n";
+                    (t.any_improvement ? "llllllll" : "lllllll") + "}\n\\hline\n";
+  tex += tex_escape(fmt::format("{}", fmt::join(t.key_columns, " & "))) + (t.multi_cell ? " & cell" : "") +
+         " & ours & 95 \\% CI & thesis & TAGP & failed/total & $p$ (Holm) & vs best" + (t.any_improvement ? " & improvement \\%" : "") +
+         " \\\\\n\\hline\n";
   for (const auto& row : t.rows) {
     const RowView v(row, t);
     std::string imp;
     if (t.any_improvement)
       imp = row.improvement ? " & " + tex_escape(fmt::format("{} vs {}", improvement_pm(*row.improvement), row.improvement->baseline->label))
                             : " & --";
+    const RowUncertainty& u = row.uncertainty;
+    const bool paired = u.best != nullptr && u.best != row.summary;
     tex += tex_escape(key_text(t, v.r, " | ")) + (t.multi_cell ? " & " + tex_escape(v.r.cell_label) : "") + " & " + pm(v.head) + " & " +
-           thesis_text(row.thesis) + " & " + (v.tagp.n ? pm(v.tagp) : "--") + fmt::format(" & {}/{}{} \\\\\n", v.head.n_failed, v.r.n_trials, imp);
+           (std::isfinite(u.ci.lo) ? interval_text(u.ci) : "--") + " & " + thesis_text(row.thesis) + " & " +
+           (v.tagp.n ? pm(v.tagp) : "--") +
+           fmt::format(" & {}/{} & {} & {}{} \\\\\n", v.head.n_failed, v.r.n_trials, paired ? p_text(u.p_holm) : "--",
+                       u.mark.empty() ? "--" : u.mark, imp);
   }
   return tex + "\\hline\n\\end{tabular}\n";
 }
 
 std::string publish_line(const std::string& file, const std::string& publish) { return csv_line({file, publish}); }
 
+namespace {
+
+/// STEM_ranks.csv: one line per ranked row of each block, the block's test beside it.
+std::string ranks_csv(const TableModel& t) {
+  std::vector<std::string> header = t.key_columns;
+  header.insert(header.end(), {"cell", "label", "average_rank", "trials", "methods", "friedman_chi2", "friedman_p", "nemenyi_q_alpha",
+                               "nemenyi_cd", "alpha"});
+  std::string csv = csv_line(header);
+  for (const RankBlock& b : t.ranks) {
+    const stats::Friedman& f = b.friedman;
+    for (std::size_t k = 0; k < b.rows.size(); ++k) {
+      const RowSummary& r = *t.rows[b.rows[k]].summary;
+      std::vector<std::string> line;
+      for (std::size_t c = 0; c < t.key_columns.size(); ++c) line.push_back(c < r.key.size() ? r.key[c] : "");
+      line.insert(line.end(), {b.cell_label, r.label, fmt_num(f.average_rank[k]), std::to_string(f.blocks), std::to_string(f.methods),
+                               fmt_num(f.chi2), fmt_num(f.p), fmt_num(f.q_alpha), fmt_num(f.cd), fmt_num(kStatsAlpha)});
+      csv += csv_line(line);
+    }
+  }
+  return csv;
+}
+
+/// STEM_kendall.csv: Kendall's τ-b between our means and the thesis's.
+std::string kendall_csv(const TableModel& t) {
+  return csv_line({"rows", "kendall_tau_b"}) + csv_line({std::to_string(t.vs_thesis->rows), fmt_num(t.vs_thesis->tau_b)});
+}
+
+}  // namespace
+
 void write_tables(const fs::path& dir, const std::vector<TableModel>& tables) {
   std::string pub = publish_line("file", "publish");
   for (const auto& t : tables) {
-    write_file_atomic(dir / "tables" / (t.spec.stem + ".csv"), table_csv(t));
-    write_file_atomic(dir / "tables" / (t.spec.stem + ".md"), table_markdown(t));
-    write_file_atomic(dir / "tables" / (t.spec.stem + ".tex"), table_tex(t));
-    for (const char* ext : {".md", ".csv", ".tex"}) pub += publish_line(t.spec.stem + ext, t.spec.publish);
+    const fs::path base = dir / "tables" / t.spec.stem;
+    std::vector<std::pair<std::string, std::string>> files{{".csv", table_csv(t)}, {".md", table_markdown(t)}, {".tex", table_tex(t)}};
+    if (!t.ranks.empty()) files.emplace_back("_ranks.csv", ranks_csv(t));
+    if (t.vs_thesis) files.emplace_back("_kendall.csv", kendall_csv(t));
+    for (const auto& [ext, text] : files) {
+      write_file_atomic(base.string() + ext, text);
+      pub += publish_line(t.spec.stem + ext, t.spec.publish);
+    }
   }
   write_file_atomic(dir / "tables" / "publish.csv", pub);
 }
