@@ -56,6 +56,10 @@ add_test(NAME synth_realism_bands COMMAND /usr/bin/python3 ${IMUBENCH_SOURCE_DIR
          --imubench $<TARGET_FILE:imubench>)
 set_tests_properties(synth_realism_bands PROPERTIES LABELS "cli")
 
+# run --with and compare end to end on a thesis config (orient_synthetic --quick), with the rank diagrams.
+add_test(NAME cli_compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_test.sh $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
+set_tests_properties(cli_compare PROPERTIES LABELS "cli")
+
 # The tables' statistics (experiments/engine/statistics.hpp) against scipy.stats on fixed vectors:
 # stats_probe answers JSON requests, the pytest compares (label cli: it runs python3 with scipy).
 add_executable(stats_probe stats/stats_probe.cpp)
