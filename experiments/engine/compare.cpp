@@ -77,7 +77,7 @@ Comparison compare_runs(const std::string& dir_a, const std::string& dir_b, cons
   c.items_b = b.signal_of.size();
   c.items_paired = b_to_a.size();
   if (b_to_a.empty()) throw std::runtime_error("compare: the runs share no work item (same cell, recording and data seed)");
-  std::vector<double> p;
+  std::vector<stats::SignedRank> tests;
   bool metric_seen = false;
   for (const RowSummary& ra : a.summary.rows)
     for (const RowSummary& rb : b.summary.rows) {
@@ -91,11 +91,11 @@ Comparison compare_runs(const std::string& dir_a, const std::string& dir_b, cons
         if (const auto it = b_to_a.find(item); it != b_to_a.end()) vb.emplace(it->second, x);
       ComparedRow row{ra.cell_label, ra.label, mean_over(*va, vb), mean_over(vb, *va), {}, NAN};
       row.diff = paired_difference(vb, *va, statistics_seed(a.plan->cfg.master_seed, "compare\x1f" + ra.cell_label + "\x1f" + ra.label));
-      p.push_back(row.diff.test.p);
+      tests.push_back(row.diff.test);
       c.rows.push_back(std::move(row));
     }
   if (!metric_seen) throw std::runtime_error(fmt::format("compare: no row present in both runs has metric '{}'", c.metric));
-  const std::vector<double> adjusted = stats::holm(p);
+  const std::vector<double> adjusted = stats::holm(tests);
   for (std::size_t i = 0; i < c.rows.size(); ++i) c.rows[i].p_holm = adjusted[i];
   return c;
 }
@@ -106,7 +106,7 @@ std::string comparison_markdown(const Comparison& c) {
   std::string md = fmt::format(
       "# {} vs {}\n\nA = `{}` (run {}), B = `{}` (run {}). Metric `{}` ({} is better) at each work item's per-trial optimum, paired over "
       "the {} work items both runs have on the same signal (A {}, B {}). Δ = B − A with its 95 % BCa bootstrap interval; p: two-sided "
-      "Wilcoxon signed-rank test, Holm-adjusted over the rows (docs/statistics.md).\n\n",
+      "Wilcoxon signed-rank test, Holm-adjusted over the rows that differ on some trial (docs/statistics.md).\n\n",
       c.run_a, c.run_b, c.run_a, c.id_a, c.run_b, c.id_b, c.metric, c.larger_is_better ? "larger" : "smaller", c.items_paired, c.items_a,
       c.items_b);
   md += "| cell | row | n | A | B | Δ = B − A [95 % CI] | p | p (Holm) |\n|---|---|---|---|---|---|---|---|\n";

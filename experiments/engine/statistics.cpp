@@ -171,6 +171,15 @@ std::vector<double> holm(const std::vector<double>& p) {
   return out;
 }
 
+std::vector<double> holm(const std::vector<SignedRank>& tests) {
+  std::vector<double> p;
+  for (const SignedRank& t : tests) p.push_back(t.n == 0 ? NAN : t.p);
+  std::vector<double> out = holm(p);
+  for (std::size_t i = 0; i < tests.size(); ++i)
+    if (tests[i].n == 0 && std::isfinite(tests[i].p)) out[i] = 1.0;
+  return out;
+}
+
 std::vector<double> average_ranks(const std::vector<double>& x) {
   std::vector<std::size_t> idx(x.size());
   std::iota(idx.begin(), idx.end(), 0);

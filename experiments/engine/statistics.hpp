@@ -2,7 +2,7 @@
 // over trials, paired tests against the best row, ranks across methods, and the rank agreement with
 // the thesis. Distributions and quadrature come from Boost.Math; what is written here are the
 // definitions that combine them, each checked against scipy.stats on fixed vectors
-// (tests/engine/statistics_scipy_test.py). Nothing here knows tables or files.
+// (tests/stats/test_statistics_scipy.py). Nothing here knows tables or files.
 #pragma once
 
 #include <cmath>
@@ -52,6 +52,11 @@ SignedRank wilcoxon_signed_rank(const std::vector<double>& d);
 /// Holm's step-down adjustment (Holm 1979) of p-values, in their order; NaN entries stay NaN and do
 /// not count among the hypotheses.
 std::vector<double> holm(const std::vector<double>& p);
+
+/// Holm over signed-rank tests, leaving out the tests that have no nonzero difference (two rows
+/// equal on every trial are not a hypothesis: their adjusted p is 1 and they do not raise the
+/// others'); a test without a p (no paired value) stays NaN.
+std::vector<double> holm(const std::vector<SignedRank>& tests);
 
 /// Ranks 1..n of x, ties given their average rank (scipy.stats.rankdata's `average`).
 std::vector<double> average_ranks(const std::vector<double>& x);

@@ -43,19 +43,19 @@ void paired_with_best(TableModel& t, const std::vector<std::size_t>& block) {
   }
   if (!best) return;
   const auto& best_values = headline_by_item(*t.rows[*best].summary, t);
-  std::vector<double> p;
+  std::vector<stats::SignedRank> tests;
   for (std::size_t i : block) {
     RowUncertainty& u = t.rows[i].uncertainty;
     u.best = t.rows[*best].summary;
     if (i == *best) {
-      p.push_back(NAN);
+      tests.emplace_back();
       continue;
     }
     u.vs_best = paired_difference(headline_by_item(*t.rows[i].summary, t), best_values,
                                   statistics_seed(t.master_seed, block_name(t, t.rows[i]) + "\x1f" + "vs_best"));
-    p.push_back(u.vs_best.test.p);
+    tests.push_back(u.vs_best.test);
   }
-  const std::vector<double> adjusted = stats::holm(p);
+  const std::vector<double> adjusted = stats::holm(tests);
   for (std::size_t k = 0; k < block.size(); ++k) {
     RowUncertainty& u = t.rows[block[k]].uncertainty;
     u.p_holm = adjusted[k];

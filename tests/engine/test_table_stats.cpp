@@ -105,6 +105,21 @@ TEST(Statistics, HolmMatchesItsDefinitionAndKeepsNaN) {
   EXPECT_TRUE(std::isnan(h[1]));
 }
 
+TEST(Statistics, HolmLeavesRowsEqualOnEveryTrialOutOfTheFamily) {
+  // Two real tests and three rows equal to their reference on every trial (a `compare` of a
+  // `run --with` against its base): the equal rows get 1 and do not multiply the others' p.
+  const auto differs = stats::wilcoxon_signed_rank({0.1, 0.2, 0.3, 0.4, 0.5, 0.6});  // exact 2/64
+  const auto equal = stats::wilcoxon_signed_rank({0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+  ASSERT_EQ(equal.n, 0u);
+  ASSERT_DOUBLE_EQ(equal.p, 1.0);
+  const auto h = stats::holm(std::vector<stats::SignedRank>{equal, differs, equal, differs, equal, stats::SignedRank{}});
+  EXPECT_DOUBLE_EQ(h[1], 2.0 * differs.p);  // a family of two, not five
+  EXPECT_DOUBLE_EQ(h[3], 2.0 * differs.p);
+  EXPECT_EQ(h[0], 1.0);
+  EXPECT_EQ(h[4], 1.0);
+  EXPECT_TRUE(std::isnan(h[5]));  // no paired value: no test
+}
+
 TEST(Statistics, ExactWilcoxonOfFivePositiveDifferencesIsOneSixteenth) {
   const auto r = stats::wilcoxon_signed_rank({0.1, 0.2, 0.3, 0.4, 0.5});
   EXPECT_TRUE(r.exact);
