@@ -6,7 +6,8 @@ against ours on the run's trials: the paired difference B − A of the per-trial
 trials both rows have, its two-sided Wilcoxon signed-rank p (scipy.stats.wilcoxon) Holm-adjusted
 over all the pairs, and the distance of the two rows' average ranks against Nemenyi's critical
 difference (from the run's STEM_ranks.csv). Each pair is `confirmed` (our order is the thesis's at
-adjusted p < 0.05), `reversed` (the opposite order at p < 0.05) or `not separated` (p ≥ 0.05).
+adjusted p < 0.05), `reversed` (the opposite order at p < 0.05) or `not separated` (p ≥ 0.05; a
+pair equal on every trial has no test and is left out of Holm's family, as in the tables).
 The per-trial optima are read from trials.csv (the best grid cell, or the tuned value) and checked
 against the table's means. docs/statistics.md, "What the thesis's differences are worth".
 
@@ -44,9 +45,11 @@ def per_trial_optima(run, metric, larger):
 
 
 def holm(p):
-    order, adj, running = np.argsort(p), np.empty(len(p)), 0.0
-    for k, i in enumerate(order):
-        running = max(running, min(1.0, (len(p) - k) * p[i]))
+    """Holm's adjustment; NaN (a pair equal on every trial: no test) is left out and gets 1."""
+    tested = [i for i in np.argsort(p) if not np.isnan(p[i])]
+    adj, running = np.ones(len(p)), 0.0
+    for k, i in enumerate(tested):
+        running = max(running, min(1.0, (len(tested) - k) * p[i]))
         adj[i] = running
     return adj
 
@@ -82,7 +85,7 @@ def main():
             continue
         la, lb = label(ra), label(rb)
         d = np.array([opt[lb][i] - opt[la][i] for i in sorted(set(opt[la]) & set(opt[lb]))])
-        p = 1.0 if not np.any(d) else stats.wilcoxon(d).pvalue
+        p = stats.wilcoxon(d).pvalue if np.any(d) else np.nan
         pairs.append((la, lb, ta, tb, d.mean(), p, abs(ranks[la] - ranks[lb])))
     adjusted = holm(np.array([q[5] for q in pairs]))
     n = len(next(iter(opt.values())))
