@@ -126,6 +126,62 @@ void add_with_flags(CLI::App* run, engine::AddedRow& with) {
                ->check(CLI::ExistingDirectory));
 }
 
+CLI::App* add_apply(CLI::App& app, cli::ApplyArgs& aa, std::vector<std::string>& params) {
+  auto* apply = app.add_subcommand("apply", "run one registered algorithm on a recording (CSV, .mat or a dataset's recording)");
+  apply->add_option("algorithm", aa.algorithm, "registry name (imubench list)")->required();
+  apply->add_option("input", aa.input, "recording: generic CSV t,gyr_x..z,acc_x..z[,mag_x..z] or MATLAB .mat")->check(CLI::ExistingFile);
+  apply->add_option("--dataset", aa.dataset, "read the recording through a dataset adapter instead (e.g. wagyromag_rig)");
+  apply->add_option("--recording", aa.recording, "recording id of --dataset, or a unique prefix or suffix of one (e.g. 01)");
+  apply->add_flag("--inputs", aa.inputs, "detectors: append |a| (m/s^2), |w| (rad/s) and the reference marker (active_ref) when the recording has one");
+  apply->add_option("--param", params, "k=v parameter (repeatable)");
+  apply->add_option("--out", aa.out, "output file (default stdout)");
+  apply->add_option("--frame", aa.frame, "earth frame of the output quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  apply->add_flag("--euler", aa.euler, "filters: also write roll_deg, pitch_deg, yaw_deg (ZYX, in --frame)");
+  add_input_flags(apply, aa.in);
+  return apply;
+}
+
+int apply_with_params(cli::ApplyArgs& aa, const std::vector<std::string>& params) {
+  for (const auto& p : params) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--param '" + p + "': expected k=v");
+    aa.params[p.substr(0, eq)] = parse_param_text(p.substr(eq + 1));
+  }
+  if (aa.input.empty() == aa.dataset.empty()) throw std::invalid_argument("apply: give either an input file or --dataset (not both)");
+  if (!aa.dataset.empty() && aa.recording.empty()) throw std::invalid_argument("apply: --dataset needs --recording");
+  if (aa.dataset.empty() && !aa.recording.empty()) throw std::invalid_argument("apply: --recording needs --dataset");
+  return cli::cmd_apply(aa);
+}
+
+CLI::App* add_correct(CLI::App& app, cli::CorrectArgs& ca) {
+  auto* correct = app.add_subcommand("correct", "apply saved calibrations (MODEL.json, one per sensor) to a recording");
+  correct->add_option("input", ca.input, "recording (generic CSV or .mat)")->required()->check(CLI::ExistingFile);
+  correct->add_option("--model", ca.models, "MODEL.json written by `imubench apply CALIBRATOR` (repeatable: acc, gyr, mag)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  correct->add_option("--out", ca.out, "output CSV (default stdout); triad columns carry their units (gyr_x_rad_s, acc_x_m_s2, mag_x_ut)");
+  add_input_flags(correct, ca.in);
+  return correct;
+}
+
+CLI::App* add_score(CLI::App& app, cli::ScoreArgs& sc) {
+  auto* score = app.add_subcommand("score", "score an estimate made by any tool: orientation, 1-D angle, detection or calibration metrics");
+  score->add_option("estimate", sc.estimate, "CSV with qw,qx,qy,qz | angle_deg | active[,score] columns, or a MODEL.json")
+      ->required()
+      ->check(CLI::ExistingFile);
+  score->add_option("--truth", sc.truth, "reference CSV (qw..qz, angle_ref_deg, active_ref, movement; or a synth CSV), or a session for a MODEL.json")
+      ->check(CLI::ExistingFile);
+  score->add_option("--dataset", sc.dataset, "score against a dataset recording's truth (e.g. broad, wagyromag_rig)");
+  score->add_option("--recording", sc.recording, "recording id of --dataset, or a unique prefix or suffix");
+  score->add_option("--json", sc.json_out, "also write the metrics as JSON to this file (- for stdout)");
+  score->add_option("--frame", sc.frame, "earth frame of the estimate's quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  score->add_option("--truth-frame", sc.truth_frame, "earth frame of the --truth quaternions (default enu)")->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  score->add_option("--warmup-s", sc.warmup_s, "seconds at the start not scored (default: the dataset's rule, else 0)")->check(CLI::NonNegativeNumber);
+  score->add_flag("--remove-heading-offset", sc.remove_heading_offset, "remove the mean heading error first (6D filters, BROAD's rule)");
+  add_input_flags(score, sc.in, false);
+  return score;
+}
+
 struct CompareArgs {
   std::string a, b, metric, json;
 };
@@ -203,42 +259,13 @@ int main(int argc, char** argv) {
 
   cli::ApplyArgs aa;
   std::vector<std::string> params;
-  auto* apply = app.add_subcommand("apply", "run one registered algorithm on a recording (CSV, .mat or a dataset's recording)");
-  apply->add_option("algorithm", aa.algorithm, "registry name (imubench list)")->required();
-  apply->add_option("input", aa.input, "recording: generic CSV t,gyr_x..z,acc_x..z[,mag_x..z] or MATLAB .mat")->check(CLI::ExistingFile);
-  apply->add_option("--dataset", aa.dataset, "read the recording through a dataset adapter instead (e.g. wagyromag_rig)");
-  apply->add_option("--recording", aa.recording, "recording id of --dataset, or a unique prefix or suffix of one (e.g. 01)");
-  apply->add_flag("--inputs", aa.inputs, "detectors: append |a| (m/s^2), |w| (rad/s) and the reference marker (active_ref) when the recording has one");
-  apply->add_option("--param", params, "k=v parameter (repeatable)");
-  apply->add_option("--out", aa.out, "output file (default stdout)");
-  apply->add_option("--frame", aa.frame, "earth frame of the output quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
-  apply->add_flag("--euler", aa.euler, "filters: also write roll_deg, pitch_deg, yaw_deg (ZYX, in --frame)");
-  add_input_flags(apply, aa.in);
+  auto* apply = add_apply(app, aa, params);
 
   cli::CorrectArgs ca;
-  auto* correct = app.add_subcommand("correct", "apply saved calibrations (MODEL.json, one per sensor) to a recording");
-  correct->add_option("input", ca.input, "recording (generic CSV or .mat)")->required()->check(CLI::ExistingFile);
-  correct->add_option("--model", ca.models, "MODEL.json written by `imubench apply CALIBRATOR` (repeatable: acc, gyr, mag)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  correct->add_option("--out", ca.out, "output CSV (default stdout); triad columns carry their units (gyr_x_rad_s, acc_x_m_s2, mag_x_ut)");
-  add_input_flags(correct, ca.in);
+  auto* correct = add_correct(app, ca);
 
   cli::ScoreArgs sc;
-  auto* score = app.add_subcommand("score", "score an estimate made by any tool: orientation, 1-D angle, detection or calibration metrics");
-  score->add_option("estimate", sc.estimate, "CSV with qw,qx,qy,qz | angle_deg | active[,score] columns, or a MODEL.json")
-      ->required()
-      ->check(CLI::ExistingFile);
-  score->add_option("--truth", sc.truth, "reference CSV (qw..qz, angle_ref_deg, active_ref, movement; or a synth CSV), or a session for a MODEL.json")
-      ->check(CLI::ExistingFile);
-  score->add_option("--dataset", sc.dataset, "score against a dataset recording's truth (e.g. broad, wagyromag_rig)");
-  score->add_option("--recording", sc.recording, "recording id of --dataset, or a unique prefix or suffix");
-  score->add_option("--json", sc.json_out, "also write the metrics as JSON to this file (- for stdout)");
-  score->add_option("--frame", sc.frame, "earth frame of the estimate's quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
-  score->add_option("--truth-frame", sc.truth_frame, "earth frame of the --truth quaternions (default enu)")->check(CLI::IsMember({"enu", "ned", "nwu"}));
-  score->add_option("--warmup-s", sc.warmup_s, "seconds at the start not scored (default: the dataset's rule, else 0)")->check(CLI::NonNegativeNumber);
-  score->add_flag("--remove-heading-offset", sc.remove_heading_offset, "remove the mean heading error first (6D filters, BROAD's rule)");
-  add_input_flags(score, sc.in, false);
+  auto* score = add_score(app, sc);
 
   std::string rig_out = "results/real";
   auto* rig = app.add_subcommand("rig-calibration", "the Wagyromag rig's own calibration in the S T M form (no fit)");
@@ -275,17 +302,7 @@ int main(int argc, char** argv) {
     }
     if (*compare) return cmd_compare(ca_args);
     if (*syn) return cli::cmd_synth(sa);
-    if (*apply) {
-      for (const auto& p : params) {
-        const auto eq = p.find('=');
-        if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--param '" + p + "': expected k=v");
-        aa.params[p.substr(0, eq)] = parse_param_text(p.substr(eq + 1));
-      }
-      if (aa.input.empty() == aa.dataset.empty()) throw std::invalid_argument("apply: give either an input file or --dataset (not both)");
-      if (!aa.dataset.empty() && aa.recording.empty()) throw std::invalid_argument("apply: --dataset needs --recording");
-      if (aa.dataset.empty() && !aa.recording.empty()) throw std::invalid_argument("apply: --recording needs --dataset");
-      return cli::cmd_apply(aa);
-    }
+    if (*apply) return apply_with_params(aa, params);
     if (*correct) return cli::cmd_correct(ca);
     if (*score) return cli::cmd_score(sc);
     if (*rig) return cli::cmd_rig_calibration(rig_out);
