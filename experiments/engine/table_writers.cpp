@@ -58,6 +58,11 @@ std::string num_or_empty(double v) { return std::isfinite(v) ? fmt_num(v) : ""; 
 std::string g4(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "—"; }
 std::string interval_text(const stats::Interval& ci) { return std::isfinite(ci.lo) ? fmt::format("[{}, {}]", g4(ci.lo), g4(ci.hi)) : ""; }
 std::string p_text(double p) { return std::isfinite(p) ? fmt::format("{:.2g}", p) : "—"; }
+std::string median_iqr_text(const stats::Spread& s) { return fmt::format("{} [{}, {}]", g4(s.median), g4(s.q1), g4(s.q3)); }
+/// Δ vs best with its interval, or `none` without a paired value.
+std::string diff_text(const RowUncertainty& u, bool paired, const char* none) {
+  return paired && u.vs_best.paired ? fmt::format("{:+.4g} {}", u.vs_best.mean, interval_text(u.vs_best.ci)) : none;
+}
 
 const std::vector<std::string>& uncertainty_header() {
   static const std::vector<std::string> h{"ci95_lo",
@@ -199,11 +204,10 @@ std::string uncertainty_block(const TableModel& t) {
   for (const auto& row : t.rows) {
     const RowUncertainty& u = row.uncertainty;
     const bool paired = u.best != nullptr && u.best != row.summary;
-    const std::string diff =
-        paired && u.vs_best.paired ? fmt::format("{:+.4g} {} ({})", u.vs_best.mean, interval_text(u.vs_best.ci), u.vs_best.paired) : "—";
-    md += fmt::format("| {}{} | {} {} | {} [{}, {}] | {} | {} | {} |\n", key_text(t, *row.summary, " | "),
-                      t.multi_cell ? " | " + row.summary->cell_label : "", g4(row.head.mean), interval_text(u.ci), g4(u.spread.median),
-                      g4(u.spread.q1), g4(u.spread.q3), diff, paired ? p_text(u.p_holm) : "—",
+    const std::string diff = paired && u.vs_best.paired ? fmt::format("{} ({})", diff_text(u, paired, ""), u.vs_best.paired) : "—";
+    md += fmt::format("| {}{} | {} {} | {} | {} | {} | {} |\n", key_text(t, *row.summary, " | "),
+                      t.multi_cell ? " | " + row.summary->cell_label : "", g4(row.head.mean), interval_text(u.ci),
+                      median_iqr_text(u.spread), diff, paired ? p_text(u.p_holm) : "—",
                       u.mark.empty()     ? "—"
                       : u.mark == "best" ? "best"
                       : u.mark == "tied" ? "tied (≈ " + u.best->label + ")"
@@ -314,10 +318,10 @@ std::string table_markdown(const TableModel& t) {
 
 std::string table_tex(const TableModel& t) {
   std::string tex = "\\begin{tabular}{l" + std::string(t.key_columns.size() + (t.multi_cell ? 1 : 0), 'l') +
-                    (t.any_improvement ? "llllllll" : "lllllll") + "}\n\\hline\n";
+                    (t.any_improvement ? "llllllllll" : "lllllllll") + "}\n\\hline\n";
   tex += tex_escape(fmt::format("{}", fmt::join(t.key_columns, " & "))) + (t.multi_cell ? " & cell" : "") +
-         " & ours & 95 \\% CI & thesis & TAGP & failed/total & $p$ (Holm) & vs best" + (t.any_improvement ? " & improvement \\%" : "") +
-         " \\\\\n\\hline\n";
+         " & ours & 95 \\% CI & median [IQR] & thesis & TAGP & failed/total & $\\Delta$ vs best [95 \\% CI] & $p$ (Holm) & vs best" +
+         (t.any_improvement ? " & improvement \\%" : "") + " \\\\\n\\hline\n";
   for (const auto& row : t.rows) {
     const RowView v(row, t);
     std::string imp;
@@ -327,10 +331,12 @@ std::string table_tex(const TableModel& t) {
     const RowUncertainty& u = row.uncertainty;
     const bool paired = u.best != nullptr && u.best != row.summary;
     tex += tex_escape(key_text(t, v.r, " | ")) + (t.multi_cell ? " & " + tex_escape(v.r.cell_label) : "") + " & " + pm(v.head) + " & " +
-           (std::isfinite(u.ci.lo) ? interval_text(u.ci) : "--") + " & " + thesis_text(row.thesis) + " & " +
-           (v.tagp.n ? pm(v.tagp) : "--") +
-           fmt::format(" & {}/{} & {} & {}{} \\\\\n", v.head.n_failed, v.r.n_trials, paired ? p_text(u.p_holm) : "--",
-                       u.mark.empty() ? "--" : u.mark, imp);
+           (std::isfinite(u.ci.lo) ? interval_text(u.ci) : "--") + " & " +
+           (std::isfinite(u.spread.median) ? median_iqr_text(u.spread) : "--") +
+           " & " + thesis_text(row.thesis) + " & " + (v.tagp.n ? pm(v.tagp) : "--") +
+           fmt::format(" & {}/{} & {} & {} & {}{} \\\\\n", v.head.n_failed, v.r.n_trials,
+                       diff_text(u, paired, "--"),
+                       paired ? p_text(u.p_holm) : "--", u.mark.empty() ? "--" : u.mark, imp);
   }
   return tex + "\\hline\n\\end{tabular}\n";
 }

@@ -173,7 +173,11 @@ TEST(TableStats, RowsCarryIntervalsThePairedTestAndTheMarkInCsvMdAndTex) {
   EXPECT_NE(md.find("tied (≈ A)"), std::string::npos) << md;
   EXPECT_NE(md.find("Friedman χ²(2)"), std::string::npos) << md;
   EXPECT_NE(md.find("Kendall τ-b = 0.333"), std::string::npos) << md;  // ours A < B < C, thesis A < C < B
-  EXPECT_NE(read_file(dir / "tables" / "t.tex").find("distinct"), std::string::npos);
+  const std::string tex = read_file(dir / "tables" / "t.tex");
+  EXPECT_NE(tex.find("distinct"), std::string::npos) << tex;
+  EXPECT_NE(tex.find(" & 1.05 [0.975, "), std::string::npos) << tex;  // A's median [IQR]
+  EXPECT_NE(tex.find(" & +1.035 ["), std::string::npos) << tex;       // C's Δ vs best with its interval
+  EXPECT_NE(tex.find("$\\Delta$ vs best"), std::string::npos) << tex;
   const CsvTable ranks = read_csv_file((dir / "tables" / "t_ranks.csv").string());
   ASSERT_EQ(ranks.rows.size(), 3u);
   EXPECT_DOUBLE_EQ(std::stod(cell(ranks, 0, "average_rank")), 1.375);  // B beats A on 3 of 8 trials: (5·1 + 3·2) / 8
