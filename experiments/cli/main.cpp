@@ -132,10 +132,12 @@ CLI::App* add_apply(CLI::App& app, cli::ApplyArgs& aa, std::vector<std::string>&
   apply->add_option("input", aa.input, "recording: generic CSV t,gyr_x..z,acc_x..z[,mag_x..z] or MATLAB .mat")->check(CLI::ExistingFile);
   apply->add_option("--dataset", aa.dataset, "read the recording through a dataset adapter instead (e.g. wagyromag_rig)");
   apply->add_option("--recording", aa.recording, "recording id of --dataset, or a unique prefix or suffix of one (e.g. 01)");
-  apply->add_flag("--inputs", aa.inputs, "detectors: append |a| (m/s^2), |w| (rad/s) and the reference marker (active_ref) when the recording has one");
+  apply->add_flag("--inputs", aa.inputs,
+                  "detectors: append |a| (m/s^2), |w| (rad/s) and the reference marker (active_ref) when the recording has one");
   apply->add_option("--param", params, "k=v parameter (repeatable)");
   apply->add_option("--out", aa.out, "output file (default stdout)");
-  apply->add_option("--frame", aa.frame, "earth frame of the output quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  apply->add_option("--frame", aa.frame, "earth frame of the output quaternions: enu (default) | ned | nwu")
+      ->check(CLI::IsMember({"enu", "ned", "nwu"}));
   apply->add_flag("--euler", aa.euler, "filters: also write roll_deg, pitch_deg, yaw_deg (ZYX, in --frame)");
   add_input_flags(apply, aa.in);
   return apply;
@@ -169,14 +171,19 @@ CLI::App* add_score(CLI::App& app, cli::ScoreArgs& sc) {
   score->add_option("estimate", sc.estimate, "CSV with qw,qx,qy,qz | angle_deg | active[,score] columns, or a MODEL.json")
       ->required()
       ->check(CLI::ExistingFile);
-  score->add_option("--truth", sc.truth, "reference CSV (qw..qz, angle_ref_deg, active_ref, movement; or a synth CSV), or a session for a MODEL.json")
+  score
+      ->add_option("--truth", sc.truth,
+                   "reference CSV (qw..qz, angle_ref_deg, active_ref, movement; or a synth CSV), or a session for a MODEL.json")
       ->check(CLI::ExistingFile);
   score->add_option("--dataset", sc.dataset, "score against a dataset recording's truth (e.g. broad, wagyromag_rig)");
   score->add_option("--recording", sc.recording, "recording id of --dataset, or a unique prefix or suffix");
   score->add_option("--json", sc.json_out, "also write the metrics as JSON to this file (- for stdout)");
-  score->add_option("--frame", sc.frame, "earth frame of the estimate's quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
-  score->add_option("--truth-frame", sc.truth_frame, "earth frame of the --truth quaternions (default enu)")->check(CLI::IsMember({"enu", "ned", "nwu"}));
-  score->add_option("--warmup-s", sc.warmup_s, "seconds at the start not scored (default: the dataset's rule, else 0)")->check(CLI::NonNegativeNumber);
+  score->add_option("--frame", sc.frame, "earth frame of the estimate's quaternions: enu (default) | ned | nwu")
+      ->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  score->add_option("--truth-frame", sc.truth_frame, "earth frame of the --truth quaternions (default enu)")
+      ->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  score->add_option("--warmup-s", sc.warmup_s, "seconds at the start not scored (default: the dataset's rule, else 0)")
+      ->check(CLI::NonNegativeNumber);
   score->add_flag("--remove-heading-offset", sc.remove_heading_offset, "remove the mean heading error first (6D filters, BROAD's rule)");
   add_input_flags(score, sc.in, false);
   return score;

@@ -332,10 +332,9 @@ std::string table_tex(const TableModel& t) {
     const bool paired = u.best != nullptr && u.best != row.summary;
     tex += tex_escape(key_text(t, v.r, " | ")) + (t.multi_cell ? " & " + tex_escape(v.r.cell_label) : "") + " & " + pm(v.head) + " & " +
            (std::isfinite(u.ci.lo) ? interval_text(u.ci) : "--") + " & " +
-           (std::isfinite(u.spread.median) ? median_iqr_text(u.spread) : "--") +
-           " & " + thesis_text(row.thesis) + " & " + (v.tagp.n ? pm(v.tagp) : "--") +
-           fmt::format(" & {}/{} & {} & {} & {}{} \\\\\n", v.head.n_failed, v.r.n_trials,
-                       diff_text(u, paired, "--"),
+           (std::isfinite(u.spread.median) ? median_iqr_text(u.spread) : "--") + " & " + thesis_text(row.thesis) + " & " +
+           (v.tagp.n ? pm(v.tagp) : "--") +
+           fmt::format(" & {}/{} & {} & {} & {}{} \\\\\n", v.head.n_failed, v.r.n_trials, diff_text(u, paired, "--"),
                        paired ? p_text(u.p_holm) : "--", u.mark.empty() ? "--" : u.mark, imp);
   }
   return tex + "\\hline\n\\end{tabular}\n";
