@@ -9,7 +9,7 @@ difference (from the run's STEM_ranks.csv). Each pair is `confirmed` (our order 
 adjusted p < 0.05), `reversed` (the opposite order at p < 0.05) or `not separated` (p ≥ 0.05; a
 pair equal on every trial has no test and is left out of Holm's family, as in the tables).
 The per-trial optima are read from trials.csv (the best grid cell, or the tuned value) and checked
-against the table's means. docs/statistics.md, "What the thesis's differences are worth".
+against the table's means. docs/statistics.md#what-the-thesiss-differences-are-worth
 
     scripts/thesis_differences.py RUN_DIR STEM [--all]    (--all: list the confirmed pairs too)
 """

@@ -1,7 +1,7 @@
 // `imubench run CONFIG --with NAME`: one more row for any registered algorithm in an existing config
 // (a thesis config included), run on the finished work items of the config's base run — the same
 // signals and seeds — so that only the new row runs and the tables rank it among the others
-// (README.md, "Compare your algorithm"; docs/statistics.md).
+// (README.md#compare-your-algorithm, docs/statistics.md#add-a-row-to-any-config-imubench-run-config---with-name).
 #pragma once
 
 #include <string>
