@@ -115,7 +115,12 @@ std::string table_csv(const TableModel& t) {
   std::vector<std::string> header = t.key_columns;
   if (t.multi_cell) header.push_back("cell");
   header.insert(header.end(), {"ours_mean", "ours_sd"});
-  for (const auto& q : t.quantities) header.insert(header.end(), {strip(q) + "_mean", strip(q) + "_sd"});
+  // A varied parameter is `param_NAME_*`: a parameter may share its name with a metric (the
+  // detectors' threshold is both).
+  for (const auto& q : t.quantities) {
+    const std::string c = q.rfind("param:", 0) == 0 ? "param_" + strip(q) : q;
+    header.insert(header.end(), {c + "_mean", c + "_sd"});
+  }
   header.insert(header.end(), {"tagp_mean", "tagp_sd", "tagp_params", "heldout_mean", "heldout_sd"});
   if (t.any_transfer) header.insert(header.end(), {"transfer_mean", "transfer_sd", "transfer_corr_mean", "transfer_params"});
   header.insert(header.end(), {"n_trials", "n_failed", "thesis_mean", "thesis_sd"});
@@ -143,9 +148,15 @@ std::string table_csv(const TableModel& t) {
     f.insert(f.end(), {std::to_string(v.r.n_trials), std::to_string(v.head.n_failed), row.thesis.mean, row.thesis.sd});
     for (auto& x : uncertainty_fields(row)) f.push_back(std::move(x));
     if (t.spec.best_variant) {
+      // The row's own variant is "same" with no numbers (they are the row's); another variant is
+      // named by its variant key, or its label when it has none.
       const RowSummary& b = *row.best_variant;
       const Stat& bs = b.optimum.front().second;
-      f.insert(f.end(), {b.key.size() > 1 ? b.key[1] : "", fmt_num(bs.mean), fmt_num(bs.sd)});
+      const std::string variant = b.key.size() > 1 && !b.key[1].empty() ? b.key[1] : b.label;
+      if (&b == &v.r)
+        f.insert(f.end(), {"same", "", ""});
+      else
+        f.insert(f.end(), {variant, fmt_num(bs.mean), fmt_num(bs.sd)});
     }
     if (t.any_improvement) {
       if (const auto& imp = row.improvement)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "experiments/engine/config.hpp"
 #include "experiments/engine/csv.hpp"
@@ -145,6 +146,12 @@ stem = "all"
     r.key = key;
     r.reference_key = key;
     r.optimum.front().first = "accuracy";
+    // The optimum's threshold is a metric and a varied parameter of the same name.
+    Stat th;
+    th.n = 2;
+    th.mean = 0.5;
+    r.optimum.push_back({"threshold", th});
+    r.optimum.push_back({"param:threshold", th});
     return r;
   };
   const std::vector<RowSummary> rows{mk("FSD-ACC", {"FSD", "ACC"}, 0.99), mk("SHOD", {"SHOD", ""}, 0.95),
@@ -162,8 +169,15 @@ stem = "all"
   // ... naming our best variant
   EXPECT_EQ(cell(best, 0, "best_variant"), "ACC");
   EXPECT_EQ(cell(best, 0, "best_variant_mean"), "0.99");
+  // SHOD's printed variant is its best: "same", its numbers not repeated.
   EXPECT_EQ(cell(best, 1, "detector"), "SHOD");
-  EXPECT_EQ(cell(best, 1, "best_variant_mean"), "0.95");
+  EXPECT_EQ(cell(best, 1, "best_variant"), "same");
+  EXPECT_EQ(cell(best, 1, "best_variant_mean"), "");
+  // Every column name once: the parameter is param_threshold_*.
+  std::set<std::string> names(best.header.begin(), best.header.end());
+  EXPECT_EQ(names.size(), best.header.size());
+  EXPECT_EQ(cell(best, 1, "threshold_mean"), "0.5");
+  EXPECT_EQ(cell(best, 1, "param_threshold_mean"), "0.5");
   // A proposal the thesis did not print keeps its first row (FRD: acc), no thesis number.
   EXPECT_EQ(cell(best, 2, "detector"), "FRD");
   EXPECT_EQ(cell(best, 2, "thesis_mean"), "");
