@@ -1,33 +1,34 @@
 #!/usr/bin/env bash
 # Set-up; the release pass; the sanitizer pass (AddressSanitizer + UBSan + float-cast-overflow).
-#   scripts/test.sh [--no-asan]        ASAN_ALL=1 scripts/test.sh: every unit test under the sanitizers
-# Each unit-test executable is built once, in one of the two passes (a second build of all of them
-# does not fit CI's 15 minutes on 2 cores): the sanitizer pass takes, in order of what a memory error
-# there would cost, the readers and their fuzz targets (test_datasets, fuzz_*), the config parser,
-# run folder and engine (test_engine), the core math (test_core) and the synthesizer (test_synth);
-# their code is sanitized, the algorithm families below them are linked from the release build
-# (IMUBENCH_FAMILIES_FROM). The release pass builds and runs the families' own unit tests, the data
-# and cli tests. ASAN_ALL=1 sanitizes the families too and runs every unit test there (about 13 more
-# minutes of build on 2 cores).
+#   scripts/test.sh [--no-asan]
+#   ASAN_ENGINE=1 scripts/test.sh: test_engine too (config parser, run folder, engine) sanitized,
+#                 the algorithm families linked from the release build (IMUBENCH_FAMILIES_FROM)
+#   ASAN_ALL=1 scripts/test.sh: every unit test sanitized, the families too
+# Each unit-test executable is built once, in one of the two passes. The sanitizer pass takes what
+# fits CI's 15 minutes on 2 cores, in order of what a memory error there would cost: the readers and
+# their fuzz targets (test_datasets, fuzz_*), the core math (test_core), the synthesizer (test_synth).
+# Measured on a fresh clone (docs/status.md): ASAN_ENGINE adds about 150 s, ASAN_ALL about 13 minutes.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 asan=1
 [ "${1:-}" = "--no-asan" ] && asan=0
 "$here/scripts/setup.sh"
-asan_targets="test_datasets fuzz_csv fuzz_mat fuzz_model test_engine test_core test_synth"
-release_unit="test_calibration test_detection test_fusion"
-families_from=(-DIMUBENCH_FAMILIES_FROM="$here/build/release")
+asan_targets="test_datasets fuzz_csv fuzz_mat fuzz_model test_core test_synth"
+release_unit="test_calibration test_detection test_fusion test_engine"
+families_from=(-DIMUBENCH_FAMILIES_FROM=)
+if [ "${ASAN_ENGINE:-0}" = 1 ]; then
+  asan_targets="$asan_targets test_engine" release_unit="test_calibration test_detection test_fusion"
+  families_from=(-DIMUBENCH_FAMILIES_FROM="$here/build/release")
+fi
 if [ "${ASAN_ALL:-0}" = 1 ]; then
   asan_targets="unit_tests" release_unit="" families_from=(-DIMUBENCH_FAMILIES_FROM=)
 fi
 [ "$asan" = 1 ] || { release_unit="unit_tests"; asan_targets=""; }
-# every unit-test executable is in one pass (a new tests/ folder must be added to a list above)
-for d in "$here"/tests/*/; do
-  d=$(basename "$d")
-  ls "$here/tests/$d"/*.cpp 2> /dev/null | grep -vq '_data\.cpp$' || continue
-  [ "$d" = support ] || [ "$d" = fuzz ] || [ "$d" = data ] || [ "$d" = extra_algorithms ] && continue
-  [[ " $asan_targets $release_unit " == *" test_$d "* || " $asan_targets $release_unit " == *" unit_tests "* ]] \
-    || { echo "test.sh: test_$d is in neither pass" >&2; exit 1; }
+# every unit-test executable (tests/CMakeLists.txt's list) is built in one of the two passes
+cmake --preset release -S "$here" > /dev/null
+for t in $(cat "$here/build/release/unit_test_targets.txt"); do
+  [[ " $asan_targets $release_unit " == *" $t "* || " $asan_targets $release_unit " == *" unit_tests "* ]] \
+    || { echo "test.sh: $t is in neither pass (add it to a list above)" >&2; exit 1; }
 done
 t0=$(date +%s)
 # shellcheck disable=SC2086

@@ -57,6 +57,17 @@ add_test(NAME synth_realism_bands COMMAND /usr/bin/python3 ${IMUBENCH_SOURCE_DIR
          --imubench $<TARGET_FILE:imubench>)
 set_tests_properties(synth_realism_bands PROPERTIES LABELS "cli")
 
+# run --with and compare end to end on a thesis config (orient_synthetic --quick), with the rank diagrams.
+add_test(NAME cli_compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_test.sh $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
+set_tests_properties(cli_compare PROPERTIES LABELS "cli")
+
+# The tables' statistics (experiments/engine/statistics.hpp) against scipy.stats on fixed vectors:
+# stats_probe answers JSON requests, the pytest compares (label cli: it runs python3 with scipy).
+add_executable(stats_probe stats/stats_probe.cpp)
+target_link_libraries(stats_probe PRIVATE imubench_engine nlohmann_json::nlohmann_json)
+add_test(NAME statistics_vs_scipy COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/stats)
+set_tests_properties(statistics_vs_scipy PROPERTIES LABELS "cli" ENVIRONMENT "STATS_PROBE=$<TARGET_FILE:stats_probe>")
+
 # Input and output outside the repository: the bad-input reproducers, correct's round trip in every
 # unit, score of a file of known error, --frame/--euler (label cli, like cli_end_to_end).
 add_test(NAME cli_io COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/io_test.sh $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
@@ -98,6 +109,10 @@ get_property(unit_targets GLOBAL PROPERTY IMUBENCH_unit_TEST_TARGETS)
 get_property(data_targets GLOBAL PROPERTY IMUBENCH_data_TEST_TARGETS)
 add_custom_target(unit_tests DEPENDS ${unit_targets})
 add_custom_target(data_tests DEPENDS ${data_targets})
+add_custom_target(cli_test_tools DEPENDS stats_probe)
+# the list test.sh checks its two passes against (each unit executable built in one of them)
+string(REPLACE ";" "\n" unit_list "${unit_targets}")
+file(WRITE ${CMAKE_BINARY_DIR}/unit_test_targets.txt "${unit_list}\n")
 
 # The data manifest against the shared copies (label data: skipped without the data root, except
 # under CI=true). scripts/fetch_data.sh downloads the same files where there is a network.

@@ -1,4 +1,4 @@
-// The `imubench` command: list, run, merge, report, synth, apply, correct, score, rig-calibration.
+// The `imubench` command: list, run, merge, report, compare, synth, apply, correct, score, rig-calibration.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -15,10 +15,12 @@
 
 #include "algorithms/registry.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/engine/added_row.hpp"
+#include "experiments/engine/compare.hpp"
 #include "experiments/engine/config.hpp"
 #include "experiments/engine/runner.hpp"
-#include "experiments/workspace/workspace.hpp"
 #include "experiments/engine/tuners.hpp"
+#include "experiments/workspace/workspace.hpp"
 #include "synth/synth.hpp"
 
 using namespace imubench;
@@ -112,8 +114,38 @@ bool unknown_subcommand(const CLI::App& app, int argc, char** argv) {
   return true;
 }
 
-/// apply's --param k=v list into aa.params, and its input given one way.
-void finish_apply_args(cli::ApplyArgs& aa, const std::vector<std::string>& params) {
+// run --with NAME and the flags that describe its row (experiments/engine/added_row.hpp).
+void add_with_flags(CLI::App* run, engine::AddedRow& with) {
+  run->add_option("--with", with.name, "add a row for this registered algorithm, run on the base run's work items (docs/statistics.md)");
+  auto row_flag = [&](CLI::Option* o) { o->needs(run->get_option("--with")); };
+  row_flag(run->add_option("--label", with.label, "--with: the row's label (default: the algorithm's name)"));
+  row_flag(run->add_option("--param", with.params, "--with: k=v fixed parameter (repeatable)"));
+  row_flag(
+      run->add_option("--grid", with.grid, "--with: k=v1,v2,.. | k=linspace:a:b:n | k=logspace:a:b:n | k=range:a:b:step (repeatable)"));
+  row_flag(run->add_option("--tuner", with.tuner, "--with: a continuous tuner from the best grid point (imubench list tuners)"));
+  row_flag(run->add_option("--tune", with.tune, "--with: k=lo:hi (or k for its whole range), a parameter the tuner moves (repeatable)"));
+  row_flag(run->add_option("--base", with.base, "--with: the base run folder (default: the workspace's run of the config)")
+               ->check(CLI::ExistingDirectory));
+}
+
+CLI::App* add_apply(CLI::App& app, cli::ApplyArgs& aa, std::vector<std::string>& params) {
+  auto* apply = app.add_subcommand("apply", "run one registered algorithm on a recording (CSV, .mat or a dataset's recording)");
+  apply->add_option("algorithm", aa.algorithm, "registry name (imubench list)")->required();
+  apply->add_option("input", aa.input, "recording: generic CSV t,gyr_x..z,acc_x..z[,mag_x..z] or MATLAB .mat")->check(CLI::ExistingFile);
+  apply->add_option("--dataset", aa.dataset, "read the recording through a dataset adapter instead (e.g. wagyromag_rig)");
+  apply->add_option("--recording", aa.recording, "recording id of --dataset, or a unique prefix or suffix of one (e.g. 01)");
+  apply->add_flag("--inputs", aa.inputs,
+                  "detectors: append |a| (m/s^2), |w| (rad/s) and the reference marker (active_ref) when the recording has one");
+  apply->add_option("--param", params, "k=v parameter (repeatable)");
+  apply->add_option("--out", aa.out, "output file (default stdout)");
+  apply->add_option("--frame", aa.frame, "earth frame of the output quaternions: enu (default) | ned | nwu")
+      ->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  apply->add_flag("--euler", aa.euler, "filters: also write roll_deg, pitch_deg, yaw_deg (ZYX, in --frame)");
+  add_input_flags(apply, aa.in);
+  return apply;
+}
+
+int apply_with_params(cli::ApplyArgs& aa, const std::vector<std::string>& params) {
   for (const auto& p : params) {
     const auto eq = p.find('=');
     if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--param '" + p + "': expected k=v");
@@ -122,9 +154,9 @@ void finish_apply_args(cli::ApplyArgs& aa, const std::vector<std::string>& param
   if (aa.input.empty() == aa.dataset.empty()) throw std::invalid_argument("apply: give either an input file or --dataset (not both)");
   if (!aa.dataset.empty() && aa.recording.empty()) throw std::invalid_argument("apply: --dataset needs --recording");
   if (aa.dataset.empty() && !aa.recording.empty()) throw std::invalid_argument("apply: --recording needs --dataset");
+  return cli::cmd_apply(aa);
 }
 
-/// `imubench correct`: its options into `ca`.
 CLI::App* add_correct(CLI::App& app, cli::CorrectArgs& ca) {
   auto* correct = app.add_subcommand("correct", "apply saved calibrations (MODEL.json, one per sensor) to a recording");
   correct->add_option("input", ca.input, "recording (generic CSV or .mat)")->required()->check(CLI::ExistingFile);
@@ -136,23 +168,47 @@ CLI::App* add_correct(CLI::App& app, cli::CorrectArgs& ca) {
   return correct;
 }
 
-/// `imubench score`: its options into `sc`.
 CLI::App* add_score(CLI::App& app, cli::ScoreArgs& sc) {
   auto* score = app.add_subcommand("score", "score an estimate made by any tool: orientation, 1-D angle, detection or calibration metrics");
   score->add_option("estimate", sc.estimate, "CSV with qw,qx,qy,qz | angle_deg | active[,score] columns, or a MODEL.json")
       ->required()
       ->check(CLI::ExistingFile);
-  score->add_option("--truth", sc.truth, "reference CSV (qw..qz, angle_ref_deg, active_ref, movement; or a synth CSV), or a session for a MODEL.json")
+  score
+      ->add_option("--truth", sc.truth,
+                   "reference CSV (qw..qz, angle_ref_deg, active_ref, movement; or a synth CSV), or a session for a MODEL.json")
       ->check(CLI::ExistingFile);
   score->add_option("--dataset", sc.dataset, "score against a dataset recording's truth (e.g. broad, wagyromag_rig)");
   score->add_option("--recording", sc.recording, "recording id of --dataset, or a unique prefix or suffix");
   score->add_option("--json", sc.json_out, "also write the metrics as JSON to this file (- for stdout)");
-  score->add_option("--frame", sc.frame, "earth frame of the estimate's quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
-  score->add_option("--truth-frame", sc.truth_frame, "earth frame of the --truth quaternions (default enu)")->check(CLI::IsMember({"enu", "ned", "nwu"}));
-  score->add_option("--warmup-s", sc.warmup_s, "seconds at the start not scored (default: the dataset's rule, else 0)")->check(CLI::NonNegativeNumber);
+  score->add_option("--frame", sc.frame, "earth frame of the estimate's quaternions: enu (default) | ned | nwu")
+      ->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  score->add_option("--truth-frame", sc.truth_frame, "earth frame of the --truth quaternions (default enu)")
+      ->check(CLI::IsMember({"enu", "ned", "nwu"}));
+  score->add_option("--warmup-s", sc.warmup_s, "seconds at the start not scored (default: the dataset's rule, else 0)")
+      ->check(CLI::NonNegativeNumber);
   score->add_flag("--remove-heading-offset", sc.remove_heading_offset, "remove the mean heading error first (6D filters, BROAD's rule)");
   add_input_flags(score, sc.in, false);
   return score;
+}
+
+struct CompareArgs {
+  std::string a, b, metric, json;
+};
+
+CLI::App* add_compare(CLI::App& app, CompareArgs& c) {
+  auto* cmd = app.add_subcommand("compare", "paired differences of the rows two runs share, with intervals and p-values");
+  cmd->add_option("run_a", c.a, "run folder A")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("run_b", c.b, "run folder B (the difference is B - A)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--metric", c.metric, "metric to compare (default: the runs' headline metric)");
+  cmd->add_option("--json", c.json, "also write the comparison as JSON to this file (- : to stdout, instead of the table)");
+  return cmd;
+}
+
+int cmd_compare(const CompareArgs& a) {
+  const engine::Comparison c = engine::compare_runs(a.a, a.b, a.metric);
+  if (a.json != "-") std::fputs(engine::comparison_markdown(c).c_str(), stdout);
+  if (!a.json.empty()) cli::write_output(a.json == "-" ? "" : a.json, engine::comparison_json(c));
+  return 0;
 }
 
 int run_main(int argc, char** argv) {
@@ -182,6 +238,8 @@ int run_main(int argc, char** argv) {
   run->add_flag("--quick", ro.quick, "apply the config's [quick] overrides");
   run->add_flag("--quiet", ro.quiet, "no progress line");
   run->add_option("--progress", progress, "auto | plain | none")->check(CLI::IsMember({"auto", "plain", "none"}));
+  engine::AddedRow with;
+  add_with_flags(run, with);
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;
@@ -192,6 +250,9 @@ int run_main(int argc, char** argv) {
   std::vector<std::string> order_configs;
   auto* order = app.add_subcommand("order", "print config files so that each follows the configs it needs (`needs`)");
   order->add_option("configs", order_configs, "config files")->required()->check(CLI::ExistingFile);
+
+  CompareArgs ca_args;
+  auto* compare = add_compare(app, ca_args);
 
   std::string report_dir;
   auto* report = app.add_subcommand("report", "re-render the summary and tables of a run folder");
@@ -206,17 +267,7 @@ int run_main(int argc, char** argv) {
 
   cli::ApplyArgs aa;
   std::vector<std::string> params;
-  auto* apply = app.add_subcommand("apply", "run one registered algorithm on a recording (CSV, .mat or a dataset's recording)");
-  apply->add_option("algorithm", aa.algorithm, "registry name (imubench list)")->required();
-  apply->add_option("input", aa.input, "recording: generic CSV t,gyr_x..z,acc_x..z[,mag_x..z] or MATLAB .mat")->check(CLI::ExistingFile);
-  apply->add_option("--dataset", aa.dataset, "read the recording through a dataset adapter instead (e.g. wagyromag_rig)");
-  apply->add_option("--recording", aa.recording, "recording id of --dataset, or a unique prefix or suffix of one (e.g. 01)");
-  apply->add_flag("--inputs", aa.inputs, "detectors: append |a| (m/s^2), |w| (rad/s) and the reference marker (active_ref) when the recording has one");
-  apply->add_option("--param", params, "k=v parameter (repeatable)");
-  apply->add_option("--out", aa.out, "output file (default stdout)");
-  apply->add_option("--frame", aa.frame, "earth frame of the output quaternions: enu (default) | ned | nwu")->check(CLI::IsMember({"enu", "ned", "nwu"}));
-  apply->add_flag("--euler", aa.euler, "filters: also write roll_deg, pitch_deg, yaw_deg (ZYX, in --frame)");
-  add_input_flags(apply, aa.in);
+  auto* apply = add_apply(app, aa, params);
 
   cli::CorrectArgs ca;
   auto* correct = add_correct(app, ca);
@@ -240,12 +291,13 @@ int run_main(int argc, char** argv) {
     if (*run) Workspace::install(Workspace::discover(run_config));
     if (*merge) Workspace::install(Workspace::discover(merge_dirs.front()));
     if (*report) Workspace::install(Workspace::discover(report_dir));
+    if (*compare) Workspace::install(Workspace::discover(ca_args.a));
     if (*run) {
       if (run_out->count() > 0 && ro.out.empty()) throw std::invalid_argument("--out is empty: give a folder");
       std::tie(ro.shard_k, ro.shard_n) = parse_shard(shard);
       ro.progress = progress;
       if (trials > 0) ro.trials = trials;
-      const std::string out = engine::run_experiment(run_config, ro);
+      const std::string out = with.name.empty() ? engine::run_experiment(run_config, ro) : engine::run_with_row(run_config, with, ro);
       if (!ro.quiet) std::fprintf(stderr, "run written to %s\n", out.c_str());
       return 0;
     }
@@ -257,11 +309,9 @@ int run_main(int argc, char** argv) {
       engine::report_run(report_dir);
       return 0;
     }
+    if (*compare) return cmd_compare(ca_args);
     if (*syn) return cli::cmd_synth(sa);
-    if (*apply) {
-      finish_apply_args(aa, params);
-      return cli::cmd_apply(aa);
-    }
+    if (*apply) return apply_with_params(aa, params);
     if (*correct) return cli::cmd_correct(ca);
     if (*score) return cli::cmd_score(sc);
     if (*rig) return cli::cmd_rig_calibration(rig_out);
@@ -270,7 +320,6 @@ int run_main(int argc, char** argv) {
     std::fprintf(stderr, "imubench: error: %s\n", e.what());
     return 2;
   }
-  return 0;
 }
 
 }  // namespace

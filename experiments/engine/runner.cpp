@@ -138,6 +138,12 @@ std::unique_ptr<const Plan> plan_of_run(const fs::path& dir, const RunBinding& b
   return plan;
 }
 
+}  // namespace
+
+ExperimentConfig config_of_run(const fs::path& dir) { return config_of_run(dir, binding_or_refuse(dir, "run folder")); }
+
+namespace {
+
 /// The stages after the work items: summary.csv, the tables, the study's passes over them.
 void finish_run(const Plan& plan, const fs::path& dir) {
   const Summary summary = summarise(plan, dir);
@@ -162,12 +168,24 @@ std::vector<double> run_items(const Plan& plan, const fs::path& out, const std::
   Progress progress(todo.size(), o);
   std::string first_error;
   std::mutex err_m;
+  std::unique_ptr<FolderLock> reuse_lock;  // run --with: the base run, read-locked and checked against its binding
+  std::unique_ptr<const Plan> reuse_plan;
+  if (!o.reuse_items.empty()) {
+    reuse_lock = std::make_unique<FolderLock>(o.reuse_items, false);
+    reuse_plan = plan_of_run(o.reuse_items, binding_or_refuse(o.reuse_items, "run --with"), "run --with");
+  }
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t j = 0; j < todo.size(); ++j) {
     const std::size_t i = todo[j];
     try {
       const SourceItem it = plan.source->load(i);
-      const ItemOutput r = run_item(plan, it, per_thread[static_cast<std::size_t>(omp_get_thread_num())]);
+      ItemOutput r = run_item(plan, it, per_thread[static_cast<std::size_t>(omp_get_thread_num())], o.reuse_from_entry);
+      if (reuse_plan) {  // run --with: the base run's rows of the earlier entries (checked whole), then the new ones
+        ItemCheck base = check_item(*reuse_plan, o.reuse_items, i);
+        if (!base.problem.empty()) throw std::runtime_error(o.reuse_items + ": " + base.problem);
+        r.rows = base.rows + r.rows;
+        r.counts = read_file(counts_file(o.reuse_items, i)) + r.counts;
+      }
       write_file_atomic(counts_file(out, i), r.counts);
       write_file_atomic(item_file(out, i), item_text(i, r.rows, r.counts));  // last: marks the item done
     } catch (const std::exception& e) {
@@ -286,7 +304,8 @@ std::string run_experiment(const std::string& config_path, const RunOptions& o) 
   LoadOptions lo;
   lo.quick = o.quick;
   lo.trials = o.trials;
-  const std::unique_ptr<const Plan> plan = make_plan(load_config(config_path, lo), Workspace::current());
+  const std::unique_ptr<const Plan> plan =
+      make_plan(o.config_text.empty() ? load_config(config_path, lo) : parse_config(o.config_text, config_path, lo), Workspace::current());
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const fs::path out = o.out.empty() ? plan->workspace.run_dir(plan->cfg.name, o.quick) : fs::path(o.out);
 
