@@ -17,7 +17,13 @@ chmod 755 "$d"
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill "$p" 2> /dev/null || true; done
-  rm -rf "$d"
+  for _ in $(seq 50); do  # the daemons write their state as they stop: wait for them, then remove it
+    alive=0
+    for p in "${pids[@]}"; do kill -0 "$p" 2> /dev/null && alive=1; done
+    [ "$alive" = 0 ] && break
+    sleep 0.2
+  done
+  rm -rf "$d" || true
 }
 trap cleanup EXIT
 node=$(hostname -s)
