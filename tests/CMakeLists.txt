@@ -73,6 +73,11 @@ set_tests_properties(statistics_vs_scipy PROPERTIES LABELS "cli" ENVIRONMENT "ST
 add_test(NAME cli_io COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/io_test.sh $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
 set_tests_properties(cli_io PROPERTIES LABELS "cli")
 
+# Issue 16's campaign of bad inputs and faults (tests/campaign/campaign.py, about 600 cases, 40 s on
+# 2 cores): fails on any crash, hang, silent garbage or lost data (label cli: it runs the binary).
+add_test(NAME campaign COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/campaign/campaign.py $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
+set_tests_properties(campaign PROPERTIES LABELS "cli" TIMEOUT 600)
+
 # Fuzz targets for the CSV, .mat and MODEL.json readers (tests/fuzz). By default each links the
 # seeded mutation driver, which ctest runs for a fixed number of mutants (the time limit is only a
 # cap), labelled unit and fuzz: the asan preset runs them under ASan + UBSan. The .mat target's
