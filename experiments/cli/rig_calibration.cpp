@@ -1,5 +1,5 @@
 // `imubench rig-calibration`: the Wagyromag rig's own calibration (calibration.json, the author's
-// Ka/Ra/ba, Kg/Rg/bg, S/T/b) shown in the y = S·T·M·u + b form of spec-calibration §2 (LQ of A),
+// Ka/Ra/ba, Kg/Rg/bg, S/T/b) shown in the y = S·T·M·u + b form of docs/studies/calibration.md#sensor-model (LQ of A),
 // with no fit: results/real/wagyromag_rig_calibration.{md,csv,tex}.
 #include <fmt/format.h>
 
@@ -29,7 +29,7 @@ int cmd_rig_calibration(const std::string& out_dir) {
   md << "# Wagyromag rig: the author's calibration in the S T M form (no fit)\n\n"
      << "y (counts) = S·T·M·u + b; S in counts per unit of u, T's angles between the sensing axes "
         "(90 = orthogonal), M = Rz(psi) Ry(theta) Rx(phi); from `calibration.json` by LQ of A "
-        "(spec-calibration §2.2).\n\n"
+        "(docs/studies/calibration.md#decomposition).\n\n"
      << "| triad | u | s_x | s_y | s_z | alpha | beta | gamma | phi | theta | psi | b_x | b_y | b_z | status |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   tex << "\\begin{tabular}{llrrrrrrrrrrrr}\n\\hline\ntriad & u & $s_x$ & $s_y$ & $s_z$ & $\\alpha$ & $\\beta$ & $\\gamma$ & "
@@ -52,7 +52,7 @@ int cmd_rig_calibration(const std::string& out_dir) {
     md << " | " << code << " |\n";
     tex << " \\\\\n";
   }
-  md << "\nAngles in degrees; b in counts. The magnetometer's T is the author's unit-diagonal T_lit (spec §2.1), "
+  md << "\nAngles in degrees; b in counts. The magnetometer's T is the author's unit-diagonal T_lit (docs/studies/calibration.md#form), "
         "here re-expressed with unit rows; acc and gyro R are Ferraris form (unit rows).\n";
   tex << "\\hline\n\\end{tabular}\n";
   return 0;

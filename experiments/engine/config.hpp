@@ -87,7 +87,7 @@ struct TableSpec {
   std::string title, footnote;
   std::vector<std::string> rows;   ///< labels shown, in this order (empty: every algorithm, config order)
   /// One row per proposal (first key column, e.g. the detector): the variant with the best
-  /// per-trial optimum mean (ties: the first in config order), spec-detection §3.
+  /// per-trial optimum mean (ties: the first in config order), docs/studies/detection.md#per-signal-optimum-tagp-and-held-out.
   bool best_variant = false;
   /// (row, baseline row) label pairs: the row's per-trial improvement over the baseline,
   /// 100 (m_base - m_row) / m_base at each one's per-trial optimum (INMED 2014's gating gain).

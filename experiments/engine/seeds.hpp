@@ -1,4 +1,4 @@
-// Seed derivation (spec-synth §2.1): derive(s, t) = splitmix64(s ^ (t * 0x9E3779B97F4A7C15)).
+// Seed derivation (docs/synth.md#determinism-and-seeds): derive(s, t) = splitmix64(s ^ (t * 0x9E3779B97F4A7C15)).
 // trial_seed = derive(derive(master_seed, source_cell), trial_index).
 #pragma once
 

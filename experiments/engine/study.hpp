@@ -97,7 +97,7 @@ class Study {
   virtual Evaluation evaluate(const SourceItem& item, std::size_t algorithm, const AlgorithmEntry& entry,
                               const ParamSet& params) const = 0;
   /// Refines a chosen grid `point` of `algorithm` (detection fsd/ltsd: the ±2, ±1, ±0.5 dB
-  /// threshold search of spec-detection §3): the refinement is chosen by the mean headline metric
+  /// threshold search of docs/studies/detection.md#threshold-refinement-fsd-ltsd): the refinement is chosen by the mean headline metric
   /// over the items `tune` and its metrics are returned for the items `score`, in that order (both
   /// subsets of `all`, the row's items: TAGP tunes and scores on all, held out on its split). One
   /// more pass over `all` per point, cached; nullopt when the entry has nothing to refine or the

@@ -1,4 +1,4 @@
-// Calibration study (spec-calibration §7, §8). A trial of a synthetic calibration scenario carries
+// Calibration study (docs/studies/calibration.md#experiments, #tables-and-figures). A trial of a synthetic calibration scenario carries
 // its sets (5 sessions of one device); every calibrator is fitted leave-one-set-out (fit on the
 // other sets pooled, score the held-out one) and scored in-sample on its own training sets; the
 // per-trial value is the mean over the folds (`heldout_set_sd` = sd of the held-out per-set scores).

@@ -1,4 +1,4 @@
-// ROC tuning of the coverage check (spec-calibration §6, T6): config calib_coverage, a calibration
+// ROC tuning of the coverage check (docs/studies/calibration.md#roc-tuning, T6): config calib_coverage, a calibration
 // config with metric.name = "coverage_roc". Bases: the source's dense synthetic sphere (a fresh
 // device per trial, truth model as reference) and the magnetometer recordings named in
 // metric.bases (reference: their full-data fit by the config's calibrator, camps2009). A trial
@@ -243,7 +243,7 @@ class CoverageStudy final : public Study {
   std::vector<std::string> bases_;
   std::vector<std::size_t> n_{300, 1000, 3000};
   double caps_lo_ = 1, caps_hi_ = 4, h_lo_ = 20, h_hi_ = 90;
-  double target_ = 0.0116;  ///< 0.005 G at 0.432 G (spec §6)
+  double target_ = 0.0116;  ///< 0.005 G at 0.432 G (docs/studies/calibration.md#roc-tuning)
   int max_redraws_ = 100;
   std::vector<Base> real_;
 };

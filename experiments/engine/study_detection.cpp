@@ -1,4 +1,4 @@
-// Detection study (spec-detection §3): per signal and non-threshold grid cell, one detector pass;
+// Detection study (docs/studies/detection.md#metrics-and-sweep-protocol): per signal and non-threshold grid cell, one detector pass;
 // the per-signal optimum threshold by an exact sweep over every cut between distinct score values
 // (midpoint of the best interval, ties to the lower threshold); confusion counts at the common
 // thresholds (201 pooled quantiles of the first 20 signals' scores, a deterministic first pass that
@@ -45,7 +45,7 @@ void select_ranks(std::vector<double>& v, const std::vector<std::size_t>& ranks,
   select_ranks(v, ranks, b, r1, k + 1, hi, out);
 }
 
-/// spec-detection §3's threshold refinement: from t0 (accuracy a0), t ± 2, then ± 1, then ± 0.5 dB
+/// The threshold refinement of docs/studies/detection.md#threshold-refinement-fsd-ltsd: from t0 (accuracy a0), t ± 2, then ± 1, then ± 0.5 dB
 /// about the running best, lower candidate first, a candidate kept only when strictly better.
 /// acc_at(t) evaluates one candidate. Returns (threshold, accuracy).
 template <class AccuracyAt>
@@ -189,7 +189,7 @@ class DetectionStudy final : public Study {
 
   bool compact_grid_rows() const override { return true; }
 
-  /// Transfer (spec §3): the synthetic run's TAGP of the same label, windows and hops scaled by
+  /// Transfer (docs/studies/detection.md#transfer-of-the-synthetic-optimum): the synthetic run's TAGP of the same label, windows and hops scaled by
   /// fs_real / fs_synth (rounded, >= 2 / >= 1), thresholds as the detector scales them with its
   /// window (MotionDetector::window_scaled_threshold: the scores that grow with the window).
   std::vector<ExtraEvaluation> extra_evaluations(const SourceItem& item, std::size_t, const AlgorithmEntry& e) const override {
@@ -244,7 +244,8 @@ class DetectionStudy final : public Study {
     return {x};
   }
 
-  /// The TAGP threshold of a threshold-dependent detector refined like a (signal, cell)'s (spec §3):
+  /// The TAGP threshold of a threshold-dependent detector refined like a (signal, cell)'s
+  /// (docs/studies/detection.md#threshold-refinement-fsd-ltsd):
   /// ±2, ±1, ±0.5 dB about the running best of the mean accuracy over the items. Every candidate the
   /// search can visit is a multiple of 0.5 dB within ±3.5 dB, so one pass over the items evaluates
   /// all fifteen (one spectra computation per item) and the search runs on the pooled counts.
@@ -296,7 +297,7 @@ class DetectionStudy final : public Study {
       const auto k = static_cast<std::size_t>(std::find(cs.coarse.begin(), cs.coarse.end(), th) - cs.coarse.begin());
       best = cs.counts.at(k);
       ev.counts = {best};  // the common threshold of this grid point is its own threshold
-      if (k == cs.best) {  // the cell's coarse optimum carries the refined optimum (spec §3)
+      if (k == cs.best) {  // the cell's coarse optimum carries the refined optimum (docs/studies/detection.md#threshold-refinement-fsd-ltsd)
         th = cs.refined_threshold;
         best = cs.refined;
         agree = cs.refined_agreement;  // (the other coarse points are never a per-signal optimum)

@@ -1,8 +1,8 @@
-// Orientation study (spec-orientation §2, §6.2): 1-D limb-angle RMSE in degrees after a warm-up,
+// Orientation study (docs/studies/orientation.md#common-conventions, #broad): 1-D limb-angle RMSE in degrees after a warm-up,
 // or the BROAD errors (total / heading / inclination, RMS over the samples with movement set).
 // metric.rate_rms_above_dps / rate_rms_below_dps score only the samples whose reference-rate RMS
-// (centred 41 samples, spec-detection §4.2) is above / below the value: the rig's intense and smooth
-// segments (spec §6.1 b; 50 and 20 deg/s, so the transition band counts in neither).
+// (centred 41 samples, docs/studies/detection.md#real-recordings-and-their-references) is above / below the value: the rig's intense and smooth
+// segments (docs/studies/orientation.md#smooth-and-intense-segments; 50 and 20 deg/s, so the transition band counts in neither).
 #include <cmath>
 #include <fmt/format.h>
 
@@ -114,7 +114,7 @@ class OrientationStudy final : public Study {
       return ev;
     }
     // 6D filters have no heading reference: remove the circular-mean heading offset over the scored
-    // samples first (spec §6.2, "total (offset removed)"); 9D filters are scored as they are.
+    // samples first (docs/studies/orientation.md#broad, "total (offset removed)"); 9D filters are scored as they are.
     Quat offset = Quat::Identity();
     if (!filter->uses_mag() && !filter->is_limb_angle()) {
       double sc = 0, ss = 0;

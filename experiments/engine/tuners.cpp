@@ -331,7 +331,7 @@ TuneResult run_ceres(bool lm, const TuneProblem& p) {
   o.num_threads = 1;
   o.max_num_iterations = std::max(1, p.max_evaluations / static_cast<int>(x.size() + 1));
   o.logging_type = ceres::SILENT;
-  if (!lm) {  // Gauss–Newton as spec-orientation §5 defines it: LM whose damping never binds
+  if (!lm) {  // Gauss–Newton as docs/studies/orientation.md#tuners defines it: LM whose damping never binds
     o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
     o.initial_trust_region_radius = 1e12;
     o.max_trust_region_radius = 1e16;

@@ -7,7 +7,7 @@
 //   gauss_newton, lm   Ceres on the residual vector (numeric derivatives)
 // Continuous tuners minimise within box bounds, starting from the best grid point (coordinates named in
 // the row's `start` from an earlier row's tuned optimum instead: runner.cpp). A positive scale (a
-// Kalman alpha over nine decades) is searched in log10 of the parameter (spec-orientation §5):
+// Kalman alpha over nine decades) is searched in log10 of the parameter (docs/studies/orientation.md#search-space):
 // run_tuner maps the coordinates flagged in TuneProblem::log10 there and back, so every tuner —
 // NLopt, anms, Ceres — sees the same transformed problem; the engine flags them by log10_space().
 // An unconstrained tuner (anms_gao_han, long_l) ignores the bounds and searches every coordinate linearly.
@@ -25,7 +25,7 @@ struct TuneProblem {
   std::vector<double> x0, lo, hi;
   /// Per coordinate: searched in u = log10(x) (needs 0 < lo); empty = every coordinate linear.
   std::vector<bool> log10;
-  int max_evaluations = 300;  ///< the thesis configs' maxeval (spec-orientation §5)
+  int max_evaluations = 300;  ///< the thesis configs' maxeval (docs/studies/orientation.md#tuners)
   /// Stop when the step in every coordinate is below this relative to x (a log10 coordinate: an
   /// absolute step of xtol_rel / ln 10 in u; see each tuner for its linear-coordinate form).
   double xtol_rel = 1e-6;
