@@ -11,6 +11,8 @@ function(imubench_add_test target label sources)
   target_compile_definitions(${target} PRIVATE IMUBENCH_SOURCE_DIR="${IMUBENCH_SOURCE_DIR}"
                              IMUBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
   target_link_libraries(${target} PRIVATE ${ARGN} imubench_datasets GTest::gtest_main)
+  # GoogleTest and Eigen parsed once per test executable: half of a small test file's compile time.
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Dense> <vector> <string> <map> <filesystem>)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${label}")
   set_property(GLOBAL APPEND PROPERTY IMUBENCH_${label}_TEST_TARGETS ${target})
 endfunction()
