@@ -18,7 +18,6 @@ const char* family_name(Family f) {
 
 namespace {
 
-
 /// A class that builds other algorithms (the gated filters' marker detector) gets a factory from
 /// here instead of including the registry.
 template <class Base, class Cls>
@@ -33,9 +32,12 @@ template <class Cls>
 Descriptor describe(Family f) {
   Descriptor d;
   if constexpr (requires { Cls::describe(); }) d = Cls::describe();
-  if (f == Family::calibrator) d.kind = AlgorithmKind::calibrator;
-  else if (f == Family::detector) d.kind = AlgorithmKind::detector;
-  else d.kind = std::is_base_of_v<LimbFilter, Cls> ? AlgorithmKind::limb_angle_filter : AlgorithmKind::attitude_filter;
+  if (f == Family::calibrator)
+    d.kind = AlgorithmKind::calibrator;
+  else if (f == Family::detector)
+    d.kind = AlgorithmKind::detector;
+  else
+    d.kind = std::is_base_of_v<LimbFilter, Cls> ? AlgorithmKind::limb_angle_filter : AlgorithmKind::attitude_filter;
   return d;
 }
 
@@ -49,15 +51,16 @@ struct Entry {
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> list = [] {
     std::vector<Entry> v;
-#define IMUBENCH_INFO(NAME, CLS, DESC, FAMILY) {#NAME, FAMILY, DESC, CLS::param_table().specs(), describe<CLS>(FAMILY)}
-#define IMUBENCH_CALIBRATOR(NAME, CLS, DESC)                                                              \
-  v.push_back(Entry{IMUBENCH_INFO(NAME, CLS, DESC, Family::calibrator), nullptr, nullptr,                \
+#define IMUBENCH_INFO(NAME, CLS, DESC, FAMILY) \
+  { #NAME, FAMILY, DESC, CLS::param_table().specs(), describe < CLS>(FAMILY) }
+#define IMUBENCH_CALIBRATOR(NAME, CLS, DESC)                                              \
+  v.push_back(Entry{IMUBENCH_INFO(NAME, CLS, DESC, Family::calibrator), nullptr, nullptr, \
                     [](const ParamSet& p) { return build<Calibrator, CLS>(p, #NAME); }});
-#define IMUBENCH_DETECTOR(NAME, CLS, DESC)                                                                \
-  v.push_back(Entry{IMUBENCH_INFO(NAME, CLS, DESC, Family::detector), nullptr,                           \
+#define IMUBENCH_DETECTOR(NAME, CLS, DESC)                                     \
+  v.push_back(Entry{IMUBENCH_INFO(NAME, CLS, DESC, Family::detector), nullptr, \
                     [](const ParamSet& p) { return build<MotionDetector, CLS>(p, #NAME); }, nullptr});
-#define IMUBENCH_FILTER(NAME, CLS, DESC)                                                                  \
-  v.push_back(Entry{IMUBENCH_INFO(NAME, CLS, DESC, Family::filter),                                      \
+#define IMUBENCH_FILTER(NAME, CLS, DESC)                            \
+  v.push_back(Entry{IMUBENCH_INFO(NAME, CLS, DESC, Family::filter), \
                     [](const ParamSet& p) { return build<OrientationFilter, CLS>(p, #NAME); }, nullptr, nullptr});
 #include "algorithms/registry.def"
 #ifdef IMUBENCH_EXTRA_REGISTRY

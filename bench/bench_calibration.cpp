@@ -82,9 +82,9 @@ const int registered = [] {
   for (const AlgorithmInfo* a : algorithms_of(Family::calibrator)) {
     if (make_calibrator(a->name)->sensor() == SensorKind::gyr) continue;
     for (std::size_t n : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}})
-      benchmark::RegisterBenchmark(("calibrate/" + a->name + "/" + std::to_string(n)).c_str(),
-                                   [name = a->name, n](benchmark::State& st) { solve(st, name, n); })
-          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("calibrate/" + a->name + "/" + std::to_string(n)).c_str(), [name = a->name, n](benchmark::State& st) {
+        solve(st, name, n);
+      })->Unit(benchmark::kMillisecond);
   }
   return 0;
 }();

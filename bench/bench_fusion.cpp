@@ -125,8 +125,10 @@ const bool registered = [] {
       }
       const std::string kind = d.bench_batch && d.bench_batch_variants ? "fusion_batch/" : "fusion/";
       benchmark::RegisterBenchmark((kind + a->name + suffix).c_str(), [n = a->name, v, limb, kind](benchmark::State& st) {
-        if (kind == "fusion/") run_filter(st, n, v.params);
-        else run_batch(st, n, v.params, limb);
+        if (kind == "fusion/")
+          run_filter(st, n, v.params);
+        else
+          run_batch(st, n, v.params, limb);
       });
     }
   }

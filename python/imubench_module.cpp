@@ -57,11 +57,16 @@ ParamSet params_of(const py::kwargs& kw) {
   ParamSet ps;
   for (const auto& [k, v] : kw) {
     const std::string name = py::cast<std::string>(k);
-    if (py::isinstance<py::bool_>(v)) ps[name] = v.cast<bool>();
-    else if (py::isinstance<py::int_>(v)) ps[name] = v.cast<std::int64_t>();
-    else if (py::isinstance<py::float_>(v)) ps[name] = v.cast<double>();
-    else if (py::isinstance<py::str>(v)) ps[name] = v.cast<std::string>();
-    else throw std::invalid_argument("parameter " + name + ": expected bool, int, float or str");
+    if (py::isinstance<py::bool_>(v))
+      ps[name] = v.cast<bool>();
+    else if (py::isinstance<py::int_>(v))
+      ps[name] = v.cast<std::int64_t>();
+    else if (py::isinstance<py::float_>(v))
+      ps[name] = v.cast<double>();
+    else if (py::isinstance<py::str>(v))
+      ps[name] = v.cast<std::string>();
+    else
+      throw std::invalid_argument("parameter " + name + ": expected bool, int, float or str");
   }
   return ps;
 }
@@ -110,7 +115,10 @@ PYBIND11_MODULE(imubench, m) {
           for (const auto& p : a.params) {
             py::dict d;
             d["name"] = p.name;
-            d["type"] = p.type == ParamType::boolean ? "bool" : p.type == ParamType::integer ? "int" : p.type == ParamType::real ? "real" : "choice";
+            d["type"] = p.type == ParamType::boolean   ? "bool"
+                        : p.type == ParamType::integer ? "int"
+                        : p.type == ParamType::real    ? "real"
+                                                       : "choice";
             d["default"] = value(p.default_value);
             d["min"] = p.min;
             d["max"] = p.max;

@@ -102,8 +102,10 @@ class Session final : public Motion {
     } else {  // calib_gyro_rotations
       const bool all = c_.mode == "all";
       Quat q = six[4];
-      if (c_.rest_pose && c_.lead_rest_s > 0.0) hold(q, c_.lead_rest_s, label("pose_rest"), true);
-      else hold(q, c_.lead_rest_s, -1);
+      if (c_.rest_pose && c_.lead_rest_s > 0.0)
+        hold(q, c_.lead_rest_s, label("pose_rest"), true);
+      else
+        hold(q, c_.lead_rest_s, -1);
       int n_turn = 0, n_pose = 0;
       auto h = [&](const Quat& qq) { hold(qq, draw(script, c_.hold_s), label(pose_name(n_pose++)), true); };
       if (all || c_.mode == "known_angle") {

@@ -25,7 +25,8 @@ std::vector<UnitDef> units_of(Qty q) {
     case Qty::freq: return {{"hz", 1.0}};
     case Qty::temp: return {{"c", 1.0}};
     case Qty::length: return {{"m", 1.0}};
-    case Qty::ang_acc: return {{"dps2", std::numbers::pi / 180.0}, {"rad_s2", 1.0}};
+    case Qty::ang_acc:
+      return {{"dps2", std::numbers::pi / 180.0}, {"rad_s2", 1.0}};
   }
   return {{"", 1.0}};
 }
@@ -299,8 +300,7 @@ std::string Section::choice(std::string_view key, std::string_view def, std::ini
   return choice(key, def, std::vector<std::string>(options.begin(), options.end()), doc);
 }
 
-std::string Section::choice(std::string_view key, std::string_view def, const std::vector<std::string>& options,
-                            std::string_view doc) {
+std::string Section::choice(std::string_view key, std::string_view def, const std::vector<std::string>& options, std::string_view doc) {
   const Found f = find(key, Qty::none, {});
   std::string v(def);
   std::string opts;
@@ -333,8 +333,8 @@ void Section::finish(std::initializer_list<const char*> foreign_prefixes) {
       const std::string key(k.str());
       if (preset_seen_.count(key) || masked_preset_.count(key)) continue;
       const auto& where = node.source();
-      throw ConfigError((where.path ? *where.path : std::string("preset")) + ":" + std::to_string(where.begin.line) + ": " +
-                        path_ + "." + key + ": unknown key in the preset (see `imubench list synth`)");
+      throw ConfigError((where.path ? *where.path : std::string("preset")) + ":" + std::to_string(where.begin.line) + ": " + path_ + "." +
+                        key + ": unknown key in the preset (see `imubench list synth`)");
     }
   if (!user_) return;
   for (const auto& [k, node] : *user_) {

@@ -56,8 +56,7 @@ class Section {
   bool boolean(std::string_view key, bool def, std::string_view doc);
   std::string choice(std::string_view key, std::string_view def, std::initializer_list<const char*> options,
                      std::string_view doc);
-  std::string choice(std::string_view key, std::string_view def, const std::vector<std::string>& options,
-                     std::string_view doc);
+  std::string choice(std::string_view key, std::string_view def, const std::vector<std::string>& options, std::string_view doc);
   /// A raw node the caller parses itself (arrays of tables, weight tables); records the doc.
   const toml::node* raw(std::string_view key, std::string_view default_text, std::string_view doc);
   /// Keys of which the user may set at most one; if the user sets one, the preset's are ignored.

@@ -109,11 +109,15 @@ class DailyActivity final : public Motion {
     b.t0 = t0;
     for (double& x : b.ph) x = 2.0 * kPi * sh.uniform();
     switch (type) {
-      case 0: return make_walk(b, left, sc, sh);
-      case 1: return make_run(b, left, sc, sh);
+      case 0:
+        return make_walk(b, left, sc, sh);
+      case 1:
+        return make_run(b, left, sc, sh);
       case 2:
-      case 4: return make_posture(b, type == 2, left, sc, sh);
-      case 3: return make_jump(b, left, sc, sh);
+      case 4:
+        return make_posture(b, type == 2, left, sc, sh);
+      case 3:
+        return make_jump(b, left, sc, sh);
       default: return small_fallback(t0, left, sc, sh);
     }
   }
@@ -127,7 +131,7 @@ class DailyActivity final : public Motion {
       const double wpk = draw(sh, p_.foot_walk_gyr), apk = draw(sh, p_.foot_walk_acc);
       b.A[0] = 0.6 * (apk - g_);  // forward
       b.A[1] = 0.0;
-      b.A[2] = 0.8 * (apk - g_);  // vertical
+      b.A[2] = 0.8 * (apk - g_);   // vertical
       b.A[4] = wpk / (kPi * b.f);  // pitch swing at the stride frequency f/2
     } else {
       b.A[0] = draw(sh, p_.walk_acc_ap);
@@ -245,12 +249,17 @@ class DailyActivity final : public Motion {
     o.active = t > b.t0 ? 1 : 0;
     switch (b.type) {
       case Activity::walk:
-      case Activity::run: return gait(b, t, th, rt, a);
-      case Activity::small: return small(b, t, th, rt, a);
+      case Activity::run:
+        return gait(b, t, th, rt, a);
+      case Activity::small:
+        return small(b, t, th, rt, a);
       case Activity::sit_stand:
-      case Activity::lie_down: return posture(b, t, th, rt, a, o);
-      case Activity::jump: return jump(b, t, th, rt, a);
-      default: return;
+      case Activity::lie_down:
+        return posture(b, t, th, rt, a, o);
+      case Activity::jump:
+        return jump(b, t, th, rt, a);
+      default:
+        return;
     }
   }
 
@@ -266,9 +275,7 @@ class DailyActivity final : public Motion {
     double angle(double k) const { return mod ? k * ph.v : k * w * tau; }
     double gain() const { return m.v; }
     /// A sin(k phase + phi0) with its derivatives.
-    D2 operator()(double A, double k, double phi0) const {
-      return mod ? mul(m, sine_of_phase(A, k, ph, phi0)) : sine(A, k * w, tau, phi0);
-    }
+    D2 operator()(double A, double k, double phi0) const { return mod ? mul(m, sine_of_phase(A, k, ph, phi0)) : sine(A, k * w, tau, phi0); }
   };
 
   /// Walk and run: steps at f (vertical, forward), sway at f/2 (a stride is two steps).
@@ -335,9 +342,12 @@ class DailyActivity final : public Motion {
     for (const auto& j : b.jumps) {
       const double x = t - j.t0;
       if (x < 0 || x > j.Tp + j.tf + j.Tl) continue;
-      if (x < j.Tp) az = (2.0 * j.v0 / j.Tp) * std::pow(std::sin(kPi * x / j.Tp), 2);
-      else if (x < j.Tp + j.tf) az = -g_;
-      else az = (2.0 * j.v0 / j.Tl) * std::pow(std::sin(kPi * (x - j.Tp - j.tf) / j.Tl), 2);
+      if (x < j.Tp)
+        az = (2.0 * j.v0 / j.Tp) * std::pow(std::sin(kPi * x / j.Tp), 2);
+      else if (x < j.Tp + j.tf)
+        az = -g_;
+      else
+        az = (2.0 * j.v0 / j.Tl) * std::pow(std::sin(kPi * (x - j.Tp - j.tf) / j.Tl), 2);
       const double T = j.Tp + j.tf + j.Tl, s = std::sin(kPi * x / T);
       add(th, rt, 4, D2{b.A[4] * s * s, b.A[4] * 2.0 * s * std::cos(kPi * x / T) * kPi / T, 0});
     }

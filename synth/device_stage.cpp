@@ -93,8 +93,7 @@ void DeviceStage::sample(Frame& f, std::size_t k, double sqdt) {
     if (k > 0 && d.K_rw > 0.0)
       for (int i = 0; i < 3; ++i) rw_[j][i] += d.K_rw * sqdt * zb[ib++];
     if (k > 0 && d.sigma_gm > 0.0)
-      for (int i = 0; i < 3; ++i)
-        gm_[j][i] = phi_gm_[j] * gm_[j][i] + d.sigma_gm * std::sqrt(1.0 - phi_gm_[j] * phi_gm_[j]) * zb[ib++];
+      for (int i = 0; i < 3; ++i) gm_[j][i] = phi_gm_[j] * gm_[j][i] + d.sigma_gm * std::sqrt(1.0 - phi_gm_[j] * phi_gm_[j]) * zb[ib++];
     Vec3 beta = rw_[j] + gm_[j] + d.c1 * dT;
     if (d.c2 != 0.0) beta.array() += d.c2 * dT * dT;
     Vec3 yp = d.STM * (d.W * u[j] + d.h) + d.b0 + beta;

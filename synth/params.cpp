@@ -11,9 +11,15 @@ namespace imubench::synth {
 using cfg::Qty;
 using cfg::Section;
 
-const char* const kScenarioNames[] = {"daily_activity",      "limb_pitch",    "random_rotation_3d",
-                                      "calib_six_position",  "calib_random_static", "calib_sphere",
-                                      "calib_gyro_rotations", "replay",      nullptr};
+const char* const kScenarioNames[] = {"daily_activity",
+                                      "limb_pitch",
+                                      "random_rotation_3d",
+                                      "calib_six_position",
+                                      "calib_random_static",
+                                      "calib_sphere",
+                                      "calib_gyro_rotations",
+                                      "replay",
+                                      nullptr};
 
 namespace {
 
@@ -119,13 +125,17 @@ void read_limb(Section& s, LimbParams& p) {
   p.high_hz = s.range("high_hz", Qty::freq, {0.6, 2.2}, "component frequencies, high class", 0.0);
   p.high_amp = s.range("high_amp_deg", Qty::angle, deg(10, 30), "total amplitude, high class", 0.0);
   p.low_acc_rms = s.optional_range("low_acc_rms_dps2", Qty::ang_acc, "rms angular acceleration of the low class (rescales low_amp)", 0.0);
-  p.high_acc_rms = s.optional_range("high_acc_rms_dps2", Qty::ang_acc, "rms angular acceleration of the high class (rescales high_amp)", 0.0);
-  p.low_rate_rms = s.optional_range("low_rate_rms_dps", Qty::rate, "rms rate of the low class (rescales low_amp; not with low_acc_rms)", 0.0);
-  p.high_rate_rms = s.optional_range("high_rate_rms_dps", Qty::rate, "rms rate of the high class (rescales high_amp; not with high_acc_rms)", 0.0);
+  p.high_acc_rms =
+      s.optional_range("high_acc_rms_dps2", Qty::ang_acc, "rms angular acceleration of the high class (rescales high_amp)", 0.0);
+  p.low_rate_rms =
+      s.optional_range("low_rate_rms_dps", Qty::rate, "rms rate of the low class (rescales low_amp; not with low_acc_rms)", 0.0);
+  p.high_rate_rms =
+      s.optional_range("high_rate_rms_dps", Qty::rate, "rms rate of the high class (rescales high_amp; not with high_acc_rms)", 0.0);
   if (p.low_acc_rms && p.low_rate_rms) s.fail(nullptr, "low_rate_rms_dps", "set only one of low_acc_rms_dps2 and low_rate_rms_dps");
   if (p.high_acc_rms && p.high_rate_rms) s.fail(nullptr, "high_rate_rms_dps", "set only one of high_acc_rms_dps2 and high_rate_rms_dps");
   p.mixed_seg_s = s.range("mixed_seg_s", Qty::time, {5, 15}, "segment length of the mixed class", 0.1);
-  p.mixed_high_seg_s = s.optional_range("mixed_high_seg_s", Qty::time, "length of the mixed class's high segments (unset: mixed_seg_s)", 0.1);
+  p.mixed_high_seg_s =
+      s.optional_range("mixed_high_seg_s", Qty::time, "length of the mixed class's high segments (unset: mixed_seg_s)", 0.1);
   p.mixed_fade_s = s.number("mixed_fade_s", Qty::time, 1.0, "cross-fade between low and high", 0.0);
   p.lead_rest_s = s.number("lead_rest_s", Qty::time, 3.0, "rest before the motion", 0.0);
   p.fade_in_s = s.number("fade_in_s", Qty::time, 1.0, "fade-in of the motion", 1e-3);
@@ -321,7 +331,9 @@ void read_source(cfg::Context& ctx, const toml::table* source, Params& P) {
     s.fail(nullptr, "scenario", "missing (one of daily_activity, limb_pitch, random_rotation_3d, calib_*, replay)");
   }
   P.scenario = scen;
-  if (doc) ctx.docs->push_back(KeyDoc{"source.scenario", "(required)", "scenario name (aliases six_position, random_static, sphere, gyro_rotations)"});
+  if (doc)
+    ctx.docs->push_back(
+        KeyDoc{"source.scenario", "(required)", "scenario name (aliases six_position, random_static, sphere, gyro_rotations)"});
   (void)s.raw("scenario", "", "");  // marks the key as read; the resolved table gets the canonical name
   if (doc) ctx.docs->pop_back();
   if (!ctx.resolved.get("source")) ctx.resolved.insert_or_assign("source", toml::table{});
@@ -331,8 +343,8 @@ void read_source(cfg::Context& ctx, const toml::table* source, Params& P) {
   P.preset = s.choice("preset", "thesis_white", preset_names(),
                       "preset (synth/presets/NAME.toml): fills [synth.sensor.*], [synth.temperature] and scenario keys");
   P.counts = s.choice("output_units", "si", {"si", "counts"}, "output units (counts: filters and detectors reject them)") == "counts";
-  P.model_scope = s.choice("model_scope", "trial", {"trial", "cell", "fixed"},
-                           "a new device per trial, one per source cell, or the nominal device");
+  P.model_scope =
+      s.choice("model_scope", "trial", {"trial", "cell", "fixed"}, "a new device per trial, one per source cell, or the nominal device");
   s.finish();
 }
 
@@ -418,7 +430,8 @@ void read_scenario_tables(cfg::Context& ctx, const toml::table* synth, const tom
     if (name == "limb_pitch") read_limb(s, target.limb);
     else if (name == "daily_activity") read_daily(s, target.daily);
     else if (name == "random_rotation_3d") read_rot(s, target.rot);
-    else if (name == "replay") read_replay(s, ctx.origin, P.fs_hz, name == P.scenario && !doc, target.replay);
+    else if (name == "replay")
+      read_replay(s, ctx.origin, P.fs_hz, name == P.scenario && !doc, target.replay);
     else read_calib(s, name, target.calib);
     s.finish();
   }

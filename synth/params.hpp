@@ -73,7 +73,7 @@ struct LimbParams {
   /// tangential acceleration r theta'' the accelerometer's angle suffers from.
   std::optional<Range> low_acc_rms, high_acc_rms;
   std::optional<Range> low_rate_rms, high_rate_rms;  ///< the same for the rms rate (rad/s)
-  std::optional<Range> mixed_high_seg_s;  ///< high segments of the mixed class (unset: mixed_seg_s)
+  std::optional<Range> mixed_high_seg_s;             ///< high segments of the mixed class (unset: mixed_seg_s)
   double mixed_fade_s = 1.0, lead_rest_s = 3.0, fade_in_s = 1.0;
   Range theta0{}, heading{}, n_sines{3, 5};
 };

@@ -20,8 +20,10 @@ const EmbeddedPreset* find_preset(const std::string& name) {
 void overlay(toml::table& into, const toml::table& from) {
   for (const auto& [k, v] : from) {
     toml::table* mine = into[k].as_table();
-    if (const toml::table* t = v.as_table(); t && mine) overlay(*mine, *t);
-    else into.insert_or_assign(k, v);
+    if (const toml::table* t = v.as_table(); t && mine)
+      overlay(*mine, *t);
+    else
+      into.insert_or_assign(k, v);
   }
 }
 

@@ -27,8 +27,8 @@ class Replay final : public Motion {
 
   void eval(double t, MotionSample& o) const override {
     const auto& T = d_->t;
-    const std::size_t k = std::size_t(std::clamp<std::ptrdiff_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin() - 1, 0,
-                                                                 std::ptrdiff_t(T.size()) - 1));
+    const std::size_t k =
+        std::size_t(std::clamp<std::ptrdiff_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin() - 1, 0, std::ptrdiff_t(T.size()) - 1));
     const std::size_t k1 = std::min(k + 1, T.size() - 1);
     const double u = k1 > k ? std::clamp((t - T[k]) / (T[k1] - T[k]), 0.0, 1.0) : 0.0;
     Quat q1 = d_->q[k1];

@@ -25,11 +25,25 @@ constexpr std::uint64_t derive(std::uint64_t s, std::uint64_t t) { return splitm
 
 /// Frozen stream ids: a new random quantity gets a new id so existing streams never shift.
 enum StreamId : std::uint64_t {
-  kScript = 1, kShape = 2, kPlacement = 3, kVariation = 4,
-  kModelAcc = 10, kModelGyr = 11, kModelMag = 12,
-  kNoiseAcc = 20, kNoiseGyr = 23, kNoiseMag = 26,  // + axis
-  kBiasAcc = 30, kBiasGyr = 31, kBiasMag = 32,
-  kTemp = 40, kDisturb = 50, kJitter = 60, kDrop = 61, kHoles = 70, kTurnErr = 71,
+  kScript = 1,
+  kShape = 2,
+  kPlacement = 3,
+  kVariation = 4,
+  kModelAcc = 10,
+  kModelGyr = 11,
+  kModelMag = 12,
+  kNoiseAcc = 20,
+  kNoiseGyr = 23,
+  kNoiseMag = 26,  // + axis
+  kBiasAcc = 30,
+  kBiasGyr = 31,
+  kBiasMag = 32,
+  kTemp = 40,
+  kDisturb = 50,
+  kJitter = 60,
+  kDrop = 61,
+  kHoles = 70,
+  kTurnErr = 71,
   kSetBase = 100,  // calibration set k: derive(trial_seed, 100 + k)
 };
 

@@ -52,8 +52,10 @@ Frame make_frame(const Params& P, const Motion& motion, std::uint64_t stream_see
   for_each_column(S, T, [&](const ColumnInfo& c, auto& v) {
     const bool present = c.presence == Presence::always || (c.presence == Presence::labelled && f.labelled) ||
                          (c.presence == Presence::angle && motion.has_angle);
-    if (present) v.resize(n);
-    else v.clear();
+    if (present)
+      v.resize(n);
+    else
+      v.clear();
   });
   T.segments.clear();
   T.poses.clear();
@@ -101,8 +103,7 @@ struct SeriesSeeds {
 
 /// Writes one series into S, reusing its buffers' capacity (the engine keeps one per thread, so a
 /// trial costs no page faults); every per-sample field is overwritten.
-void generate_one(const Params& P, const SeriesSeeds& seeds, std::size_t chunk, std::shared_ptr<const Trajectory>* traj_out,
-                  ImuSeries& S) {
+void generate_one(const Params& P, const SeriesSeeds& seeds, std::size_t chunk, std::shared_ptr<const Trajectory>* traj_out, ImuSeries& S) {
   const std::uint64_t s = seeds.stream;
   const Seeds streams{derive(s, kScript), derive(s, kShape), derive(s, kPlacement), derive(s, kVariation)};
   const std::shared_ptr<Motion> motion = make_motion(P, streams);

@@ -38,7 +38,9 @@ const std::vector<const char*> kNoSuffix{""}, kAxes{"_x", "_y", "_z"}, kQuat{"_w
 const std::vector<const char*>& suffixes(const std::vector<Vec3>&) { return kAxes; }
 const std::vector<const char*>& suffixes(const std::vector<Quat>&) { return kQuat; }
 template <class V>
-const std::vector<const char*>& suffixes(const V&) { return kNoSuffix; }
+const std::vector<const char*>& suffixes(const V&) {
+  return kNoSuffix;
+}
 
 void put_number(std::string& s, double v) {
   s += ',';
@@ -85,8 +87,10 @@ void write_rows(std::string& line, std::ostream& out, const ImuSeries& s, long s
     line.clear();
     auto cell = [&](const ColumnInfo& c, const auto& v) {
       if (!written(c, s, v)) return;
-      if (!v.empty()) put_value(line, v[k]);
-      else line += ',';  // a series without labels: the label column is blank
+      if (!v.empty())
+        put_value(line, v[k]);
+      else
+        line += ',';  // a series without labels: the label column is blank
     };
     for_each_series_column(s, cell);
     if (set >= 0) put_number(line, double(set));

@@ -30,8 +30,7 @@ TimingStage::TimingStage(const Frame& f, std::uint64_t holes_seed) : drop_rng_(d
   const Params& P = f.P;
   // Holes on the sphere (stream HOLES, shared by a trial's sets).
   for (const Hole& h : P.calib.holes)
-    caps_.push_back({Vec3(std::sin(h.theta_rad) * std::cos(h.phi_rad), std::sin(h.theta_rad) * std::sin(h.phi_rad),
-                          std::cos(h.theta_rad)),
+    caps_.push_back({Vec3(std::sin(h.theta_rad) * std::cos(h.phi_rad), std::sin(h.theta_rad) * std::sin(h.phi_rad), std::cos(h.theta_rad)),
                      std::cos(h.half_angle_rad)});
   if (P.scenario == "calib_sphere" && P.calib.random_holes > 0) {
     SeqRng hr(holes_seed);
@@ -64,8 +63,10 @@ void TimingStage::run(Frame& f, std::size_t k0, std::size_t k1) {
     const Vec3 dir = (P.calib.hole_ref_mag ? f.T.m_b[k] : f.T.f_b[k]).normalized();
     for (const auto& [c, cosh] : caps_)
       if (dir.dot(c) >= cosh) {
-        if (P.calib.hole_remove) keep_[k] = 0;
-        else if (f.labelled) f.S.label[k] = "hole";
+        if (P.calib.hole_remove)
+          keep_[k] = 0;
+        else if (f.labelled)
+          f.S.label[k] = "hole";
       }
   }
 }
@@ -98,9 +99,7 @@ void TimingStage::compact(Frame& f) {
 /// The motion's timed segments, poses and turns as index spans of the kept samples.
 void TimingStage::index_events(Frame& f) const {
   const std::vector<double>& kept_t = f.eval_t();
-  auto index_of = [&](double t) {
-    return std::size_t(std::lower_bound(kept_t.begin(), kept_t.end(), t - 1e-12) - kept_t.begin());
-  };
+  auto index_of = [&](double t) { return std::size_t(std::lower_bound(kept_t.begin(), kept_t.end(), t - 1e-12) - kept_t.begin()); };
   Truth& T = f.T;
   const Vec3 g_e = f.P.earth.g_e(), m_e = f.P.earth.m_e();
   for (const auto& sg : f.motion.segments) {

@@ -168,11 +168,10 @@ CalibResult Ferraris1995::calibrate(const CalibSession& s) const {
   const Mat3 Ud = Up - Un;
   for (int i = 0; i < 3; ++i)
     if (!(Ud(i, i) > 0.0))
-      return calib::failed("degenerate_geometry", "ferraris1995: (U+ - U-)_" + std::to_string(i) + std::to_string(i) +
-                                                      " <= 0: the poses look mislabelled");
+      return calib::failed("degenerate_geometry",
+                           "ferraris1995: (U+ - U-)_" + std::to_string(i) + std::to_string(i) + " <= 0: the poses look mislabelled");
   const double cd = calib::cond3(Ud);
-  if (!(cd <= p_.max_cond))
-    return calib::failed("ill_conditioned", "ferraris1995: cond(U_d) = " + std::to_string(cd) + " > max_cond");
+  if (!(cd <= p_.max_cond)) return calib::failed("ill_conditioned", "ferraris1995: cond(U_d) = " + std::to_string(cd) + " > max_cond");
 
   AccFit a;
   const bool diag_bias = imucal || p_.bias_form == "imucal_diag";

@@ -44,10 +44,9 @@ Eigen::Quaternion<T> rk4_step(const Eigen::Matrix<T, 3, 1>& w0, const Eigen::Mat
   const Eigen::Quaternion<T> A3 = times_pure(one_plus(T(0.5) * h, A2), hm);
   const Eigen::Quaternion<T> A4 = times_pure(one_plus(h, A3), Eigen::Matrix<T, 3, 1>(T(0.5) * w1));
   const T c = h / T(6.0);
-  return Eigen::Quaternion<T>(T(1.0) + c * (T(2.0) * A2.w() + T(2.0) * A3.w() + A4.w()),
-                              c * (A1.x() + T(2.0) * A2.x() + T(2.0) * A3.x() + A4.x()),
-                              c * (A1.y() + T(2.0) * A2.y() + T(2.0) * A3.y() + A4.y()),
-                              c * (A1.z() + T(2.0) * A2.z() + T(2.0) * A3.z() + A4.z()));
+  return Eigen::Quaternion<T>(
+      T(1.0) + c * (T(2.0) * A2.w() + T(2.0) * A3.w() + A4.w()), c * (A1.x() + T(2.0) * A2.x() + T(2.0) * A3.x() + A4.x()),
+      c * (A1.y() + T(2.0) * A2.y() + T(2.0) * A3.y() + A4.y()), c * (A1.z() + T(2.0) * A2.z() + T(2.0) * A3.z() + A4.z()));
 }
 
 /// One gap between consecutive static poses: the samples [a, b) it integrates over, the unit
@@ -62,9 +61,7 @@ struct Gap {
   template <class T>
   void residual(const T* m, const Eigen::Matrix<T, 3, 1>& db, T* res) const {
     const Eigen::Matrix<T, 3, 3> G = gyro_matrix(m);
-    auto rate = [&](std::size_t n) {
-      return Eigen::Matrix<T, 3, 1>(G * (s.y[n].template cast<T>() - bias[n].template cast<T>() - db));
-    };
+    auto rate = [&](std::size_t n) { return Eigen::Matrix<T, 3, 1>(G * (s.y[n].template cast<T>() - bias[n].template cast<T>() - db)); };
     Eigen::Quaternion<T> q(T(1.0), T(0.0), T(0.0), T(0.0));
     Eigen::Matrix<T, 3, 1> w1 = rate(a);
     for (std::size_t n = a + 1; n < b; ++n) {  // RK4, rate linear between samples

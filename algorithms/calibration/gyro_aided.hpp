@@ -42,10 +42,10 @@ struct AidedParams {
 };
 
 /// The AidedParams fields of a ParamTable (P derives from AidedParams).
-#define IMUBENCH_AIDED_FIELDS(P)                                                                                  \
-  boolean<P>("refine_bias", &P::refine_bias, "also fit the gyro bias"),                                          \
+#define IMUBENCH_AIDED_FIELDS(P)                                                                                       \
+  boolean<P>("refine_bias", &P::refine_bias, "also fit the gyro bias"),                                                \
       real<P>("nominal_sensitivity", &P::nominal_sensitivity, 0.0, 1e9, "raw/(rad/s)", "start sensitivity; 0 = auto"), \
-      real<P>("norm_gate", &P::norm_gate, 0.0, 1.0, "", "reference-norm gate (fraction of the median)"),       \
+      real<P>("norm_gate", &P::norm_gate, 0.0, 1.0, "", "reference-norm gate (fraction of the median)"),               \
       integer<P, int>("temp_order", &P::temp_order, 0, 2, "", "bias model: 0 initial rest, 1 or 2 b(T) of that order")
 
 /// aided_gyro_fit on the session's acc_y (`mag` false) or mag_y (`mag` true).

@@ -49,9 +49,7 @@ bool has_dropout(const CalibSession& s, std::size_t begin, std::size_t end, doub
   return false;
 }
 
-std::vector<double> TempBias::values() const {
-  return {T0, b0(0), b0(1), b0(2), b1(0), b1(1), b1(2), b2(0), b2(1), b2(2)};
-}
+std::vector<double> TempBias::values() const { return {T0, b0(0), b0(1), b0(2), b1(0), b1(1), b1(2), b2(0), b2(1), b2(2)}; }
 
 std::optional<TempBias> TempBias::of(const CalibResult& r) {
   for (const auto& [name, v] : r.extra)
@@ -68,8 +66,7 @@ std::optional<TempBias> TempBias::of(const CalibResult& r) {
 
 Status fit_temp_bias(const CalibSession& s, int order, double min_span_c, const char* who, TempBias& out) {
   const std::string w(who);
-  if (s.temp_c.size() != s.y.size())
-    return Status::failed("bad_input", w + ": the session needs temp_c with one value per sample");
+  if (s.temp_c.size() != s.y.size()) return Status::failed("bad_input", w + ": the session needs temp_c with one value per sample");
   std::vector<double> T;
   std::vector<Vec3> B;
   for (const auto& p : s.poses) {
@@ -84,7 +81,8 @@ Status fit_temp_bias(const CalibSession& s, int order, double min_span_c, const 
   const auto [lo, hi] = std::minmax_element(T.begin(), T.end());
   if (*hi - *lo < min_span_c)
     return Status::failed("insufficient_temperature_range", w + ": the static poses span " + std::to_string(*hi - *lo) +
-                                                                " degC, less than the " + std::to_string(min_span_c) + " degC a b(T) fit needs");
+                                                                " degC, less than the " + std::to_string(min_span_c) +
+                                                                " degC a b(T) fit needs");
   double T0 = 0.0;
   for (double t : T) T0 += t;
   T0 /= static_cast<double>(T.size());

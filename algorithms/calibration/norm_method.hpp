@@ -105,5 +105,4 @@ CalibResult finish_norm(const Prepared& pr, const CalibSession& s, const MethodF
 MethodFit iterative_fit(const Prepared& pr, const CalibSession& s, const NormCommon& c, CForm form, NormCost cost,
                         const std::vector<Mat3>& cov_over_n = {}, const Start* start = nullptr);
 
-
 }  // namespace imubench::calib

@@ -64,8 +64,8 @@ struct TestHints {
 
 struct Descriptor {
   AlgorithmKind kind = AlgorithmKind::attitude_filter;
-  CalibratorNeeds needs;           ///< calibrators
-  std::vector<BenchVariant> bench; ///< benchmarked beside the defaults
+  CalibratorNeeds needs;            ///< calibrators
+  std::vector<BenchVariant> bench;  ///< benchmarked beside the defaults
   /// Filters with a batch path of their own (run() without a virtual call per sample): the
   /// benchmarks time it beside the streaming form; its variants too when `bench_batch_variants`.
   bool bench_batch = false;

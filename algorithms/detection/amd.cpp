@@ -10,7 +10,7 @@ const ParamTable<Amd::Params>& Amd::param_table() {
       integer<Params, int>("window", &Params::window, 2, 1e6, "samples", "moving-window length W (default 86, thesis real optimum)"),
       real<Params>("var_acc", &Params::var_acc, 1e-30, 1e30, "g^2 | (m/s^2)^2", "accelerometer variance sigma_a^2 (default 0.009 g^2)"),
       real<Params>("threshold", &Params::threshold, -1.0, 1e30, "score",
-           "decision threshold; -1 = form default (sum 1.0, olivares2015 0.0011)"),
+                   "decision threshold; -1 = form default (sum 1.0, olivares2015 0.0011)"),
       real<Params>("gravity_m_s2", &Params::gravity_m_s2, 0.0, 100.0, "m/s^2", "gravity magnitude g (default 9.80665)"),
       IMUBENCH_MAGNITUDE_FORM_FIELDS(Params)};
   return t;

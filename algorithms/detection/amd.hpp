@@ -5,8 +5,8 @@
 // the thesis's thresholds (~0.001).
 #pragma once
 
-#include "algorithms/detection/magnitude_window.hpp"
 #include "algorithms/core/params.hpp"
+#include "algorithms/detection/magnitude_window.hpp"
 
 namespace imubench {
 
@@ -14,8 +14,8 @@ class Amd final : public detection::MagnitudeDetector<detection::MagnitudeKind::
  public:
   struct Params : detection::MagnitudeParams {
     Params() {
-      window = 86;  // the authors' 2015 operating point = the thesis's real-data optimum
-      var_acc = 0.009;  // g^2 (Skog et al. 2010)
+      window = 86;       // the authors' 2015 operating point = the thesis's real-data optimum
+      var_acc = 0.009;   // g^2 (Skog et al. 2010)
       threshold = -1.0;  // the form's default: sum 1.0, olivares2015 0.0011 (the thesis's real-data optimum)
     }
   };

@@ -7,8 +7,8 @@
 // construction.
 #pragma once
 
-#include "algorithms/detection/magnitude_window.hpp"
 #include "algorithms/core/params.hpp"
+#include "algorithms/detection/magnitude_window.hpp"
 
 namespace imubench {
 
@@ -16,7 +16,7 @@ class Amvd final : public detection::MagnitudeDetector<detection::MagnitudeKind:
  public:
   struct Params : detection::MagnitudeParams {
     Params() {
-      window = 16;  // the authors' 2015 operating point = the thesis's real-data optimum
+      window = 16;         // the authors' 2015 operating point = the thesis's real-data optimum
       threshold = 0.0173;  // the thesis's real-data optimum; var_acc = 1: the thesis formula has no sigma
     }
   };

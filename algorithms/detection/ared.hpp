@@ -4,8 +4,8 @@
 // their code (docs/studies/detection.md#magnitude-detectors-amvd-amd-ared-and-shod).
 #pragma once
 
-#include "algorithms/detection/magnitude_window.hpp"
 #include "algorithms/core/params.hpp"
+#include "algorithms/detection/magnitude_window.hpp"
 
 namespace imubench {
 
@@ -13,7 +13,7 @@ class Ared final : public detection::MagnitudeDetector<detection::MagnitudeKind:
  public:
   struct Params : detection::MagnitudeParams {
     Params() {
-      window = 8;  // the authors' 2015 operating point = the thesis's real-data optimum
+      window = 8;        // the authors' 2015 operating point = the thesis's real-data optimum
       threshold = 38.3;  // the thesis's real-data optimum; var_gyr = 1 (unused by olivares2015)
     }
   };

@@ -52,8 +52,8 @@ struct MagnitudeParams {
 };
 
 /// The table fields every magnitude detector shares (P derives from MagnitudeParams).
-#define IMUBENCH_MAGNITUDE_FORM_FIELDS(P)                                                                          \
-  choice<P>("form", &P::form, {"sum", "olivares2015"}, "sum: Skog windowed sum; olivares2015: authors' per-sample form"), \
+#define IMUBENCH_MAGNITUDE_FORM_FIELDS(P)                                                                                    \
+  choice<P>("form", &P::form, {"sum", "olivares2015"}, "sum: Skog windowed sum; olivares2015: authors' per-sample form"),    \
       choice<P>("align", &P::align, {"centre", "authors", "block"}, "window-to-sample mapping (docs/studies/detection.md)"), \
       choice<P>("units", &P::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")
 

@@ -41,9 +41,7 @@ class Mbgtd final : public MotionDetector {
   std::vector<double> score(const ImuSeries& series) const override;
   double threshold() const override { return p_.threshold; }
   /// The summed norm grows with the square of the window (pairs of samples).
-  double window_scaled_threshold(double ratio) const override {
-    return p_.norm == "sum" ? p_.threshold * (ratio * ratio) : p_.threshold;
-  }
+  double window_scaled_threshold(double ratio) const override { return p_.norm == "sum" ? p_.threshold * (ratio * ratio) : p_.threshold; }
 
  private:
   Params p_;

@@ -248,9 +248,27 @@ namespace {
 class MbcdPublished {
  public:
   MbcdPublished(const std::vector<double>& x, std::size_t n, double lambda)
-      : n_(n), kr_(x, n, lambda), mant_(n * n, 1.0), extra_(n * n, 0.0), exp2_(n * n, 0), slow_(n * n, 0), lse_(n * n, 0),
-        row_slow_(n, 0), inv_(n + 1, 0.0), c_(n + 1), bf_(n), after_(n), at_(n * n), num_m_(n), num_x_(n), log_num_(n),
-        fast_min_(n), num_e_(n), slow_min_(n), have_slow_(n), rsum_(n, 0.0) {
+      : n_(n),
+        kr_(x, n, lambda),
+        mant_(n * n, 1.0),
+        extra_(n * n, 0.0),
+        exp2_(n * n, 0),
+        slow_(n * n, 0),
+        lse_(n * n, 0),
+        row_slow_(n, 0),
+        inv_(n + 1, 0.0),
+        c_(n + 1),
+        bf_(n),
+        after_(n),
+        at_(n * n),
+        num_m_(n),
+        num_x_(n),
+        log_num_(n),
+        fast_min_(n),
+        num_e_(n),
+        slow_min_(n),
+        have_slow_(n),
+        rsum_(n, 0.0) {
     kr_.fill(0);
     for (std::size_t d = 1; d <= n; ++d) inv_[d] = 1.0 / static_cast<double>(d);
     rsum_[0] = 0.0 + kr_.w(0, 0);
@@ -356,8 +374,7 @@ class MbcdPublished {
         }
       }
     }
-    for (std::size_t j = 1; j < n; ++j)
-      log_num_[j] = std::log(num_m_[j]) + static_cast<double>(num_e_[j]) * std::numbers::ln2 + num_x_[j];
+    for (std::size_t j = 1; j < n; ++j) log_num_[j] = std::log(num_m_[j]) + static_cast<double>(num_e_[j]) * std::numbers::ln2 + num_x_[j];
   }
 
   /// T = max_j [log_num(j) - log min_i den(i, j)], one log per j; pairs with log-sum-exp terms are

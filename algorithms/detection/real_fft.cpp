@@ -72,7 +72,7 @@ void RealFft::forward(const double* in, double* out) {
   }
   std::size_t half = m_ / 2;
   for (; half >= 1; half >>= 1) {
-    if (half == 2 && nz > 2) break;  // the last two stages as one pass, below
+    if (half == 2 && nz > 2) break;              // the last two stages as one pass, below
     const double* wr = wr_.data() + (half - 1);  // e^{-2 pi i j / (2 half)}
     const double* wi = wi_.data() + (half - 1);
     const bool pruned = nz <= half;

@@ -28,11 +28,11 @@ class RealFft {
   void forward(const double* in, double* out);
 
  private:
-  std::size_t n_, m_;                 ///< real size, complex size n / 2
-  std::vector<std::size_t> rev_;      ///< bit reversal of 0 .. m - 1
-  std::vector<double> wr_, wi_;       ///< twiddles e^{-2 pi i j / len}, j < len / 2, for len = 2, 4, ..., m (at offset len/2 - 1)
-  std::vector<double> sr_, si_;       ///< split twiddles e^{-2 pi i k / n}, k < m
-  std::vector<double> re_, im_;       ///< work arrays
+  std::size_t n_, m_;             ///< real size, complex size n / 2
+  std::vector<std::size_t> rev_;  ///< bit reversal of 0 .. m - 1
+  std::vector<double> wr_, wi_;   ///< twiddles e^{-2 pi i j / len}, j < len / 2, for len = 2, 4, ..., m (at offset len/2 - 1)
+  std::vector<double> sr_, si_;   ///< split twiddles e^{-2 pi i k / n}, k < m
+  std::vector<double> re_, im_;   ///< work arrays
   struct Fallback;
   std::unique_ptr<Fallback> fallback_;  ///< n / 2 not a power of two
 };

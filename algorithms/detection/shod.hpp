@@ -5,8 +5,8 @@
 // = "block", W = 5 it is pyshoe's SHOE.
 #pragma once
 
-#include "algorithms/detection/magnitude_window.hpp"
 #include "algorithms/core/params.hpp"
+#include "algorithms/detection/magnitude_window.hpp"
 
 namespace imubench {
 
@@ -14,9 +14,9 @@ class Shod final : public detection::MagnitudeDetector<detection::MagnitudeKind:
  public:
   struct Params : detection::MagnitudeParams {
     Params() {
-      window = 19;  // the authors' 2015 operating point = the thesis's real-data optimum
-      var_acc = 0.009;  // g^2 (Skog et al. 2010)
-      var_gyr = 5.0;  // (deg/s)^2, sigma_w = 2.2 deg/s
+      window = 19;       // the authors' 2015 operating point = the thesis's real-data optimum
+      var_acc = 0.009;   // g^2 (Skog et al. 2010)
+      var_gyr = 5.0;     // (deg/s)^2, sigma_w = 2.2 deg/s
       threshold = 2.40;  // the thesis's real-data optimum
     }
   };

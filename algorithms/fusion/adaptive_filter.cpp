@@ -38,11 +38,7 @@ Descriptor AdaptiveLimbFilter::describe_rls(bool long_filters) {
 }
 
 AdaptiveLimbFilter::AdaptiveLimbFilter(const AdaptiveParams& p, AdaptiveKind kind, bool drift)
-    : LimbFilter(parse_limb_convention(p.convention)),
-      p_(p),
-      drift_(drift),
-      kernel_(kernel_params(p, kind)),
-      offset_(p.offset_deg) {}
+    : LimbFilter(parse_limb_convention(p.convention)), p_(p), drift_(drift), kernel_(kernel_params(p, kind)), offset_(p.offset_deg) {}
 
 template <class Ta, class Wdt>
 void AdaptiveLimbFilter::scan_record(std::size_t size, Ta ta_of, Wdt wdt_of) {
@@ -120,10 +116,7 @@ void AdaptiveLimbFilter::step(double ta, double w, double dt) {
 }
 
 Diagnostics AdaptiveLimbFilter::diagnostics() const {
-  return {{"w0", kernel_.weights()[0]},
-          {"theta_g_deg", theta_g_},
-          {"offset_deg", offset_},
-          {"diverged", diverged_ ? 1.0 : 0.0}};
+  return {{"w0", kernel_.weights()[0]}, {"theta_g_deg", theta_g_}, {"offset_deg", offset_}, {"diverged", diverged_ ? 1.0 : 0.0}};
 }
 
 }  // namespace imubench

@@ -54,10 +54,10 @@ struct AdaptiveParams {
 };
 
 #define IMUBENCH_ADAPTIVE_LEN_FIELD(P) integer<P, int>("L", &P::L, 1, 1000, "taps", "filter length; default 1")
-#define IMUBENCH_ADAPTIVE_TAIL_FIELDS(P)                                                                     \
+#define IMUBENCH_ADAPTIVE_TAIL_FIELDS(P)                                                                          \
   real<P>("offset_deg", &P::offset_deg, -1e6, 1e6, "deg", "offset added to the inputs, removed from the output"), \
       choice<P>("offset_rule", &P::offset_rule, {"fixed", "record_min"},                                          \
-                "fixed: offset_deg; record_min: offset_deg + max(0, -min gyro angle) over the record"),            \
+                "fixed: offset_deg; record_min: offset_deg + max(0, -min gyro angle) over the record"),           \
       choice<P>("convention", &P::convention, limb_convention_choices(), "angle convention: pitch or rig")
 #define IMUBENCH_LMS_FIELDS(P)                                                                  \
   IMUBENCH_ADAPTIVE_LEN_FIELD(P), real<P>("mu", &P::mu, 0.0, 1e12, "", "step size mu"),          \

@@ -28,8 +28,8 @@ struct EkfGatedSets {
 /// Base of the gated EKFs: the marker runs in prepare(); each sample uses the set it selects.
 class EkfGatedBase : public Filter3D {
  public:
-  EkfGatedBase(const EkfCommonParams& c, const MarkerParams& m, const EkfGatedSets& s,
-               EkfAttitude::Measurement meas, double a1, double a2, const DetectorFactory& detectors)
+  EkfGatedBase(const EkfCommonParams& c, const MarkerParams& m, const EkfGatedSets& s, EkfAttitude::Measurement meas, double a1, double a2,
+               const DetectorFactory& detectors)
       : Filter3D(c), sets_(s), marker_(m, detectors), ekf_(c, meas, a1, a2) {}
   void prepare(const ImuSeries& series) override { marker_.prepare(series); }
   void reset(double /*fs_hz*/, const Quat* initial) override {

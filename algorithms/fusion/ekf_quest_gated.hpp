@@ -20,9 +20,7 @@ class EkfQuestGated : public EkfGatedBase {
   static const ParamTable<Params>& param_table();
   EkfQuestGated(const Params& p, const DetectorFactory& detectors)
       : EkfGatedBase(p, p, p, EkfAttitude::Measurement::quest, p.a1, p.a2, detectors) {}
-  std::vector<SharedInput> shared_inputs() override {
-    return {EkfGatedBase::shared_inputs().front(), attitude().quest_input(uses_mag())};
-  }
+  std::vector<SharedInput> shared_inputs() override { return {EkfGatedBase::shared_inputs().front(), attitude().quest_input(uses_mag())}; }
 };
 
 }  // namespace imubench

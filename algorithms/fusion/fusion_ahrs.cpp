@@ -40,24 +40,23 @@ Descriptor FusionAhrs::describe() {
   Descriptor d;
   d.bench_batch = true;
   d.bench.push_back({"", {}, "broad"});  // the library's defaults, against its C
-  d.tests.proportional_gain = 0.5;        // its default gain, no bias state
+  d.tests.proportional_gain = 0.5;       // its default gain, no bias state
   return d;
 }
 
 const ParamTable<FusionAhrs::Params>& FusionAhrs::param_table() {
-  static const ParamTable<Params> t{
-      IMUBENCH_3D_COMMON_FIELDS(Params),
-      real<Params>("gain", &Params::gain, 0.0, 100.0, "", "gain after the 3 s start-up ramp; default 0.5"),
-      real<Params>("gyroscope_range", &Params::gyroscope_range, 0.0, 1e5, "deg/s",
-                   "rate that restarts the start-up ramp (x 0.98); default 0 = off"),
-      real<Params>("acceleration_rejection", &Params::acceleration_rejection, 0.0, 180.0, "deg",
-                   "feedback angle beyond which the accelerometer is ignored; default 90"),
-      real<Params>("magnetic_rejection", &Params::magnetic_rejection, 0.0, 180.0, "deg",
-                   "feedback angle beyond which the magnetometer is ignored; default 90"),
-      real<Params>("recovery_trigger_period", &Params::recovery_trigger_period, 0.0, 1e4, "s",
-                   "longest rejection before recovery; default 0 = rejection off"),
-      choice<Params>("inverse_sqrt", &Params::inverse_sqrt, {"approximate", "exact"},
-                     "approximate: the library's fast inverse square root (default); exact: 1/sqrt")};
+  static const ParamTable<Params> t{IMUBENCH_3D_COMMON_FIELDS(Params),
+                                    real<Params>("gain", &Params::gain, 0.0, 100.0, "", "gain after the 3 s start-up ramp; default 0.5"),
+                                    real<Params>("gyroscope_range", &Params::gyroscope_range, 0.0, 1e5, "deg/s",
+                                                 "rate that restarts the start-up ramp (x 0.98); default 0 = off"),
+                                    real<Params>("acceleration_rejection", &Params::acceleration_rejection, 0.0, 180.0, "deg",
+                                                 "feedback angle beyond which the accelerometer is ignored; default 90"),
+                                    real<Params>("magnetic_rejection", &Params::magnetic_rejection, 0.0, 180.0, "deg",
+                                                 "feedback angle beyond which the magnetometer is ignored; default 90"),
+                                    real<Params>("recovery_trigger_period", &Params::recovery_trigger_period, 0.0, 1e4, "s",
+                                                 "longest rejection before recovery; default 0 = rejection off"),
+                                    choice<Params>("inverse_sqrt", &Params::inverse_sqrt, {"approximate", "exact"},
+                                                   "approximate: the library's fast inverse square root (default); exact: 1/sqrt")};
   return t;
 }
 
@@ -133,8 +132,8 @@ void FusionAhrs::reset(double fs_hz, const Quat* initial) {
 }
 
 template <bool Approx>
-[[gnu::always_inline]] inline void FusionAhrs::step(State& s, const Settings& c, bool six_d, const Vec3& gyr_b,
-                                                    const Vec3& acc_b, const Vec3* mag_b, double dt) {
+[[gnu::always_inline]] inline void FusionAhrs::step(State& s, const Settings& c, bool six_d, const Vec3& gyr_b, const Vec3& acc_b,
+                                                    const Vec3* mag_b, double dt) {
   const float g[3] = {float(rad2deg(gyr_b.x())), float(rad2deg(gyr_b.y())), float(rad2deg(gyr_b.z()))};
   const float a[3] = {float(acc_b.x() / kG), float(acc_b.y() / kG), float(acc_b.z() / kG)};
   const float ts = c.ts > 0.0f ? c.ts : float(dt);
@@ -251,9 +250,9 @@ template <bool Approx>
 // IEEE arithmetic with -ffp-contract=off, so every level gives the same bits.
 struct FusionAhrsLoops {
   using Loop = void (*)(FusionAhrs&, const ImuSeries&, bool, bool, bool, FilterOutput&);
-#define IMUBENCH_FUSION_AHRS_LOOP(NAME, ATTR, APPROX)                                                         \
+#define IMUBENCH_FUSION_AHRS_LOOP(NAME, ATTR, APPROX)                                                                   \
   ATTR static void NAME(FusionAhrs& f, const ImuSeries& s, bool mag, bool with_q, bool with_angle, FilterOutput& out) { \
-    f.run_loop<APPROX>(s, mag, with_q, with_angle, out);                                                      \
+    f.run_loop<APPROX>(s, mag, with_q, with_angle, out);                                                                \
   }
   IMUBENCH_FUSION_AHRS_LOOP(approx_baseline, , true)
   IMUBENCH_FUSION_AHRS_LOOP(exact_baseline, , false)

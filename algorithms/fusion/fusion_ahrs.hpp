@@ -84,8 +84,7 @@ class FusionAhrs : public Filter3D {
   static State restarted(const State& s, const Settings& c);
   /// One sample (inputs SI); mag == nullptr: no magnetometer feedback (and the 6D heading hold).
   template <bool Approx>
-  static void step(State& s, const Settings& c, bool six_d, const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b,
-                   double dt);
+  static void step(State& s, const Settings& c, bool six_d, const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt);
   template <bool Approx>
   void run_loop(const ImuSeries& series, bool mag, bool with_q, bool with_angle, FilterOutput& out);
   friend struct FusionAhrsLoops;  // run_loop built for each x86-64 level (fusion_ahrs.cpp)

@@ -4,11 +4,9 @@
 #include <stdexcept>
 #include <utility>
 
-
 namespace imubench {
 
-GatedMarker::GatedMarker(const MarkerParams& p, DetectorFactory detectors)
-    : p_(p), detectors_(std::move(detectors)), key_(p.detector) {
+GatedMarker::GatedMarker(const MarkerParams& p, DetectorFactory detectors) : p_(p), detectors_(std::move(detectors)), key_(p.detector) {
   if (p_.detector == "oracle") return;
   const std::vector<ParamSpec>* specs = detectors_.params(p_.detector);
   if (specs == nullptr) throw ParamError("marker: '" + p_.detector + "' is neither a registered detector nor oracle");

@@ -33,11 +33,10 @@ struct MarkerParams {
   std::string align = "authors";
 };
 
-#define IMUBENCH_MARKER_FIELDS(P)                                                                            \
-  choice<P>("detector", &P::detector, {},                                                                  \
-            "marker source: a registered detector (default fsd) or oracle (synthetic intensity class)"),    \
-      real<P>("detector_threshold", &P::detector_threshold, -1e12, 1e12, "detector units",                  \
-              "detector threshold; NaN = 6 dB for fsd, the detector's default otherwise"),                  \
+#define IMUBENCH_MARKER_FIELDS(P)                                                                                                      \
+  choice<P>("detector", &P::detector, {}, "marker source: a registered detector (default fsd) or oracle (synthetic intensity class)"), \
+      real<P>("detector_threshold", &P::detector_threshold, -1e12, 1e12, "detector units",                                             \
+              "detector threshold; NaN = 6 dB for fsd, the detector's default otherwise"),                                             \
       choice<P>("align", &P::align, {"authors", "centre"}, "detector frame-to-sample mapping; default authors")
 
 /// One marker sample per series sample (1 intense).

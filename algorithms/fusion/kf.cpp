@@ -30,14 +30,17 @@ const ParamTable<Kf::Params>& Kf::param_table() {
 Kf::Kf(const Params& p) : LimbFilter(parse_limb_convention(p.convention)), common_(p) {
   absolute_ = p.form == "absolute";
   inmed_ = p.form == "inmed2014";
-  if (inmed_ && p.variance == "causal") throw ParamError("form = \"inmed2014\" uses the record variances: variance = \"causal\" does not apply");
+  if (inmed_ && p.variance == "causal")
+    throw ParamError("form = \"inmed2014\" uses the record variances: variance = \"causal\" does not apply");
   var_.configure(p.variance == "causal", p.causal_s, inmed_);
   if (!absolute_) check_kf_scale(p, "alpha", p.alpha), check_kf_scale(p, "beta", p.beta);
 }
 
 void Kf::start(double z) {
-  if (inmed_) kf_.init(0.0, kInmedP0);
-  else kf_.init(have_initial_ ? initial_deg_ : (common_.init == "zero" ? 0.0 : z));
+  if (inmed_)
+    kf_.init(0.0, kInmedP0);
+  else
+    kf_.init(have_initial_ ? initial_deg_ : (common_.init == "zero" ? 0.0 : z));
   started_ = true;
 }
 

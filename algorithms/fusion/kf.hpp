@@ -51,15 +51,14 @@ struct KfCommonParams {
 };
 
 /// The ParamTable fields of KfCommonParams, for a Params struct P deriving from it.
-#define IMUBENCH_KF_COMMON_FIELDS(P)                                                                             \
-  choice<P>("form", &P::form, {"scaled", "absolute", "inmed2014"},                                              \
-            "noise parameterisation: scaled, absolute (MST 2011) or inmed2014 (the author's scripts)"),          \
-      real<P>("alpha", &P::alpha, -1e15, 1e15, "", "scaled form: R = alpha var(z), > 0 (any in inmed2014); default 50"), \
+#define IMUBENCH_KF_COMMON_FIELDS(P)                                                                                             \
+  choice<P>("form", &P::form, {"scaled", "absolute", "inmed2014"},                                                               \
+            "noise parameterisation: scaled, absolute (MST 2011) or inmed2014 (the author's scripts)"),                          \
+      real<P>("alpha", &P::alpha, -1e15, 1e15, "", "scaled form: R = alpha var(z), > 0 (any in inmed2014); default 50"),         \
       real<P>("beta", &P::beta, -1e15, 1e15, "", "scaled form: Q = beta diag(var w, var z), > 0 (any in inmed2014); default 1"), \
-      real<P>("sz", &P::sz, 1e-12, 1e12, "deg^2", "absolute form: measurement variance; default 0.3"),           \
-      real<P>("var_angle", &P::var_angle, 0.0, 1e12, "deg^2", "absolute form: angle process variance; 0.1"),     \
-      real<P>("var_bias", &P::var_bias, 0.0, 1e12, "dps^2", "absolute form: bias process variance; 0.005"),      \
-      IMUBENCH_KF_RUN_FIELDS(P)
+      real<P>("sz", &P::sz, 1e-12, 1e12, "deg^2", "absolute form: measurement variance; default 0.3"),                           \
+      real<P>("var_angle", &P::var_angle, 0.0, 1e12, "deg^2", "absolute form: angle process variance; 0.1"),                     \
+      real<P>("var_bias", &P::var_bias, 0.0, 1e12, "dps^2", "absolute form: bias process variance; 0.005"), IMUBENCH_KF_RUN_FIELDS(P)
 
 /// The fields of KfCommonParams that are not noise parameters (the gated variants bring their own sets).
 #define IMUBENCH_KF_RUN_FIELDS(P)                                                                                \

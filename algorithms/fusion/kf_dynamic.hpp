@@ -33,12 +33,12 @@ struct KfGatedSets {
   double beta2 = 1.0;
 };
 
-#define IMUBENCH_KF_GATED_FIELDS(P)                                                                         \
+#define IMUBENCH_KF_GATED_FIELDS(P)                                                                                            \
   choice<P>("switch", &P::switching, {"R", "RQ"}, "R: alpha1/alpha2 with beta = 1 (thesis); RQ: (alpha, beta) pairs (INMED)"), \
       choice<P>("form", &P::form, {"scaled", "inmed2014"}, "noise form: scaled, or inmed2014 (the author's scripts; see kf)"), \
-      real<P>("alpha1", &P::alpha1, -1e15, 1e15, "", "smooth-motion R = alpha1 var(z), > 0 (any in inmed2014); default 1"),   \
+      real<P>("alpha1", &P::alpha1, -1e15, 1e15, "", "smooth-motion R = alpha1 var(z), > 0 (any in inmed2014); default 1"),    \
       real<P>("alpha2", &P::alpha2, -1e15, 1e15, "", "intense-motion R = alpha2 var(z), > 0 (any in inmed2014); default 100"), \
-      real<P>("beta1", &P::beta1, -1e15, 1e15, "", "smooth-motion Q scale (switch RQ), > 0 (any in inmed2014); default 1"),   \
+      real<P>("beta1", &P::beta1, -1e15, 1e15, "", "smooth-motion Q scale (switch RQ), > 0 (any in inmed2014); default 1"),    \
       real<P>("beta2", &P::beta2, -1e15, 1e15, "", "intense-motion Q scale (switch RQ), > 0 (any in inmed2014); default 1")
 
 class KfDynamic : public Kf {

@@ -99,9 +99,7 @@ LimbInputs limb_inputs_with(const ImuSeries& s, LimbConvention c, MeasuredDeg&& 
 class LimbVarianceSource {
  public:
   /// `sample`: the record variances in the sample form (÷ (n − 1), MATLAB's var()) instead of ÷ n.
-  void configure(bool causal, double causal_s, bool sample = false) {
-    causal_ = causal, causal_s_ = causal_s, sample_ = sample;
-  }
+  void configure(bool causal, double causal_s, bool sample = false) { causal_ = causal, causal_s_ = causal_s, sample_ = sample; }
   /// From prepare(): the record values (ignored in causal mode).
   void set_record(const LimbVariances& v) {
     if (causal_) return;

@@ -13,8 +13,7 @@ const Quat kZ90(std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5));
 
 // One filter step in precision T; q in the native frame, a/m raw (normalised here).
 template <class T>
-[[gnu::always_inline]] inline void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T beta,
-                                                 T b_scale, T dt) {
+[[gnu::always_inline]] inline void madgwick_step(T q[4], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T beta, T b_scale, T dt) {
   const T half = T(0.5), two = T(2);
   T q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   T d0 = half * (-q1 * gx - q2 * gy - q3 * gz);
@@ -178,20 +177,20 @@ template <bool Marg>
 }
 }  // namespace
 
-
 Descriptor Madgwick::describe() {
   Descriptor d;
   d.bench_batch = true;
   // BROAD's C code's form at BROAD's TAGP, from the example code's start.
-  d.bench.push_back({"", {{"beta", 0.12}, {"mag_ref", std::string("xio2011")}, {"precision", std::string("float32")},
-                          {"init", std::string("broad_example")}}, "broad"});
+  d.bench.push_back(
+      {"",
+       {{"beta", 0.12}, {"mag_ref", std::string("xio2011")}, {"precision", std::string("float32")}, {"init", std::string("broad_example")}},
+       "broad"});
   return d;
 }
 
 const ParamTable<Madgwick::Params>& Madgwick::param_table() {
   static const ParamTable<Params> t{
-      IMUBENCH_XIO_COMMON_FIELDS(Params),
-      real<Params>("beta", &Params::beta, 0.0, 100.0, "rad/s", "gradient step beta; default 0.1"),
+      IMUBENCH_XIO_COMMON_FIELDS(Params), real<Params>("beta", &Params::beta, 0.0, 100.0, "rad/s", "gradient step beta; default 0.1"),
       choice<Params>("mag_ref", &Params::mag_ref, {"correct", "xio2011"},
                      "correct (default) or xio2011: the C code's half-size field reference (BROAD regression)")};
   return t;
@@ -300,19 +299,18 @@ struct LoopArgs {
 }
 
 // run_batch's float32 path (the C code's form) from sample k on, the state in locals as double_loop.
-[[gnu::always_inline]] inline void float_loop(float* q_io, const ImuSeries& s, std::size_t k, const LoopArgs& a,
-                                              FilterOutput& out) {
+[[gnu::always_inline]] inline void float_loop(float* q_io, const ImuSeries& s, std::size_t k, const LoopArgs& a, FilterOutput& out) {
   float q[4] = {q_io[0], q_io[1], q_io[2], q_io[3]};
   const float beta = static_cast<float>(a.beta), b_scale = static_cast<float>(a.b_scale);
   for (; k < s.size(); ++k) {
     const Vec3& g = s.gyr_b[k];
     const Vec3& acc = s.acc_b[k];
     const float dt = static_cast<float>(s.t_s[k] - s.t_s[k - 1]);  // s.dt(k), k >= 1
-    const bool m = a.mag && s.mag_b[k].squaredNorm() > 0.0;          // Filter3D::mag_or_null
+    const bool m = a.mag && s.mag_b[k].squaredNorm() > 0.0;        // Filter3D::mag_or_null
     float mf[3] = {0.0f, 0.0f, 0.0f};
     if (m) mf[0] = float(s.mag_b[k].x()), mf[1] = float(s.mag_b[k].y()), mf[2] = float(s.mag_b[k].z());
-    madgwick_step<float>(q, float(g.x()), float(g.y()), float(g.z()), float(acc.x()), float(acc.y()), float(acc.z()),
-                         m ? mf : nullptr, beta, b_scale, dt);
+    madgwick_step<float>(q, float(g.x()), float(g.y()), float(g.z()), float(acc.x()), float(acc.y()), float(acc.z()), m ? mf : nullptr,
+                         beta, b_scale, dt);
     const Quat qk = nwu_to_enu(Quat(q[0], q[1], q[2], q[3]));  // q_eb()
     if (a.with_q) out.q_eb.push_back(qk);
     if (a.with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(qk, a.conv)));  // Filter3D::angle()
@@ -325,17 +323,15 @@ struct LoopArgs {
 // ns per sample, AVX-512 level). The arithmetic is scalar IEEE with -ffp-contract=off (no fused
 // multiply-add), so every level gives the bits of the baseline streaming step
 // (Madgwick.BatchPathEqualsStreamingBitwise runs the level this CPU picks).
-using DoubleLoop = void (*)(MadgwickDoubleState&, double*, const ImuSeries&, std::size_t, const LoopArgs&,
-                            FilterOutput&);
+using DoubleLoop = void (*)(MadgwickDoubleState&, double*, const ImuSeries&, std::size_t, const LoopArgs&, FilterOutput&);
 using FloatLoop = void (*)(float*, const ImuSeries&, std::size_t, const LoopArgs&, FilterOutput&);
-#define IMUBENCH_MADGWICK_LOOPS(LEVEL, ATTR)                                                                    \
-  ATTR void double_loop_##LEVEL(MadgwickDoubleState& ds, double* q, const ImuSeries& s, std::size_t k,          \
-                                const LoopArgs& a, FilterOutput& out) {                                   \
-    double_loop(ds, q, s, k, a, out);                                                                           \
-  }                                                                                                             \
-  ATTR void float_loop_##LEVEL(float* q, const ImuSeries& s, std::size_t k, const LoopArgs& a,            \
-                               FilterOutput& out) {                                                             \
-    float_loop(q, s, k, a, out);                                                                                \
+#define IMUBENCH_MADGWICK_LOOPS(LEVEL, ATTR)                                                                              \
+  ATTR void double_loop_##LEVEL(MadgwickDoubleState& ds, double* q, const ImuSeries& s, std::size_t k, const LoopArgs& a, \
+                                FilterOutput& out) {                                                                      \
+    double_loop(ds, q, s, k, a, out);                                                                                     \
+  }                                                                                                                       \
+  ATTR void float_loop_##LEVEL(float* q, const ImuSeries& s, std::size_t k, const LoopArgs& a, FilterOutput& out) {       \
+    float_loop(q, s, k, a, out);                                                                                          \
   }
 IMUBENCH_MADGWICK_LOOPS(baseline, )
 IMUBENCH_MADGWICK_LOOPS(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)

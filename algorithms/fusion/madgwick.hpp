@@ -37,11 +37,10 @@ struct XioFilterParams : Filter3DCommonParams {
   std::string init = "triad";
 };
 
-#define IMUBENCH_XIO_COMMON_FIELDS(P)                                                              \
-  IMUBENCH_3D_COMMON_FIELDS(P), choice<P>("precision", &P::precision, {"double", "float32"},      \
-                                          "arithmetic precision"),                                \
-      choice<P>("init", &P::init, {"triad", "broad_example", "identity"},                        \
-                "start without a given attitude: first-sample TRIAD (default), BROAD example "    \
+#define IMUBENCH_XIO_COMMON_FIELDS(P)                                                                                 \
+  IMUBENCH_3D_COMMON_FIELDS(P), choice<P>("precision", &P::precision, {"double", "float32"}, "arithmetic precision"), \
+      choice<P>("init", &P::init, {"triad", "broad_example", "identity"},                                             \
+                "start without a given attitude: first-sample TRIAD (default), BROAD example "                        \
                 "code's (transposed) start, or the native identity")
 
 /// The state the x-io-style filters share: the native-frame quaternion in both precisions (one is

@@ -14,8 +14,8 @@ namespace {
 // float32 the published BROAD numbers depend on it at the 0.01 deg level; in double the order is
 // immaterial. two_kp = 2 Kp and two_ki = 2 Ki multiply the half errors, so the law is e = 2 half_e.
 template <class T>
-[[gnu::always_inline]] inline void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, const T* m,
-                                               T two_kp, T two_ki, T dt) {
+[[gnu::always_inline]] inline void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T two_kp, T two_ki,
+                                               T dt) {
   const T half = T(0.5), two = T(2), one = T(1);
   T q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   if (!(ax == T(0) && ay == T(0) && az == T(0))) {
@@ -68,15 +68,15 @@ template <class T>
 Descriptor Mahony::describe() {
   Descriptor d;
   // BROAD's C code's form at BROAD's TAGP, from the example code's start.
-  d.bench.push_back({"", {{"kp", 0.74}, {"ki", 0.0012}, {"precision", std::string("float32")}, {"init", std::string("broad_example")}}, "broad"});
+  d.bench.push_back(
+      {"", {{"kp", 0.74}, {"ki", 0.0012}, {"precision", std::string("float32")}, {"init", std::string("broad_example")}}, "broad"});
   return d;
 }
 
 const ParamTable<Mahony::Params>& Mahony::param_table() {
-  static const ParamTable<Params> t{
-      IMUBENCH_XIO_COMMON_FIELDS(Params),
-      real<Params>("kp", &Params::kp, 0.0, 100.0, "rad/s", "proportional gain Kp; default 0.5"),
-      real<Params>("ki", &Params::ki, 0.0, 100.0, "rad/s^2", "integral gain Ki; default 0.1 (0 = off)")};
+  static const ParamTable<Params> t{IMUBENCH_XIO_COMMON_FIELDS(Params),
+                                    real<Params>("kp", &Params::kp, 0.0, 100.0, "rad/s", "proportional gain Kp; default 0.5"),
+                                    real<Params>("ki", &Params::ki, 0.0, 100.0, "rad/s^2", "integral gain Ki; default 0.1 (0 = off)")};
   return t;
 }
 
@@ -91,12 +91,12 @@ namespace {
 // One sample in precision T on the state (q, integral) from SI inputs; m == nullptr: no magnetometer.
 // dt_fixed > 0: the C code's fixed period (float32), else the sample's own dt.
 template <class T>
-[[gnu::always_inline]] inline void mahony_sample(T q[4], T integral[3], const Vec3& g, const Vec3& a, const Vec3* m,
-                                                 T two_kp, T two_ki, T dt_fixed, double dt) {
+[[gnu::always_inline]] inline void mahony_sample(T q[4], T integral[3], const Vec3& g, const Vec3& a, const Vec3* m, T two_kp, T two_ki,
+                                                 T dt_fixed, double dt) {
   T mt[3];
   if (m) mt[0] = T(m->x()), mt[1] = T(m->y()), mt[2] = T(m->z());
-  mahony_step<T>(q, integral, T(g.x()), T(g.y()), T(g.z()), T(a.x()), T(a.y()), T(a.z()), m ? mt : nullptr, two_kp,
-                 two_ki, dt_fixed > T(0) ? dt_fixed : T(dt));
+  mahony_step<T>(q, integral, T(g.x()), T(g.y()), T(g.z()), T(a.x()), T(a.y()), T(a.z()), m ? mt : nullptr, two_kp, two_ki,
+                 dt_fixed > T(0) ? dt_fixed : T(dt));
 }
 
 /// What the batch loop needs besides the series and the state.
@@ -110,8 +110,7 @@ struct LoopArgs {
 // run_batch from sample k on with the state (q, integral) in locals: through the members it would
 // be stored and reloaded every sample, on the dependency chain.
 template <class T>
-[[gnu::always_inline]] inline void mahony_loop(T* q_io, T* i_io, const ImuSeries& s, std::size_t k, const LoopArgs& a,
-                                               FilterOutput& out) {
+[[gnu::always_inline]] inline void mahony_loop(T* q_io, T* i_io, const ImuSeries& s, std::size_t k, const LoopArgs& a, FilterOutput& out) {
   T q[4] = {q_io[0], q_io[1], q_io[2], q_io[3]}, integral[3] = {i_io[0], i_io[1], i_io[2]};
   const T two_kp = T(2) * T(a.kp), two_ki = T(2) * T(a.ki), dt_fixed = std::is_same_v<T, float> ? T(a.dt_f32) : T(0);
   for (; k < s.size(); ++k) {
@@ -129,10 +128,10 @@ template <class T>
 // IEEE arithmetic with -ffp-contract=off, so every level gives the bits of update().
 template <class T>
 using MahonyLoop = void (*)(T*, T*, const ImuSeries&, std::size_t, const LoopArgs&, FilterOutput&);
-#define IMUBENCH_MAHONY_LOOPS(LEVEL, ATTR)                                                                        \
-  template <class T>                                                                                              \
+#define IMUBENCH_MAHONY_LOOPS(LEVEL, ATTR)                                                                             \
+  template <class T>                                                                                                   \
   ATTR void mahony_loop_##LEVEL(T* q, T* i, const ImuSeries& s, std::size_t k, const LoopArgs& a, FilterOutput& out) { \
-    mahony_loop<T>(q, i, s, k, a, out);                                                                           \
+    mahony_loop<T>(q, i, s, k, a, out);                                                                                \
   }
 IMUBENCH_MAHONY_LOOPS(baseline, )
 IMUBENCH_MAHONY_LOOPS(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)

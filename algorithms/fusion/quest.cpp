@@ -33,8 +33,7 @@ double inmed2014_quest_pitch_deg(const Vec3& acc_b, const Vec3& mag_b, double a1
   const double a = 1.0 / c.squaredNorm();
   const Vec3 b = v1.cwiseProduct(v2) * a;
   // His expression term by term; every product of two vectors in it is elementwise.
-  const Vec3 y = 0.5 * (a1 * w1.cross(v1) + a2 * w2.cross(v2) +
-                        a1 * (b.cwiseProduct(w1) - a * w2).cwiseProduct(c).cwiseProduct(v1) +
+  const Vec3 y = 0.5 * (a1 * w1.cross(v1) + a2 * w2.cross(v2) + a1 * (b.cwiseProduct(w1) - a * w2).cwiseProduct(c).cwiseProduct(v1) +
                         a2 * (a * w1 - b.cwiseProduct(w2)).cwiseProduct(c).cwiseProduct(v2));
   // q = [Y1, Y2, Y3, 1] / √(1 + |Y|²) as (q0, q1, q2, q3); pitch = −asin(2 (q0 q2 − q3 q1)), whose
   // argument is within [−1, 1] up to rounding (clamped: the real part his code keeps).

@@ -26,10 +26,10 @@ struct QuestAngleParams {
   double dip_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
-#define IMUBENCH_QUEST_ANGLE_FIELDS(P)                                                                 \
-  choice<P>("mode", &P::mode, {"6d", "9d"}, "9d: QUEST on acc + mag (default); 6d: accelerometer only"), \
-      choice<P>("quest_form", &P::quest_form, {"davenport", "inmed2014"},                              \
-                "QUEST form: davenport, or inmed2014 (the author's closed form, rig recordings only)"),  \
+#define IMUBENCH_QUEST_ANGLE_FIELDS(P)                                                                                     \
+  choice<P>("mode", &P::mode, {"6d", "9d"}, "9d: QUEST on acc + mag (default); 6d: accelerometer only"),                   \
+      choice<P>("quest_form", &P::quest_form, {"davenport", "inmed2014"},                                                  \
+                "QUEST form: davenport, or inmed2014 (the author's closed form, rig recordings only)"),                    \
       real<P>("a1", &P::a1, -1e6, 1e6, "", "QUEST accelerometer weight, >= 0 (any in quest_form inmed2014); default 0.3"), \
       real<P>("a2", &P::a2, -1e6, 1e6, "", "QUEST magnetometer weight, >= 0 (any in quest_form inmed2014); default 0.9"),  \
       real<P>("dip_deg", &P::dip_deg, -90.0, 90.0, "deg", "magnetic dip; NaN = estimated")

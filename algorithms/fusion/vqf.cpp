@@ -25,7 +25,6 @@ VqfLowPassCoeffs VqfLowPassCoeffs::make(double tau_s, double ts_s) {
   return c;
 }
 
-
 // ---------------------------------------------------------------- coefficients and state
 
 namespace {
@@ -99,12 +98,10 @@ const ParamTable<Vqf::Params>& Vqf::param_table() {
       real<Params>("bias_forgetting_time", &Params::bias_forgetting_time, 1e-3, 1e7, "s",
                    "time for the bias variance to grow by (0.1 deg/s)^2; default 100"),
       real<Params>("bias_clip", &Params::bias_clip, 0.0, 1e3, "deg/s", "bound on the bias estimate; default 2"),
-      real<Params>("bias_sigma_motion", &Params::bias_sigma_motion, 1e-6, 100.0, "deg/s",
-                   "steady-state bias sd in motion; default 0.1"),
+      real<Params>("bias_sigma_motion", &Params::bias_sigma_motion, 1e-6, 100.0, "deg/s", "steady-state bias sd in motion; default 0.1"),
       real<Params>("bias_vertical_forgetting_factor", &Params::bias_vertical_forgetting_factor, 0.0, 1.0, "",
                    "relative weight of the vertical bias observation in motion; default 1e-4"),
-      real<Params>("bias_sigma_rest", &Params::bias_sigma_rest, 1e-6, 100.0, "deg/s",
-                   "steady-state bias sd at rest; default 0.03"),
+      real<Params>("bias_sigma_rest", &Params::bias_sigma_rest, 1e-6, 100.0, "deg/s", "steady-state bias sd at rest; default 0.03"),
       real<Params>("rest_min_t", &Params::rest_min_t, 0.0, 1e4, "s", "quiet time before rest is declared; default 1.5"),
       real<Params>("rest_filter_tau", &Params::rest_filter_tau, 0.0, 1e4, "s", "rest detector low-pass tau; default 0.5"),
       real<Params>("rest_th_gyr", &Params::rest_th_gyr, 0.0, 1e4, "deg/s", "rest threshold on the gyro; default 2"),
@@ -114,10 +111,8 @@ const ParamTable<Vqf::Params>& Vqf::param_table() {
       real<Params>("mag_norm_th", &Params::mag_norm_th, 0.0, 10.0, "", "relative field-norm threshold; default 0.1"),
       real<Params>("mag_dip_th", &Params::mag_dip_th, 0.0, 180.0, "deg", "dip-angle threshold; default 10"),
       real<Params>("mag_new_time", &Params::mag_new_time, 0.0, 1e5, "s", "time to accept a new field; default 20"),
-      real<Params>("mag_new_first_time", &Params::mag_new_first_time, 0.0, 1e5, "s",
-                   "time to accept the first field; default 5"),
-      real<Params>("mag_new_min_gyr", &Params::mag_new_min_gyr, 0.0, 1e4, "deg/s",
-                   "minimum rate for the new-field timer; default 20"),
+      real<Params>("mag_new_first_time", &Params::mag_new_first_time, 0.0, 1e5, "s", "time to accept the first field; default 5"),
+      real<Params>("mag_new_min_gyr", &Params::mag_new_min_gyr, 0.0, 1e4, "deg/s", "minimum rate for the new-field timer; default 20"),
       real<Params>("mag_min_undisturbed_time", &Params::mag_min_undisturbed_time, 0.0, 1e5, "s",
                    "undisturbed time before trusting the field again; default 0.5"),
       real<Params>("mag_max_rejection_time", &Params::mag_max_rejection_time, 0.0, 1e6, "s",
@@ -273,13 +268,12 @@ void Vqf::reset(double fs_hz, const Quat* initial) {
     }
     // A new homogeneous field is accepted only after being consistent while the sensor rotates
     // (at rest a local disturbance would look consistent too).
-    if (std::abs(nd[0] - s.mag_candidate_norm) < th * s.mag_candidate_norm &&
-        std::abs(nd[1] - s.mag_candidate_dip) < c_.mag_dip_th) {
+    if (std::abs(nd[0] - s.mag_candidate_norm) < th * s.mag_candidate_norm && std::abs(nd[1] - s.mag_candidate_dip) < c_.mag_dip_th) {
       if (s.rest_last_gyr_lp.norm() >= c_.mag_new_min_gyr) s.mag_candidate_t += c_.ts;
       s.mag_candidate_norm += c_.k_mag_ref * (nd[0] - s.mag_candidate_norm);
       s.mag_candidate_dip += c_.k_mag_ref * (nd[1] - s.mag_candidate_dip);
-      if (s.mag_dist_detected && (s.mag_candidate_t >= p_.mag_new_time ||
-                                  (s.mag_ref_norm == 0.0 && s.mag_candidate_t >= p_.mag_new_first_time))) {
+      if (s.mag_dist_detected &&
+          (s.mag_candidate_t >= p_.mag_new_time || (s.mag_ref_norm == 0.0 && s.mag_candidate_t >= p_.mag_new_first_time))) {
         s.mag_ref_norm = s.mag_candidate_norm, s.mag_ref_dip = s.mag_candidate_dip;
         s.mag_dist_detected = false;
         s.mag_undisturbed_t = p_.mag_min_undisturbed_time;
@@ -315,9 +309,7 @@ void Vqf::reset(double fs_hz, const Quat* initial) {
 }
 
 // A product of unit quaternions (unit to rounding, not renormalised, as the library).
-[[gnu::always_inline]] inline Quat Vqf::output(const Quat& q6) const {
-  return sign_aligned(mag_ ? with_heading(q6) : q6, out_);
-}
+[[gnu::always_inline]] inline Quat Vqf::output(const Quat& q6) const { return sign_aligned(mag_ ? with_heading(q6) : q6, out_); }
 
 [[gnu::always_inline]] inline void Vqf::step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
   if (!configured_) {
@@ -353,9 +345,9 @@ void Vqf::update_mag(const Vec3& mag_b) { mag_step(mag_b, quat_6d()); }
 // IEEE arithmetic with -ffp-contract=off, so every level gives the bits of update().
 struct VqfLoops {
   using Loop = void (*)(Vqf&, const ImuSeries&, bool, bool, FilterOutput&);
-#define IMUBENCH_VQF_LOOP(NAME, ATTR)                                                                \
+#define IMUBENCH_VQF_LOOP(NAME, ATTR)                                                                  \
   ATTR static void NAME(Vqf& f, const ImuSeries& s, bool with_q, bool with_angle, FilterOutput& out) { \
-    f.run_loop(s, with_q, with_angle, out);                                                          \
+    f.run_loop(s, with_q, with_angle, out);                                                            \
   }
   IMUBENCH_VQF_LOOP(baseline, )
   IMUBENCH_VQF_LOOP(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
@@ -378,9 +370,9 @@ double Vqf::bias_sigma() const {
 
 Diagnostics Vqf::diagnostics() const {
   const VqfState& s = state_;
-  return {{"bias_x_dps", rad2deg(s.bias.x())}, {"bias_y_dps", rad2deg(s.bias.y())},
-          {"bias_z_dps", rad2deg(s.bias.z())}, {"bias_sigma_dps", rad2deg(bias_sigma())},
-          {"rest", s.rest_detected ? 1.0 : 0.0}, {"mag_disturbed", s.mag_dist_detected ? 1.0 : 0.0},
+  return {{"bias_x_dps", rad2deg(s.bias.x())},     {"bias_y_dps", rad2deg(s.bias.y())},
+          {"bias_z_dps", rad2deg(s.bias.z())},     {"bias_sigma_dps", rad2deg(bias_sigma())},
+          {"rest", s.rest_detected ? 1.0 : 0.0},   {"mag_disturbed", s.mag_dist_detected ? 1.0 : 0.0},
           {"heading_offset_deg", rad2deg(s.delta)}};
 }
 

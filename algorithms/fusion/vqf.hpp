@@ -143,12 +143,12 @@ struct VqfCoefficients {
   /// vertical) and at rest, all (rad/s)². W is chosen so that the steady-state variance under the
   /// process noise V is σ² (scalar Riccati: W = σ⁴/V + σ²).
   double bias_p0 = 0.0, bias_v = 0.0, bias_motion_w = 0.0, bias_vertical_w = 0.0, bias_rest_w = 0.0;
-  double bias_clip = 0.0;       ///< rad/s
-  double rest_th_gyr = 0.0;     ///< rad/s
-  double rest_th_acc = 0.0;     ///< m/s²
-  double mag_dip_th = 0.0;      ///< rad
-  double mag_new_min_gyr = 0.0; ///< rad/s
-  double mag_reject_t0 = 0.0;   ///< initial rejection timer (s): mag_max_rejection_time (authors) or 0
+  double bias_clip = 0.0;        ///< rad/s
+  double rest_th_gyr = 0.0;      ///< rad/s
+  double rest_th_acc = 0.0;      ///< m/s²
+  double mag_dip_th = 0.0;       ///< rad
+  double mag_new_min_gyr = 0.0;  ///< rad/s
+  double mag_reject_t0 = 0.0;    ///< initial rejection timer (s): mag_max_rejection_time (authors) or 0
   static VqfCoefficients make(const VqfParams& p, double ts);
 };
 
@@ -161,9 +161,9 @@ struct VqfState {
   bool mag_dist_detected = true;
   Vec3 last_acc_lp = Vec3::Zero();  ///< low-passed specific force in I (m/s²)
   VqfLowPassState<3> acc_lp;
-  double k_mag_init = 1.0;  ///< start-up heading gain 1/n, 0 once t > τ_mag
-  Vec3 bias = Vec3::Zero();  ///< gyro bias estimate b̂ (rad/s)
-  Mat3 bias_p = Mat3::Zero();  ///< its covariance ((rad/s)²)
+  double k_mag_init = 1.0;            ///< start-up heading gain 1/n, 0 once t > τ_mag
+  Vec3 bias = Vec3::Zero();           ///< gyro bias estimate b̂ (rad/s)
+  Mat3 bias_p = Mat3::Zero();         ///< its covariance ((rad/s)²)
   VqfLowPassState<9> motion_r_lp;     ///< R(q6d), column-major, τ_acc
   VqfLowPassState<2> motion_bias_lp;  ///< (R b̂)_xy, τ_acc
   double rest_t = 0.0;                ///< time the rest conditions have held (s)
@@ -247,6 +247,5 @@ class Vqf : public Filter3D {
   bool configured_ = false;
   Quat out_ = Quat::Identity();
 };
-
 
 }  // namespace imubench

@@ -1,13 +1,13 @@
 #include "experiments/cli/commands.hpp"
 
-#include <array>
-#include <optional>
-#include <cmath>
-#include <cstdio>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "algorithms/core/conventions.hpp"
@@ -64,8 +64,10 @@ ReferenceColumns reference_columns(const datasets::Recording& r) {
 }  // namespace
 
 void write_output(const std::string& out, const std::string& text) {
-  if (out.empty()) std::fwrite(text.data(), 1, text.size(), stdout);
-  else engine::write_file_atomic(out, text);
+  if (out.empty())
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  else
+    engine::write_file_atomic(out, text);
 }
 
 datasets::Recording load_dataset_recording(const std::string& dataset, const std::string& recording) {
@@ -180,7 +182,9 @@ int cmd_correct(const CorrectArgs& a) {
   for (const auto& path : a.models) {
     auto m = datasets::read_calibration_model(path);
     auto& slot = models[static_cast<std::size_t>(m.sensor)];
-    if (slot) throw std::invalid_argument(fmt::format("--model {}: a {} model is already given ({})", path, sensor_kind_name(m.sensor), slot->file));
+    if (slot)
+      throw std::invalid_argument(
+          fmt::format("--model {}: a {} model is already given ({})", path, sensor_kind_name(m.sensor), slot->file));
     slot = std::move(m);
   }
   const auto& acc_model = models[static_cast<std::size_t>(SensorKind::acc)];
@@ -197,9 +201,10 @@ int cmd_correct(const CorrectArgs& a) {
     if (!m) return;
     const bool counts = m->unit_in == "counts";
     if (counts != (read_as == TriadUnits::counts))
-      throw std::invalid_argument(fmt::format("{}: the {} model takes {} input, but {} is read in {} ({})", m->file, sensor_kind_name(m->sensor),
-                                              counts ? "raw counts" : "SI", a.input, counts ? "SI" : "counts",
-                                              counts ? std::string(flag) + " counts reads raw counts" : std::string("give the unit with ") + flag));
+      throw std::invalid_argument(
+          fmt::format("{}: the {} model takes {} input, but {} is read in {} ({})", m->file, sensor_kind_name(m->sensor),
+                      counts ? "raw counts" : "SI", a.input, counts ? "SI" : "counts",
+                      counts ? std::string(flag) + " counts reads raw counts" : std::string("give the unit with ") + flag));
   };
   check_unit(acc_model, s.units.acc, "--acc-unit");
   check_unit(gyr_model, s.units.gyr, "--gyr-unit");

@@ -51,7 +51,7 @@ int cmd_correct(const CorrectArgs& a);
 struct ScoreArgs {
   std::string estimate, truth, dataset, recording, json_out;
   std::string frame = "enu", truth_frame = "enu";  ///< earth frames of the estimate's and the truth's quaternions
-  double warmup_s = -1.0;  ///< samples before it are not scored; < 0: the dataset's own rule (else 0)
+  double warmup_s = -1.0;                          ///< samples before it are not scored; < 0: the dataset's own rule (else 0)
   bool remove_heading_offset = false;
   InputArgs in;  ///< how a truth recording (calibration session) is read
 };

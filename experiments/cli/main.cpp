@@ -89,15 +89,18 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& s) {
 void add_input_flags(CLI::App* cmd, cli::InputArgs& in, bool with_mat = true) {
   cmd->add_option("--gyr-unit", in.gyr_unit, "rad_s | dps | counts (default: the column's unit suffix, else rad_s)")
       ->check(CLI::IsMember({"rad_s", "dps", "counts"}));
-  cmd->add_option("--acc-unit", in.acc_unit, "m_s2 | g | counts (default: the suffix, else m_s2)")->check(CLI::IsMember({"m_s2", "g", "counts"}));
+  cmd->add_option("--acc-unit", in.acc_unit, "m_s2 | g | counts (default: the suffix, else m_s2)")
+      ->check(CLI::IsMember({"m_s2", "g", "counts"}));
   cmd->add_option("--mag-unit", in.mag_unit, "ut | gauss | nt | counts (default: the suffix, else ut)")
       ->check(CLI::IsMember({"ut", "gauss", "nt", "counts"}));
   cmd->add_option("--time-unit", in.time_unit, "s | ms | us | ns: unit of the time column (default: its suffix, else s)")
       ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
   cmd->add_option("--columns", in.columns, "CSV column of each role, e.g. t=timestamp,gyr_x=gx,gyr_y=gy,gyr_z=gz");
   cmd->add_option("--delimiter", in.delimiter, "CSV delimiter: one character, or tab, space, comma, semicolon (default ,)");
-  cmd->add_option("--fs", in.fs_hz, "sampling rate (Hz) when the input has no time column (it must agree with one)")->check(CLI::PositiveNumber);
-  cmd->add_option("--nonfinite", in.nonfinite, "error | skip | hold: a NaN/inf sample is an error (default), dropped, or held at the previous value")
+  cmd->add_option("--fs", in.fs_hz, "sampling rate (Hz) when the input has no time column (it must agree with one)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--nonfinite", in.nonfinite,
+                  "error | skip | hold: a NaN/inf sample is an error (default), dropped, or held at the previous value")
       ->check(CLI::IsMember({"error", "skip", "hold"}));
   cmd->add_flag("--trust-units", in.trust_units, "skip the unit plausibility checks (|w| range, median |a| and |m|)");
   if (with_mat) cmd->add_option("--mat-vars", in.mat_vars, "gyr=..,acc=..,mag=..,t=.. variable names of a .mat input");

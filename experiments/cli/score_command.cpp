@@ -41,9 +41,7 @@ struct Truth {
   std::vector<double> angle_rad;
   std::vector<std::uint8_t> active, movement;
   std::size_t skip = 0;  ///< the dataset's own warm-up rule, in samples
-  std::size_t size() const {
-    return std::max({t_s.size(), q_eb.size(), angle_rad.size(), active.size()});
-  }
+  std::size_t size() const { return std::max({t_s.size(), q_eb.size(), angle_rad.size(), active.size()}); }
 };
 
 struct Metric {
@@ -75,7 +73,8 @@ std::vector<std::uint8_t> flags(const CsvTable& t, const std::string& name) {
   const auto v = t.numeric(name);
   std::vector<std::uint8_t> out(v.size());
   for (std::size_t k = 0; k < v.size(); ++k) {
-    if (v[k] != 0.0 && v[k] != 1.0) throw std::runtime_error(fmt::format("{}: column \"{}\" must be 0 or 1, found {}", t.where(k), name, v[k]));
+    if (v[k] != 0.0 && v[k] != 1.0)
+      throw std::runtime_error(fmt::format("{}: column \"{}\" must be 0 or 1, found {}", t.where(k), name, v[k]));
     out[k] = v[k] != 0.0;
   }
   return out;
@@ -86,8 +85,10 @@ Truth truth_from_file(const std::string& path, datasets::EarthFrame frame) {
   Truth r;
   r.origin = path;
   if (t.has_column("t")) r.t_s = t.numeric("t");
-  if (t.has_column("qw")) r.q_eb = quaternions(t, "q", "", frame);
-  else if (t.has_column("true_q_eb_w")) r.q_eb = quaternions(t, "true_q_eb", "_", frame);
+  if (t.has_column("qw"))
+    r.q_eb = quaternions(t, "q", "", frame);
+  else if (t.has_column("true_q_eb_w"))
+    r.q_eb = quaternions(t, "true_q_eb", "_", frame);
   if (const auto c = first_present(t, {"angle_ref_deg", "angle_deg"}); !c.empty()) {
     for (double x : t.numeric(c)) r.angle_rad.push_back(deg2rad(x));
   } else if (t.has_column("true_angle_rad")) {

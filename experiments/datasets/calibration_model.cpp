@@ -83,15 +83,17 @@ CalibrationModelFile parse_calibration_model(std::string_view text, const std::s
   const Eigen::JacobiSVD<Mat3> svd(m.A);
   const Vec3 sv = svd.singularValues();
   if (!(sv(2) > 0.0) || sv(0) / sv(2) > kMaxModelCondition)
-    fail(file, fmt::format("A is singular or ill-conditioned (singular values {:.6g}, {:.6g}, {:.6g}; condition number above {:g}); refusing to "
-                           "invert it",
-                           sv(0), sv(1), sv(2), kMaxModelCondition));
+    fail(file,
+         fmt::format("A is singular or ill-conditioned (singular values {:.6g}, {:.6g}, {:.6g}; condition number above {:g}); refusing to "
+                     "invert it",
+                     sv(0), sv(1), sv(2), kMaxModelCondition));
   m.A_inv = m.A.inverse();
   if (j.contains("extra")) {
     if (!j["extra"].is_object()) fail(file, "\"extra\" must be an object");
     for (const auto& [k, v] : j["extra"].items()) {
       if (k != "K_ga") fail(file, "extra term \"" + k + "\" is not supported (known: K_ga)");
-      if (m.sensor != SensorKind::gyr) fail(file, "K_ga is a gyroscope term, but the model is for " + std::string(sensor_kind_name(m.sensor)));
+      if (m.sensor != SensorKind::gyr)
+        fail(file, "K_ga is a gyroscope term, but the model is for " + std::string(sensor_kind_name(m.sensor)));
       m.K_ga = matrix(v, file, "extra.K_ga");
     }
   }

@@ -17,9 +17,12 @@ const char* frame_name(EarthFrame f) { return f == EarthFrame::enu ? "enu" : f =
 Quat enu_to(EarthFrame f) {
   const double h = std::sqrt(0.5);
   switch (f) {
-    case EarthFrame::ned: return Quat(0.0, h, h, 0.0);  // 180 deg about (east + north): (e, n, u) -> (n, e, -u)
-    case EarthFrame::nwu: return Quat(h, 0.0, 0.0, -h);  // -90 deg about up: (e, n, u) -> (n, -e, u)
-    default: return Quat::Identity();
+    case EarthFrame::ned:
+      return Quat(0.0, h, h, 0.0);  // 180 deg about (east + north): (e, n, u) -> (n, e, -u)
+    case EarthFrame::nwu:
+      return Quat(h, 0.0, 0.0, -h);  // -90 deg about up: (e, n, u) -> (n, -e, u)
+    default:
+      return Quat::Identity();
   }
 }
 

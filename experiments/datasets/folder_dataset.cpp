@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <toml++/toml.h>
 #include <cmath>
 #include <set>
 #include <stdexcept>
-#include <toml++/toml.h>
 
 #include "algorithms/core/conventions.hpp"
 #include "experiments/datasets/csv_reader.hpp"
@@ -59,7 +59,8 @@ class FolderDataset final : public Dataset {
             std::vector<double> v(n);
             for (std::size_t k = 0; k < n; ++k)
               if (!parse_double(rec.other[c][k], v[k]))
-                throw std::runtime_error(fmt::format("{}: truth column \"{}\": non-numeric field \"{}\" (row {})", path.string(), name, rec.other[c][k], k + 1));
+                throw std::runtime_error(
+                    fmt::format("{}: truth column \"{}\": non-numeric field \"{}\" (row {})", path.string(), name, rec.other[c][k], k + 1));
             return v;
           }
         throw std::runtime_error(fmt::format("{}: truth column \"{}\" (named in {}) is missing", path.string(), name, toml_path_));
@@ -74,7 +75,8 @@ class FolderDataset final : public Dataset {
       if (!truth_.active.empty())
         for (double a : column(truth_.active)) T.active.push_back(a != 0.0);
     }
-    if ((!T.q_eb.empty() && T.q_eb.size() != n) || (!T.angle_rad.empty() && T.angle_rad.size() != n) || (!T.active.empty() && T.active.size() != n))
+    if ((!T.q_eb.empty() && T.q_eb.size() != n) || (!T.angle_rad.empty() && T.angle_rad.size() != n) ||
+        (!T.active.empty() && T.active.size() != n))
       throw std::runtime_error(fmt::format("{}: a truth variable's length differs from the recording's {} samples", path.string(), n));
     return r;
   }
@@ -157,7 +159,8 @@ class FolderDataset final : public Dataset {
         } else if (q->is_string() && ext_ == ".mat") {
           truth_.quaternion.push_back(q->as_string()->get());
         } else {
-          throw fail(q, "truth.quaternion", ext_ == ".mat" ? "must be one variable name (N×4, w x y z)" : "must be four column names [w, x, y, z]");
+          throw fail(q, "truth.quaternion",
+                     ext_ == ".mat" ? "must be one variable name (N×4, w x y z)" : "must be four column names [w, x, y, z]");
         }
       }
       if (auto f = str(*tr, "frame", "truth.")) guarded(tr->get("frame"), "truth.frame", [&] { truth_.frame = parse_earth_frame(*f); });

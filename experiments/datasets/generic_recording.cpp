@@ -16,15 +16,15 @@ namespace imubench::datasets {
 namespace {
 
 const std::set<std::string> kMatRoles = {"gyr", "acc", "mag", "t", "temp"};
-const std::vector<std::string> kCsvRoles = {"t",     "gyr_x", "gyr_y", "gyr_z", "acc_x",  "acc_y", "acc_z",
-                                            "mag_x", "mag_y", "mag_z", "temp_c", "label"};
+const std::vector<std::string> kCsvRoles = {"t",     "gyr_x", "gyr_y", "gyr_z", "acc_x",  "acc_y",
+                                            "acc_z", "mag_x", "mag_y", "mag_z", "temp_c", "label"};
 
 // Limits of the input checks (docs/conventions.md, "Input checks").
 constexpr double kMinRateHz = 1.0, kMaxRateHz = 1e5;
 constexpr double kFsTolerance = 0.05;  // --fs against the time column's median step, relative
 // 10 % beyond +-4000 deg/s, the widest full-scale range of the MEMS gyroscopes of motion studies.
 constexpr double kMaxGyrRadS = 4400.0 * kDegToRad;
-constexpr double kAccMedianMinG = 0.5, kAccMedianMaxG = 2.0;  // median |a| over the recording, in g
+constexpr double kAccMedianMinG = 0.5, kAccMedianMaxG = 2.0;       // median |a| over the recording, in g
 constexpr double kMagMedianMinUt = 5.0, kMagMedianMaxUt = 1000.0;  // the earth's field is 25-65 uT
 
 using Where = std::function<std::string(std::size_t)>;  // location of sample k: "FILE:LINE" or "FILE: sample K"
@@ -85,17 +85,19 @@ void handle_nonfinite(LoadedRecording& out, const RecordingOptions& o, const std
     for (std::size_t k = 0; k < size; ++k) {
       if (finite_at(k)) continue;
       if (o.nonfinite == NonFinite::error)
-        throw std::runtime_error(fmt::format("{}: {} sample is not finite ({}); --nonfinite skip|hold drops or holds such samples",
-                                             where(k), name, text_at(k)));
+        throw std::runtime_error(
+            fmt::format("{}: {} sample is not finite ({}); --nonfinite skip|hold drops or holds such samples", where(k), name, text_at(k)));
       if (!bad[k]) ++count;
       bad[k] = 1;
     }
   };
   for (auto [name, v] : {std::pair{"gyr", &s.gyr_b}, std::pair{"acc", &s.acc_b}, std::pair{"mag", &s.mag_b}})
-    scan(name, [&](std::size_t k) { return (*v)[k].allFinite(); },
-         [&](std::size_t k) { return fmt::format("{}, {}, {}", (*v)[k].x(), (*v)[k].y(), (*v)[k].z()); }, v->size());
-  scan("temp_c", [&](std::size_t k) { return std::isfinite(s.temp_c[k]); }, [&](std::size_t k) { return fmt::format("{}", s.temp_c[k]); },
-       s.temp_c.size());
+    scan(
+        name, [&](std::size_t k) { return (*v)[k].allFinite(); },
+        [&](std::size_t k) { return fmt::format("{}, {}, {}", (*v)[k].x(), (*v)[k].y(), (*v)[k].z()); }, v->size());
+  scan(
+      "temp_c", [&](std::size_t k) { return std::isfinite(s.temp_c[k]); }, [&](std::size_t k) { return fmt::format("{}", s.temp_c[k]); },
+      s.temp_c.size());
   if (count == 0) return;
   if (o.nonfinite == NonFinite::skip) {
     keep_rows(s.t_s, bad);
@@ -124,7 +126,8 @@ void handle_nonfinite(LoadedRecording& out, const RecordingOptions& o, const std
   }
   out.nonfinite_handled = count;
   out.warnings.push_back(fmt::format("{}: {} samples with non-finite values {} (--nonfinite {})", file, count,
-                                     o.nonfinite == NonFinite::skip ? "dropped" : "held", o.nonfinite == NonFinite::skip ? "skip" : "hold"));
+                                     o.nonfinite == NonFinite::skip ? "dropped" : "held",
+                                     o.nonfinite == NonFinite::skip ? "skip" : "hold"));
 }
 
 // The time column: finite and increasing (errors name the sample).
@@ -141,16 +144,18 @@ void check_times(const std::vector<double>& t, const Where& where) {
 void set_rate(LoadedRecording& out, const RecordingOptions& o, const std::string& file, bool has_time, const char* time_unit) {
   ImuSeries& s = out.series;
   if (s.size() < 2 && o.fs_hz <= 0.0)
-    throw std::runtime_error(fmt::format("{}: {} sample: at least 2 are needed to estimate the sampling rate (or give --fs)", file, s.size()));
+    throw std::runtime_error(
+        fmt::format("{}: {} sample: at least 2 are needed to estimate the sampling rate (or give --fs)", file, s.size()));
   if (has_time && s.size() >= 2) {
     const double dt = median_dt(s.t_s), rate = rate_from_times(s.t_s);
     if (!(rate >= kMinRateHz && rate <= kMaxRateHz))
-      throw std::runtime_error(fmt::format(
-          "{}: the time column's median step is {:.6g} s (time unit {}), a rate of {:.6g} Hz, outside [1 Hz, 100 kHz]; "
-          "is the time in another unit? (--time-unit s|ms|us|ns)", file, dt, time_unit, rate));
+      throw std::runtime_error(
+          fmt::format("{}: the time column's median step is {:.6g} s (time unit {}), a rate of {:.6g} Hz, outside [1 Hz, 100 kHz]; "
+                      "is the time in another unit? (--time-unit s|ms|us|ns)",
+                      file, dt, time_unit, rate));
     if (o.fs_hz > 0.0 && std::abs(o.fs_hz * dt - 1.0) > kFsTolerance)
-      throw std::runtime_error(fmt::format("{}: --fs {} Hz contradicts the time column (median step {:.6g} s = {:.6g} Hz)", file,
-                                           o.fs_hz, dt, rate));
+      throw std::runtime_error(
+          fmt::format("{}: --fs {} Hz contradicts the time column (median step {:.6g} s = {:.6g} Hz)", file, o.fs_hz, dt, rate));
     s.fs_hz = o.fs_hz > 0.0 ? o.fs_hz : rate;
     if (o.fs_hz <= 0.0)
       out.warnings.push_back(fmt::format("{}: sampling rate estimated from the times: {:.6g} Hz (median step)", file, s.fs_hz));
@@ -172,10 +177,10 @@ void check_units(const LoadedRecording& out, const RecordingOptions& o, const st
       if (s.gyr_b[k].norm() > s.gyr_b[kmax].norm()) kmax = k;
     const double w = s.gyr_b[kmax].norm();
     if (w > kMaxGyrRadS)
-      throw std::runtime_error(fmt::format(
-          "{}: |gyr| = {:.6g} rad/s ({:.6g} deg/s) read as {}, beyond the range of any IMU (+-4000 deg/s); {} ({})", where(kmax), w,
-          rad2deg(w), unit_name(out.gyr_unit), out.gyr_unit == GyrUnit::rad_s ? "is the gyroscope in deg/s? (--gyr-unit dps)" : "check --gyr-unit",
-          skip));
+      throw std::runtime_error(
+          fmt::format("{}: |gyr| = {:.6g} rad/s ({:.6g} deg/s) read as {}, beyond the range of any IMU (+-4000 deg/s); {} ({})",
+                      where(kmax), w, rad2deg(w), unit_name(out.gyr_unit),
+                      out.gyr_unit == GyrUnit::rad_s ? "is the gyroscope in deg/s? (--gyr-unit dps)" : "check --gyr-unit", skip));
   }
   auto median_norm = [](const std::vector<Vec3>& v) {
     std::vector<double> n(v.size());
@@ -189,17 +194,17 @@ void check_units(const LoadedRecording& out, const RecordingOptions& o, const st
           "{}: median |acc| = {:.6g} m/s^2 over {} samples read as {}, but a body on earth reads about g = {} m/s^2 at rest; {} ({})", file,
           a, s.acc_b.size(), unit_name(out.acc_unit), g,
           out.acc_unit == AccUnit::m_s2 && a < kAccMedianMinG * g ? "is the accelerometer in g? (--acc-unit g)"
-          : out.acc_unit == AccUnit::g                             ? "is the accelerometer in m/s^2? (--acc-unit m_s2)"
-                                                                   : "check --acc-unit",
+          : out.acc_unit == AccUnit::g                            ? "is the accelerometer in m/s^2? (--acc-unit m_s2)"
+                                                                  : "check --acc-unit",
           skip));
   }
   if (s.has_mag && !s.mag_b.empty() && out.mag_unit != MagUnit::counts) {
     const double m = median_norm(s.mag_b);
     if (!(m >= kMagMedianMinUt && m <= kMagMedianMaxUt))
-      throw std::runtime_error(fmt::format(
-          "{}: median |mag| = {:.6g} uT over {} samples read as {}, but the earth's field is 25-65 uT; {} ({})", file, m, s.mag_b.size(),
-          unit_name(out.mag_unit), m < kMagMedianMinUt ? "is the magnetometer in gauss? (--mag-unit gauss)" : "is it in nT? (--mag-unit nt)",
-          skip));
+      throw std::runtime_error(
+          fmt::format("{}: median |mag| = {:.6g} uT over {} samples read as {}, but the earth's field is 25-65 uT; {} ({})", file, m,
+                      s.mag_b.size(), unit_name(out.mag_unit),
+                      m < kMagMedianMinUt ? "is the magnetometer in gauss? (--mag-unit gauss)" : "is it in nT? (--mag-unit nt)", skip));
   }
 }
 
@@ -315,18 +320,26 @@ const char* unit_name(GyrUnit u) { return u == GyrUnit::rad_s ? "rad_s" : u == G
 const char* unit_name(AccUnit u) { return u == AccUnit::m_s2 ? "m_s2" : u == AccUnit::g ? "g" : "counts"; }
 const char* unit_name(MagUnit u) {
   switch (u) {
-    case MagUnit::ut: return "ut";
-    case MagUnit::gauss: return "gauss";
-    case MagUnit::nt: return "nt";
-    default: return "counts";
+    case MagUnit::ut:
+      return "ut";
+    case MagUnit::gauss:
+      return "gauss";
+    case MagUnit::nt:
+      return "nt";
+    default:
+      return "counts";
   }
 }
 double seconds_per(TimeUnit u) {
   switch (u) {
-    case TimeUnit::ms: return 1e-3;
-    case TimeUnit::us: return 1e-6;
-    case TimeUnit::ns: return 1e-9;
-    default: return 1.0;
+    case TimeUnit::ms:
+      return 1e-3;
+    case TimeUnit::us:
+      return 1e-6;
+    case TimeUnit::ns:
+      return 1e-9;
+    default:
+      return 1.0;
   }
 }
 
@@ -402,7 +415,8 @@ LoadedRecording recording_from_table(const CsvTable& t, const RecordingOptions& 
     for (int i = 0; i < 3; ++i)
       if (names[static_cast<std::size_t>(i)].empty()) (void)t.column_index(p + "_" + "xyz"[i]);  // throws "missing column"
     if (sfx[0] != sfx[1] || sfx[0] != sfx[2])
-      throw std::runtime_error(fmt::format("{}: the {} columns carry different units ({}, {}, {})", at_header, p, names[0], names[1], names[2]));
+      throw std::runtime_error(
+          fmt::format("{}: the {} columns carry different units ({}, {}, {})", at_header, p, names[0], names[1], names[2]));
     unit = sfx[0];
     for (const auto& n : names) used.insert(n);
     return names;
@@ -412,7 +426,8 @@ LoadedRecording recording_from_table(const CsvTable& t, const RecordingOptions& 
     if (suffix.empty()) return declared.value_or(fallback);
     const auto from_header = parse(suffix);
     if (declared && *declared != from_header)
-      throw std::runtime_error(fmt::format("{}: {} {} contradicts the header's unit suffix \"_{}\"", at_header, flag, unit_name(*declared), suffix));
+      throw std::runtime_error(
+          fmt::format("{}: {} {} contradicts the header's unit suffix \"_{}\"", at_header, flag, unit_name(*declared), suffix));
     return from_header;
   };
   if (t.rows() == 0) throw std::runtime_error(fmt::format("{}:{}: no data rows after the header", file, t.header_line()));
@@ -442,7 +457,9 @@ LoadedRecording recording_from_table(const CsvTable& t, const RecordingOptions& 
   out.acc_unit = resolve("--acc-unit", o.acc_unit, au, parse_acc_unit, AccUnit::m_s2);
   out.mag_unit = resolve("--mag-unit", o.mag_unit, mu, parse_mag_unit, MagUnit::ut);
   set_units(out);
-  auto read_triad = [&](const std::array<std::string, 3>& c, double f) { return triad(t.numeric(c[0]), t.numeric(c[1]), t.numeric(c[2]), f); };
+  auto read_triad = [&](const std::array<std::string, 3>& c, double f) {
+    return triad(t.numeric(c[0]), t.numeric(c[1]), t.numeric(c[2]), f);
+  };
   if ((out.has_gyr = !gcols[0].empty())) s.gyr_b = read_triad(gcols, gyr_factor(out.gyr_unit));
   if ((out.has_acc = !acols[0].empty())) s.acc_b = read_triad(acols, acc_factor(out.acc_unit, o.gravity_m_s2));
   if ((s.has_mag = !mcols[0].empty())) s.mag_b = read_triad(mcols, mag_factor(out.mag_unit));

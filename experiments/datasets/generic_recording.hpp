@@ -35,7 +35,7 @@ enum class NonFinite { error, skip, hold };
 GyrUnit parse_gyr_unit(const std::string& s);
 AccUnit parse_acc_unit(const std::string& s);
 MagUnit parse_mag_unit(const std::string& s);
-TimeUnit parse_time_unit(const std::string& s);  ///< s | ms | us | ns
+TimeUnit parse_time_unit(const std::string& s);   ///< s | ms | us | ns
 NonFinite parse_nonfinite(const std::string& s);  ///< error | skip | hold
 const char* unit_name(GyrUnit u);
 const char* unit_name(AccUnit u);
@@ -87,7 +87,7 @@ struct LoadedRecording {
   /// CSV columns that are no part of the recording, as text per kept row (`correct` passes them on).
   std::vector<std::string> other_names;
   std::vector<std::vector<std::string>> other;  ///< other[c][k]
-  std::size_t nonfinite_handled = 0;           ///< samples skipped or held (NonFinite::skip / hold)
+  std::size_t nonfinite_handled = 0;            ///< samples skipped or held (NonFinite::skip / hold)
 };
 
 /// The nominal rate of a time column: 1 / its median step (what the readers store in fs_hz when no

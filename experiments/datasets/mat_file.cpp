@@ -100,26 +100,32 @@ void check_hdf5_length(const std::filesystem::path& path, const std::string& nam
   const std::size_t size_at = version <= 1 ? 13 : 9;
   const std::size_t offsets = got > size_at ? static_cast<unsigned char>(sb[size_at]) : 0;
   const std::size_t eof_at = version == 0 ? 24 + 2 * offsets : version == 1 ? 28 + 2 * offsets : 12 + 2 * offsets;
-  if (offsets != 8 || eof_at + 8 > got) throw std::runtime_error(name + ": truncated or corrupt MATLAB v7.3 file (incomplete HDF5 superblock)");
+  if (offsets != 8 || eof_at + 8 > got)
+    throw std::runtime_error(name + ": truncated or corrupt MATLAB v7.3 file (incomplete HDF5 superblock)");
   std::uint64_t eof = 0;
   std::memcpy(&eof, sb + eof_at, 8);  // HDF5 is little-endian
   if (std::endian::native != std::endian::little) eof = __builtin_bswap64(eof);
   if (file_size < eof)
-    throw std::runtime_error(fmt::format("{}: truncated MATLAB v7.3 file (its HDF5 superblock says {} bytes; the file has {})", name, eof, file_size));
+    throw std::runtime_error(
+        fmt::format("{}: truncated MATLAB v7.3 file (its HDF5 superblock says {} bytes; the file has {})", name, eof, file_size));
 }
 
 std::size_t class_bytes(matio_classes c) {
   switch (c) {
     case MAT_C_DOUBLE:
     case MAT_C_INT64:
-    case MAT_C_UINT64: return 8;
+    case MAT_C_UINT64:
+      return 8;
     case MAT_C_SINGLE:
     case MAT_C_INT32:
-    case MAT_C_UINT32: return 4;
+    case MAT_C_UINT32:
+      return 4;
     case MAT_C_INT16:
     case MAT_C_UINT16:
-    case MAT_C_CHAR: return 2;
-    default: return 1;
+    case MAT_C_CHAR:
+      return 2;
+    default:
+      return 1;
   }
 }
 
@@ -247,9 +253,9 @@ MatMatrix MatFile::matrix(const std::string& name) const {
 void MatFile::check_size(const std::string& name) const {
   const auto i = static_cast<std::size_t>(std::find(impl_->names.begin(), impl_->names.end(), name) - impl_->names.begin());
   if (impl_->declared_bytes[i] > impl_->max_bytes[i])
-    throw std::runtime_error(fmt::format("{}: variable \"{}\" declares {} bytes of data, more than the file can hold (at most {}); the file is corrupt",
-                                         path_, name, impl_->declared_bytes[i] == UINT64_MAX ? std::string("over 2^64") : std::to_string(impl_->declared_bytes[i]),
-                                         impl_->max_bytes[i]));
+    throw std::runtime_error(fmt::format(
+        "{}: variable \"{}\" declares {} bytes of data, more than the file can hold (at most {}); the file is corrupt", path_, name,
+        impl_->declared_bytes[i] == UINT64_MAX ? std::string("over 2^64") : std::to_string(impl_->declared_bytes[i]), impl_->max_bytes[i]));
 }
 
 MatMatrix MatFile::matrix_cols(const std::string& name, std::size_t cols, bool allow_transpose) const {

@@ -76,9 +76,12 @@ ParamValue to_param(const Ctx& c, const toml::node& n, const std::string& path) 
 
 double to_real(const Ctx& c, const toml::node& n, const std::string& path) {
   double x = 0.0;
-  if (n.is_integer()) x = static_cast<double>(*n.value<std::int64_t>());
-  else if (n.is_floating_point()) x = *n.value<double>();
-  else c.fail(&n, path, "must be a number");
+  if (n.is_integer())
+    x = static_cast<double>(*n.value<std::int64_t>());
+  else if (n.is_floating_point())
+    x = *n.value<double>();
+  else
+    c.fail(&n, path, "must be a number");
   if (!std::isfinite(x)) c.fail(&n, path, "must be a finite number");
   return x;
 }
@@ -122,7 +125,8 @@ GridAxis parse_axis(const Ctx& c, const std::string& param, const toml::node& n,
     } else {  // linspace / logspace: [a, b, n]
       if (a->size() != 3 || !(*a)[2].is_integer()) c.fail(&v, path + "." + kind, "must be [a, b, n] with integer n");
       const double lo = to_real(c, (*a)[0], path), hi = to_real(c, (*a)[1], path);
-      const auto count = static_cast<std::int64_t>(checked_count(c, v, path + "." + kind, static_cast<double>(*(*a)[2].value<std::int64_t>())));
+      const auto count =
+          static_cast<std::int64_t>(checked_count(c, v, path + "." + kind, static_cast<double>(*(*a)[2].value<std::int64_t>())));
       for (std::int64_t i = 0; i < count; ++i) {
         const double f = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
         const double x = lo + (hi - lo) * f;
@@ -428,7 +432,6 @@ std::string value_text(const toml::node& n) {
   return ss.str();
 }
 
-
 void parse_header(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) {
   cfg.name = c.str(root, "name", "", std::filesystem::path(c.origin).stem().string());
   cfg.study = c.str(root, "study", "", std::nullopt);
@@ -438,8 +441,7 @@ void parse_header(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) 
   cfg.needs = c.strings(root, "needs", "");
   cfg.needs_where = where(c.origin, root.get("needs"));
   for (const auto& n : cfg.needs)
-    if (n.empty() || n == cfg.name || n.find_first_of("/\\.") != std::string::npos ||
-        std::count(cfg.needs.begin(), cfg.needs.end(), n) > 1)
+    if (n.empty() || n == cfg.name || n.find_first_of("/\\.") != std::string::npos || std::count(cfg.needs.begin(), cfg.needs.end(), n) > 1)
       c.fail(root.get("needs"), "needs", "'" + n + "' must be the name of another config (no path), listed once");
   cfg.trials = static_cast<std::size_t>(c.integer(root, "trials", "", 1, 1, 1000000));
   cfg.master_seed = static_cast<std::uint64_t>(c.integer(root, "master_seed", "", 0, 0, INT64_MAX));
@@ -523,7 +525,8 @@ void parse_sweeps(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) 
     const std::vector<std::string> names = c.strings(*s, "labels", path + ".");
     if (!names.empty() && names.size() != vals->size()) c.fail(s->get("labels"), path + ".labels", "needs one label per value");
     if (static_cast<double>(cfg.cells.size()) * static_cast<double>(vals->size()) > static_cast<double>(kMaxCells))
-      c.fail(s, path, fmt::format("the sweeps ask for {} source cells; a config has at most {}", cfg.cells.size() * vals->size(), kMaxCells));
+      c.fail(s, path,
+             fmt::format("the sweeps ask for {} source cells; a config has at most {}", cfg.cells.size() * vals->size(), kMaxCells));
     if (cfg.source_kind == "dataset")
       c.fail(s->get("key"), path + ".key",
              "a dataset source has no sweepable key (its recordings are the trials; list them in source.recordings)");
@@ -577,7 +580,8 @@ TableSpec parse_table(const Ctx& c, const toml::table& t, const std::string& pat
   ts.reference = c.str(t, "reference", path + ".", "");
   ts.reference_where = where(c.origin, t.get("reference")) + path + ".reference";
   // A stem names a file of the run's tables/ folder: a plain name, never a path.
-  if (ts.stem.empty() || ts.stem.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos ||
+  if (ts.stem.empty() ||
+      ts.stem.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos ||
       ts.stem.front() == '.')
     c.fail(t.get("stem"), path + ".stem", "'" + ts.stem + "' must be a plain file name (letters, digits, _ - .), not a path");
   if (ts.reference.find_first_of("/\\") != std::string::npos || ts.reference.rfind("..", 0) == 0)
@@ -618,7 +622,8 @@ TableSpec parse_table(const Ctx& c, const toml::table& t, const std::string& pat
 
 void parse_tables(const Ctx& c, const toml::table& root, ExperimentConfig& cfg) {
   const toml::table* source = root["source"].as_table();
-  const std::vector<std::string> listed = cfg.source_kind == "dataset" ? c.strings(*source, "recordings", "source.") : std::vector<std::string>{};
+  const std::vector<std::string> listed =
+      cfg.source_kind == "dataset" ? c.strings(*source, "recordings", "source.") : std::vector<std::string>{};
   for_each_table(c, root, "table",
                  [&](const toml::table& t, const std::string& path) { cfg.tables.push_back(parse_table(c, t, path, cfg, listed)); });
   for (const auto& e : cfg.algorithms)  // a table that lists its rows shows an added row after them
@@ -637,8 +642,9 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
   } catch (const toml::parse_error& e) {
     throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", origin, e.source().begin.line, e.description()));
   }
-  c.only_keys(root, "", {"name", "study", "description", "needs", "trials", "master_seed", "metric", "split", "source", "synth",
-                         "sweep", "algorithm", "table", "quick"});
+  c.only_keys(root, "",
+              {"name", "study", "description", "needs", "trials", "master_seed", "metric", "split", "source", "synth", "sweep", "algorithm",
+               "table", "quick"});
   ExperimentConfig cfg;
   cfg.path = origin;
   cfg.text = text;
@@ -648,8 +654,8 @@ ExperimentConfig parse_config(const std::string& text, const std::string& origin
   const std::size_t grid_stride = parse_quick(c, root, opt, cfg);
   parse_sweeps(c, root, cfg);
   if (static_cast<double>(cfg.cells.size()) * static_cast<double>(cfg.trials) > static_cast<double>(kMaxWorkItems))
-    c.fail(root.get("trials"), "trials", fmt::format("{} source cells x {} trials is more than {} work items", cfg.cells.size(), cfg.trials,
-                                                     kMaxWorkItems));
+    c.fail(root.get("trials"), "trials",
+           fmt::format("{} source cells x {} trials is more than {} work items", cfg.cells.size(), cfg.trials, kMaxWorkItems));
   parse_algorithms(c, root, grid_stride, cfg);
   parse_tables(c, root, cfg);
   return cfg;

@@ -56,10 +56,10 @@ struct AlgorithmEntry {
   std::string tuner = "grid";              ///< a tuner registry name
   std::vector<std::string> tune;           ///< parameters the continuous tuner moves
   std::vector<std::pair<double, double>> bounds;  ///< per tuned parameter
-  int max_evaluations = 300;               ///< continuous tuner's evaluation budget (300 in the thesis configs)
-  double xtol = 1e-6;                      ///< its step tolerance (TuneProblem::xtol_rel)
-  std::vector<double> long_l;              ///< tuner long_l: the second stage's filter lengths
-  int long_l_steps = 1;                    ///< tuner long_l: grid steps either side of the anchor
+  int max_evaluations = 300;                      ///< continuous tuner's evaluation budget (300 in the thesis configs)
+  double xtol = 1e-6;                             ///< its step tolerance (TuneProblem::xtol_rel)
+  std::vector<double> long_l;                     ///< tuner long_l: the second stage's filter lengths
+  int long_l_steps = 1;                           ///< tuner long_l: grid steps either side of the anchor
   std::vector<TunedStart> start;           ///< starts from earlier rows' optima (the rest: the best grid point)
   std::vector<std::size_t> cells;          ///< source cells it runs on (empty: all)
   /// Shown in every [[table]], after a table's `rows` (the row `imubench run CONFIG --with` adds).

@@ -1,9 +1,9 @@
 #include "experiments/engine/execute.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fmt/format.h>
 #include <optional>
 
 #include "experiments/engine/csv.hpp"
@@ -59,9 +59,7 @@ class ItemRunner {
 
   double headline(const Evaluation& ev) const { return ev.status.is_failed() ? NAN : ev.value(plan_.metric); }
 
-  bool better(double v, double best) const {
-    return std::isfinite(v) && (!std::isfinite(best) || (plan_.maximize ? v > best : v < best));
-  }
+  bool better(double v, double best) const { return std::isfinite(v) && (!std::isfinite(best) || (plan_.maximize ? v > best : v < best)); }
 
   /// Every grid point (a compact study keeps only the best point's rows); returns the best cell and
   /// keeps each point's headline value (tuner long_l continues the grid).
@@ -129,9 +127,12 @@ class ItemRunner {
     for (std::size_t k = 0; k < e.tune.size(); ++k) {  // a start point's value, else the fallback
       double x0 = space.fallback_start[k];
       if (const auto it = start.find(e.tune[k]); it != start.end()) {
-        if (const auto* d = std::get_if<double>(&it->second)) x0 = *d;
-        else if (const auto* i = std::get_if<std::int64_t>(&it->second)) x0 = static_cast<double>(*i);
-        else x0 = 0.5 * (e.bounds[k].first + e.bounds[k].second);
+        if (const auto* d = std::get_if<double>(&it->second))
+          x0 = *d;
+        else if (const auto* i = std::get_if<std::int64_t>(&it->second))
+          x0 = static_cast<double>(*i);
+        else
+          x0 = 0.5 * (e.bounds[k].first + e.bounds[k].second);
       }
       p.x0.push_back(x0);
       p.lo.push_back(e.bounds[k].first);
@@ -145,8 +146,10 @@ class ItemRunner {
     auto to_params = [&](const std::vector<double>& x) {
       ParamSet ps = start;
       for (std::size_t k = 0; k < x.size(); ++k) {
-        if (space.integer[k]) ps[e.tune[k]] = static_cast<std::int64_t>(std::llround(x[k]));
-        else ps[e.tune[k]] = x[k];
+        if (space.integer[k])
+          ps[e.tune[k]] = static_cast<std::int64_t>(std::llround(x[k]));
+        else
+          ps[e.tune[k]] = x[k];
       }
       return ps;
     };
@@ -177,8 +180,10 @@ class ItemRunner {
       std::vector<double> x(e.tune.size(), NAN);
       for (std::size_t k = 0; k < e.tune.size(); ++k)
         if (const auto i = e.grid_point(g).find(e.tune[k]); i != e.grid_point(g).end()) {
-          if (const auto* d = std::get_if<double>(&i->second)) x[k] = *d;
-          else if (const auto* n = std::get_if<std::int64_t>(&i->second)) x[k] = static_cast<double>(*n);
+          if (const auto* d = std::get_if<double>(&i->second))
+            x[k] = *d;
+          else if (const auto* n = std::get_if<std::int64_t>(&i->second))
+            x[k] = static_cast<double>(*n);
         }
       p.grid_x.push_back(std::move(x));
       p.grid_f.push_back(std::isfinite(grid_v_[g]) ? sign * grid_v_[g] : 1e300);
@@ -194,8 +199,8 @@ class ItemRunner {
 }  // namespace
 
 const std::vector<std::string>& trials_header() {
-  static const std::vector<std::string> h{"item",      "cell",  "cell_label", "trial",  "recording", "data_seed", "algorithm",
-                                          "label",     "stage", "grid_cell",  "params", "metric",    "value",     "status"};
+  static const std::vector<std::string> h{"item",  "cell",  "cell_label", "trial",  "recording", "data_seed", "algorithm",
+                                          "label", "stage", "grid_cell",  "params", "metric",    "value",     "status"};
   return h;
 }
 

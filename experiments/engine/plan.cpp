@@ -33,8 +33,10 @@ TunerSpace space_of(const AlgorithmEntry& e) {
     s.log10.push_back(!tuner_is_unconstrained(e.tuner) && !integer && log10_space(e.bounds[k].first, e.bounds[k].second));
     double x0 = 0.5 * (e.bounds[k].first + e.bounds[k].second);
     if (spec != nullptr) {
-      if (const auto* d = std::get_if<double>(&spec->default_value)) x0 = *d;
-      else if (const auto* i = std::get_if<std::int64_t>(&spec->default_value)) x0 = static_cast<double>(*i);
+      if (const auto* d = std::get_if<double>(&spec->default_value))
+        x0 = *d;
+      else if (const auto* i = std::get_if<std::int64_t>(&spec->default_value))
+        x0 = static_cast<double>(*i);
     }
     s.fallback_start.push_back(x0);
   }
@@ -58,8 +60,7 @@ NeededRuns resolve_needs(const ExperimentConfig& cfg, const Workspace& ws) {
     } catch (const std::exception& e) {
       throw ConfigError(fmt::format("{}needs: '{}': {} is not a run manifest ({})", cfg.needs_where, name, manifest.string(), e.what()));
     }
-    if (ran != name)
-      throw ConfigError(fmt::format("{}needs: '{}': {} holds a run of '{}'", cfg.needs_where, name, dir.string(), ran));
+    if (ran != name) throw ConfigError(fmt::format("{}needs: '{}': {} holds a run of '{}'", cfg.needs_where, name, dir.string(), ran));
     out.emplace(name, dir);
   }
   return out;

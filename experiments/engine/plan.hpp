@@ -20,8 +20,8 @@ namespace imubench::engine {
 
 /// How a continuous tuner searches one row's tuned parameters.
 struct TunerSpace {
-  std::vector<bool> log10;    ///< per tuned parameter: searched in log10 of it (tuners.hpp log10_space)
-  std::vector<bool> integer;  ///< per tuned parameter: rounded at every evaluation
+  std::vector<bool> log10;             ///< per tuned parameter: searched in log10 of it (tuners.hpp log10_space)
+  std::vector<bool> integer;           ///< per tuned parameter: rounded at every evaluation
   std::vector<double> fallback_start;  ///< per tuned parameter: its default (mid-bounds when it has none)
 };
 
@@ -32,11 +32,11 @@ struct Plan {
 
   ExperimentConfig cfg;  ///< as validated; nothing below changes it
   Workspace workspace;
-  std::string metric;     ///< the headline metric: the config's, else the study's default
-  bool maximize = false;  ///< larger is better for it
-  std::size_t trials = 0; ///< per source cell (a dataset: its recordings)
-  std::size_t items = 0;  ///< work items: cells × trials
-  NeededRuns needs;       ///< the runs named by `needs`, each a finished run folder
+  std::string metric;              ///< the headline metric: the config's, else the study's default
+  bool maximize = false;           ///< larger is better for it
+  std::size_t trials = 0;          ///< per source cell (a dataset: its recordings)
+  std::size_t items = 0;           ///< work items: cells × trials
+  NeededRuns needs;                ///< the runs named by `needs`, each a finished run folder
   std::vector<TunerSpace> spaces;  ///< per algorithm entry (empty for grid rows)
   std::unique_ptr<Source> source;
   std::unique_ptr<Study> study;

@@ -5,11 +5,11 @@
 #include <stdio.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fmt/format.h>
 #include <mutex>
 #include <nlohmann/json.hpp>
 

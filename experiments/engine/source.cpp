@@ -39,7 +39,8 @@ Source::Source(const ExperimentConfig& cfg) : impl_(std::make_unique<Impl>()) {
     if (std::find(all.begin(), all.end(), r) == all.end()) {
       std::string known;
       for (const auto& a : all) known += (known.empty() ? "" : ", ") + a;
-      throw ConfigError(cfg.source_where + "source.recordings: '" + r + "' is not a recording of " + cfg.dataset + " (known: " + known + ")");
+      throw ConfigError(cfg.source_where + "source.recordings: '" + r + "' is not a recording of " + cfg.dataset + " (known: " + known +
+                        ")");
     }
     impl_->recordings.push_back(r);
   }

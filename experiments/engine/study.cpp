@@ -24,10 +24,12 @@ void Study::check(const AlgorithmEntry& e) const {
 std::unique_ptr<Study> make_study(const ExperimentConfig& cfg, const NeededRuns& needs) {
   std::unique_ptr<Study> s;
   if (cfg.study == "orientation") s = make_orientation_study(cfg);
-  else if (cfg.study == "detection") s = make_detection_study(cfg, needs);
+  else if (cfg.study == "detection")
+    s = make_detection_study(cfg, needs);
   else if (const auto* n = cfg.metric_options.get("name"); n && n->value<std::string>() == "coverage_roc")
     s = make_coverage_study(cfg);
-  else s = make_calibration_study(cfg, needs);
+  else
+    s = make_calibration_study(cfg, needs);
   for (const auto& e : cfg.algorithms) s->check(e);
   return s;
 }

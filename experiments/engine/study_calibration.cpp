@@ -11,8 +11,8 @@
 //   norm     RMS(‖û‖ − 1·ref) over the static-pose samples (acc) or every sample (mag);
 //   radius   RMS(‖û‖/R̂ − 1), R̂ = 1 the model's (ref_norm = 1) radius.
 // A failed fit in any fold fails the evaluation with the calibrator's code and message.
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <numeric>
 #include <set>
 
@@ -29,9 +29,9 @@ namespace imubench::engine {
 
 namespace {
 
-const std::vector<std::string> kMetricNames{"heldout_aligned", "heldout_raw", "insample_aligned", "insample_raw",
-                                            "heldout", "insample", "scale_err_pct", "nonorth_err_deg",
-                                            "misalign_err_deg", "bias_err_dps", "turn_err_deg", "turn_err_raw_deg"};
+const std::vector<std::string> kMetricNames{"heldout_aligned",  "heldout_raw",  "insample_aligned", "insample_raw",
+                                            "heldout",          "insample",     "scale_err_pct",    "nonorth_err_deg",
+                                            "misalign_err_deg", "bias_err_dps", "turn_err_deg",     "turn_err_raw_deg"};
 
 enum class Score { auto_, element, norm, radius };
 
@@ -161,8 +161,8 @@ class CalibrationStudy final : public Study {
  public:
   CalibrationStudy(const ExperimentConfig& cfg, const NeededRuns& needs) {
     const auto& o = cfg.metric_options;
-    const std::vector<std::string> keys{"name",    "sensor",       "score",  "acc6_metric",        "ref_norm",
-                                        "folds",   "fold_by",      "param_errors", "aiding", "coverage_thresholds"};
+    const std::vector<std::string> keys{"name",  "sensor",  "score",        "acc6_metric", "ref_norm",
+                                        "folds", "fold_by", "param_errors", "aiding",      "coverage_thresholds"};
     const std::string allowed = "name, sensor, score, acc6_metric, ref_norm, folds, fold_by, param_errors, aiding, coverage_thresholds";
     for (const auto& [k, v] : o) {
       const std::string key(k.str());
@@ -188,7 +188,8 @@ class CalibrationStudy final : public Study {
         throw ConfigError(where(cfg.path, n) + "metric.aiding: must name a registered calibrator (the aiding acc/mag fit)");
       aiding_ = a->name;
     } else if (sensor == "gyr") {
-      throw ConfigError(cfg.metric_where + "metric.aiding: the gyroscope procedures need the calibrator that fits their aiding "
+      throw ConfigError(cfg.metric_where +
+                        "metric.aiding: the gyroscope procedures need the calibrator that fits their aiding "
                         "accelerometer and magnetometer (e.g. aiding = \"camps2009\")");
     }
     str("score", {"auto", "element", "norm", "radius"}, score);
@@ -219,7 +220,8 @@ class CalibrationStudy final : public Study {
       const auto name = n->value<std::string>();
       const auto run = name ? needs.find(*name) : needs.end();
       if (run == needs.end())
-        throw ConfigError(where(cfg.path, n) + "metric.coverage_thresholds: must name one of the config's needs (the calib_coverage run "
+        throw ConfigError(where(cfg.path, n) +
+                          "metric.coverage_thresholds: must name one of the config's needs (the calib_coverage run "
                           "whose coverage_thresholds.toml it uses)");
       coverage_thresholds_ = load_coverage_thresholds((run->second / "coverage_thresholds.toml").string());
     }
@@ -248,8 +250,8 @@ class CalibrationStudy final : public Study {
     const std::vector<CalibSession> sets = sets_of(item, so, in_sample_only);
     Score score = score_;
     if (score == Score::auto_)
-      score = kind_ == SensorKind::acc ? (has_six_labels(sets.front()) ? Score::element : Score::norm)
-                                       : (truth ? Score::norm : Score::radius);
+      score =
+          kind_ == SensorKind::acc ? (has_six_labels(sets.front()) ? Score::element : Score::norm) : (truth ? Score::norm : Score::radius);
     if (score == Score::element)
       for (const auto& s : sets)
         if (!has_six_labels(s)) {
@@ -263,8 +265,8 @@ class CalibrationStudy final : public Study {
     sc.unit = kind_ == SensorKind::mag && truth && ref_norm_ <= 0 ? so.ref_norm / kUtPerGauss : 1.0;
     sc.in_sample_only = in_sample_only;
     FoldScores fs;
-    if (!cross_validate(*make_calibrator(e.name, params), find_algorithm(e.name)->descriptor.needs.six_labelled_poses, sets, s0, sc,
-                        fs, ev))
+    if (!cross_validate(*make_calibrator(e.name, params), find_algorithm(e.name)->descriptor.needs.six_labelled_poses, sets, s0, sc, fs,
+                        ev))
       return ev;
     add_metrics(fs, sc, ev);
     if (!std::isfinite(ev.metrics.front().value) && !ev.status.is_failed())
@@ -551,7 +553,7 @@ class CalibrationStudy final : public Study {
   }
 
   std::vector<std::pair<double, double>> coverage_thresholds_;  ///< metric.coverage_thresholds (none: reported, not compared)
-  std::string aiding_;  ///< metric.aiding: the calibrator of the aiding triads
+  std::string aiding_;                                          ///< metric.aiding: the calibrator of the aiding triads
   std::string metric_;
   SensorKind kind_ = SensorKind::acc;
   Score score_ = Score::auto_;

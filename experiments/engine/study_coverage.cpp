@@ -21,8 +21,8 @@
 #include "experiments/engine/csv.hpp"
 #include "experiments/engine/files.hpp"
 #include "experiments/engine/manifest.hpp"
-#include "experiments/engine/seeds.hpp"
 #include "experiments/engine/plan.hpp"
+#include "experiments/engine/seeds.hpp"
 #include "experiments/engine/study_factory.hpp"
 #include "experiments/engine/table_writers.hpp"
 
@@ -292,10 +292,10 @@ void CoverageStudy::finish(const fs::path& dir, const Plan& plan) const {
   std::string toml = fmt::format(
       "# Coverage-check thresholds (docs/studies/calibration.md), ROC-tuned by {} ({} trials: one subset per base and bucket each).\n"
       "# The check passes iff empty bins < threshold; the nearest bucket in log N applies (below the smallest: reported only).\n"
-      "# Youden-optimal over the pooled bases; invalid = {} fit error > {}. Generated: do not edit; published beside the calib_coverage table.\n"
+      "# Youden-optimal over the pooled bases; invalid = {} fit error > {}. Generated: do not edit; published beside the calib_coverage "
+      "table.\n"
       "grid = \"equal_angle\"\nrows = 80\ncols = 100\ntarget = {}\n",
-      display_path(cfg.path), plan.trials, fit_,
-      fmt_num(target_), fmt_num(target_));
+      display_path(cfg.path), plan.trials, fit_, fmt_num(target_), fmt_num(target_));
   std::string roc = csv_line({"base", "n", "threshold", "tpr", "fpr"});
   std::string csv = csv_line({"n_bucket", "base", "n_subsets", "n_invalid", "auc", "threshold", "tpr", "fpr"});
   const TableSpec spec = cfg.tables.empty() ? TableSpec::named(cfg.name, "thesis") : cfg.tables.front();
@@ -320,9 +320,10 @@ void CoverageStudy::finish(const fs::path& dir, const Plan& plan) const {
                        f(r.roc.threshold, 0), f(r.roc.tpr, 3), f(r.roc.fpr, 3));
   }
   tex += "\\hline\n\\end{tabular}\n";
-  md += fmt::format("\nSource: `{}` ({} trials, master seed {}); run {}, config hash {}; equal-angle 80 x 100 grid; thresholds = pooled rows "
-                    "(published as {}_thresholds.toml).",
-                    display_path(cfg.path), plan.trials, cfg.master_seed, manifest_id(dir), hash_hex(cfg.text), spec.stem);
+  md += fmt::format(
+      "\nSource: `{}` ({} trials, master seed {}); run {}, config hash {}; equal-angle 80 x 100 grid; thresholds = pooled rows "
+      "(published as {}_thresholds.toml).",
+      display_path(cfg.path), plan.trials, cfg.master_seed, manifest_id(dir), hash_hex(cfg.text), spec.stem);
   if (!spec.footnote.empty()) md += "\n\n" + spec.footnote;
   md += "\n";
   write_file_atomic(dir / "coverage_thresholds.toml", toml);

@@ -7,12 +7,11 @@
 // (refine_global, on the tuning items of each). With metric.agreement_rest = CHANNEL, every
 // evaluation also reports `agreement`: the accuracy of its marker, at the threshold chosen on the
 // reference, against a second marker (active = 1 − CHANNEL, a stored rest label of the recording).
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 #include <map>
-#include <tuple>
 #include <mutex>
 #include <numeric>
 #include <optional>
@@ -45,9 +44,9 @@ void select_ranks(std::vector<double>& v, const std::vector<std::size_t>& ranks,
   select_ranks(v, ranks, b, r1, k + 1, hi, out);
 }
 
-/// The threshold refinement of docs/studies/detection.md#threshold-refinement-fsd-ltsd: from t0 (accuracy a0), t ± 2, then ± 1, then ± 0.5 dB
-/// about the running best, lower candidate first, a candidate kept only when strictly better.
-/// acc_at(t) evaluates one candidate. Returns (threshold, accuracy).
+/// The threshold refinement of docs/studies/detection.md#threshold-refinement-fsd-ltsd: from t0 (accuracy a0), t ± 2, then ± 1, then ± 0.5
+/// dB about the running best, lower candidate first, a candidate kept only when strictly better. acc_at(t) evaluates one candidate. Returns
+/// (threshold, accuracy).
 template <class AccuracyAt>
 std::pair<double, double> refine_db(double t0, double a0, AccuracyAt&& acc_at) {
   double t = t0, a = a0;
@@ -79,8 +78,8 @@ class DetectionStudy final : public Study {
         transfer_from_ = *v.value<std::string>();
         const auto run = needs.find(transfer_from_);
         if (run == needs.end())
-          throw ConfigError(where(cfg.path, &v) + "metric.transfer_from: '" + transfer_from_ + "' must be one of the config's needs (needs = [\"" +
-                            transfer_from_ + "\"]): the run whose TAGP it transfers");
+          throw ConfigError(where(cfg.path, &v) + "metric.transfer_from: '" + transfer_from_ +
+                            "' must be one of the config's needs (needs = [\"" + transfer_from_ + "\"]): the run whose TAGP it transfers");
         transfer_run_ = run->second;
       } else if (key == "transfer_fs_hz") {
         if (!v.is_number() || !(*v.value<double>() > 0))
@@ -95,7 +94,8 @@ class DetectionStudy final : public Study {
     if (const auto* n = cfg.metric_options.get("common_trials")) common_trials_ = static_cast<std::size_t>(*n->value<std::int64_t>());
     if (const auto* n = cfg.metric_options.get("quantiles")) quantiles_ = static_cast<std::size_t>(*n->value<std::int64_t>());
     metric_ = cfg.metric.empty() ? default_metric() : cfg.metric;
-    if (metric_ != "accuracy") throw ConfigError(cfg.metric_where + "metric: the detection study optimises accuracy (got '" + metric_ + "')");
+    if (metric_ != "accuracy")
+      throw ConfigError(cfg.metric_where + "metric: the detection study optimises accuracy (got '" + metric_ + "')");
   }
 
   std::string default_metric() const override { return "accuracy"; }
@@ -189,9 +189,9 @@ class DetectionStudy final : public Study {
 
   bool compact_grid_rows() const override { return true; }
 
-  /// Transfer (docs/studies/detection.md#transfer-of-the-synthetic-optimum): the synthetic run's TAGP of the same label, windows and hops scaled by
-  /// fs_real / fs_synth (rounded, >= 2 / >= 1), thresholds as the detector scales them with its
-  /// window (MotionDetector::window_scaled_threshold: the scores that grow with the window).
+  /// Transfer (docs/studies/detection.md#transfer-of-the-synthetic-optimum): the synthetic run's TAGP of the same label, windows and hops
+  /// scaled by fs_real / fs_synth (rounded, >= 2 / >= 1), thresholds as the detector scales them with its window
+  /// (MotionDetector::window_scaled_threshold: the scores that grow with the window).
   std::vector<ExtraEvaluation> extra_evaluations(const SourceItem& item, std::size_t, const AlgorithmEntry& e) const override {
     if (transfer_from_.empty()) return {};
     ExtraEvaluation x;
@@ -297,7 +297,8 @@ class DetectionStudy final : public Study {
       const auto k = static_cast<std::size_t>(std::find(cs.coarse.begin(), cs.coarse.end(), th) - cs.coarse.begin());
       best = cs.counts.at(k);
       ev.counts = {best};  // the common threshold of this grid point is its own threshold
-      if (k == cs.best) {  // the cell's coarse optimum carries the refined optimum (docs/studies/detection.md#threshold-refinement-fsd-ltsd)
+      if (k ==
+          cs.best) {  // the cell's coarse optimum carries the refined optimum (docs/studies/detection.md#threshold-refinement-fsd-ltsd)
         th = cs.refined_threshold;
         best = cs.refined;
         agree = cs.refined_agreement;  // (the other coarse points are never a per-signal optimum)
@@ -384,9 +385,8 @@ class DetectionStudy final : public Study {
 
   /// Kept per thread across the consecutive grid points that differ only in the threshold: the
   /// detector's spectra are computed once per (signal, cell), one gated recursion per threshold.
-  static const CellSweep& cell_sweep(const SourceItem& item, std::size_t a, const ParamSet& params,
-                                     const std::vector<double>& coarse, const MotionDetector& det,
-                                     const std::vector<std::uint8_t>* alt) {
+  static const CellSweep& cell_sweep(const SourceItem& item, std::size_t a, const ParamSet& params, const std::vector<double>& coarse,
+                                     const MotionDetector& det, const std::vector<std::uint8_t>* alt) {
     struct Slot {
       const ImuSeries* series = nullptr;
       std::string id;

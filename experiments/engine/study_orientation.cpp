@@ -1,8 +1,8 @@
 // Orientation study (docs/studies/orientation.md#common-conventions, #broad): 1-D limb-angle RMSE in degrees after a warm-up,
 // or the BROAD errors (total / heading / inclination, RMS over the samples with movement set).
 // metric.rate_rms_above_dps / rate_rms_below_dps score only the samples whose reference-rate RMS
-// (centred 41 samples, docs/studies/detection.md#real-recordings-and-their-references) is above / below the value: the rig's intense and smooth
-// segments (docs/studies/orientation.md#smooth-and-intense-segments; 50 and 20 deg/s, so the transition band counts in neither).
+// (centred 41 samples, docs/studies/detection.md#real-recordings-and-their-references) is above / below the value: the rig's intense and
+// smooth segments (docs/studies/orientation.md#smooth-and-intense-segments; 50 and 20 deg/s, so the transition band counts in neither).
 #include <cmath>
 #include <fmt/format.h>
 
@@ -57,7 +57,8 @@ class OrientationStudy final : public Study {
     }
     metric_ = cfg.metric.empty() ? default_metric() : cfg.metric;
     if (metric_ != "rmse_deg" && metric_ != "total_deg" && metric_ != "heading_deg" && metric_ != "inclination_deg")
-      throw ConfigError(cfg.metric_where + "metric: '" + metric_ + "' is not an orientation metric (rmse_deg, total_deg, heading_deg, inclination_deg)");
+      throw ConfigError(cfg.metric_where + "metric: '" + metric_ +
+                        "' is not an orientation metric (rmse_deg, total_deg, heading_deg, inclination_deg)");
   }
 
   std::string default_metric() const override { return "rmse_deg"; }

@@ -1,9 +1,9 @@
 #include "experiments/engine/summary.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fmt/format.h>
 #include <map>
 #include <numeric>
 #include <set>
@@ -242,9 +242,8 @@ class Summariser {
         for (const auto* r : test) score.push_back(r->item);
         const auto rp = refine_ ? study_.refine_global(source_, a_, e_, e_.grid_point(hp.g), ids, tune, score) : std::nullopt;
         std::vector<double> v;
-        for (std::size_t k = 0; k < test.size(); ++k) v.push_back(rp && rp->metrics.size() == test.size()
-                                                                    ? metric_value(rp->metrics[k], metric_)
-                                                                    : value_at(*test[k], hp, metric_));
+        for (std::size_t k = 0; k < test.size(); ++k)
+          v.push_back(rp && rp->metrics.size() == test.size() ? metric_value(rp->metrics[k], metric_) : value_at(*test[k], hp, metric_));
         return v;
       };
       std::vector<double> held;
@@ -384,8 +383,10 @@ std::vector<RowSummary> summarise_rows(const Plan& plan, Results& res, const std
     for (std::size_t a = 0; a < plan.cfg.algorithms.size(); ++a) {
       std::vector<ItemResult> items;
       for (auto& [i, r] : res[a][cell]) {
-        if (recordings == nullptr) items.push_back(std::move(r));
-        else if (std::find(recordings->begin(), recordings->end(), recording_of.at(i)) != recordings->end()) items.push_back(r);
+        if (recordings == nullptr)
+          items.push_back(std::move(r));
+        else if (std::find(recordings->begin(), recordings->end(), recording_of.at(i)) != recordings->end())
+          items.push_back(r);
       }
       if (!items.empty()) out.push_back(Summariser(plan, a, cell, std::move(items), refine, global).run());
     }

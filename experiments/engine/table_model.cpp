@@ -1,7 +1,7 @@
 #include "experiments/engine/table_model.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 #include <set>
 
 #include "experiments/engine/files.hpp"

@@ -77,7 +77,7 @@ struct TableRow {
   Stat head;  ///< the shown headline: the run metric's per-trial optimum, or the table's `metric` there
   RowUncertainty uncertainty;
   Published thesis;
-  std::optional<Improvement> improvement;  ///< tables with `improvement`: this row's, when it has a baseline
+  std::optional<Improvement> improvement;    ///< tables with `improvement`: this row's, when it has a baseline
   const RowSummary* best_variant = nullptr;  ///< tables with `best_variant`: the proposal's best row
 };
 
@@ -97,16 +97,16 @@ struct RankAgreement {
 
 struct TableModel {
   TableSpec spec;
-  std::vector<std::string> key_columns;    ///< the reference table's key columns (default "algorithm")
-  std::vector<std::string> quantities;     ///< the optimum's further quantities, in first-seen order
+  std::vector<std::string> key_columns;  ///< the reference table's key columns (default "algorithm")
+  std::vector<std::string> quantities;   ///< the optimum's further quantities, in first-seen order
   std::vector<TableRow> rows;
   std::string metric;    ///< the run's headline metric (TAGP, held out and transfer are its)
   std::string headline;  ///< the quantity shown as "ours": the table's `metric`, else the run's
   bool own = true;       ///< headline == metric: the thesis's numbers, TAGP, held out and transfer apply
   bool larger_is_better = false;
   bool has_reference = false;
-  bool multi_cell = false;      ///< every source cell shown, one block each
-  bool any_transfer = false;    ///< some row carries the synthetic TAGP's transfer
+  bool multi_cell = false;    ///< every source cell shown, one block each
+  bool any_transfer = false;  ///< some row carries the synthetic TAGP's transfer
   bool any_improvement = false;
   /// The INMED 2014 block: (row, baseline) pairs in columns, further rows sharing a baseline below.
   std::vector<const TableRow*> improvement_columns, improvement_below;

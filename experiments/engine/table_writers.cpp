@@ -135,7 +135,8 @@ std::string table_csv(const TableModel& t) {
   header.insert(header.end(), uncertainty_header().begin(), uncertainty_header().end());
   if (t.spec.best_variant) header.insert(header.end(), {"best_variant", "best_variant_mean", "best_variant_sd"});
   if (t.any_improvement)
-    header.insert(header.end(), {"improvement_vs", "improvement_pct_mean", "improvement_pct_sd", "n_worse", "thesis_means_improvement_pct"});
+    header.insert(header.end(),
+                  {"improvement_vs", "improvement_pct_mean", "improvement_pct_sd", "n_worse", "thesis_means_improvement_pct"});
   std::string csv = csv_line(header);
   for (const auto& row : t.rows) {
     const RowView v(row, t);
@@ -151,8 +152,8 @@ std::string table_csv(const TableModel& t) {
     f.insert(f.end(), {if_n(v.tagp, v.tagp.mean), if_n(v.tagp, v.tagp.sd), v.tagp_params, if_n(v.heldout, v.heldout.mean),
                        if_n(v.heldout, v.heldout.sd)});
     if (t.any_transfer)
-      f.insert(f.end(), {if_n(v.transfer, v.transfer.mean), if_n(v.transfer, v.transfer.sd),
-                         if_n(v.transfer_corr, v.transfer_corr.mean), v.r.transfer_params});
+      f.insert(f.end(), {if_n(v.transfer, v.transfer.mean), if_n(v.transfer, v.transfer.sd), if_n(v.transfer_corr, v.transfer_corr.mean),
+                         v.r.transfer_params});
     f.insert(f.end(), {std::to_string(v.r.n_trials), std::to_string(v.head.n_failed), row.thesis.mean, row.thesis.sd});
     for (auto& x : uncertainty_fields(row)) f.push_back(std::move(x));
     if (t.spec.best_variant) {
@@ -196,9 +197,10 @@ std::string improvement_block(const TableModel& t) {
     l3 += fmt::format(" {}{} |", improvement_pm(imp), imp.published.empty() ? "" : " (" + imp.published + ")");
     l4 += fmt::format(" {}/{} |", imp.worse, imp.paired);
   }
-  std::string out = "\nGating gain as the paper prints it: per trial 100 (m − m_G) / m of the two rows' per-trial optima, mean ± sd "
-                    "over trials; in parentheses the published values (for the improvement: computed from the published means, "
-                    "since the paper's per-recording numbers are not available).\n\n";
+  std::string out =
+      "\nGating gain as the paper prints it: per trial 100 (m − m_G) / m of the two rows' per-trial optima, mean ± sd "
+      "over trials; in parentheses the published values (for the improvement: computed from the published means, "
+      "since the paper's per-recording numbers are not available).\n\n";
   out += h + "\n" + rule + "\n" + l1 + "\n" + l2 + "\n" + l3 + "\n" + l4 + "\n";
   for (const TableRow* row : t.improvement_below) {
     const RowSummary& r = *row->summary;
@@ -293,16 +295,18 @@ std::string table_markdown(const TableModel& t) {
   const TableSpec& spec = t.spec;
   std::string md = fmt::format("# {}\n\n", spec.title);
   if (t.own)
-    md += fmt::format("Metric: `{}` ({}), per-trial optimum mean ± sd over trials; TAGP = one global parameter set for all "
-                      "trials{}.\n\n",
-                      t.metric, t.larger_is_better ? "larger is better" : "smaller is better",
-                      t.split == "half"  ? "; held out: tuned on the first half of the trials, scored on the second"
-                      : t.split == "loo" ? "; held out: leave one trial out"
-                                         : "");
+    md += fmt::format(
+        "Metric: `{}` ({}), per-trial optimum mean ± sd over trials; TAGP = one global parameter set for all "
+        "trials{}.\n\n",
+        t.metric, t.larger_is_better ? "larger is better" : "smaller is better",
+        t.split == "half"  ? "; held out: tuned on the first half of the trials, scored on the second"
+        : t.split == "loo" ? "; held out: leave one trial out"
+                           : "");
   else
-    md += fmt::format("Metric: `{}`, mean ± sd over trials at each trial's `{}` optimum (its parameters); TAGP, held-out and "
-                      "transfer scores are `{}`'s and not shown.\n\n",
-                      t.headline, t.metric, t.metric);
+    md += fmt::format(
+        "Metric: `{}`, mean ± sd over trials at each trial's `{}` optimum (its parameters); TAGP, held-out and "
+        "transfer scores are `{}`'s and not shown.\n\n",
+        t.headline, t.metric, t.metric);
   md += "| " + fmt::format("{}", fmt::join(t.key_columns, " | ")) + (t.multi_cell ? " | cell" : "") +
         (t.has_reference ? " | ours | thesis" : " | ours") + " | optimal parameters | TAGP | held out |" +
         (t.any_transfer ? " transfer (synthetic TAGP) |" : "") + " failed/total |" +
@@ -329,7 +333,9 @@ std::string table_markdown(const TableModel& t) {
                       t.vs_thesis->tau_b, t.vs_thesis->rows);
   if (!spec.footnote.empty()) md += "\n\n" + spec.footnote;
   if (!t.poor_coverage.empty()) {
-    md += "\n\nwarning{poor_coverage} (coverage check with the needed calib_coverage run's thresholds; the fit still ran), work items per row:";
+    md +=
+        "\n\nwarning{poor_coverage} (coverage check with the needed calib_coverage run's thresholds; the fit still ran), work items per "
+        "row:";
     for (const auto& [label, items] : t.poor_coverage) md += fmt::format(" {} {};", label, items);
   }
   return md + "\n";
@@ -345,8 +351,9 @@ std::string table_tex(const TableModel& t) {
     const RowView v(row, t);
     std::string imp;
     if (t.any_improvement)
-      imp = row.improvement ? " & " + tex_escape(fmt::format("{} vs {}", improvement_pm(*row.improvement), row.improvement->baseline->label))
-                            : " & --";
+      imp = row.improvement
+                ? " & " + tex_escape(fmt::format("{} vs {}", improvement_pm(*row.improvement), row.improvement->baseline->label))
+                : " & --";
     const RowUncertainty& u = row.uncertainty;
     const bool paired = u.best != nullptr && u.best != row.summary;
     tex += tex_escape(key_text(t, v.r, " | ")) + (t.multi_cell ? " & " + tex_escape(v.r.cell_label) : "") + " & " + pm(v.head) + " & " +

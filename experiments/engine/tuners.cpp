@@ -20,7 +20,8 @@ const std::vector<std::pair<std::string, std::string>>& list() {
       {"bobyqa", "BOBYQA quadratic model (Powell 2009; NLopt LN_BOBYQA), box-bounded"},
       {"anms", "adaptive Nelder-Mead (Gao & Han 2012 coefficients); bounds by projection, first step 0.1 of the range"},
       {"anms_gao_han", "Gao & Han's ANMS as their MATLAB code runs it (INMED 2014's search): unconstrained, linear"},
-      {"long_l", "the thesis's long-filter second stage: long_l lengths at the best point of the grid's longest, +- long_l_steps grid steps"},
+      {"long_l",
+       "the thesis's long-filter second stage: long_l lengths at the best point of the grid's longest, +- long_l_steps grid steps"},
       {"gauss_newton", "Gauss-Newton on the residual vector (Ceres, numeric derivatives)"},
       {"lm", "Levenberg-Marquardt on the residual vector (Ceres, numeric derivatives)"},
   };
@@ -213,20 +214,26 @@ TuneResult run_anms_gao_han(const TuneProblem& p) {
     if (fr < f[0]) {
       const auto xe = point(1.0 + alpha * beta, -alpha * beta);
       const double fe = c(xe);
-      if (fe < fr) s[n] = xe, f[n] = fe;
-      else s[n] = xr, f[n] = fr;
+      if (fe < fr)
+        s[n] = xe, f[n] = fe;
+      else
+        s[n] = xr, f[n] = fr;
     } else if (fr < f[n - 1]) {
       s[n] = xr, f[n] = fr;
     } else if (fr < f[n]) {
       const auto xo = point(1.0 + alpha * gamma, -alpha * gamma);
       const double fo = c(xo);
-      if (fo <= fr) s[n] = xo, f[n] = fo;
-      else shrink();
+      if (fo <= fr)
+        s[n] = xo, f[n] = fo;
+      else
+        shrink();
     } else {
       const auto xi = point(1.0 - gamma, gamma);
       const double fi = c(xi);
-      if (fi < f[n]) s[n] = xi, f[n] = fi;
-      else shrink();
+      if (fi < f[n])
+        s[n] = xi, f[n] = fi;
+      else
+        shrink();
     }
     sort();
   }
@@ -269,7 +276,8 @@ TuneResult run_long_l(const TuneProblem& p) {
     v.erase(std::unique(v.begin(), v.end()), v.end());
     const auto i = static_cast<std::ptrdiff_t>(std::lower_bound(v.begin(), v.end(), p.grid_x[anchor][k]) - v.begin());
     const auto s = static_cast<std::ptrdiff_t>(p.long_l_steps);
-    for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(0, i - s); j <= std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(v.size()) - 1, i + s); ++j)
+    for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(0, i - s);
+         j <= std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(v.size()) - 1, i + s); ++j)
       cand[k].push_back(v[static_cast<std::size_t>(j)]);
   }
   Counted c{&p};

@@ -44,10 +44,14 @@ Workspace Workspace::discover(const fs::path& anchor) {
   fs::path start = anchor.empty() ? fs::current_path(ec) : anchor;
   if (!anchor.empty() && !fs::is_directory(start, ec)) start = fs::absolute(start, ec).parent_path();
   Workspace ws;
-  if (const char* e = env("IMUBENCH_WORKSPACE")) ws.root = fs::weakly_canonical(fs::absolute(e, ec), ec);
-  else if (auto m = marked_ancestor(start)) ws.root = *m;
-  else if (auto c = marked_ancestor(fs::current_path(ec))) ws.root = *c;
-  else ws.root = fs::current_path(ec);
+  if (const char* e = env("IMUBENCH_WORKSPACE"))
+    ws.root = fs::weakly_canonical(fs::absolute(e, ec), ec);
+  else if (auto m = marked_ancestor(start))
+    ws.root = *m;
+  else if (auto c = marked_ancestor(fs::current_path(ec)))
+    ws.root = *c;
+  else
+    ws.root = fs::current_path(ec);
 
   toml::table t;
   const fs::path file = ws.root / kWorkspaceFile;
@@ -55,8 +59,7 @@ Workspace Workspace::discover(const fs::path& anchor) {
     try {
       t = toml::parse_file(file.string());
     } catch (const toml::parse_error& err) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(err.source().begin.line) + ": " +
-                               std::string(err.description()));
+      throw std::runtime_error(file.string() + ":" + std::to_string(err.source().begin.line) + ": " + std::string(err.description()));
     }
     for (const auto& [k, v] : t)
       if (k.str() != "data_root" && k.str() != "reference" && k.str() != "results")
@@ -65,8 +68,10 @@ Workspace Workspace::discover(const fs::path& anchor) {
   }
   ws.reference = ws.root / path_key(t, "reference", file, "reference");
   ws.results = ws.root / path_key(t, "results", file, "results");
-  if (const char* e = env("IMUBENCH_DATA")) ws.data_root = fs::path(e);
-  else if (t.contains("data_root")) ws.data_root = (ws.root / path_key(t, "data_root", file, "")).lexically_normal();
+  if (const char* e = env("IMUBENCH_DATA"))
+    ws.data_root = fs::path(e);
+  else if (t.contains("data_root"))
+    ws.data_root = (ws.root / path_key(t, "data_root", file, "")).lexically_normal();
   return ws;
 }
 

@@ -18,7 +18,8 @@ using imubench::Vec3;
 namespace {
 
 std::string model(const std::string& A, const std::string& b = "[0.1, -0.2, 0.3]", const std::string& tail = "") {
-  return R"({"sensor": "acc", "valid": true, "status": "ok", "unit_in": "si", "unit_out": "m_s2", "A": )" + A + R"(, "b": )" + b + tail + "}";
+  return R"({"sensor": "acc", "valid": true, "status": "ok", "unit_in": "si", "unit_out": "m_s2", "A": )" + A + R"(, "b": )" + b + tail +
+         "}";
 }
 
 std::string error_of(const std::string& text) {

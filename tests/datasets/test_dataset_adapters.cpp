@@ -192,7 +192,8 @@ TEST(ReferenceRules, RateRmsAndViconSpeedOnKnownSignals) {
 
 TEST(DatasetRegistry, NamesAndUnknownName) {
   const auto names = ds::dataset_names();
-  for (const char* n : {"wagyromag_rig", "wagyromag_rig_inmed2014", "wagyromag_rig_raw", "broad", "pyshoe_vicon", "imucal_ferraris", "imu_tk_xsens", "sunsided_sphere", "ck_tumble"})
+  for (const char* n : {"wagyromag_rig", "wagyromag_rig_inmed2014", "wagyromag_rig_raw", "broad", "pyshoe_vicon", "imucal_ferraris",
+                        "imu_tk_xsens", "sunsided_sphere", "ck_tumble"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
   expect_error([] { (void)ds::make_dataset("nope"); }, "unknown dataset \"nope\"", "broad");
 }

@@ -25,8 +25,8 @@ fs::path make_folder(const std::string& name, const std::string& toml) {
     std::ofstream f(dir / (std::string(rec) + ".csv"));
     f << "timestamp;gx;gy;gz;ax;ay;az;qw;qx;qy;qz;moving;pitch\n";
     for (int k = 0; k < 50; ++k)
-      f << k * 10 << ";" << (k < 25 ? 0 : 30) << ";0;0;0;0;1;" << "0;0.7071067811865476;0.7071067811865476;0;" << (k < 25 ? 0 : 1) << ";"
-        << k * 0.5 << "\n";
+      f << k * 10 << ";" << (k < 25 ? 0 : 30) << ";0;0;0;0;1;"
+        << "0;0.7071067811865476;0.7071067811865476;0;" << (k < 25 ? 0 : 1) << ";" << k * 0.5 << "\n";
   }
   return dir;
 }

@@ -28,12 +28,15 @@ fs::path write(const std::string& name, const std::string& text) {
 }
 
 // A plausible 100 Hz recording at rest: n rows, with row `bad` (0-based) replaced when given.
-std::string rest_csv(int n, int bad = -1, const std::string& bad_row = "", const std::string& header = "t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z") {
+std::string rest_csv(int n, int bad = -1, const std::string& bad_row = "",
+                     const std::string& header = "t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z") {
   std::ostringstream s;
   s << header << "\n";
   for (int k = 0; k < n; ++k) {
-    if (k == bad) s << bad_row << "\n";
-    else s << k * 0.01 << ",0.01,0.02,-0.01,0.1,0.2,9.8\n";
+    if (k == bad)
+      s << bad_row << "\n";
+    else
+      s << k * 0.01 << ",0.01,0.02,-0.01,0.1,0.2,9.8\n";
   }
   return s.str();
 }
@@ -255,8 +258,10 @@ TEST(InputChecks, CorruptedCompressedStreamNeverGivesNonFiniteRows) {
     acc.insert(acc.end(), {0.1, 0.2, 9.8});
     t.push_back(k / 100.0);
   }
-  ds::write_mat(p, {{"gyr", ds::MatWriteVar::Kind::real, 400, 3, gyr, {}}, {"acc", ds::MatWriteVar::Kind::real, 400, 3, acc, {}},
-                    {"t", ds::MatWriteVar::Kind::real, 400, 1, t, {}}},
+  ds::write_mat(p,
+                {{"gyr", ds::MatWriteVar::Kind::real, 400, 3, gyr, {}},
+                 {"acc", ds::MatWriteVar::Kind::real, 400, 3, acc, {}},
+                 {"t", ds::MatWriteVar::Kind::real, 400, 1, t, {}}},
                 ds::MatVersion::v5_compressed);
   std::string good;
   {

@@ -37,8 +37,7 @@ double worst_error(std::size_t n, std::size_t nonzero, unsigned seed) {
     im[k] = static_cast<double>(i);
     scale = std::max(scale, std::hypot(re[k], im[k]));
   }
-  for (std::size_t k = 0; k < n / 2; ++k)
-    worst = std::max({worst, std::abs(out[2 * k] - re[k]), std::abs(out[2 * k + 1] - im[k])});
+  for (std::size_t k = 0; k < n / 2; ++k) worst = std::max({worst, std::abs(out[2 * k] - re[k]), std::abs(out[2 * k + 1] - im[k])});
   return worst / scale;
 }
 

@@ -104,7 +104,8 @@ TEST(Config, UnconstrainedTunerTakesNoBounds) {
 }
 
 TEST(Config, TunerBudgetAndToleranceArePerRow) {
-  const auto c = parse_config(std::string(kGood) + "tuner = \"anms_gao_han\"\ntune = [\"alpha\"]\nmax_evaluations = 5000\nxtol = 1e-4\n", "cfg.toml");
+  const auto c =
+      parse_config(std::string(kGood) + "tuner = \"anms_gao_han\"\ntune = [\"alpha\"]\nmax_evaluations = 5000\nxtol = 1e-4\n", "cfg.toml");
   EXPECT_EQ(c.algorithms[0].max_evaluations, 5000);
   EXPECT_EQ(c.algorithms[0].xtol, 1e-4);
   const auto e = error_of(std::string(kGood) + "max_evaluations = 10\n");

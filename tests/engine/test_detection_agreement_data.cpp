@@ -23,8 +23,8 @@ using namespace imubench::engine;
 namespace {
 
 std::string config(const std::string& recording, const std::string& channel) {
-  return "name = \"agree\"\nstudy = \"detection\"\n[source]\nkind = \"dataset\"\ndataset = \"pyshoe_vicon\"\nrecordings = [\"" +
-         recording + "\"]\n[metric]\nname = \"accuracy\"\nagreement_rest = \"" + channel +
+  return "name = \"agree\"\nstudy = \"detection\"\n[source]\nkind = \"dataset\"\ndataset = \"pyshoe_vicon\"\nrecordings = [\"" + recording +
+         "\"]\n[metric]\nname = \"accuracy\"\nagreement_rest = \"" + channel +
          "\"\n[[algorithm]]\nname = \"shod\"\nlabel = \"SHOD\"\nparams = { gravity_m_s2 = 9.8029 }\ngrid = { window = [5, 20] }\n"
          "[[algorithm]]\nname = \"fsd\"\nlabel = \"FSD\"\ngrid = { window = [10], hop = [5], threshold = [0.0, 4.0, 8.0] }\n";
 }

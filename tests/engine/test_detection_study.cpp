@@ -7,16 +7,16 @@
 #include <fstream>
 #include <map>
 
-#include "experiments/engine/config.hpp"
-#include "experiments/engine/csv.hpp"
-#include "experiments/engine/plan.hpp"
-#include "experiments/engine/files.hpp"
-#include "experiments/engine/runner.hpp"
-#include "experiments/engine/study.hpp"
-#include "experiments/engine/summary.hpp"
 #include "algorithms/core/detection_metrics.hpp"
 #include "algorithms/registry.hpp"
+#include "experiments/engine/config.hpp"
+#include "experiments/engine/csv.hpp"
+#include "experiments/engine/files.hpp"
+#include "experiments/engine/plan.hpp"
+#include "experiments/engine/runner.hpp"
 #include "experiments/engine/source.hpp"
+#include "experiments/engine/study.hpp"
+#include "experiments/engine/summary.hpp"
 
 namespace fs = std::filesystem;
 using namespace imubench::engine;

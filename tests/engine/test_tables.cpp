@@ -244,8 +244,10 @@ recordings = ["r1", "r2"]
 TEST(Tables, TableRecordingsOutsideTheSourceNameTheKey) {
   auto msg = [](const std::string& extra) {
     try {
-      parse_config("study = \"detection\"\n[source]\nkind = \"" + extra + "\n[[algorithm]]\nname = \"shod\"\n[[table]]\nstem = \"t\"\n"
-                   "recordings = [\"r9\"]\n", "t.toml");
+      parse_config("study = \"detection\"\n[source]\nkind = \"" + extra +
+                       "\n[[algorithm]]\nname = \"shod\"\n[[table]]\nstem = \"t\"\n"
+                       "recordings = [\"r9\"]\n",
+                   "t.toml");
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }

@@ -3,9 +3,8 @@
 namespace imubench {
 
 const ParamTable<ExtraRateEnergy::Params>& ExtraRateEnergy::param_table() {
-  static const ParamTable<Params> t{
-      integer("window", &Params::window, 1, 100000, "samples", "centred window W"),
-      real("threshold", &Params::threshold, 0.0, 1e12, "(rad/s)^2", "decision threshold on the mean |w|^2")};
+  static const ParamTable<Params> t{integer("window", &Params::window, 1, 100000, "samples", "centred window W"),
+                                    real("threshold", &Params::threshold, 0.0, 1e12, "(rad/s)^2", "decision threshold on the mean |w|^2")};
   return t;
 }
 

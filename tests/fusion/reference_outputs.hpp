@@ -27,16 +27,16 @@ inline std::filesystem::path reference_root() {
 }
 
 /// Skips (or fails under CI=true) when the reference folder or the BROAD data is missing.
-#define IMUBENCH_REQUIRE_REFERENCE(name)                                                             \
-  do {                                                                                               \
-    IMUBENCH_REQUIRE_DATA("broad");                                                                  \
-    const auto imubench_ref_ = ::imubench::test::reference_root() / (name);                          \
-    if (!std::filesystem::is_directory(imubench_ref_)) {                                             \
-      const std::string imubench_msg_ = "reference outputs not found: " + imubench_ref_.string() +   \
-                                        " (set IMUBENCH_REFERENCE to the folder holding them)";      \
-      if (::imubench::test::in_ci()) FAIL() << imubench_msg_ << " — CI=true requires them";          \
-      GTEST_SKIP() << imubench_msg_;                                                                 \
-    }                                                                                                \
+#define IMUBENCH_REQUIRE_REFERENCE(name)                                                                                     \
+  do {                                                                                                                       \
+    IMUBENCH_REQUIRE_DATA("broad");                                                                                          \
+    const auto imubench_ref_ = ::imubench::test::reference_root() / (name);                                                  \
+    if (!std::filesystem::is_directory(imubench_ref_)) {                                                                     \
+      const std::string imubench_msg_ =                                                                                      \
+          "reference outputs not found: " + imubench_ref_.string() + " (set IMUBENCH_REFERENCE to the folder holding them)"; \
+      if (::imubench::test::in_ci()) FAIL() << imubench_msg_ << " — CI=true requires them";                                  \
+      GTEST_SKIP() << imubench_msg_;                                                                                         \
+    }                                                                                                                        \
   } while (0)
 
 /// The reference quaternions `var` (N×4, [w x y z]) of one trial.

@@ -41,13 +41,13 @@ nlohmann::json reference(const std::string& file) {
 
 // |ours − theirs| per component, the largest of the three.
 double largest_difference(const OrientationRmse& a, const OrientationRmse& b) {
-  return std::max({std::abs(a.total_deg - b.total_deg), std::abs(a.heading_deg - b.heading_deg),
-                   std::abs(a.inclination_deg - b.inclination_deg)});
+  return std::max(
+      {std::abs(a.total_deg - b.total_deg), std::abs(a.heading_deg - b.heading_deg), std::abs(a.inclination_deg - b.inclination_deg)});
 }
 
 void print(const char* what, const std::string& id, const OrientationRmse& ours, const OrientationRmse& ref) {
-  std::printf("%s %s total %.4f (ref %.4f) heading %.4f (%.4f) incl %.4f (%.4f)\n", what, id.c_str(), ours.total_deg,
-              ref.total_deg, ours.heading_deg, ref.heading_deg, ours.inclination_deg, ref.inclination_deg);
+  std::printf("%s %s total %.4f (ref %.4f) heading %.4f (%.4f) incl %.4f (%.4f)\n", what, id.c_str(), ours.total_deg, ref.total_deg,
+              ours.heading_deg, ref.heading_deg, ours.inclination_deg, ref.inclination_deg);
 }
 
 void check_published(const std::string& filter, const ParamSet& ps, const std::string& ref_file, double tol_deg) {
@@ -72,8 +72,8 @@ void check_published(const std::string& filter, const ParamSet& ps, const std::s
 }
 
 /// Ours against the score of a reference library's outputs, per trial; returns our mean total.
-double check_reference_scores(const std::string& filter, const ParamSet& ps, const std::string& ref_dir,
-                              const std::string& var, double tol_deg) {
+double check_reference_scores(const std::string& filter, const ParamSet& ps, const std::string& ref_dir, const std::string& var,
+                              double tol_deg) {
   auto ds = datasets::make_dataset("broad");
   double worst = 0.0, sum = 0.0, ref_sum = 0.0;
   int n = 0;
@@ -87,15 +87,13 @@ double check_reference_scores(const std::string& filter, const ParamSet& ps, con
     sum += r.total_deg, ref_sum += ref.total_deg, ++n;
   }
   EXPECT_EQ(n, 9);
-  std::printf("%s: mean total %.4f deg (reference %.4f), largest per-trial deviation %.3g deg\n", filter.c_str(),
-              sum / n, ref_sum / n, worst);
+  std::printf("%s: mean total %.4f deg (reference %.4f), largest per-trial deviation %.3g deg\n", filter.c_str(), sum / n, ref_sum / n,
+              worst);
   return sum / n;
 }
 
-const ParamSet kMadgwickBroad{{"beta", 0.12},
-                              {"mag_ref", std::string("xio2011")},
-                              {"precision", std::string("float32")},
-                              {"init", std::string("broad_example")}};
+const ParamSet kMadgwickBroad{
+    {"beta", 0.12}, {"mag_ref", std::string("xio2011")}, {"precision", std::string("float32")}, {"init", std::string("broad_example")}};
 }  // namespace
 
 TEST(BroadData, MadgwickXio2011Float32ReproducesPublishedPerTrialWithin0p01Deg) {
@@ -108,8 +106,7 @@ TEST(BroadData, MadgwickXio2011Float32ReproducesPublishedPerTrialWithin0p01Deg) 
 // to 0.38 deg (the next test).
 TEST(BroadData, MahonyFloat32ReproducesPublishedPerTrialWithin0p01Deg) {
   IMUBENCH_REQUIRE_DATA("broad/reference/results_mahony_average_rmse.json");
-  check_published("mahony",
-                  {{"kp", 0.74}, {"ki", 0.0012}, {"precision", std::string("float32")}, {"init", std::string("broad_example")}},
+  check_published("mahony", {{"kp", 0.74}, {"ki", 0.0012}, {"precision", std::string("float32")}, {"init", std::string("broad_example")}},
                   "results_mahony_average_rmse.json", 0.01);
 }
 
@@ -119,8 +116,7 @@ TEST(BroadData, MahonyFromTheTriadStartDiffersFromThePublishedByMoreThan0p1Deg) 
   auto ds = datasets::make_dataset("broad");
   double worst = 0.0;
   for (const auto& id : ds->recordings()) {
-    const OrientationRmse r = run_broad("mahony", {{"kp", 0.74}, {"ki", 0.0012}, {"precision", std::string("float32")}},
-                                        ds->load(id));
+    const OrientationRmse r = run_broad("mahony", {{"kp", 0.74}, {"ki", 0.0012}, {"precision", std::string("float32")}}, ds->load(id));
     const double pub = ref.at("trials").at(id).at("tagp_parameters").at("total_rmse_deg").get<double>();
     worst = std::max(worst, std::abs(r.total_deg - pub));
   }
@@ -149,8 +145,8 @@ TEST(BroadData, VqfEarlyRejectionFormScoresBelowTheAuthorsForm) {
   for (const auto& id : ds->recordings()) {
     const auto rec = ds->load(id);
     const OrientationRmse a = run_broad("vqf", {}, rec), e = run_broad("vqf", {{"form", std::string("early_rejection")}}, rec);
-    std::printf("vqf %s authors total %.4f heading %.4f incl %.4f | early_rejection total %.4f heading %.4f incl %.4f\n",
-                id.c_str(), a.total_deg, a.heading_deg, a.inclination_deg, e.total_deg, e.heading_deg, e.inclination_deg);
+    std::printf("vqf %s authors total %.4f heading %.4f incl %.4f | early_rejection total %.4f heading %.4f incl %.4f\n", id.c_str(),
+                a.total_deg, a.heading_deg, a.inclination_deg, e.total_deg, e.heading_deg, e.inclination_deg);
     authors += a.total_deg, early += e.total_deg;
   }
   std::printf("vqf mean total: authors %.4f, early_rejection %.4f\n", authors / 9, early / 9);

@@ -120,8 +120,7 @@ TEST(FusionAhrs, AccelerationRejectionIgnoresTheAccelerometerThenRecoversAfterTh
     }
     EXPECT_EQ(diag(off, "accelerometer_ignored"), 0.0);
   }
-  std::printf("inclination error in the first 5 s of the disturbance: %.3f deg rejected, %.3f deg without\n", held_err,
-              off_err);
+  std::printf("inclination error in the first 5 s of the disturbance: %.3f deg rejected, %.3f deg without\n", held_err, off_err);
   EXPECT_LT(held_err, 0.1);
   EXPECT_GT(off_err, 10.0);
 }

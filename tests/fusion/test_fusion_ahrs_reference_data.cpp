@@ -20,8 +20,8 @@ TEST(FusionAhrsReferenceData, DefaultsEqualXioLibraryWithin0p05DegEverySample) {
     FusionAhrs f({});
     const FilterOutput out = f.run(ds->load(id).series, true, false);
     const Deviation d = deviation(out.q_eb, reference_quats("fusion", id, "quat"));
-    std::printf("fusion_ahrs %s: max %.3g deg (sample %zu), mean %.3g deg over %zu samples\n", id.c_str(), d.max_deg,
-                d.worst_sample, d.mean_deg, d.n);
+    std::printf("fusion_ahrs %s: max %.3g deg (sample %zu), mean %.3g deg over %zu samples\n", id.c_str(), d.max_deg, d.worst_sample,
+                d.mean_deg, d.n);
     EXPECT_LT(d.max_deg, 0.05) << id << " sample " << d.worst_sample;
     worst = std::max(worst, d.max_deg), mean_sum += d.mean_deg, ++n;
   }
@@ -42,7 +42,7 @@ TEST(FusionAhrsReferenceData, ExactInverseSqrtDepartsFurtherFromTheLibrary) {
   exact.inverse_sqrt = "exact";
   const Deviation a = deviation(FusionAhrs({}).run(rec.series, true, false).q_eb, ref);
   const Deviation e = deviation(FusionAhrs(exact).run(rec.series, true, false).q_eb, ref);
-  std::printf("fusion_ahrs %s: approximate max %.3g mean %.3g, exact max %.3g mean %.3g deg\n", id.c_str(), a.max_deg,
-              a.mean_deg, e.max_deg, e.mean_deg);
+  std::printf("fusion_ahrs %s: approximate max %.3g mean %.3g, exact max %.3g mean %.3g deg\n", id.c_str(), a.max_deg, a.mean_deg,
+              e.max_deg, e.mean_deg);
   EXPECT_GT(e.mean_deg, 2.0 * a.mean_deg);
 }

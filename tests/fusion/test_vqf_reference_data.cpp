@@ -22,8 +22,8 @@ void check_against_authors(const std::string& mode, const std::string& var) {
     Vqf f(p);
     const FilterOutput out = f.run(rec.series, true, false);
     const Deviation d = deviation(out.q_eb, reference_quats("vqf", id, var));
-    std::printf("vqf %s %s: max %.3g deg (sample %zu), mean %.3g deg over %zu samples\n", mode.c_str(), id.c_str(),
-                d.max_deg, d.worst_sample, d.mean_deg, d.n);
+    std::printf("vqf %s %s: max %.3g deg (sample %zu), mean %.3g deg over %zu samples\n", mode.c_str(), id.c_str(), d.max_deg,
+                d.worst_sample, d.mean_deg, d.n);
     EXPECT_LT(d.max_deg, 0.01) << id << " sample " << d.worst_sample;
     worst = std::max(worst, d.max_deg), mean_sum += d.mean_deg, ++n;
   }

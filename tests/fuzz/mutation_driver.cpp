@@ -24,9 +24,39 @@ std::uint64_t splitmix64(std::uint64_t& s) {
   return z ^ (z >> 31);
 }
 
-const char* const kTokens[] = {"nan", "inf", "-inf", "1e999", "5e-324", "0x1p3", "\"", "\"\"", ",", ";", "\n", "\r\n", "\t", "",
-                               "-", "+", "e", "2147483647", "4294967295", "-1", "\xff\xff\xff\x7f", "\x00\x00\x00\x00", "[", "]",
-                               "{", "}", ":", "null", "true", "\"A\"", "1e308", "MATLAB", "\x89HDF\r\n\x1a\n"};
+const char* const kTokens[] = {"nan",
+                               "inf",
+                               "-inf",
+                               "1e999",
+                               "5e-324",
+                               "0x1p3",
+                               "\"",
+                               "\"\"",
+                               ",",
+                               ";",
+                               "\n",
+                               "\r\n",
+                               "\t",
+                               "",
+                               "-",
+                               "+",
+                               "e",
+                               "2147483647",
+                               "4294967295",
+                               "-1",
+                               "\xff\xff\xff\x7f",
+                               "\x00\x00\x00\x00",
+                               "[",
+                               "]",
+                               "{",
+                               "}",
+                               ":",
+                               "null",
+                               "true",
+                               "\"A\"",
+                               "1e308",
+                               "MATLAB",
+                               "\x89HDF\r\n\x1a\n"};
 
 std::string mutate(const std::string& in, const std::vector<std::string>& seeds, std::uint64_t& rng) {
   std::string s = in;
@@ -40,7 +70,9 @@ std::string mutate(const std::string& in, const std::vector<std::string>& seeds,
       case 1:
         if (!s.empty()) s[std::min(pos, s.size() - 1)] = static_cast<char>(splitmix64(rng) & 0xFF);
         break;
-      case 2: s.insert(pos, kTokens[splitmix64(rng) % (sizeof(kTokens) / sizeof(*kTokens))]); break;
+      case 2:
+        s.insert(pos, kTokens[splitmix64(rng) % (sizeof(kTokens) / sizeof(*kTokens))]);
+        break;
       case 3:
         if (!s.empty()) s.erase(pos, 1 + splitmix64(rng) % 16);
         break;
@@ -55,7 +87,9 @@ std::string mutate(const std::string& in, const std::vector<std::string>& seeds,
         if (!o.empty()) s = s.substr(0, pos) + o.substr(splitmix64(rng) % o.size());
         break;
       }
-      default: s.resize(pos); break;  // truncate
+      default:
+        s.resize(pos);
+        break;  // truncate
     }
   }
   return s.size() > (1u << 20) ? s.substr(0, 1u << 20) : s;
@@ -76,9 +110,12 @@ int main(int argc, char** argv) {
   };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--iterations" && i + 1 < argc) iterations = std::stol(argv[++i]);
-    else if (a == "--seconds" && i + 1 < argc) seconds = std::stod(argv[++i]);
-    else if (a == "--seed" && i + 1 < argc) rng = std::stoull(argv[++i]);
+    if (a == "--iterations" && i + 1 < argc)
+      iterations = std::stol(argv[++i]);
+    else if (a == "--seconds" && i + 1 < argc)
+      seconds = std::stod(argv[++i]);
+    else if (a == "--seed" && i + 1 < argc)
+      rng = std::stoull(argv[++i]);
     else if (std::filesystem::is_directory(a)) {
       std::vector<std::filesystem::path> files;
       for (const auto& e : std::filesystem::directory_iterator(a))

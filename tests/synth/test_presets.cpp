@@ -21,7 +21,8 @@ TEST(SynthPresets, EveryEmbeddedPresetValidatesWithEveryScenario) {
 }
 
 TEST(SynthPresets, UnknownPresetKeyNamesThePresetFileAndLine) {
-  const toml::table preset = toml::parse(std::string_view("[acc]\nacc_noise_sd_mg = 1.0\nacc_nosie_sd_mg = 2.0\n"), std::string_view("synth/presets/typo.toml"));
+  const toml::table preset =
+      toml::parse(std::string_view("[acc]\nacc_noise_sd_mg = 1.0\nacc_nosie_sd_mg = 2.0\n"), std::string_view("synth/presets/typo.toml"));
   cfg::Context ctx;
   ctx.origin = "user.toml";
   cfg::Section s(ctx, "synth.sensor.acc", nullptr, preset["acc"].as_table());
@@ -36,8 +37,8 @@ TEST(SynthPresets, UnknownPresetKeyNamesThePresetFileAndLine) {
 
 TEST(SynthPresets, UserKeyInAnotherUnitStillReadsThePresetKey) {
   // The preset's acc_noise_sd_mg is overridden, not unknown, when the user writes it in g.
-  EXPECT_NO_THROW((void)test::scenario_from(
-      "[source]\nscenario = \"limb_pitch\"\npreset = \"ideal\"\n[synth.sensor.acc]\nacc_noise_sd_g = 0.001\n"));
+  EXPECT_NO_THROW(
+      (void)test::scenario_from("[source]\nscenario = \"limb_pitch\"\npreset = \"ideal\"\n[synth.sensor.acc]\nacc_noise_sd_g = 0.001\n"));
 }
 
 TEST(SynthPresets, ForScenarioOverridesApplyOnlyToTheirScenario) {

@@ -80,8 +80,11 @@ TEST(SynthAttitude, Rk4OfOmegaMatchesAttitudeTo1e9AllScenarios) {
   check_attitude("daily_activity", "[synth.daily_activity]\nfirst_rest_s = 4.0\n", 3.0);
   const std::string vary = "gait_cadence_cv = 0.05\ngait_amp_cv = 0.1\nbout_drift = 0.3\ntransition_prob = 0.5\n";
   check_attitude("daily_activity", "[synth.daily_activity]\nfirst_rest_s = 4.0\n" + vary, 3.0);
-  check_attitude("daily_activity", "[synth.daily_activity]\nfirst_rest_s = 4.0\nplacement = \"foot\"\nfoot_walk_stance = 0.6\n"
-                 "foot_run_stance = 0.35\nweights = { walk = 0.5, run = 0.5 }\n" + vary, 3.0);
+  check_attitude("daily_activity",
+                 "[synth.daily_activity]\nfirst_rest_s = 4.0\nplacement = \"foot\"\nfoot_walk_stance = 0.6\n"
+                 "foot_run_stance = 0.35\nweights = { walk = 0.5, run = 0.5 }\n" +
+                     vary,
+                 3.0);
   check_attitude("limb_pitch", "[synth.limb_pitch]\nintensity = \"mixed\"\nhigh_acc_rms_dps2 = 900.0\nlow_rate_rms_dps = 20.0\n", 0.0);
   check_attitude("random_rotation_3d", "[synth.random_rotation_3d]\nspeed = \"fast\"\nbreaks = true\n", 0.0);
   check_attitude("calib_six_position", "[synth.calib_six_position]\nlead_rest_s = 1.0\nsets = 1\n", 0.0);

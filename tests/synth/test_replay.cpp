@@ -35,8 +35,9 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(SynthReplay, ReplayedLimbMotionGivesBackItsIdealReadingsTo1e12) {
-  const ImuSeries x = test::scenario_from("[source]\nscenario = \"limb_pitch\"\npreset = \"ideal\"\nduration_s = 20.0\n"
-                                          "[synth.limb_pitch]\nintensity = \"mixed\"\n")
+  const ImuSeries x = test::scenario_from(
+                          "[source]\nscenario = \"limb_pitch\"\npreset = \"ideal\"\nduration_s = 20.0\n"
+                          "[synth.limb_pitch]\nintensity = \"mixed\"\n")
                           .generate(derive(5, 1), derive(5, 0))
                           .series;
   const Truth& T = *x.truth;

@@ -33,7 +33,8 @@ TEST(SynthVariability, ModulatedPhaseGainAndFootSwingHaveExactDerivativesTo1e6) 
     const D2 a = m.phase(w0, tau), b = m.phase(w0, tau - h), c = m.phase(w0, tau + h);
     const D2 g = m.gain(tau), gb = m.gain(tau - h), gc = m.gain(tau + h);
     const D2 f = foot_swing(0.7, 0.6, D2{0.5 * a.v, 0.5 * a.d, 0.5 * a.dd});
-    const D2 fb = foot_swing(0.7, 0.6, D2{0.5 * b.v, 0.5 * b.d, 0.5 * b.dd}), fc = foot_swing(0.7, 0.6, D2{0.5 * c.v, 0.5 * c.d, 0.5 * c.dd});
+    const D2 fb = foot_swing(0.7, 0.6, D2{0.5 * b.v, 0.5 * b.d, 0.5 * b.dd}),
+             fc = foot_swing(0.7, 0.6, D2{0.5 * c.v, 0.5 * c.d, 0.5 * c.dd});
     err = std::max({err, std::fabs((c.v - b.v) / (2 * h) - a.d) / w0, std::fabs((c.d - b.d) / (2 * h) - a.dd) / (w0 * w0),
                     std::fabs((gc.v - gb.v) / (2 * h) - g.d), std::fabs((gc.d - gb.d) / (2 * h) - g.dd) / 10.0,
                     std::fabs((fc.v - fb.v) / (2 * h) - f.d) / 10.0, std::fabs((fc.d - fb.d) / (2 * h) - f.dd) / 100.0});
@@ -55,9 +56,9 @@ TEST(SynthVariability, CadenceModulationRmsIsTheConfiguredCvWithin25Percent) {
 }
 
 TEST(SynthVariability, FootStanceOfSixtyPercentLeavesTheFootStill50To62PercentOfAWalk) {
-  const ImuSeries x = one(
-      "[source]\nscenario = \"daily_activity\"\npreset = \"ideal\"\n[synth.daily_activity]\nplacement = \"foot\"\n"
-      "weights = { walk = 1.0 }\nfirst_rest_s = 5.0\nfoot_walk_stance = 0.6\ngait_cadence_cv = 0.03\n");
+  const ImuSeries x =
+      one("[source]\nscenario = \"daily_activity\"\npreset = \"ideal\"\n[synth.daily_activity]\nplacement = \"foot\"\n"
+          "weights = { walk = 1.0 }\nfirst_rest_s = 5.0\nfoot_walk_stance = 0.6\ngait_cadence_cv = 0.03\n");
   const Truth& T = *x.truth;
   std::size_t still = 0, walking = 0;
   for (std::size_t k = 0; k < x.size(); ++k)
@@ -103,8 +104,11 @@ TEST(SynthVariability, LimbAccAndRateRmsReachTheirKeysWithin5Percent) {
     double sum = 0.0;
     const int trials = 20;
     for (int trial = 0; trial < trials; ++trial) {
-      const ImuSeries x = one("[source]\nscenario = \"limb_pitch\"\npreset = \"ideal\"\nfs_hz = 200.0\n[synth.limb_pitch]\n"
-                              "intensity = \"high\"\n" + std::string(key) + "\n", trial);
+      const ImuSeries x =
+          one("[source]\nscenario = \"limb_pitch\"\npreset = \"ideal\"\nfs_hz = 200.0\n[synth.limb_pitch]\n"
+              "intensity = \"high\"\n" +
+                  std::string(key) + "\n",
+              trial);
       const Truth& T = *x.truth;
       double ss = 0.0;
       std::size_t n = 0;
@@ -122,8 +126,8 @@ TEST(SynthVariability, MixedHighSegmentLengthSetsTheHighFraction) {
   auto high_fraction = [](const std::string& extra) {
     double hi = 0.0, all = 0.0;
     for (int trial = 0; trial < 20; ++trial) {
-      const ImuSeries x = one("[source]\nscenario = \"limb_pitch\"\npreset = \"ideal\"\n[synth.limb_pitch]\nintensity = \"mixed\"\n" + extra,
-                              trial);
+      const ImuSeries x =
+          one("[source]\nscenario = \"limb_pitch\"\npreset = \"ideal\"\n[synth.limb_pitch]\nintensity = \"mixed\"\n" + extra, trial);
       for (std::size_t k = 0; k < x.size(); ++k)
         if (x.truth->active[k]) {
           all += 1.0;
