@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Set-up; the release pass; the sanitizer pass (AddressSanitizer + UBSan + float-cast-overflow).
 #   scripts/test.sh [--no-asan]
+#   TEST_SH_ALONGSIDE=CMD scripts/test.sh: CMD runs after the release tests while the sanitizer
+#                 pass builds in the background (.ci/run's checks: they use the release binary and
+#                 leave cores idle that the build takes); a failing CMD fails the script
 #   ASAN_ENGINE=1 scripts/test.sh: test_engine too (config parser, run folder, engine) sanitized,
 #                 the algorithm families linked from the release build (IMUBENCH_FAMILIES_FROM)
 #   ASAN_ALL=1 scripts/test.sh: every unit test sanitized, the families too
@@ -35,18 +38,34 @@ t0=$(date +%s)
 "$here/scripts/build.sh" release release_checks $release_unit
 t1=$(date +%s)
 echo "test.sh: release build took $((t1 - t0)) s"
+# The sanitizer pass builds in the background while the release tests run (ctest leaves most of
+# the two cores idle); its log is shown when it is done.
+asan_pid=""
+if [ -n "$asan_targets" ]; then
+  cmake --preset asan -S "$here" "${families_from[@]}" > /dev/null
+  # shellcheck disable=SC2086
+  "$here/scripts/build.sh" asan $asan_targets > "$here/build/asan-build.log" 2>&1 &
+  asan_pid=$!
+  trap '[ -n "$asan_pid" ] && kill "$asan_pid" 2> /dev/null || true' EXIT
+fi
 # -L: the unit tests built here and the data and cli tests (a unit executable of the other pass is
 # an unlabelled NOT_BUILT placeholder here; the fuzz targets are built only by the asan pass)
 ctest --test-dir "$here/build/release" -L 'unit|data|cli' $([ -n "$asan_targets" ] && echo -LE fuzz) \
   --output-on-failure -j "$(nproc)"
 t2=$(date +%s)
 echo "test.sh: release tests took $((t2 - t1)) s"
-if [ -n "$asan_targets" ]; then
-  cmake --preset asan -S "$here" "${families_from[@]}" > /dev/null
-  # shellcheck disable=SC2086
-  "$here/scripts/build.sh" asan $asan_targets
+if [ -n "${TEST_SH_ALONGSIDE:-}" ]; then
+  bash -c "$TEST_SH_ALONGSIDE"
+  echo "test.sh: alongside ($TEST_SH_ALONGSIDE) took $(( $(date +%s) - t2 )) s"
+fi
+if [ -n "$asan_pid" ]; then
+  status=0
+  wait "$asan_pid" || status=$?
+  asan_pid=""
+  tail -n 3 "$here/build/asan-build.log"
+  [ "$status" = 0 ] || { cat "$here/build/asan-build.log"; echo "test.sh: asan build failed" >&2; exit 1; }
   t3=$(date +%s)
-  echo "test.sh: asan build took $((t3 - t2)) s"
+  echo "test.sh: asan build done $((t3 - t1)) s after the release build"
   ASAN_OPTIONS=detect_leaks=0 ctest --test-dir "$here/build/asan" -L unit --output-on-failure -j "$(nproc)"
   echo "test.sh: asan unit tests took $(( $(date +%s) - t3 )) s"
 fi

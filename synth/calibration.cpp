@@ -99,57 +99,62 @@ class Session final : public Motion {
         }
         hold(q, draw(script, c_.hold_s), label(pose_name(i)), true);
       }
-    } else {  // calib_gyro_rotations
-      const bool all = c_.mode == "all";
-      Quat q = six[4];
-      if (c_.rest_pose && c_.lead_rest_s > 0.0)
-        hold(q, c_.lead_rest_s, label("pose_rest"), true);
-      else
-        hold(q, c_.lead_rest_s, -1);
-      int n_turn = 0, n_pose = 0;
-      auto h = [&](const Quat& qq) { hold(qq, draw(script, c_.hold_s), label(pose_name(n_pose++)), true); };
-      if (all || c_.mode == "known_angle") {
-        const int up[3] = {0, 2, 4};
-        for (int a = 0; a < 3; ++a) {
-          const Quat qa = six[up[a]];
-          move_to(q, qa);
-          q = qa;
-          h(q);
-          for (long k = 0; k < c_.n_turns; ++k) {
-            const double ang = (k % 2 == 0 ? 1.0 : -1.0) * c_.turn_deg * kDegToRad;
-            q = turn(q, Vec3::Unit(a), ang, draw(script, c_.turn_rate), label(turn_name(n_turn++)));
-            h(q);
-          }
-        }
-      }
-      if (all || c_.mode == "tilt") {
+    } else {
+      gyro_rotations(script, six);
+    }
+    natural_duration = t_ + 1.0;
+    hold(pieces_.back().q0 * axis_angle(pieces_.back().axis, pieces_.back().angle), 1.0, -1);
+  }
+
+  /// calib_gyro_rotations: the known-angle turns about each axis, tilts and yaws, as c_.mode asks.
+  void gyro_rotations(SeqRng& script, const Quat six[6]) {
+    const bool all = c_.mode == "all";
+    Quat q = six[4];
+    if (c_.rest_pose && c_.lead_rest_s > 0.0)
+      hold(q, c_.lead_rest_s, label("pose_rest"), true);
+    else
+      hold(q, c_.lead_rest_s, -1);
+    int n_turn = 0, n_pose = 0;
+    auto h = [&](const Quat& qq) { hold(qq, draw(script, c_.hold_s), label(pose_name(n_pose++)), true); };
+    if (all || c_.mode == "known_angle") {
+      const int up[3] = {0, 2, 4};
+      for (int a = 0; a < 3; ++a) {
+        const Quat qa = six[up[a]];
+        move_to(q, qa);
+        q = qa;
         h(q);
-        for (long k = 1; k < c_.n_poses; ++k) {
-          const double az = 2.0 * kPi * script.uniform();
-          const Vec3 axis_e(std::cos(az), std::sin(az), 0.0);
-          const Vec3 axis_b = q.conjugate() * axis_e;
-          q = turn(q, axis_b, draw(script, c_.tilt) * (script.uniform() < 0.5 ? -1 : 1), draw(script, c_.turn_rate),
-                   label(turn_name(n_turn++)));
-          h(q);
-        }
-      }
-      if (all || c_.mode == "yaw") {
-        if (c_.mode == "yaw") {
-          const Quat tilted = random_rotation(script);
-          move_to(q, tilted);
-          q = tilted;
-        }
-        h(q);
-        for (long k = 1; k < c_.n_poses; ++k) {
-          const Vec3 axis_b = q.conjugate() * Vec3::UnitZ();
-          q = turn(q, axis_b, draw(script, c_.yaw) * (script.uniform() < 0.5 ? -1 : 1), draw(script, c_.turn_rate),
-                   label(turn_name(n_turn++)));
+        for (long k = 0; k < c_.n_turns; ++k) {
+          const double ang = (k % 2 == 0 ? 1.0 : -1.0) * c_.turn_deg * kDegToRad;
+          q = turn(q, Vec3::Unit(a), ang, draw(script, c_.turn_rate), label(turn_name(n_turn++)));
           h(q);
         }
       }
     }
-    natural_duration = t_ + 1.0;
-    hold(pieces_.back().q0 * axis_angle(pieces_.back().axis, pieces_.back().angle), 1.0, -1);
+    if (all || c_.mode == "tilt") {
+      h(q);
+      for (long k = 1; k < c_.n_poses; ++k) {
+        const double az = 2.0 * kPi * script.uniform();
+        const Vec3 axis_e(std::cos(az), std::sin(az), 0.0);
+        const Vec3 axis_b = q.conjugate() * axis_e;
+        q = turn(q, axis_b, draw(script, c_.tilt) * (script.uniform() < 0.5 ? -1 : 1), draw(script, c_.turn_rate),
+                 label(turn_name(n_turn++)));
+        h(q);
+      }
+    }
+    if (all || c_.mode == "yaw") {
+      if (c_.mode == "yaw") {
+        const Quat tilted = random_rotation(script);
+        move_to(q, tilted);
+        q = tilted;
+      }
+      h(q);
+      for (long k = 1; k < c_.n_poses; ++k) {
+        const Vec3 axis_b = q.conjugate() * Vec3::UnitZ();
+        q = turn(q, axis_b, draw(script, c_.yaw) * (script.uniform() < 0.5 ? -1 : 1), draw(script, c_.turn_rate),
+                 label(turn_name(n_turn++)));
+        h(q);
+      }
+    }
   }
 
   void eval(double t, MotionSample& o) const override {
