@@ -4,25 +4,21 @@
 #   TEST_SH_ALONGSIDE=CMD scripts/test.sh: CMD runs after the release tests while the sanitizer
 #                 pass builds in the background (.ci/run's checks: they use the release binary and
 #                 leave cores idle that the build takes); a failing CMD fails the script
-#   ASAN_ENGINE=1 scripts/test.sh: test_engine too (config parser, run folder, engine) sanitized,
-#                 the algorithm families linked from the release build (IMUBENCH_FAMILIES_FROM)
-#   ASAN_ALL=1 scripts/test.sh: every unit test sanitized, the families too
+#   ASAN_ALL=1 scripts/test.sh: every unit test sanitized, the algorithm families too
 # Each unit-test executable is built once, in one of the two passes. The sanitizer pass takes what
-# fits CI's 15 minutes on 2 cores, in order of what a memory error there would cost: the readers and
-# their fuzz targets (test_datasets, fuzz_*), the core math (test_core), the synthesizer (test_synth).
-# Measured on a fresh clone (docs/status.md): ASAN_ENGINE adds about 150 s, ASAN_ALL about 13 minutes.
+# fits CI's 15 minutes on 2 cores: everything but the algorithm families, which it links from the
+# release build (IMUBENCH_FAMILIES_FROM) — the readers and their fuzz targets (test_datasets,
+# fuzz_*, the config parser's fuzz_config), the engine (test_engine), the core math (test_core),
+# the synthesizer (test_synth). The families' unit tests (test_calibration, test_detection,
+# test_fusion) run in the release pass; ASAN_ALL sanitizes them too (measured in docs/status.md).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 asan=1
 [ "${1:-}" = "--no-asan" ] && asan=0
 "$here/scripts/setup.sh"
-asan_targets="test_datasets fuzz_csv fuzz_mat fuzz_model test_core test_synth"
-release_unit="test_calibration test_detection test_fusion test_engine"
-families_from=(-DIMUBENCH_FAMILIES_FROM=)
-if [ "${ASAN_ENGINE:-0}" = 1 ]; then
-  asan_targets="$asan_targets test_engine" release_unit="test_calibration test_detection test_fusion"
-  families_from=(-DIMUBENCH_FAMILIES_FROM="$here/build/release")
-fi
+asan_targets="test_datasets fuzz_csv fuzz_mat fuzz_model fuzz_config test_core test_synth test_engine"
+release_unit="test_calibration test_detection test_fusion"
+families_from=(-DIMUBENCH_FAMILIES_FROM="$here/build/release")
 if [ "${ASAN_ALL:-0}" = 1 ]; then
   asan_targets="unit_tests" release_unit="" families_from=(-DIMUBENCH_FAMILIES_FROM=)
 fi

@@ -80,7 +80,7 @@ set_tests_properties(cli_io PROPERTIES LABELS "cli")
 add_test(NAME campaign COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/campaign/campaign.py $<TARGET_FILE:imubench> ${IMUBENCH_SOURCE_DIR})
 set_tests_properties(campaign PROPERTIES LABELS "cli" TIMEOUT 600)
 
-# Fuzz targets for the CSV, .mat and MODEL.json readers (tests/fuzz). By default each links the
+# Fuzz targets for the CSV, .mat and MODEL.json readers and the config (TOML) parser (tests/fuzz). By default each links the
 # seeded mutation driver, which ctest runs for a fixed number of mutants (the time limit is only a
 # cap), labelled unit and fuzz: the asan preset runs them under ASan + UBSan. The .mat target's
 # seeds are the v5 files: mutants of a v7.3 file reach a heap-use-after-free inside Debian's HDF5
@@ -92,10 +92,17 @@ file(GLOB fuzz_seeds_csv CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.cs
 file(GLOB fuzz_seeds_mat CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.mat)
 list(FILTER fuzz_seeds_mat EXCLUDE REGEX "v73")
 file(GLOB fuzz_seeds_model CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/*.json)
+file(GLOB fuzz_seeds_config CONFIGURE_DEPENDS ${IMUBENCH_SOURCE_DIR}/experiments/configs/*.toml
+     ${IMUBENCH_SOURCE_DIR}/experiments/configs/*/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/configs/*.toml)
 set(fuzz_mutants_csv 20000)
 set(fuzz_mutants_mat 2000)
 set(fuzz_mutants_model 20000)
-foreach(reader csv mat model)
+set(fuzz_mutants_config 2000)
+set(fuzz_lib_csv imubench_datasets)
+set(fuzz_lib_mat imubench_datasets)
+set(fuzz_lib_model imubench_datasets)
+set(fuzz_lib_config imubench_engine imubench_algorithms)
+foreach(reader csv mat model config)
   if(IMUBENCH_LIBFUZZER)
     add_executable(fuzz_${reader} fuzz/fuzz_${reader}.cpp)
     target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
@@ -106,7 +113,8 @@ foreach(reader csv mat model)
     set_tests_properties(fuzz_${reader} PROPERTIES LABELS "unit;fuzz" TIMEOUT 300)
   endif()
   target_include_directories(fuzz_${reader} PRIVATE ${IMUBENCH_SOURCE_DIR})
-  target_link_libraries(fuzz_${reader} PRIVATE imubench_datasets)
+  target_compile_definitions(fuzz_${reader} PRIVATE IMUBENCH_SOURCE_DIR="${IMUBENCH_SOURCE_DIR}")
+  target_link_libraries(fuzz_${reader} PRIVATE ${fuzz_lib_${reader}})
   set_property(GLOBAL APPEND PROPERTY IMUBENCH_unit_TEST_TARGETS fuzz_${reader})
 endforeach()
 

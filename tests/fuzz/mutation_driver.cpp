@@ -56,7 +56,20 @@ const char* const kTokens[] = {"nan",
                                "\"A\"",
                                "1e308",
                                "MATLAB",
-                               "\x89HDF\r\n\x1a\n"};
+                               "\x89HDF\r\n\x1a\n",
+                               "=",  // TOML (the config target)
+                               "[[",
+                               "]]",
+                               "\"\"\"",
+                               "'",
+                               "#",
+                               ".",
+                               "1e9",
+                               "{ logspace = [0, 3, 100000000] }",
+                               "{ range = [1.0, nan, 1.0] }",
+                               "[quick]",
+                               "[[sweep]]",
+                               "needs = [\"x\"]"};
 
 std::string mutate(const std::string& in, const std::vector<std::string>& seeds, std::uint64_t& rng) {
   std::string s = in;
