@@ -24,7 +24,8 @@ for c in "${configs[@]}"; do
   out="$res/runs/$name"
   ts=$(date +%s)
   "$bin" run "$c" --out "$out" --progress=plain "${quick[@]}"
-  echo "reproduce.sh: $name took $(( $(date +%s) - ts )) s"
+  peak=$(python3 -c 'import json,sys; print(round(json.load(open(sys.argv[1]))["peak_rss_mib"]))' "$out/manifest.json")
+  echo "reproduce.sh: $name took $(( $(date +%s) - ts )) s, peak memory $peak MiB"
   # publish every file the run lists in tables/publish.csv to results/<publish>/ (copy, then rename)
   tail -n +2 "$out/tables/publish.csv" | while IFS=, read -r file publish; do
     mkdir -p "$res/$publish"

@@ -1,6 +1,7 @@
 #include "experiments/engine/manifest.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <Eigen/Core>
 #include <ceres/version.h>
@@ -25,6 +26,12 @@ std::string git_sha(const std::filesystem::path& dir) {
   return s.empty() ? "unknown" : s;
 }
 
+double peak_rss_mib() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux: ru_maxrss in KiB
+}
+
 void write_manifest(const std::filesystem::path& out, const Plan& plan, const std::string& config_path, std::size_t items_run,
                     std::size_t shard_k, std::size_t shard_n, double wall_s, const RunTimes& times) {
   const ExperimentConfig& cfg = plan.cfg;
@@ -42,6 +49,7 @@ void write_manifest(const std::filesystem::path& out, const Plan& plan, const st
   m["threads"] = omp_get_max_threads();
   m["wall_time_s"] = wall_s;
   m["prepare_time_s"] = times.prepare_s;
+  m["peak_rss_mib"] = peak_rss_mib();
   nlohmann::json by = nlohmann::json::object();
   for (const auto& [label, sec] : times.algorithm_s) by[label] = by.value(label, 0.0) + sec;
   m["algorithm_thread_time_s"] = by;

@@ -1,4 +1,4 @@
-// manifest.json: what produced a run (git sha, compiler, flags, dependency versions, threads, wall time).
+// manifest.json: what produced a run (git sha, compiler, flags, dependency versions, threads, wall time, peak memory).
 #pragma once
 
 #include <filesystem>
@@ -19,6 +19,8 @@ struct RunTimes {
 
 void write_manifest(const std::filesystem::path& out, const Plan& plan, const std::string& config_path, std::size_t items_run,
                     std::size_t shard_k, std::size_t shard_n, double wall_s, const RunTimes& times = {});
+/// The process's peak resident memory so far (MiB): a run's peak when written at its end.
+double peak_rss_mib();
 /// The short hash of a run's manifest identity (config hash + git sha), for table footnotes.
 std::string manifest_id(const std::filesystem::path& run_dir);
 /// `git rev-parse HEAD` of a folder (the workspace's root), or "unknown".

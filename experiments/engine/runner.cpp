@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -370,10 +371,15 @@ void merge_runs(const std::vector<std::string>& dirs, const std::string& out_s) 
       write_file_atomic(staging / f, read_file(fs::path(dirs.front()) / f));
     first.shard_k = first.shard_n = 1;
     write_binding(staging, first);
-    double wall = 0;
-    for (const auto& d : dirs) wall += nlohmann::json::parse(read_file(fs::path(d) / "manifest.json")).at("wall_time_s").get<double>();
+    double wall = 0, peak = 0;  // the shards' summed wall time, their largest peak memory
+    for (const auto& d : dirs) {
+      const auto shard = nlohmann::json::parse(read_file(fs::path(d) / "manifest.json"));
+      wall += shard.at("wall_time_s").get<double>();
+      peak = std::max(peak, shard.value("peak_rss_mib", 0.0));
+    }
     auto m = nlohmann::json::parse(read_file(fs::path(dirs.front()) / "manifest.json"));
     m["wall_time_s"] = wall;
+    m["peak_rss_mib"] = peak;
     m["merged_from"] = dirs;
     m["shard"] = "merged";
     write_file_atomic(staging / "manifest.json", m.dump(2) + "\n");
