@@ -78,6 +78,14 @@ class ParamTable {
     return p;
   }
 
+  /// Each field's name and its value in p, in table order (e.g. the key of a precomputation that
+  /// parameter sets with equal values share).
+  std::vector<std::pair<std::string, ParamValue>> values(const P& p) const {
+    std::vector<std::pair<std::string, ParamValue>> out;
+    for (const auto& f : fields_) out.emplace_back(f.spec.name, f.get(p));
+    return out;
+  }
+
   std::string names() const {
     std::string s;
     for (const auto& f : fields_) s += (s.empty() ? "" : ", ") + f.spec.name;

@@ -246,7 +246,7 @@ void Vqf::reset(double fs_hz, const Quat* initial) {
   s.bias = clipped(s.bias, c_.bias_clip);
 }
 
-[[gnu::always_inline]] inline void Vqf::mag_step(const Vec3& mag, const Quat& q6) {
+[[gnu::always_inline]] inline void Vqf::mag_step(const Vec3& mag, const Quat& q6, const Vec3& rest_gyr_lp) {
   if (mag.x() == 0.0 && mag.y() == 0.0 && mag.z() == 0.0) return;
   VqfState& s = state_;
   const Vec3 m_e = q6 * mag;
@@ -269,7 +269,7 @@ void Vqf::reset(double fs_hz, const Quat* initial) {
     // A new homogeneous field is accepted only after being consistent while the sensor rotates
     // (at rest a local disturbance would look consistent too).
     if (std::abs(nd[0] - s.mag_candidate_norm) < th * s.mag_candidate_norm && std::abs(nd[1] - s.mag_candidate_dip) < c_.mag_dip_th) {
-      if (s.rest_last_gyr_lp.norm() >= c_.mag_new_min_gyr) s.mag_candidate_t += c_.ts;
+      if (rest_gyr_lp.norm() >= c_.mag_new_min_gyr) s.mag_candidate_t += c_.ts;
       s.mag_candidate_norm += c_.k_mag_ref * (nd[0] - s.mag_candidate_norm);
       s.mag_candidate_dip += c_.k_mag_ref * (nd[1] - s.mag_candidate_dip);
       if (s.mag_dist_detected &&
@@ -311,26 +311,27 @@ void Vqf::reset(double fs_hz, const Quat* initial) {
 // A product of unit quaternions (unit to rounding, not renormalised, as the library).
 [[gnu::always_inline]] inline Quat Vqf::output(const Quat& q6) const { return sign_aligned(mag_ ? with_heading(q6) : q6, out_); }
 
+[[gnu::always_inline]] inline void Vqf::configure_from(double dt) {
+  configure(dt > 0.0 ? dt : 0.01);
+  const Quat q0 = state_.gyr_quat;
+  reset_state();
+  state_.gyr_quat = q0;
+}
+
 [[gnu::always_inline]] inline void Vqf::step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
-  if (!configured_) {
-    // No sampling rate was told: the coefficients follow the first sample interval.
-    configure(dt > 0.0 ? dt : 0.01);
-    const Quat q0 = state_.gyr_quat;
-    reset_state();
-    state_.gyr_quat = q0;
-  }
+  if (!configured_) configure_from(dt);
   gyr_step(gyr_b);
   acc_step(acc_b);
   // q_acc ⊗ q_gyr once for the heading and the output (the acc step has its own, before the bias).
   const Quat q6 = quat_6d();
-  if (const Vec3* m = mag_or_null(mag_b)) mag_step(*m, q6);
+  if (const Vec3* m = mag_or_null(mag_b)) mag_step(*m, q6, state_.rest_last_gyr_lp);
   out_ = output(q6);
 }
 
 void Vqf::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) { step(gyr_b, acc_b, mag_b, dt); }
 void Vqf::update_gyr(const Vec3& gyr_b) { gyr_step(gyr_b); }
 void Vqf::update_acc(const Vec3& acc_b) { acc_step(acc_b); }
-void Vqf::update_mag(const Vec3& mag_b) { mag_step(mag_b, quat_6d()); }
+void Vqf::update_mag(const Vec3& mag_b) { mag_step(mag_b, quat_6d(), state_.rest_last_gyr_lp); }
 
 [[gnu::always_inline]] inline void Vqf::run_loop(const ImuSeries& s, bool with_q, bool with_angle, FilterOutput& out) {
   const bool mag = uses_mag() && s.has_mag;
@@ -356,10 +357,78 @@ struct VqfLoops {
 };
 
 FilterOutput Vqf::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
+  const std::shared_ptr<const VqfInclinationPass> pass = std::move(preset_pass_);
+  preset_pass_.reset();
   FilterOutput out = begin_run(s, with_q, with_angle);
+  if (pass && mag_ && s.has_mag && pass->q6.size() == s.size()) {
+    heading_loop(s, *pass, with_q, with_angle, out);
+    return out;
+  }
   static const VqfLoops::Loop loop = pick_level<VqfLoops::Loop>(VqfLoops::baseline, VqfLoops::x86_64_v3, VqfLoops::x86_64_v4);
   loop(*this, s, with_q, with_angle, out);
   return out;
+}
+
+// ------------------------------------------------------- the shared inclination pass
+
+namespace {
+
+// The parameters that only the heading step (mag_step) and its coefficients read.
+bool heading_only(const std::string& name) { return name == "tau_mag" || name.rfind("mag_", 0) == 0; }
+
+// The heading fields of VqfState (what mag_step writes).
+void copy_heading(const VqfState& from, VqfState& to) {
+  to.delta = from.delta;
+  to.k_mag_init = from.k_mag_init;
+  to.mag_dist_detected = from.mag_dist_detected;
+  to.mag_ref_norm = from.mag_ref_norm, to.mag_ref_dip = from.mag_ref_dip;
+  to.mag_undisturbed_t = from.mag_undisturbed_t;
+  to.mag_reject_t = from.mag_reject_t;
+  to.mag_candidate_norm = from.mag_candidate_norm, to.mag_candidate_dip = from.mag_candidate_dip;
+  to.mag_candidate_t = from.mag_candidate_t;
+  to.mag_norm_dip_lp = from.mag_norm_dip_lp;
+}
+
+}  // namespace
+
+std::vector<SharedInput> Vqf::shared_inputs() {
+  if (!mag_) return {};
+  std::string key = "vqf|inclination";
+  for (const auto& [name, value] : param_table().values(p_))
+    if (!heading_only(name)) key += "|" + name + "=" + param_value_str(value);
+  return {{key, [p = p_](const ImuSeries& s) -> std::shared_ptr<const void> {
+             return std::make_shared<const VqfInclinationPass>(Vqf(p).inclination_pass(s));
+           },
+           [this](std::shared_ptr<const void> in) { preset_pass_ = std::static_pointer_cast<const VqfInclinationPass>(std::move(in)); }}};
+}
+
+VqfInclinationPass Vqf::inclination_pass(const ImuSeries& s) {
+  begin_run(s, false, false);
+  VqfInclinationPass pass;
+  pass.q6.reserve(s.size());
+  pass.rest_gyr_lp.reserve(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) {  // step() without its heading step and output
+    if (!configured_) configure_from(s.dt(k));
+    gyr_step(s.gyr_b[k]);
+    acc_step(s.acc_b[k]);
+    pass.q6.push_back(quat_6d());
+    pass.rest_gyr_lp.push_back(state_.rest_last_gyr_lp);
+  }
+  pass.last = state_;
+  return pass;
+}
+
+void Vqf::heading_loop(const ImuSeries& s, const VqfInclinationPass& pass, bool with_q, bool with_angle, FilterOutput& out) {
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    if (!configured_) configure_from(s.dt(k));
+    if (const Vec3* m = mag_or_null(&s.mag_b[k])) mag_step(*m, pass.q6[k], pass.rest_gyr_lp[k]);
+    out_ = output(pass.q6[k]);
+    if (with_q) out.q_eb.push_back(out_);
+    if (with_angle) out.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(out_, conv_)));
+  }
+  VqfState heading = state_;
+  state_ = pass.last;
+  copy_heading(heading, state_);
 }
 
 double Vqf::bias_sigma() const {

@@ -25,6 +25,9 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "algorithms/fusion/filter3d_common.hpp"
 
@@ -182,6 +185,16 @@ struct VqfState {
   static VqfState initial(const VqfCoefficients& c);
 };
 
+/// The inclination pass of a 9D run: the gyr and acc steps of every sample, which read no heading
+/// state (δ and the magnetometer fields of VqfState). Parameter sets that differ only in the heading
+/// parameters (tau_mag, mag_*) therefore share it: Vqf::shared_inputs() hands it to the engine,
+/// which computes it once per series and key, and each run then does only its heading steps.
+struct VqfInclinationPass {
+  std::vector<Quat> q6;           ///< quat_6d() after each sample's gyr and acc steps
+  std::vector<Vec3> rest_gyr_lp;  ///< state().rest_last_gyr_lp then (the new-field timer reads it)
+  VqfState last;                  ///< the state after the last sample (its heading fields unused)
+};
+
 class Vqf : public Filter3D {
  public:
   using Params = VqfParams;
@@ -193,6 +206,8 @@ class Vqf : public Filter3D {
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
   Quat q_eb() const override { return out_; }
   Diagnostics diagnostics() const override;
+  /// 9D: the inclination pass (VqfInclinationPass), keyed by every parameter but the heading ones.
+  std::vector<SharedInput> shared_inputs() override;
 
   /// The three steps of one sample, as the authors' updateGyr / updateAcc / updateMag (SI inputs).
   void update_gyr(const Vec3& gyr_b);
@@ -234,11 +249,16 @@ class Vqf : public Filter3D {
   // The bodies of update_gyr / update_acc / update_mag / update, inlined into the batch loop.
   void gyr_step(const Vec3& gyr_b);
   void acc_step(const Vec3& acc_b);
-  void mag_step(const Vec3& mag_b, const Quat& q6);
+  void mag_step(const Vec3& mag_b, const Quat& q6, const Vec3& rest_gyr_lp);
+  /// No sampling rate was told: the coefficients follow the first sample interval.
+  void configure_from(double dt);
   void step(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt);
   /// q_eb() from q6 = quat_6d(): 9d quat_9d(), sign-aligned with the previous output.
   Quat output(const Quat& q6) const;
   void run_loop(const ImuSeries& series, bool with_q, bool with_angle, FilterOutput& out);
+  VqfInclinationPass inclination_pass(const ImuSeries& series);
+  /// run_loop's numbers from a shared inclination pass: only the heading steps and the outputs.
+  void heading_loop(const ImuSeries& series, const VqfInclinationPass& pass, bool with_q, bool with_angle, FilterOutput& out);
   friend struct VqfLoops;  // run_loop built for each x86-64 level (vqf.cpp)
 
   Params p_;
@@ -246,6 +266,7 @@ class Vqf : public Filter3D {
   VqfState state_;
   bool configured_ = false;
   Quat out_ = Quat::Identity();
+  std::shared_ptr<const VqfInclinationPass> preset_pass_;  ///< the next run's, from shared_inputs()
 };
 
 }  // namespace imubench

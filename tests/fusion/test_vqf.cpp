@@ -214,3 +214,54 @@ TEST(Vqf, ContinuingFromASavedStateEqualsTheUninterruptedRunBitwise) {
   EXPECT_EQ(second.state().mag_reject_t, 60.0);
   EXPECT_NEAR(rad2deg(second.bias_sigma()), 0.5, 1e-12);  // bias_sigma_init
 }
+
+// Parameter sets that differ only in the heading parameters share one inclination pass
+// (Vqf::shared_inputs): a run given the pass equals the plain run bit for bit, outputs, bias and
+// heading state alike, on a rotation with a magnetic disturbance (rejection, acceptance of a new
+// field, the rejection timer), for both forms.
+TEST(Vqf, RunFromASharedInclinationPassEqualsThePlainRunBitwise) {
+  SignalOptions o = noisy(100.0);
+  o.duration_s = 90.0;
+  const Quat q0 = quat_from_euler_zyx(deg2rad(5.0), deg2rad(-10.0), deg2rad(20.0));
+  const Vec3 w(0.1, -0.2, deg2rad(40.0));
+  ImuSeries s = make_rotation_series([&](double t) { return q0 * quat_exp(w * std::min(t, 50.0)); },
+                                     [&](double t) { return t < 50.0 ? w : Vec3::Zero(); }, o);
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (s.t_s[k] >= 20.0 && s.t_s[k] < 45.0) s.mag_b[k] += Vec3(30.0, -10.0, 0.0);
+  std::size_t shared = 0;
+  for (const char* form : {"authors", "early_rejection"})
+    for (const double tau_acc : {0.5, 3.0}) {
+        Vqf::Params base;
+        base.form = form, base.tau_acc = tau_acc;
+        const ImuSeries& in = s;
+        Vqf first(base);
+        const auto inputs = first.shared_inputs();
+        ASSERT_EQ(inputs.size(), 1u);
+        const auto pass = inputs.front().compute(in);
+        for (const double tau_mag : {1.0, 9.0, 40.0})
+          for (const double max_reject : {5.0, 60.0}) {
+            Vqf::Params p = base;
+            p.tau_mag = tau_mag, p.mag_max_rejection_time = max_reject, p.mag_new_time = 10.0;
+            Vqf plain(p), from_pass(p);
+            auto mine = from_pass.shared_inputs();
+            ASSERT_EQ(mine.front().key, inputs.front().key) << "the heading parameters are not in the key";
+            mine.front().use(pass);
+            const FilterOutput a = plain.run(in), b = from_pass.run(in);
+            ASSERT_EQ(a.q_eb.size(), b.q_eb.size());
+            for (std::size_t k = 0; k < a.q_eb.size(); ++k)
+              ASSERT_EQ(a.q_eb[k].coeffs(), b.q_eb[k].coeffs()) << form << " tau_mag " << tau_mag << " sample " << k;
+            EXPECT_EQ(a.angle_rad, b.angle_rad);
+            EXPECT_EQ(plain.diagnostics(), from_pass.diagnostics());
+            EXPECT_EQ(plain.state().bias_p, from_pass.state().bias_p);
+            EXPECT_EQ(plain.state().mag_candidate_t, from_pass.state().mag_candidate_t);
+            ++shared;
+          }
+      }
+  EXPECT_EQ(shared, 24u);
+  Vqf::Params other;
+  other.tau_acc = 0.5;
+  EXPECT_NE(Vqf(other).shared_inputs().front().key, Vqf({}).shared_inputs().front().key);
+  other = {};
+  other.mode = "6d";
+  EXPECT_TRUE(Vqf(other).shared_inputs().empty());  // nothing to share without a heading step
+}
