@@ -4,6 +4,8 @@
 #include <fmt/ranges.h>
 #include <array>
 #include <cmath>
+#include <initializer_list>
+#include <iterator>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -126,10 +128,12 @@ int cmd_apply(const ApplyArgs& a) {
     for (const auto& n : ref.names) (h += ',') += n;
     return h;
   };
-  auto ref_fields = [&](std::size_t k) {
-    std::string f;
-    for (const auto& c : ref.cols) (f += ',') += fmt_num(c[k]);  // not "," + ...: GCC 12 -Wrestrict false positive
-    return f;
+  // Rows are appended number by number (engine::append_num): no temporary string per field.
+  auto append = [](std::string& text, std::initializer_list<double> xs) {
+    for (const double x : xs) engine::append_num(text += ',', x);
+  };
+  auto append_ref = [&](std::string& text, std::size_t k) {
+    for (const auto& c : ref.cols) engine::append_num(text += ',', c[k]);
   };
 
   if (info->family == Family::filter) {
@@ -142,13 +146,15 @@ int cmd_apply(const ApplyArgs& a) {
                        ref_header() + "\n";
     for (std::size_t k = 0; k < s.size(); ++k) {
       const Quat q = quat_canonical(datasets::from_enu(out.q_eb[k], frame));
-      text += fmt::format("{},{},{},{},{}", fmt_num(s.t_s[k]), fmt_num(q.w()), fmt_num(q.x()), fmt_num(q.y()), fmt_num(q.z()));
-      if (angle) text += fmt::format(",{}", fmt_num(rad2deg(out.angle_rad[k])));
+      engine::append_num(text, s.t_s[k]);
+      append(text, {q.w(), q.x(), q.y(), q.z()});
+      if (angle) append(text, {rad2deg(out.angle_rad[k])});
       if (a.euler) {
         const Vec3 e = quat_to_euler_zyx(q);
-        text += fmt::format(",{},{},{}", fmt_num(rad2deg(e.x())), fmt_num(rad2deg(e.y())), fmt_num(rad2deg(e.z())));
+        append(text, {rad2deg(e.x()), rad2deg(e.y()), rad2deg(e.z())});
       }
-      text += ref_fields(k) + '\n';
+      append_ref(text, k);
+      text += '\n';
     }
     write_output(a.out, text);
     return 0;
@@ -162,8 +168,11 @@ int cmd_apply(const ApplyArgs& a) {
     std::string text = "t,score,active" + ref_header() + (a.inputs ? ",acc_norm_m_s2,gyr_norm_rad_s" : "") +
                        (with_ref ? ",active_ref" : "") + "\n";
     for (std::size_t k = 0; k < s.size(); ++k) {
-      text += fmt::format("{},{},{}{}", fmt_num(s.t_s[k]), fmt_num(out.score[k]), out.active[k], ref_fields(k));
-      if (a.inputs) text += fmt::format(",{},{}", fmt_num(s.acc_b[k].norm()), fmt_num(s.gyr_b[k].norm()));
+      engine::append_num(text, s.t_s[k]);
+      append(text, {out.score[k]});
+      fmt::format_to(std::back_inserter(text), ",{}", out.active[k]);
+      append_ref(text, k);
+      if (a.inputs) append(text, {s.acc_b[k].norm(), s.gyr_b[k].norm()});
       if (with_ref) text += fmt::format(",{}", static_cast<int>(s.truth->active[k]));
       text += '\n';
     }

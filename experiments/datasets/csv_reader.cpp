@@ -36,9 +36,16 @@ class Splitter {
     ++line_;
   }
 
-  // Appends the record's fields to out (cleared first); returns the record's first line.
+  // Puts the record's fields into out (its strings reused: no allocation per field once they have
+  // grown to the fields' lengths); returns the record's first line.
   std::size_t next(std::vector<std::string>& out) {
-    out.clear();
+    std::size_t n = 0;
+    auto field = [&]() -> std::string& {
+      if (n == out.size()) out.emplace_back();
+      std::string& f = out[n++];
+      f.clear();
+      return f;
+    };
     const std::size_t start_line = line_;
     if (o_.whitespace) {
       std::size_t e = pos_;
@@ -49,17 +56,17 @@ class Splitter {
         while (i < l.size() && (l[i] == ' ' || l[i] == '\t' || l[i] == '\r')) ++i;
         std::size_t j = i;
         while (j < l.size() && l[j] != ' ' && l[j] != '\t' && l[j] != '\r') ++j;
-        if (j > i) out.emplace_back(l.substr(i, j - i));
+        if (j > i) field().assign(l.substr(i, j - i));
         i = j;
       }
       pos_ = e < t_.size() ? e + 1 : e;
       ++line_;
+      out.resize(n);
       return start_line;
     }
     const char d = o_.delimiter;
-    std::string field;
     while (true) {
-      field.clear();
+      std::string& f = field();
       if (pos_ < t_.size() && t_[pos_] == '"') {
         ++pos_;
         while (true) {
@@ -67,7 +74,7 @@ class Splitter {
           const char c = t_[pos_];
           if (c == '"') {
             if (pos_ + 1 < t_.size() && t_[pos_ + 1] == '"') {
-              field.push_back('"');
+              f.push_back('"');
               pos_ += 2;
               continue;
             }
@@ -75,7 +82,7 @@ class Splitter {
             break;
           }
           if (c == '\n') ++line_;
-          field.push_back(c);
+          f.push_back(c);
           ++pos_;
         }
         if (pos_ < t_.size() && t_[pos_] == '\r') ++pos_;
@@ -86,9 +93,8 @@ class Splitter {
         while (pos_ < t_.size() && t_[pos_] != d && t_[pos_] != '\n') ++pos_;
         std::string_view raw = t_.substr(b, pos_ - b);
         if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
-        field.assign(raw);
+        f.assign(raw);
       }
-      out.push_back(field);
       if (pos_ >= t_.size()) break;
       if (t_[pos_] == '\n') {
         ++pos_;
@@ -97,6 +103,7 @@ class Splitter {
       ++pos_;  // delimiter
     }
     ++line_;
+    out.resize(n);
     return start_line;
   }
 

@@ -1,17 +1,31 @@
 #include "experiments/engine/csv.hpp"
 
 #include <cmath>
+#include <fmt/compile.h>
 #include <fmt/format.h>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 namespace imubench::engine {
 
+void append_num(std::string& out, double x) {
+  if (std::isnan(x)) {
+    out += "nan";
+  } else if (std::isinf(x)) {
+    out += x > 0 ? "inf" : "-inf";
+  } else {
+    // fmt's "{}" for a double, compiled: the same shortest round-trip text without parsing the
+    // format string per number (tests/engine/test_csv.cpp compares the two).
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}"), x);
+  }
+}
+
 std::string fmt_num(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  return fmt::format("{}", x);
+  std::string s;
+  append_num(s, x);
+  return s;
 }
 
 std::string csv_field(const std::string& s) {

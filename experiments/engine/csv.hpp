@@ -8,8 +8,10 @@
 
 namespace imubench::engine {
 
-/// Shortest round-trip text of a double ("nan" for NaN).
+/// Shortest round-trip text of a double ("nan" for NaN, "inf", "-inf").
 std::string fmt_num(double x);
+/// Appends fmt_num(x) to out without a temporary string (the writers of long outputs).
+void append_num(std::string& out, double x);
 /// Quotes a field only when it needs it.
 std::string csv_field(const std::string& s);
 /// One CSV line (with '\n') from fields.

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fmt/format.h>
+#include <random>
 
 #include "experiments/engine/csv.hpp"
 
@@ -21,6 +25,26 @@ TEST(Csv, NumbersUseTheShortestRoundTripForm) {
   EXPECT_EQ(fmt_num(NAN), "nan");
   const double x = 0.1 + 0.2;
   EXPECT_EQ(std::stod(fmt_num(x)), x);
+}
+
+// append_num (fmt's compiled "{}") writes what fmt::format("{}") writes, for doubles of every
+// exponent, subnormals, signed zeros and integers alike.
+TEST(Csv, AppendNumEqualsFmtFormatOnAMillionRandomBitPatterns) {
+  std::mt19937_64 rng(7);
+  std::string out;
+  for (int i = 0; i < 1000000; ++i) {
+    const std::uint64_t bits = rng();
+    double x = 0.0;
+    std::memcpy(&x, &bits, sizeof x);
+    if (i % 4 == 1) x = static_cast<double>(static_cast<std::int64_t>(bits >> 40)) / 1024.0;  // short decimals
+    if (!std::isfinite(x)) continue;
+    out.clear();
+    append_num(out, x);
+    ASSERT_EQ(out, fmt::format("{}", x)) << "bits " << bits;
+  }
+  out.clear();
+  append_num(out, -0.0), append_num(out, NAN), append_num(out, -INFINITY);
+  EXPECT_EQ(out, "-0nan-inf");
 }
 
 TEST(Csv, WrongFieldCountNamesFileAndLine) {
