@@ -9,7 +9,8 @@
 namespace imubench {
 
 struct Camps2009Params : calib::NormCommon {
-  std::string form = "published";  ///< "published" (default: T·K^-1) or "olivares2015" (symmetric C, 1/s diagonal).
+  enum class Form { published, olivares2015 };
+  Form form = Form::published;  ///< "published" (default: T·K^-1) or "olivares2015" (symmetric C, 1/s diagonal).
 };
 
 class Camps2009 final : public calib::NormCalibrator<Camps2009Params> {

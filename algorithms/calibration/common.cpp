@@ -63,9 +63,9 @@ Status check_finite(const std::vector<Vec3>& y, const char* who) {
   return Status::ok_status();
 }
 
-std::vector<Vec3> norm_input(const CalibSession& s, const std::string& input) {
+std::vector<Vec3> norm_input(const CalibSession& s, bool pose_means) {
   std::vector<Vec3> out;
-  if (input == "pose_means" && !s.poses.empty()) {
+  if (pose_means && !s.poses.empty()) {
     out.reserve(s.poses.size());
     for (const auto& p : s.poses) out.push_back(pose_mean(s.y, p));
     return out;

@@ -34,7 +34,7 @@ Status check_finite(const std::vector<Vec3>& y, const char* who);
 
 /// The data a norm method fits: the pose means (input = "pose_means", falls back to the samples when
 /// the session has no poses) or every raw sample (input = "samples").
-std::vector<Vec3> norm_input(const CalibSession& s, const std::string& input);
+std::vector<Vec3> norm_input(const CalibSession& s, bool pose_means);
 
 /// Norm-only model from an estimate u = C (y - b): A = C^-1 split by LQ and M dropped (A = S·T),
 /// phi/theta/psi marked not identified

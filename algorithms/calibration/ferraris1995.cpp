@@ -17,9 +17,10 @@ Descriptor Ferraris1995::describe() {
 
 const ParamTable<Ferraris1995::Params>& Ferraris1995::param_table() {
   static const ParamTable<Params> t{
-      choice("sensor", &Params::sensor, {"acc", "gyr"}, "triad: acc (six poses) or gyr (+ three rotations)"),
-      choice("bias_form", &Params::bias_form, {"column_mean", "imucal_diag"}, "accelerometer bias from B"),
-      choice("compat", &Params::compat, {"none", "imucal"}, "imucal-compatible arithmetic (regression)"),
+      choice<Params>("sensor", &Params::sensor, {{"acc", Triad::acc}, {"gyr", Triad::gyr}}, "triad: acc (six poses) or gyr (+ three rotations)"),
+      choice<Params>("bias_form", &Params::bias_form, {{"column_mean", BiasForm::column_mean}, {"imucal_diag", BiasForm::imucal_diag}},
+             "accelerometer bias from B"),
+      choice<Params>("compat", &Params::compat, {{"none", Compat::none}, {"imucal", Compat::imucal}}, "imucal-compatible arithmetic (regression)"),
       real("expected_angle_deg", &Params::expected_angle_deg, -7200, 7200, "deg",
            "told rotation angle; 0 = 360 with sign from data (imucal: -360)"),
       real("fs_hz", &Params::fs_hz, 0, 1e6, "Hz", "rate of the imucal rectangle sum; 0 = from t_s"),
@@ -62,7 +63,7 @@ void pose_columns(const std::vector<Vec3>& y, const CalibSession& s, Mat3& Up, M
 /// the three told rotations integrated after the bias and g-sensitivity are removed.
 CalibResult calibrate_gyro(const Ferraris1995::Params& p_, const CalibSession& s, const std::vector<Vec3>& acc,
                            const SensorModel& acc_model, double g, FerrarisForm ff, CalibResult res) {
-  const bool imucal = p_.compat == "imucal";
+  const bool imucal = p_.compat == Ferraris1995::Compat::imucal;
   if (Status st = calib::check_finite(s.y, "ferraris1995 (gyr)"); st.is_failed()) return calib::failed(st.code, st.message);
   const Vec3 bg = static_mean(s.y, s);
   Mat3 Ugp, Ugn;
@@ -145,8 +146,8 @@ CalibResult calibrate_gyro(const Ferraris1995::Params& p_, const CalibSession& s
 }  // namespace
 
 CalibResult Ferraris1995::calibrate(const CalibSession& s) const {
-  const bool imucal = p_.compat == "imucal";
-  const bool gyr = p_.sensor == "gyr";
+  const bool imucal = p_.compat == Compat::imucal;
+  const bool gyr = p_.sensor == Triad::gyr;
   const double g = p_.gravity_m_s2 > 0.0 ? p_.gravity_m_s2 : (imucal ? 9.81 : s.ref_norm);
   if (!(g > 0.0)) return calib::failed("bad_input", "ferraris1995: gravity must be > 0");
   for (const auto& l : calib::six_labels())
@@ -174,7 +175,7 @@ CalibResult Ferraris1995::calibrate(const CalibSession& s) const {
   if (!(cd <= p_.max_cond)) return calib::failed("ill_conditioned", "ferraris1995: cond(U_d) = " + std::to_string(cd) + " > max_cond");
 
   AccFit a;
-  const bool diag_bias = imucal || p_.bias_form == "imucal_diag";
+  const bool diag_bias = imucal || p_.bias_form == BiasForm::imucal_diag;
   a.b = diag_bias ? Vec3(B.diagonal()) : Vec3(B.rowwise().mean());
   const Vec3 k2 = (Ud * Ud.transpose()).diagonal() / (4.0 * g * g);
   a.K = k2.cwiseSqrt().asDiagonal();

@@ -17,19 +17,22 @@ namespace imubench {
 
 class Ferraris1995 final : public Calibrator {
  public:
+  enum class Triad { acc, gyr };
+  enum class BiasForm { column_mean, imucal_diag };
+  enum class Compat { none, imucal };
   struct Params {
     /// Triad to calibrate: "acc" (six poses) or "gyr" (accelerometer fitted first from the same
     /// session's acc_y, then the three rotations). Default "acc".
-    std::string sensor = "acc";
+    Triad sensor = Triad::acc;
     /// Accelerometer bias: "column_mean" (mean of the three columns of B, uses all poses; default)
     /// or "imucal_diag" (diag(B), as imucal); see "Ferraris bias" in
     /// docs/studies/calibration.md#reconstructions-and-decisions.
-    std::string bias_form = "column_mean";
+    BiasForm bias_form = BiasForm::column_mean;
     /// "none" (default) or "imucal": imucal_diag bias, rectangle sum / fs_hz, fixed expected angle
     /// (default -360 deg), gravity 9.81, gyro output in deg/s; an improper R_g is kept in the
     /// FerrarisForm and the gyro model is failed{improper_axes}
     /// (docs/studies/calibration.md#known-angle-ferraris-rotations).
-    std::string compat = "none";
+    Compat compat = Compat::none;
     /// Rotation angle told for each of x_rot, y_rot, z_rot (deg). 0 (default): 360 deg with the sign
     /// taken from the data (sign of W_jj); imucal compat: -360 when 0.
     double expected_angle_deg = 0.0;
@@ -47,7 +50,7 @@ class Ferraris1995 final : public Calibrator {
   explicit Ferraris1995(const Params& p) : p_(p) {}
   static Descriptor describe();
   CalibResult calibrate(const CalibSession& session) const override;
-  SensorKind sensor() const override { return p_.sensor == "gyr" ? SensorKind::gyr : SensorKind::acc; }
+  SensorKind sensor() const override { return p_.sensor == Triad::gyr ? SensorKind::gyr : SensorKind::acc; }
 
  private:
   Params p_;

@@ -8,7 +8,7 @@ namespace imubench {
 
 const ParamTable<Lotters1998::Params>& Lotters1998::param_table() {
   static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params),
-        choice<Params>("mode", &Params::mode, {"batch", "recursive"}, "batch LM or the recursive in-use form"),
+        choice<Params>("mode", &Params::mode, {{"batch", Params::Mode::batch}, {"recursive", Params::Mode::recursive}}, "batch LM or the recursive in-use form"),
         real<Params>("mu", &Params::mu, 0.0, 1.0, "", "step of the recursive form")};
   return t;
 }
@@ -17,7 +17,7 @@ CalibResult Lotters1998::calibrate(const CalibSession& s) const {
   calib::Prepared pr;
   CalibResult fail;
   if (!calib::prepare_norm(s, p_, "lotters1998", true, 6, pr, fail)) return fail;
-  if (p_.mode == "batch") {
+  if (p_.mode == Params::Mode::batch) {
     const calib::Start st0 = calib::common_start(pr.y, s, pr.ref);
     const calib::MethodFit f = calib::iterative_fit(pr, s, p_, calib::CForm::inv_diag, calib::NormCost::j1, {}, &st0);
     CalibResult r = calib::finish_norm(pr, s, f, "lotters1998", 6);

@@ -15,7 +15,8 @@ class Lotters1998 final : public Calibrator {
  public:
   struct Params : calib::NormCommon {
     /// "batch" (default, LM on J1) or "recursive" (per pose: theta -= mu·r·dr/dtheta, 50 passes).
-    std::string mode = "batch";
+    enum class Mode { batch, recursive };
+    Mode mode = Mode::batch;
     /// Step size of the recursive mode (default 1e-3, on parameters normalised by the start).
     double mu = 1e-3;
   };

@@ -256,7 +256,7 @@ NormFit norm_fit(const NormData& d, const Mat3& C0, const Vec3& b0, const NormFi
       return out;
     }
   bool converged = false;
-  if (o.solver == "lm") {
+  if (o.solver == NormSolver::lm) {
     ceres::Problem::Options po;
     po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(po);
@@ -284,7 +284,7 @@ NormFit norm_fit(const NormData& d, const Mat3& C0, const Vec3& b0, const NormFi
     std::vector<double> x;
     if (!o.fix_c) x = p;
     x.insert(x.end(), b, b + 3);
-    nlopt_opt opt = nlopt_create(o.solver == "bobyqa" ? NLOPT_LN_BOBYQA : NLOPT_LN_SBPLX, static_cast<unsigned>(x.size()));
+    nlopt_opt opt = nlopt_create(o.solver == NormSolver::bobyqa ? NLOPT_LN_BOBYQA : NLOPT_LN_SBPLX, static_cast<unsigned>(x.size()));
     nlopt_set_min_objective(opt, nlopt_objective, &ctx);
     nlopt_set_xtol_rel(opt, 1e-10);
     nlopt_set_maxeval(opt, 20000);

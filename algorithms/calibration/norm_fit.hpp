@@ -47,10 +47,13 @@ struct NormData {
 void norm_residuals(const NormData& d, CForm f, NormCost c, const double* p, const Vec3& b, Eigen::VectorXd& r,
                     Eigen::MatrixXd* J);
 
+/// The nonlinear solver of a norm fit: Ceres LM, or an NLopt derivative-free cross-check.
+enum class NormSolver { lm, subplex, bobyqa };
+
 struct NormFitOptions {
   CForm form = CForm::symmetric;
   NormCost cost = NormCost::j1;
-  std::string solver = "lm";  ///< "lm" | "subplex" | "bobyqa"
+  NormSolver solver = NormSolver::lm;
   int max_iterations = 200;
   bool fix_c = false;  ///< bias only (twostep2002 bias_only)
 };

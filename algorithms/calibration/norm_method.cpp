@@ -38,12 +38,12 @@ const ParamTable<NormCommon>& norm_param_table() {
   return t;
 }
 
-SensorKind norm_sensor(const NormCommon& c) { return c.sensor == "mag" ? SensorKind::mag : SensorKind::acc; }
+SensorKind norm_sensor(const NormCommon& c) { return c.sensor == NormSensor::mag ? SensorKind::mag : SensorKind::acc; }
 
 bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, bool acc_only, std::size_t min_points,
                   Prepared& out, CalibResult& fail) {
   const std::string w(who);
-  out.kind = c.sensor == "auto" ? s.kind : sensor_kind_from(c.sensor);
+  out.kind = c.sensor == NormSensor::session ? s.kind : c.sensor == NormSensor::mag ? SensorKind::mag : SensorKind::acc;
   if (out.kind == SensorKind::gyr) {
     fail = failed("bad_input", w + ": a norm method calibrates acc or mag, not gyr");
     return false;
@@ -56,9 +56,9 @@ bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, b
     fail = failed(st.code, st.message);
     return false;
   }
-  const std::string input = c.input != "auto" ? c.input : (out.kind == SensorKind::acc ? "pose_means" : "samples");
-  out.pose_means = input == "pose_means" && !s.poses.empty();
-  out.y = norm_input(s, input);
+  const bool pose_means = c.input == NormInput::by_sensor ? out.kind == SensorKind::acc : c.input == NormInput::pose_means;
+  out.pose_means = pose_means && !s.poses.empty();
+  out.y = norm_input(s, pose_means);
   for (const auto& v : out.y)
     if (!v.allFinite()) {
       fail = failed("bad_input", w + ": a pose mean is not finite");
@@ -81,7 +81,7 @@ bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, b
   out.directions = distinct_directions(out.y);
   // Coverage (docs/studies/calibration.md#plug-in-policy): skipped for labelled six-position data,
   // and when switched off.
-  if (c.coverage_policy != "off" && !has_six_labels(s)) {
+  if (c.coverage_policy != CoveragePolicy::off && !has_six_labels(s)) {
     CoverageParams cp;
     // A threshold set on the method wins over the session's tuned buckets; pose means (a few dozen
     // points, below every bucket) are reported, not judged.
@@ -90,7 +90,7 @@ bool prepare_norm(const CalibSession& s, const NormCommon& c, const char* who, b
       else cp.thresholds = s.coverage_thresholds;
     }
     out.coverage = coverage(out.y, cp);
-    if (!out.coverage.passed && c.coverage_policy == "refuse") {
+    if (!out.coverage.passed && c.coverage_policy == CoveragePolicy::refuse) {
       fail = failed("poor_coverage", w + ": " + std::to_string(out.coverage.bins_empty) + " of 8000 bins empty (threshold " +
                                          std::to_string(out.coverage.threshold) + ")");
       fail.coverage = out.coverage;

@@ -16,19 +16,26 @@
 
 namespace imubench::calib {
 
+/// The triad a norm method calibrates: the session's kind, or one told.
+enum class NormSensor { session, acc, mag };
+/// The points it fits: by the triad (pose means for acc, samples for mag), or one told.
+enum class NormInput { by_sensor, pose_means, samples };
+/// What the coverage check before the fit does with a poorly covered sphere.
+enum class CoveragePolicy { warn, refuse, off };
+
 struct NormCommon {
   /// Triad: "auto" (default: the session's kind), "acc" or "mag" (the thesis found acc and mag
   /// algorithms interchangeable, docs/studies/calibration.md#the-thesiss-study).
-  std::string sensor = "auto";
+  NormSensor sensor = NormSensor::session;
   /// "auto" (default: pose means for acc, samples for mag), "pose_means" or "samples".
-  std::string input = "auto";
+  NormInput input = NormInput::by_sensor;
   /// Reference norm (m/s^2, uT or 1); 0 (default): the session's ref_norm.
   double ref_norm = 0.0;
   /// Nonlinear solver: "lm" (Ceres LM, default), "subplex" or "bobyqa" (NLopt cross-check).
-  std::string solver = "lm";
+  NormSolver solver = NormSolver::lm;
   /// Coverage check before fitting (docs/studies/calibration.md#plug-in-policy): "warn" (default,
   /// experiments), "refuse" (imubench apply), "off".
-  std::string coverage_policy = "warn";
+  CoveragePolicy coverage_policy = CoveragePolicy::warn;
   /// Empty-bin threshold of the coverage check (of 8000), any N; 0 (default): the session's
   /// ROC-tuned buckets (CalibSession::coverage_thresholds), else reported, not enforced.
   double coverage_threshold = 0.0;
@@ -36,13 +43,17 @@ struct NormCommon {
 
 /// The NormCommon fields of a ParamTable (P derives from NormCommon).
 #define IMUBENCH_NORM_COMMON_FIELDS(P)                                                               \
-  choice<P>("sensor", &P::sensor, {"auto", "acc", "mag"}, "triad: auto (session kind), acc or mag"), \
-      choice<P>("input", &P::input, {"auto", "pose_means", "samples"},                               \
-                "fitted points: auto (acc pose means, mag samples), pose_means or samples"),         \
+  choice<P>("sensor", &P::sensor, {{"auto", ::imubench::calib::NormSensor::session}, {"acc", ::imubench::calib::NormSensor::acc}, {"mag", ::imubench::calib::NormSensor::mag}}, \
+            "triad: auto (session kind), acc or mag"),                                                             \
+      choice<P>("input", &P::input,                                                                                \
+                {{"auto", ::imubench::calib::NormInput::by_sensor}, {"pose_means", ::imubench::calib::NormInput::pose_means}, {"samples", ::imubench::calib::NormInput::samples}}, \
+                "fitted points: auto (acc pose means, mag samples), pose_means or samples"),                       \
       real<P>("ref_norm", &P::ref_norm, 0.0, 1e9, "", "reference norm; 0 = the session's ref_norm"), \
-      choice<P>("solver", &P::solver, {"lm", "subplex", "bobyqa"}, "Ceres LM or NLopt cross-check"), \
-      choice<P>("coverage_policy", &P::coverage_policy, {"warn", "refuse", "off"},                   \
-                "input-data coverage check before the fit (docs/studies/calibration.md)"),           \
+      choice<P>("solver", &P::solver, {{"lm", ::imubench::calib::NormSolver::lm}, {"subplex", ::imubench::calib::NormSolver::subplex}, {"bobyqa", ::imubench::calib::NormSolver::bobyqa}}, \
+                "Ceres LM or NLopt cross-check"),                                                                  \
+      choice<P>("coverage_policy", &P::coverage_policy,                                                            \
+                {{"warn", ::imubench::calib::CoveragePolicy::warn}, {"refuse", ::imubench::calib::CoveragePolicy::refuse}, {"off", ::imubench::calib::CoveragePolicy::off}}, \
+                "input-data coverage check before the fit (docs/studies/calibration.md)"),                         \
       real<P>("coverage_threshold", &P::coverage_threshold, 0.0, 8000.0, "bins",                     \
               "empty-bin threshold of the coverage check; 0 = report only")
 

@@ -9,7 +9,7 @@ namespace imubench {
 
 const ParamTable<Twostep2002::Params>& Twostep2002::param_table() {
   static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params),
-        choice<Params>("variant", &Params::variant, {"full", "bias_only"}, "D symmetric + b, or b only")};
+        choice<Params>("variant", &Params::variant, {{"full", Params::Variant::full}, {"bias_only", Params::Variant::bias_only}}, "D symmetric + b, or b only")};
   return t;
 }
 
@@ -18,7 +18,7 @@ CalibResult Twostep2002::calibrate(const CalibSession& s) const {
   CalibResult fail;
   if (!calib::prepare_norm(s, p_, "twostep2002", false, 10, pr, fail)) return fail;
   calib::Start st;
-  if (p_.variant == "bias_only") {
+  if (p_.variant == Params::Variant::bias_only) {
     // Step 1 (centred, linear): z = ‖y‖² - ref² = 2yᵀb + const with D = 0; the means remove const.
     const auto n = static_cast<Eigen::Index>(pr.y.size());
     Eigen::MatrixXd A(n, 3);

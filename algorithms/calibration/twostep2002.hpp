@@ -12,7 +12,8 @@
 namespace imubench {
 
 struct Twostep2002Params : calib::NormCommon {
-  std::string variant = "full";  ///< "full" (default, D symmetric + b) or "bias_only" (D = 0, the original TWOSTEP).
+  enum class Variant { full, bias_only };
+  Variant variant = Variant::full;  ///< "full" (default, D symmetric + b) or "bias_only" (D = 0, the original TWOSTEP).
 };
 
 class Twostep2002 final : public calib::NormCalibrator<Twostep2002Params> {

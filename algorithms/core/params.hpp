@@ -16,6 +16,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -129,6 +130,29 @@ typename ParamTable<P>::Field boolean(std::string name, bool P::*member, std::st
   ParamSpec spec{std::move(name), ParamType::boolean, false, 0, 1, {}, "", std::move(doc)};
   return {spec, [member, spec](P& p, const ParamValue& v) { p.*member = param_detail::as_bool(v, spec); },
           [member](const P& p) { return ParamValue(p.*member); }};
+}
+
+/// A choice held as an enum: `names` pairs each accepted text with its value (in the order `list`
+/// shows them); the text is what configs, run folders and tables see. The member may belong to a
+/// base of P (the parameters several algorithms share).
+template <class P, class E, class Owner>
+  requires std::is_enum_v<E> && std::is_base_of_v<Owner, P>
+typename ParamTable<P>::Field choice(std::string name, E Owner::*member, std::vector<std::pair<std::string, E>> names,
+                                     std::string doc) {
+  std::vector<std::string> texts;
+  for (const auto& n : names) texts.push_back(n.first);
+  ParamSpec spec{std::move(name), ParamType::choice, std::string(), -INFINITY, INFINITY, std::move(texts), "", std::move(doc)};
+  return {spec,
+          [member, spec, names](P& p, const ParamValue& v) {
+            const std::string text = param_detail::as_choice(v, spec);  // one of the names, else ParamError
+            for (const auto& [t, e] : names)
+              if (t == text) p.*member = e;
+          },
+          [member, names](const P& p) {
+            for (const auto& [t, e] : names)
+              if (e == p.*member) return ParamValue(t);
+            return ParamValue(std::to_string(static_cast<long long>(p.*member)));  // a value outside `names`
+          }};
 }
 
 template <class P>
