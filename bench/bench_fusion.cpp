@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "algorithms/core/conventions.hpp"
+#include "algorithms/core/param_lanes.hpp"
 #include "algorithms/core/quaternion.hpp"
 #include "algorithms/registry.hpp"
 
@@ -105,6 +106,33 @@ void run_batch(benchmark::State& st, const std::string& name, const ParamSet& pa
   per_sample(st, s.size());
 }
 
+// Parameter lanes (docs/architecture.md#parameter-lanes): run_lanes over kParamLanes parameter sets
+// that differ in the descriptor's lane parameters (each the default times 1 - 0.001 i), shared inputs
+// handed over as the study does; ns per sample per parameter set, next to fusion_batch/<name>, which
+// is one parameter set through run().
+void run_lanes(benchmark::State& st, const AlgorithmInfo& a, const ParamSet& params) {
+  std::vector<std::unique_ptr<OrientationFilter>> filters;
+  std::vector<OrientationFilter*> lanes;
+  for (std::size_t i = 0; i < kParamLanes; ++i) {
+    ParamSet ps = params;
+    for (const std::string& name : a.descriptor.lane_params)
+      for (const ParamSpec& spec : a.params)
+        if (spec.name == name) ps[name] = std::get<double>(spec.default_value) * (1.0 - 0.001 * static_cast<double>(i));
+    lanes.push_back(filters.emplace_back(make_filter(a.name, ps)).get());
+  }
+  const ImuSeries s = input_series(false);
+  std::vector<std::pair<SharedInput, std::shared_ptr<const void>>> shared;
+  for (SharedInput& in : lanes.front()->shared_inputs()) shared.emplace_back(in, in.compute(s));
+  double sink = 0.0;
+  for (auto _ : st) {
+    for (auto& [in, value] : shared) in.use(value);
+    const std::vector<FilterOutput> out = lanes.front()->run_lanes(lanes, s, false, true);
+    sink += out.back().angle_rad.back();
+  }
+  benchmark::DoNotOptimize(sink);
+  per_sample(st, s.size() * kParamLanes);
+}
+
 const bool registered = [] {
   for (const AlgorithmInfo* a : algorithms_of(Family::filter)) {
     const Descriptor& d = a->descriptor;
@@ -114,6 +142,8 @@ const bool registered = [] {
     if (d.bench_batch)
       benchmark::RegisterBenchmark(("fusion_batch/" + a->name).c_str(),
                                    [n = a->name, limb](benchmark::State& st) { run_batch(st, n, {}, limb); });
+    if (!d.lane_params.empty())
+      benchmark::RegisterBenchmark(("fusion_lanes/" + a->name).c_str(), [a](benchmark::State& st) { run_lanes(st, *a, {}); });
     // The descriptor's variants: e.g. the RLS family at the thesis grids' longer L; the forms
     // compared with their peers on BROAD-like input (MARG at 285.714 Hz, run() as the studies do).
     for (const BenchVariant& v : d.bench) {
@@ -130,6 +160,8 @@ const bool registered = [] {
         else
           run_batch(st, n, v.params, limb);
       });
+      if (!d.lane_params.empty())
+        benchmark::RegisterBenchmark(("fusion_lanes/" + a->name + suffix).c_str(), [a, v](benchmark::State& st) { run_lanes(st, *a, v.params); });
     }
   }
   return true;

@@ -70,6 +70,10 @@ struct Descriptor {
   /// benchmarks time it beside the streaming form; its variants too when `bench_batch_variants`.
   bool bench_batch = false;
   bool bench_batch_variants = false;
+  /// Parameter lanes (docs/architecture.md#parameter-lanes): the parameters in which the parameter
+  /// sets of one OrientationFilter::run_lanes call may differ (e.g. mu at a fixed L). Empty: the
+  /// filter has no lane kernel, and a caller gains nothing from batching its parameter sets.
+  std::vector<std::string> lane_params;
   TestHints tests;
 };
 

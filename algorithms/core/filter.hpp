@@ -63,6 +63,13 @@ class OrientationFilter {
   FilterOutput run(const ImuSeries& series, bool with_q, bool with_angle = true) { return run_batch(series, with_q, with_angle); }
   /// The sample-by-sample form through update(): what run() must equal (tests, benchmarks).
   FilterOutput run_streaming(const ImuSeries& series, bool with_q, bool with_angle = true);
+  /// Parameter lanes (docs/architecture.md#parameter-lanes): out[i] has the bits of
+  /// lanes[i]->run(series, with_q, with_angle). Every lane is a filter of this filter's class built
+  /// from a parameter set that differs from this one's only in the descriptor's `lane_params`; a
+  /// filter with a lane kernel runs them together, one per SIMD lane. The lanes' state afterwards is
+  /// unspecified (run them again to use them). Default: run() of each lane in turn.
+  virtual std::vector<FilterOutput> run_lanes(const std::vector<OrientationFilter*>& lanes, const ImuSeries& series,
+                                              bool with_q, bool with_angle);
 
  protected:
   /// The start of a run: the SI check, prepare(series), reset(fs, nullptr), and the outputs the

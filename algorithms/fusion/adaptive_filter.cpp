@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "algorithms/core/param_lanes.hpp"
+#include "algorithms/fusion/adaptive_lanes.hpp"
+
 namespace imubench {
 
 namespace {
@@ -35,6 +38,12 @@ Descriptor AdaptiveLimbFilter::describe_rls(bool long_filters) {
     for (std::int64_t L : {5, 10}) d.bench.push_back({"L=" + std::to_string(L), {{"L", L}, {"offset_deg", 300.0}}});
   d.bench_batch_variants = true;
   return d;
+}
+
+std::vector<std::string> AdaptiveLimbFilter::lane_params_of(AdaptiveKind kind) {
+  if (kind == AdaptiveKind::lms || kind == AdaptiveKind::nlms || kind == AdaptiveKind::mnlms) return {"mu", "eps", "rho"};
+  if (adaptive_kind_has_lanes(kind)) return {"delta", "lambda"};
+  return {};
 }
 
 AdaptiveLimbFilter::AdaptiveLimbFilter(const AdaptiveParams& p, AdaptiveKind kind, bool drift)
@@ -102,17 +111,47 @@ void AdaptiveLimbFilter::step(double ta, double w, double dt) {
   theta_g_ += w * dt;
   for (std::size_t i = u_.size() - 1; i > 0; --i) u_[i] = u_[i - 1];
   u_[0] = theta_g_ + offset_;
-  double y = 0.0;
-  if (!drift_) {
-    y = kernel_.step(u_.data(), ta + offset_);
-    angle_deg_ = y - offset_;
-  } else {
-    const double b = have_line_ ? line_a_ + line_b_ * static_cast<double>(n_) : theta_g_ - ta;
-    y = kernel_.step(u_.data(), b);
-    angle_deg_ = theta_g_ - y;
-  }
+  angle_deg_ = angle_of(kernel_.step(u_.data(), desired(ta, theta_g_, n_)), theta_g_);
   if (!std::isfinite(angle_deg_)) diverged_ = true;
   ++n_;
+}
+
+bool AdaptiveLimbFilter::same_inputs(const AdaptiveLimbFilter& o) const {
+  return o.drift_ == drift_ && o.p_.L == p_.L && o.offset_ == offset_ && o.have_line_ == have_line_ && o.line_a_ == line_a_ &&
+         o.line_b_ == line_b_ && o.kernel_.kind() == kernel_.kind();
+}
+
+void AdaptiveLimbFilter::run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbInputs& in,
+                                             std::vector<std::vector<double>>& angle_deg) {
+  std::vector<AdaptiveLimbFilter*> f;
+  for (LimbFilter* l : lanes) f.push_back(static_cast<AdaptiveLimbFilter*>(l));  // run_lanes checked the class
+  const AdaptiveLimbFilter& f0 = *f.front();
+  const bool laned = adaptive_kind_has_lanes(f0.kernel_.kind()) &&
+                     std::all_of(f.begin(), f.end(), [&](const AdaptiveLimbFilter* o) { return f0.same_inputs(*o); });
+  if (!laned) return LimbFilter::run_recursion_lanes(lanes, in, angle_deg);
+  // step()'s kernel inputs, the same for every lane: θg + c enters the regressor, the desired value.
+  const std::size_t n = in.size();
+  std::vector<double> x(n), d(n), tg(n);
+  double theta = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == 0) theta = in.z_deg[k];
+    theta += in.w_dps[k] * in.dt_s[k];
+    tg[k] = theta, x[k] = theta + f0.offset_, d[k] = f0.desired(in.z_deg[k], theta, k);
+  }
+  std::vector<double> y(n * kParamLanes);
+  for (std::size_t c = 0; c < f.size(); c += kParamLanes) {
+    const std::size_t m = std::min(kParamLanes, f.size() - c);
+    std::vector<const AdaptiveKernel*> kernels;
+    for (std::size_t i = 0; i < m; ++i) kernels.push_back(&f[c + i]->kernel_);
+    run_adaptive_lanes(kernels, x.data(), d.data(), n, y.data(), param_lane_level());
+    for (std::size_t i = 0; i < m; ++i) {
+      AdaptiveLimbFilter& fi = *f[c + i];
+      for (std::size_t k = 0; k < n; ++k) angle_deg[c + i].push_back(fi.angle_of(y[k * kParamLanes + i], tg[k]));
+      for (double a : angle_deg[c + i]) fi.diverged_ = fi.diverged_ || !std::isfinite(a);
+      if (n > 0) fi.angle_deg_ = angle_deg[c + i].back(), fi.theta_g_ = theta, fi.started_ = true;
+      fi.n_ = n;
+    }
+  }
 }
 
 Diagnostics AdaptiveLimbFilter::diagnostics() const {

@@ -84,6 +84,9 @@ class AdaptiveLimbFilter : public LimbFilter {
   /// The RLS family: as describe(), plus its ramp lag λ / (1 − λ) samples at the default λ = 0.99,
   /// and with `long_filters` the benchmarks at the thesis grids' longer L (5, 10).
   static Descriptor describe_rls(bool long_filters);
+  /// The descriptor's lane parameters of a kernel (adaptive_lanes.hpp): the lms family's μ, ε, ρ
+  /// and hrls/qrdrls's δ, λ at a fixed L; none for rls.
+  static std::vector<std::string> lane_params_of(AdaptiveKind kind);
 
   void prepare(const ImuSeries& series) override;
   void reset(double fs_hz, const Quat* initial) override;
@@ -93,10 +96,22 @@ class AdaptiveLimbFilter : public LimbFilter {
  protected:
   void prepare_limb(const ImuSeries& series, const LimbInputs& in) override;
   void run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) override;
+  /// Lanes of one L, offset and detrend line: the kernel inputs once, then run_adaptive_lanes.
+  void run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbInputs& in,
+                           std::vector<std::vector<double>>& angle_deg) override;
 
  private:
   /// One sample: ta the accelerometer angle (deg), w the rate (deg/s).
   void step(double ta, double w, double dt);
+  /// The kernel's desired value at sample n (tg = θg after the sample, ta = θa) and the angle (deg)
+  /// of its output y: shared by step() and the lanes.
+  double desired(double ta, double tg, std::size_t n) const {
+    if (!drift_) return ta + offset_;
+    return have_line_ ? line_a_ + line_b_ * static_cast<double>(n) : tg - ta;
+  }
+  double angle_of(double y, double tg) const { return drift_ ? tg - y : y - offset_; }
+  /// True when `o` runs the same kernel inputs as this filter (equal L, offset and detrend line).
+  bool same_inputs(const AdaptiveLimbFilter& o) const;
   /// prepare()'s record statistics from per-sample ta(k) and w(k) dt(k): the offset (offset_rule)
   /// and the drift line of detrend = "line".
   template <class Ta, class Wdt>
@@ -124,7 +139,11 @@ class AdaptiveMember : public AdaptiveLimbFilter {
   static const ParamTable<Params>& param_table();
   explicit AdaptiveMember(const Params& p) : AdaptiveLimbFilter(p, K, Drift) {}
   /// The RLS family adds its ramp lag and, without the (R) detrend, the long-L benchmarks.
-  static Descriptor describe() { return kRlsFamily ? describe_rls(!Drift) : AdaptiveLimbFilter::describe(); }
+  static Descriptor describe() {
+    Descriptor d = kRlsFamily ? describe_rls(!Drift) : AdaptiveLimbFilter::describe();
+    d.lane_params = lane_params_of(K);
+    return d;
+  }
 };
 
 template <AdaptiveKind K, bool Drift, class P>

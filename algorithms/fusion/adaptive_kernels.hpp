@@ -48,6 +48,24 @@ class AdaptiveKernel {
   double step(const double* u, double d);
   /// The weights w in the regressor's own basis (rls: mapped back from the DCT basis).
   std::vector<double> weights() const;
+  AdaptiveKind kind() const { return p_.kind; }
+
+  /// What a lane of adaptive_lanes.hpp starts from: the coefficients and, after reset(), the state
+  /// step() continues from (hrls: S, qrdrls: R and p = R w', both in M and p_vec; rls: not laned).
+  struct LaneSeed {
+    const AdaptiveKernelParams& p;
+    std::size_t L;
+    double sl;  ///< hrls: λ^{-1/2}; qrdrls: λ^{1/2}
+    const std::vector<double>& w;
+    const std::vector<double>& M;
+    const std::vector<double>& p_vec;
+    const std::vector<double>& dct;
+    double sigma2;
+    bool first;
+  };
+  LaneSeed lane_seed() const {
+    return {p_, L_, p_.kind == AdaptiveKind::hrls ? sl_hrls_ : sl_qrd_, w_, M_, p_vec_, dct_, sigma2_, first_};
+  }
 
  private:
   double step_lms(const double* u, double d);

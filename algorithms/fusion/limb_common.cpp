@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <typeinfo>
 
 #include "algorithms/core/conventions.hpp"
 
@@ -63,15 +64,55 @@ FilterOutput LimbFilter::run_limb(const ImuSeries& s, const LimbInputs& in, bool
   require_si(s, "orientation filter");
   prepare_limb(s, in);
   reset(s.fs_hz, nullptr);
+  std::vector<double> angle_deg;
+  angle_deg.reserve(s.size());
+  run_recursion(in, angle_deg);
+  return limb_output(std::move(angle_deg), with_q);
+}
+
+FilterOutput LimbFilter::limb_output(std::vector<double> angle_deg, bool with_q) const {
   FilterOutput out;
-  out.angle_rad.reserve(s.size());
-  run_recursion(in, out.angle_rad);
+  out.angle_rad = std::move(angle_deg);
   if (with_q) {
-    out.q_eb.reserve(s.size());
+    out.q_eb.reserve(out.angle_rad.size());
     for (double a : out.angle_rad) out.q_eb.push_back(limb_quat(a, conv_));
   }
   for (double& a : out.angle_rad) a = deg2rad(a);  // deg -> rad in place, as angle() gives it
   return out;
+}
+
+std::vector<FilterOutput> LimbFilter::run_lanes(const std::vector<OrientationFilter*>& lanes, const ImuSeries& s, bool with_q,
+                                                bool with_angle) {
+  std::vector<LimbFilter*> limbs;
+  for (OrientationFilter* f : lanes) {
+    auto* l = dynamic_cast<LimbFilter*>(f);
+    if (l == nullptr || typeid(*l) != typeid(*this) || !l->takes_limb_inputs() || l->conv_ != conv_ ||
+        l->limb_inputs_key() != limb_inputs_key())
+      return OrientationFilter::run_lanes(lanes, s, with_q, with_angle);
+    limbs.push_back(l);
+  }
+  if (limbs.empty()) return {};
+  std::shared_ptr<const LimbInputs> in = std::move(limbs.front()->preset_inputs_);
+  for (LimbFilter* l : limbs) l->preset_inputs_.reset();
+  if (!in || in->size() != s.size() || in->conv != conv_ || in->measurement != limb_inputs_key())
+    in = std::make_shared<const LimbInputs>(make_inputs(s));
+  require_si(s, "orientation filter");
+  for (LimbFilter* l : limbs) {
+    l->prepare_limb(s, *in);
+    l->reset(s.fs_hz, nullptr);
+  }
+  std::vector<std::vector<double>> angle_deg(limbs.size());
+  for (auto& a : angle_deg) a.reserve(s.size());
+  run_recursion_lanes(limbs, *in, angle_deg);
+  std::vector<FilterOutput> out;
+  out.reserve(limbs.size());
+  for (std::size_t i = 0; i < limbs.size(); ++i) out.push_back(limbs[i]->limb_output(std::move(angle_deg[i]), with_q));
+  return out;
+}
+
+void LimbFilter::run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbInputs& in,
+                                     std::vector<std::vector<double>>& angle_deg) {
+  for (std::size_t i = 0; i < lanes.size(); ++i) lanes[i]->run_recursion(in, angle_deg[i]);
 }
 
 namespace {

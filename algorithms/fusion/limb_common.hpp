@@ -154,6 +154,11 @@ class LimbFilter : public OrientationFilter {
   /// The batch inputs as a shared input: inputs of a series with equal (convention, measurement key)
   /// are interchangeable, so the next run() takes the preset ones instead of computing them.
   std::vector<SharedInput> shared_inputs() override;
+  /// Parameter lanes: every lane prepared and reset on the same batch inputs (lanes[0]'s preset
+  /// ones, else computed once), then run_recursion_lanes; lanes of another class, convention or
+  /// measurement fall back to OrientationFilter::run_lanes.
+  std::vector<FilterOutput> run_lanes(const std::vector<OrientationFilter*>& lanes, const ImuSeries& series, bool with_q,
+                                      bool with_angle) override;
 
  protected:
   FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) override;
@@ -161,11 +166,18 @@ class LimbFilter : public OrientationFilter {
   virtual void prepare_limb(const ImuSeries& series, const LimbInputs& in) = 0;
   /// The per-sample recursion after reset(): appends the angle (deg) after each sample to angle_deg.
   virtual void run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) = 0;
+  /// run_recursion of every lane (filters of this class, prepared and reset) into angle_deg[i]; a
+  /// filter with a lane kernel overrides it. Default: each lane's run_recursion in turn.
+  virtual void run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbInputs& in,
+                                   std::vector<std::vector<double>>& angle_deg);
 
   LimbConvention conv_;
   double angle_deg_ = 0.0;
 
  private:
+  /// run_limb's output from the recursion's angles (deg): the attitudes when with_q, the angles in rad.
+  FilterOutput limb_output(std::vector<double> angle_deg, bool with_q) const;
+
   std::shared_ptr<const LimbInputs> preset_inputs_;  // consumed by the next run()
 };
 

@@ -6,7 +6,10 @@
 #include <cmath>
 #include <optional>
 
+#include "algorithms/core/param_lanes.hpp"
+#include "algorithms/registry.hpp"
 #include "experiments/engine/csv.hpp"
+#include "experiments/engine/lane_batches.hpp"
 #include "experiments/engine/tuners.hpp"
 
 namespace imubench::engine {
@@ -57,6 +60,47 @@ class ItemRunner {
     }
   }
 
+  /// A lane batch's evaluations; when the batch throws (a parameter set the filter refuses, say),
+  /// each point on its own, so that every point gets the status evaluate() gives it.
+  std::vector<Evaluation> evaluate_lanes(std::size_t a, const AlgorithmEntry& e, const std::vector<ParamSet>& ps) const {
+    try {
+      std::vector<Evaluation> evs = plan_.study->evaluate_lanes(item_, a, e, ps);
+      if (evs.size() == ps.size()) return evs;
+    } catch (const std::exception&) {
+    }
+    std::vector<Evaluation> evs;
+    for (const ParamSet& p : ps) evs.push_back(evaluate(a, e, p));
+    return evs;
+  }
+
+  /// Groups the entry's grid points into lane batches when its algorithm has parameter lanes.
+  void plan_lanes(const AlgorithmEntry& e) {
+    const AlgorithmInfo* info = find_algorithm(e.name);
+    batches_.clear(), batch_of_.clear(), pending_.clear();
+    if (info == nullptr || info->descriptor.lane_params.empty()) return;
+    batches_ = lane_batches(e.points, info->descriptor.lane_params, kParamLanes);
+    batch_of_.resize(e.grid_size());
+    for (std::size_t b = 0; b < batches_.size(); ++b)
+      for (std::size_t g : batches_[b]) batch_of_[g] = b;
+    pending_.resize(e.grid_size());
+  }
+
+  /// Grid point g's evaluation: its lane batch runs when its first point is asked for; the others
+  /// wait in pending_ until the grid loop reaches them, so rows keep the grid order.
+  Evaluation grid_evaluation(std::size_t a, const AlgorithmEntry& e, std::size_t g) {
+    if (batch_of_.empty()) return evaluate(a, e, e.grid_point(g));
+    if (!pending_[g]) {
+      const std::vector<std::size_t>& batch = batches_[batch_of_[g]];
+      std::vector<ParamSet> ps;
+      for (std::size_t i : batch) ps.push_back(e.grid_point(i));
+      std::vector<Evaluation> evs = evaluate_lanes(a, e, ps);
+      for (std::size_t k = 0; k < batch.size(); ++k) pending_[batch[k]] = std::move(evs[k]);
+    }
+    Evaluation ev = std::move(*pending_[g]);
+    pending_[g].reset();
+    return ev;
+  }
+
   double headline(const Evaluation& ev) const { return ev.status.is_failed() ? NAN : ev.value(plan_.metric); }
 
   bool better(double v, double best) const { return std::isfinite(v) && (!std::isfinite(best) || (plan_.maximize ? v > best : v < best)); }
@@ -69,9 +113,10 @@ class ItemRunner {
     const bool compact = plan_.study->compact_grid_rows();
     Evaluation best_ev;
     grid_v_.assign(e.grid_size(), NAN);
+    plan_lanes(e);
     for (std::size_t g = 0; g < e.grid_size(); ++g) {
       const ParamSet ps = e.grid_point(g);
-      Evaluation ev = evaluate(a, e, ps);
+      Evaluation ev = grid_evaluation(a, e, g);
       if (!compact) append_rows(e, "grid", g, ps, ev);
       const double v = headline(ev);
       grid_v_[g] = v;
@@ -194,6 +239,9 @@ class ItemRunner {
   const SourceItem& item_;
   TunedOptima tuned_;
   std::vector<double> grid_v_;  // the current entry's grid values
+  std::vector<std::vector<std::size_t>> batches_;  // the current entry's lane batches (none: no lanes)
+  std::vector<std::size_t> batch_of_;              // grid point -> its batch
+  std::vector<std::optional<Evaluation>> pending_;  // evaluated with an earlier point of their batch
 };
 
 }  // namespace

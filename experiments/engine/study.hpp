@@ -96,6 +96,15 @@ class Study {
   }
   virtual Evaluation evaluate(const SourceItem& item, std::size_t algorithm, const AlgorithmEntry& entry,
                               const ParamSet& params) const = 0;
+  /// The evaluations of one lane batch of grid points (lane_batches.hpp), in order, each with the
+  /// numbers of evaluate() on its point. Default: evaluate() each; the orientation study runs the
+  /// filter's parameter lanes (OrientationFilter::run_lanes).
+  virtual std::vector<Evaluation> evaluate_lanes(const SourceItem& item, std::size_t algorithm, const AlgorithmEntry& entry,
+                                                 const std::vector<ParamSet>& params) const {
+    std::vector<Evaluation> out;
+    for (const ParamSet& ps : params) out.push_back(evaluate(item, algorithm, entry, ps));
+    return out;
+  }
   /// Refines a chosen grid `point` of `algorithm` (detection fsd/ltsd: the ±2, ±1, ±0.5 dB
   /// threshold search of docs/studies/detection.md#threshold-refinement-fsd-ltsd): the refinement is chosen by the mean headline metric
   /// over the items `tune` and its metrics are returned for the items `score`, in that order (both

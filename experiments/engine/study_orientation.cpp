@@ -18,14 +18,17 @@ namespace {
 
 // What a filter shares across parameter sets (its marker, QUEST attitudes, 1-D inputs) is the same
 // for every evaluation of a signal: computed once per work item, under the filter's own keys.
-FilterOutput run_filter(OrientationFilter& f, const SourceItem& item, bool with_q, bool with_angle) {
-  const ImuSeries& s = item.sets.front();
+void share_inputs(OrientationFilter& f, const SourceItem& item) {
   for (SharedInput& in : f.shared_inputs()) {
     auto& slot = item.cached[in.key];
-    if (!slot) slot = in.compute(s);
+    if (!slot) slot = in.compute(item.sets.front());
     in.use(slot);
   }
-  return f.run(s, with_q, with_angle);
+}
+
+FilterOutput run_filter(OrientationFilter& f, const SourceItem& item, bool with_q, bool with_angle) {
+  share_inputs(f, item);
+  return f.run(item.sets.front(), with_q, with_angle);
 }
 
 class OrientationStudy final : public Study {
@@ -74,7 +77,30 @@ class OrientationStudy final : public Study {
       return ev;
     }
     auto filter = make_filter(e.name, params);
-    const FilterOutput out = run_filter(*filter, item, metric_ != "rmse_deg", metric_ == "rmse_deg");
+    return score(item, *filter, run_filter(*filter, item, metric_ != "rmse_deg", metric_ == "rmse_deg"));
+  }
+
+  // One filter per grid point, run together in the filter's parameter lanes, each scored as evaluate() scores it.
+  std::vector<Evaluation> evaluate_lanes(const SourceItem& item, std::size_t a, const AlgorithmEntry& e,
+                                         const std::vector<ParamSet>& params) const override {
+    if (!item.sets.front().truth || params.size() < 2) return Study::evaluate_lanes(item, a, e, params);
+    std::vector<std::unique_ptr<OrientationFilter>> filters;
+    std::vector<OrientationFilter*> lanes;
+    for (const ParamSet& ps : params) {
+      lanes.push_back(filters.emplace_back(make_filter(e.name, ps)).get());
+      share_inputs(*lanes.back(), item);
+    }
+    const std::vector<FilterOutput> outs = lanes.front()->run_lanes(lanes, item.sets.front(), metric_ != "rmse_deg", metric_ == "rmse_deg");
+    std::vector<Evaluation> evs;
+    for (std::size_t i = 0; i < lanes.size(); ++i) evs.push_back(score(item, *lanes[i], outs[i]));
+    return evs;
+  }
+
+ private:
+  /// The metrics of one filter's output on the item (its truth checked present by the caller).
+  Evaluation score(const SourceItem& item, const OrientationFilter& filter, const FilterOutput& out) const {
+    Evaluation ev;
+    const ImuSeries& s = item.sets.front();
     const Truth& tr = *s.truth;
     const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
     std::vector<double> rate_rms;
@@ -121,7 +147,7 @@ class OrientationStudy final : public Study {
     // 6D filters have no heading reference: remove the circular-mean heading offset over the scored
     // samples first (docs/studies/orientation.md#broad, "total (offset removed)"); 9D filters are scored as they are.
     Quat offset = Quat::Identity();
-    if (!filter->uses_mag() && !filter->is_limb_angle()) {
+    if (!filter.uses_mag() && !filter.is_limb_angle()) {
       double sc = 0, ss = 0;
       for (std::size_t k = 0; k < s.size(); ++k) {
         const Quat& q = tr.q_eb[k];
@@ -159,7 +185,6 @@ class OrientationStudy final : public Study {
     return ev;
   }
 
- private:
   /// No sample is scored (the warm-up covers the signal, the mask or the rate band leaves nothing, or
   /// the reference is never finite): a status of its own, not a divergence, and no residual reaches a tuner.
   Status no_samples(const ImuSeries& s) const {
