@@ -1,6 +1,7 @@
 #include "algorithms/fusion/adaptive_lanes.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "algorithms/core/param_lanes.hpp"
@@ -9,165 +10,171 @@ namespace imubench {
 
 namespace {
 
+// The lane helpers take and return V by value; they are always inlined into the per-level
+// functions below, so the psABI note on passing AVX-512 vectors without AVX-512 never applies.
+#pragma GCC diagnostic ignored "-Wpsabi"
 #define IMUBENCH_INLINE inline __attribute__((always_inline))
 constexpr std::size_t W = kParamLanes;
 
-// The lanes' state in struct-of-arrays form: entry i of lane l at [i * W + l], so that every loop
-// over l is one vector operation.
+// One value per lane: a GCC vector of W doubles, lowered to the widest registers of the level each
+// function is built for (one AVX-512 register, two AVX2 or four SSE2 ones). Its operators are
+// elementwise IEEE, and a scalar operand is converted to a vector of W copies (exact). Aligned as a
+// double and aliasing doubles: the state lives in double arrays, because GCC caps a vector type's
+// alignment at the widest register of the level a function is built for, so an allocation by the
+// baseline code would not give the AVX-512 code the 64 bytes its aligned loads assume.
+typedef double V __attribute__((vector_size(W * sizeof(double)), aligned(alignof(double)), may_alias));
+static_assert(sizeof(V) == W * sizeof(double));
+
+IMUBENCH_INLINE V splat(double x) {
+  V v;
+  for (std::size_t l = 0; l < W; ++l) v[l] = x;
+  return v;
+}
+// Correctly rounded in every form (-fno-math-errno: no errno path keeps it scalar).
+IMUBENCH_INLINE V sqrt_lanes(V x) {
+  for (std::size_t l = 0; l < W; ++l) x[l] = std::sqrt(x[l]);
+  return x;
+}
+
+// The lanes' state: entry i of every lane in one V, the V's in one double array.
 struct Lanes {
-  AdaptiveKind kind = AdaptiveKind::nlms;
-  std::size_t L = 1;
-  bool first = true;                               // mnlms: σ² starts from the first u₀²
-  std::vector<double> mu, eps, rho, sl, sigma2;    // W each
-  std::vector<double> w, M, p;                     // L, L × L (row-major) and L entries per lane
-  const double* dct = nullptr;                     // C (rls family at L > 1), shared by the lanes
-  std::vector<double> u, v, a, x;                  // regressor u and v = C u (shared); scratch per lane
+  Lanes(AdaptiveKind k, std::size_t n) : kind(k), L(n), buf((5 + 5 * n + n * n) * W, 0.0), u(n, 0.0), v(n, 0.0) {
+    V* b = reinterpret_cast<V*>(buf.data());
+    mu = b, eps = b + 1, rho = b + 2, sl = b + 3, sigma2 = b + 4;
+    w = b + 5, p = w + n, a = p + n, x = a + n, M = x + n;
+  }
+  Lanes(const Lanes&) = delete;
+  Lanes& operator=(const Lanes&) = delete;
+  AdaptiveKind kind;
+  std::size_t L;
+  bool first = true;             // mnlms: σ² starts from the first u₀²
+  std::vector<double> buf;
+  V *mu, *eps, *rho, *sl, *sigma2;  // one each
+  V *w, *p, *a, *x, *M;             // L each (a, x: scratch of hrls, qrdrls), M: L × L (row-major)
+  const double* dct = nullptr;   // C (rls family at L > 1), shared by the lanes
+  std::vector<double> u, v;      // regressor u and v = C u, shared
 };
 
 // The a-priori output y = wᵀv of every lane (0.0 + w₀v₀ + ..., the order of step()).
-IMUBENCH_INLINE void dot_lanes(const Lanes& s, const double* v, double* y) {
-  for (std::size_t l = 0; l < W; ++l) y[l] = 0.0;
-  for (std::size_t i = 0; i < s.L; ++i)
-    for (std::size_t l = 0; l < W; ++l) y[l] += s.w[i * W + l] * v[i];
+IMUBENCH_INLINE V dot_lanes(const Lanes& s, const double* v) {
+  V y = splat(0.0);
+  for (std::size_t i = 0; i < s.L; ++i) y += s.w[i] * v[i];
+  return y;
 }
 
 // AdaptiveKernel::step_lms.
 template <AdaptiveKind K>
-IMUBENCH_INLINE void lms_step(Lanes& s, const double* u, double d, double* y) {
+IMUBENCH_INLINE V lms_step(Lanes& s, const double* u, double d) {
   const std::size_t L = s.L;
-  dot_lanes(s, u, y);
+  const V y = dot_lanes(s, u);
   double uu = 0.0;
   for (std::size_t i = 0; i < L; ++i) uu += u[i] * u[i];
-  double g[W];
-  for (std::size_t l = 0; l < W; ++l) g[l] = s.mu[l] * (d - y[l]);
-  if constexpr (K == AdaptiveKind::nlms)
-    for (std::size_t l = 0; l < W; ++l) g[l] /= s.eps[l] + uu;
+  V g = (*s.mu) * (d - y);
+  if constexpr (K == AdaptiveKind::nlms) g /= (*s.eps) + uu;
   if constexpr (K == AdaptiveKind::mnlms) {
-    const double u2 = u[0] * u[0];
-    for (std::size_t l = 0; l < W; ++l) {
-      s.sigma2[l] = s.first ? u2 : s.rho[l] * s.sigma2[l] + (1.0 - s.rho[l]) * u[0] * u[0];
-      g[l] /= s.eps[l] + static_cast<double>(L) * s.sigma2[l];
-    }
+    (*s.sigma2) = s.first ? splat(u[0] * u[0]) : (*s.rho) * (*s.sigma2) + (1.0 - (*s.rho)) * u[0] * u[0];
+    g /= (*s.eps) + static_cast<double>(L) * (*s.sigma2);
   }
   s.first = false;
-  for (std::size_t i = 0; i < L; ++i)
-    for (std::size_t l = 0; l < W; ++l) s.w[i * W + l] += g[l] * u[i];
+  for (std::size_t i = 0; i < L; ++i) s.w[i] += g * u[i];
+  return y;
 }
 
 // AdaptiveKernel::step_hrls1 (L = 1, closed form); the branch on a₁ ≠ 0 is a select per lane.
-IMUBENCH_INLINE void hrls1_step(Lanes& s, double v, double d, double* y) {
-  for (std::size_t l = 0; l < W; ++l) {
-    const double yl = 0.0 + s.w[l] * v, e = d - yl;
-    const double a3 = s.sl[l] * s.M[l], a1 = a3 * v;
-    const double r2 = 1.0 + a1 * a1;
-    const bool nz = a1 != 0.0;
-    s.w[l] = nz ? s.w[l] + (a3 * a1) / r2 * e : s.w[l];
-    s.M[l] = nz ? -a3 / std::sqrt(r2) : a3;
-    y[l] = yl;
-  }
+IMUBENCH_INLINE V hrls1_step(Lanes& s, double v, double d) {
+  const V y = 0.0 + s.w[0] * v, e = d - y;
+  const V a3 = (*s.sl) * s.M[0], a1 = a3 * v;
+  const V r2 = 1.0 + a1 * a1;
+  const auto nz = a1 != splat(0.0);
+  s.w[0] = nz ? s.w[0] + (a3 * a1) / r2 * e : s.w[0];
+  s.M[0] = nz ? -a3 / sqrt_lanes(r2) : a3;
+  return y;
 }
 
 // AdaptiveKernel::step_qrdrls1 (L = 1); v is shared, so its branch is one for all lanes.
-IMUBENCH_INLINE void qrdrls1_step(Lanes& s, double v, double d, double* y) {
-  for (std::size_t l = 0; l < W; ++l) {
-    y[l] = 0.0 + s.w[l] * v;
-    double r00 = s.M[l] * s.sl[l], p0 = s.p[l] * s.sl[l];
-    if (v != 0.0) {
-      const double r = std::sqrt(r00 * r00 + v * v);
-      const double c = r00 / r, sn = v / r;
-      r00 = c * r00 + sn * v;
-      p0 = c * p0 + sn * d;
-    }
-    s.M[l] = r00, s.p[l] = p0;
-    s.w[l] = p0 / r00;
+IMUBENCH_INLINE V qrdrls1_step(Lanes& s, double v, double d) {
+  const V y = 0.0 + s.w[0] * v;
+  V r00 = s.M[0] * (*s.sl), p0 = s.p[0] * (*s.sl);
+  if (v != 0.0) {
+    const V r = sqrt_lanes(r00 * r00 + v * v);
+    const V c = r00 / r, sn = v / r;
+    r00 = c * r00 + sn * v;
+    p0 = c * p0 + sn * d;
   }
+  s.M[0] = r00, s.p[0] = p0;
+  s.w[0] = p0 / r00;
+  return y;
 }
 
 // AdaptiveKernel::step_hrls on v = C u (L > 1): the pre-array, the Householder reflection, the gain.
-IMUBENCH_INLINE void hrls_step(Lanes& s, const double* v, double d, double* y) {
+// Each a_j and t_i sums its terms in step()'s order, in a register; the scaling of S by λ^{-1/2}
+// happens row by row just before the row is reflected (it reads nothing else).
+IMUBENCH_INLINE V hrls_step(Lanes& s, const double* v, double d) {
   const std::size_t L = s.L;
-  double* S = s.M.data();
-  double* a = s.a.data();
-  double e[W], a2[W], rn[W], h0[W], f[W];
-  dot_lanes(s, v, y);
-  for (std::size_t l = 0; l < W; ++l) e[l] = d - y[l];
-  for (std::size_t j = 0; j < L * W; ++j) a[j] = 0.0;
-  for (std::size_t i = 0; i < L; ++i)
-    for (std::size_t j = 0; j < L; ++j)
-      for (std::size_t l = 0; l < W; ++l) a[j * W + l] += v[i] * S[(i * L + j) * W + l];
-  for (std::size_t j = 0; j < L; ++j)
-    for (std::size_t l = 0; l < W; ++l) a[j * W + l] *= s.sl[l];
-  for (std::size_t k = 0; k < L * L; ++k)
-    for (std::size_t l = 0; l < W; ++l) S[k * W + l] = s.sl[l] * S[k * W + l];
-  for (std::size_t l = 0; l < W; ++l) a2[l] = 0.0;
-  for (std::size_t j = 0; j < L; ++j)
-    for (std::size_t l = 0; l < W; ++l) a2[l] += a[j * W + l] * a[j * W + l];
-  for (std::size_t l = 0; l < W; ++l) {
-    rn[l] = std::sqrt(1.0 + a2[l]);
-    h0[l] = -a2[l] / (1.0 + rn[l]);
-    f[l] = 2.0 / (h0[l] * h0[l] + a2[l]);
+  V* S = s.M;
+  V* a = s.a;
+  const V sl = *s.sl;
+  const V y = dot_lanes(s, v), e = d - y;
+  V a2 = splat(0.0);
+  for (std::size_t j = 0; j < L; ++j) {
+    V t = splat(0.0);
+    for (std::size_t i = 0; i < L; ++i) t += v[i] * S[i * L + j];
+    a[j] = t * sl;
+    a2 += a[j] * a[j];
   }
+  const V rn = sqrt_lanes(1.0 + a2);
+  const V h0 = -a2 / (1.0 + rn);
+  const V f = 2.0 / (h0 * h0 + a2);
+  const auto pos = a2 > splat(0.0);
   for (std::size_t i = 0; i < L; ++i) {
-    double* Si = S + i * L * W;
-    double t[W];
-    for (std::size_t l = 0; l < W; ++l) t[l] = 0.0 * h0[l];
-    for (std::size_t j = 0; j < L; ++j)
-      for (std::size_t l = 0; l < W; ++l) t[l] += Si[j * W + l] * a[j * W + l];
-    for (std::size_t l = 0; l < W; ++l) t[l] *= f[l];
-    for (std::size_t j = 0; j < L; ++j)
-      for (std::size_t l = 0; l < W; ++l) Si[j * W + l] = a2[l] > 0.0 ? Si[j * W + l] - t[l] * a[j * W + l] : Si[j * W + l];
-    for (std::size_t l = 0; l < W; ++l) {
-      const double g = a2[l] > 0.0 ? 0.0 - t[l] * h0[l] : 0.0;  // a = 0: step() adds 0.0 / rn * e
-      s.w[i * W + l] += g / rn[l] * e[l];
+    V* Si = S + i * L;
+    V t = 0.0 * h0;
+    for (std::size_t j = 0; j < L; ++j) {
+      Si[j] = sl * Si[j];
+      t += Si[j] * a[j];
     }
+    t *= f;
+    for (std::size_t j = 0; j < L; ++j) Si[j] = pos ? Si[j] - t * a[j] : Si[j];
+    const V g = pos ? 0.0 - t * h0 : splat(0.0);  // a = 0: step() adds 0.0 / rn * e
+    s.w[i] += g / rn * e;
   }
+  return y;
 }
 
 // AdaptiveKernel::step_qrdrls on v = C u (L > 1): L Givens rotations (a zero one skipped per lane),
 // then the back substitution.
-IMUBENCH_INLINE void qrdrls_step(Lanes& s, const double* v, double d, double* y) {
+IMUBENCH_INLINE V qrdrls_step(Lanes& s, const double* v, double d) {
   const std::size_t L = s.L;
-  double* R = s.M.data();
-  double* p = s.p.data();
-  double* x = s.x.data();
-  double xd[W];
-  dot_lanes(s, v, y);
-  for (std::size_t j = 0; j < L; ++j)
-    for (std::size_t l = 0; l < W; ++l) x[j * W + l] = v[j];
-  for (std::size_t l = 0; l < W; ++l) xd[l] = d;
+  V* R = s.M;
+  V* p = s.p;
+  V* x = s.x;
+  const V y = dot_lanes(s, v);
+  for (std::size_t j = 0; j < L; ++j) x[j] = splat(v[j]);
+  V xd = splat(d);
   for (std::size_t i = 0; i < L; ++i) {
-    for (std::size_t j = i; j < L; ++j)
-      for (std::size_t l = 0; l < W; ++l) R[(i * L + j) * W + l] *= s.sl[l];
-    for (std::size_t l = 0; l < W; ++l) p[i * W + l] *= s.sl[l];
+    for (std::size_t j = i; j < L; ++j) R[i * L + j] *= (*s.sl);
+    p[i] *= (*s.sl);
   }
   for (std::size_t i = 0; i < L; ++i) {
-    double c[W], sn[W];
-    bool nz[W];
-    for (std::size_t l = 0; l < W; ++l) {
-      const double ai = R[(i * L + i) * W + l], b = x[i * W + l];
-      nz[l] = b != 0.0;
-      const double r = std::sqrt(ai * ai + b * b);
-      c[l] = ai / r, sn[l] = b / r;
+    const V ai = R[i * L + i], b = x[i];
+    const auto nz = b != splat(0.0);
+    const V r = sqrt_lanes(ai * ai + b * b);
+    const V c = ai / r, sn = b / r;
+    for (std::size_t j = i; j < L; ++j) {
+      const V rij = R[i * L + j], xj = x[j];
+      R[i * L + j] = nz ? c * rij + sn * xj : rij;
+      x[j] = nz ? -sn * rij + c * xj : xj;
     }
-    for (std::size_t j = i; j < L; ++j)
-      for (std::size_t l = 0; l < W; ++l) {
-        const double rij = R[(i * L + j) * W + l], xj = x[j * W + l];
-        R[(i * L + j) * W + l] = nz[l] ? c[l] * rij + sn[l] * xj : rij;
-        x[j * W + l] = nz[l] ? -sn[l] * rij + c[l] * xj : xj;
-      }
-    for (std::size_t l = 0; l < W; ++l) {
-      const double pi = p[i * W + l];
-      p[i * W + l] = nz[l] ? c[l] * pi + sn[l] * xd[l] : pi;
-      xd[l] = nz[l] ? -sn[l] * pi + c[l] * xd[l] : xd[l];
-    }
+    const V pi = p[i];
+    p[i] = nz ? c * pi + sn * xd : pi;
+    xd = nz ? -sn * pi + c * xd : xd;
   }
   for (std::size_t ii = L; ii-- > 0;) {
-    double t[W];
-    for (std::size_t l = 0; l < W; ++l) t[l] = p[ii * W + l];
-    for (std::size_t j = ii + 1; j < L; ++j)
-      for (std::size_t l = 0; l < W; ++l) t[l] -= R[(ii * L + j) * W + l] * s.w[j * W + l];
-    for (std::size_t l = 0; l < W; ++l) s.w[ii * W + l] = t[l] / R[(ii * L + ii) * W + l];
+    V t = p[ii];
+    for (std::size_t j = ii + 1; j < L; ++j) t -= R[ii * L + j] * s.w[j];
+    s.w[ii] = t / R[ii * L + ii];
   }
+  return y;
 }
 
 // The whole record for kind K: shift x[k] into u (AdaptiveLimbFilter::step), v = C u for the rls
@@ -180,21 +187,22 @@ IMUBENCH_INLINE void run_body(Lanes& s, const double* x, const double* d, std::s
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t i = L - 1; i > 0; --i) u[i] = u[i - 1];
     u[0] = x[k];
-    double* yk = y + k * W;
+    V yk;
     if constexpr (K == AdaptiveKind::lms || K == AdaptiveKind::nlms || K == AdaptiveKind::mnlms) {
-      lms_step<K>(s, u, d[k], yk);
+      yk = lms_step<K>(s, u, d[k]);
     } else if (L == 1) {
-      if constexpr (K == AdaptiveKind::hrls) hrls1_step(s, u[0], d[k], yk);
-      else qrdrls1_step(s, u[0], d[k], yk);
+      if constexpr (K == AdaptiveKind::hrls) yk = hrls1_step(s, u[0], d[k]);
+      else yk = qrdrls1_step(s, u[0], d[k]);
     } else {
       for (std::size_t i = 0; i < L; ++i) {
         double t = 0.0;
         for (std::size_t j = 0; j < L; ++j) t += s.dct[i * L + j] * u[j];
         v[i] = t;
       }
-      if constexpr (K == AdaptiveKind::hrls) hrls_step(s, v, d[k], yk);
-      else qrdrls_step(s, v, d[k], yk);
+      if constexpr (K == AdaptiveKind::hrls) yk = hrls_step(s, v, d[k]);
+      else yk = qrdrls_step(s, v, d[k]);
     }
+    std::memcpy(y + k * W, &yk, sizeof yk);
   }
 }
 
@@ -218,29 +226,22 @@ IMUBENCH_ADAPTIVE_LANES(x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
 #endif
 
 // Lane l from kernels[l] (past the last kernel: a copy of the first, whose results are dropped).
-Lanes seed_lanes(const std::vector<const AdaptiveKernel*>& kernels) {
+void seed_lanes(Lanes& s, const std::vector<const AdaptiveKernel*>& kernels) {
   const AdaptiveKernel::LaneSeed first = kernels.front()->lane_seed();
-  Lanes s;
-  s.kind = first.p.kind;
-  s.L = first.L;
   s.first = first.first;
   const std::size_t L = s.L;
   const bool square = s.kind == AdaptiveKind::hrls || s.kind == AdaptiveKind::qrdrls;
-  s.mu.resize(W), s.eps.resize(W), s.rho.resize(W), s.sl.resize(W), s.sigma2.resize(W);
-  s.w.resize(L * W), s.p.resize(L * W), s.M.resize(square ? L * L * W : 0);
-  s.u.assign(L, 0.0), s.v.assign(L, 0.0), s.a.assign(L * W, 0.0), s.x.assign(L * W, 0.0);
   if (square && L > 1) s.dct = first.dct.data();
   for (std::size_t l = 0; l < W; ++l) {
     const AdaptiveKernel::LaneSeed k = (l < kernels.size() ? kernels[l] : kernels.front())->lane_seed();
     if (k.p.kind != s.kind || k.L != L || k.first != s.first || k.w.size() != L)
       throw std::logic_error("run_adaptive_lanes: the kernels differ in kind or length, or one was not reset");
-    s.mu[l] = k.p.mu, s.eps[l] = k.p.eps, s.rho[l] = k.p.rho, s.sl[l] = k.sl, s.sigma2[l] = k.sigma2;
-    for (std::size_t i = 0; i < L; ++i) s.w[i * W + l] = k.w[i];
+    (*s.mu)[l] = k.p.mu, (*s.eps)[l] = k.p.eps, (*s.rho)[l] = k.p.rho, (*s.sl)[l] = k.sl, (*s.sigma2)[l] = k.sigma2;
+    for (std::size_t i = 0; i < L; ++i) s.w[i][l] = k.w[i];
     if (!square) continue;
-    for (std::size_t i = 0; i < L * L; ++i) s.M[i * W + l] = k.M[i];
-    for (std::size_t i = 0; i < L; ++i) s.p[i * W + l] = k.p_vec[i];
+    for (std::size_t i = 0; i < L * L; ++i) s.M[i][l] = k.M[i];
+    for (std::size_t i = 0; i < L; ++i) s.p[i][l] = k.p_vec[i];
   }
-  return s;
 }
 
 }  // namespace
@@ -250,7 +251,8 @@ bool adaptive_kind_has_lanes(AdaptiveKind kind) { return kind != AdaptiveKind::r
 void run_adaptive_lanes(const std::vector<const AdaptiveKernel*>& kernels, const double* x, const double* d, std::size_t n,
                         double* y, IsaLevel level) {
   if (kernels.empty() || kernels.size() > W) throw std::invalid_argument("run_adaptive_lanes: 1 to kParamLanes kernels");
-  Lanes s = seed_lanes(kernels);
+  Lanes s(kernels.front()->kind(), kernels.front()->lane_seed().L);
+  seed_lanes(s, kernels);
 #if defined(IMUBENCH_HAS_X86_LEVELS)
   if (level == IsaLevel::x86_64_v4 && cpu_runs(level)) return run_x86_64_v4(s, x, d, n, y);
   if (level == IsaLevel::x86_64_v3 && cpu_runs(level)) return run_x86_64_v3(s, x, d, n, y);
