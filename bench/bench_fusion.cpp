@@ -121,11 +121,14 @@ void run_lanes(benchmark::State& st, const AlgorithmInfo& a, const ParamSet& par
     lanes.push_back(filters.emplace_back(make_filter(a.name, ps)).get());
   }
   const ImuSeries s = input_series(false);
-  std::vector<std::pair<SharedInput, std::shared_ptr<const void>>> shared;
-  for (SharedInput& in : lanes.front()->shared_inputs()) shared.emplace_back(in, in.compute(s));
+  std::vector<std::shared_ptr<const void>> shared;  // computed once, handed to every lane (the study's cache)
+  for (SharedInput& in : lanes.front()->shared_inputs()) shared.push_back(in.compute(s));
   double sink = 0.0;
   for (auto _ : st) {
-    for (auto& [in, value] : shared) in.use(value);
+    for (OrientationFilter* f : lanes) {
+      std::vector<SharedInput> ins = f->shared_inputs();
+      for (std::size_t j = 0; j < ins.size(); ++j) ins[j].use(shared[j]);
+    }
     const std::vector<FilterOutput> out = lanes.front()->run_lanes(lanes, s, false, true);
     sink += out.back().angle_rad.back();
   }

@@ -4,37 +4,16 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "algorithms/core/param_lanes.hpp"
+#include "algorithms/core/lane_vector.hpp"
 
 namespace imubench {
 
 namespace {
 
-// The lane helpers take and return V by value; they are always inlined into the per-level
-// functions below, so the psABI note on passing AVX-512 vectors without AVX-512 never applies.
-#pragma GCC diagnostic ignored "-Wpsabi"
-#define IMUBENCH_INLINE inline __attribute__((always_inline))
-constexpr std::size_t W = kParamLanes;
-
-// One value per lane: a GCC vector of W doubles, lowered to the widest registers of the level each
-// function is built for (one AVX-512 register, two AVX2 or four SSE2 ones). Its operators are
-// elementwise IEEE, and a scalar operand is converted to a vector of W copies (exact). Aligned as a
-// double and aliasing doubles: the state lives in double arrays, because GCC caps a vector type's
-// alignment at the widest register of the level a function is built for, so an allocation by the
-// baseline code would not give the AVX-512 code the 64 bytes its aligned loads assume.
-typedef double V __attribute__((vector_size(W * sizeof(double)), aligned(alignof(double)), may_alias));
-static_assert(sizeof(V) == W * sizeof(double));
-
-IMUBENCH_INLINE V splat(double x) {
-  V v;
-  for (std::size_t l = 0; l < W; ++l) v[l] = x;
-  return v;
-}
-// Correctly rounded in every form (-fno-math-errno: no errno path keeps it scalar).
-IMUBENCH_INLINE V sqrt_lanes(V x) {
-  for (std::size_t l = 0; l < W; ++l) x[l] = std::sqrt(x[l]);
-  return x;
-}
+using lanes::splat;
+using lanes::sqrt_lanes;
+using lanes::V;
+constexpr std::size_t W = lanes::W;
 
 // The lanes' state: entry i of every lane in one V, the V's in one double array.
 struct Lanes {
@@ -56,7 +35,7 @@ struct Lanes {
 };
 
 // The a-priori output y = wᵀv of every lane (0.0 + w₀v₀ + ..., the order of step()).
-IMUBENCH_INLINE V dot_lanes(const Lanes& s, const double* v) {
+IMUBENCH_LANE_INLINE V dot_lanes(const Lanes& s, const double* v) {
   V y = splat(0.0);
   for (std::size_t i = 0; i < s.L; ++i) y += s.w[i] * v[i];
   return y;
@@ -64,7 +43,7 @@ IMUBENCH_INLINE V dot_lanes(const Lanes& s, const double* v) {
 
 // AdaptiveKernel::step_lms.
 template <AdaptiveKind K>
-IMUBENCH_INLINE V lms_step(Lanes& s, const double* u, double d) {
+IMUBENCH_LANE_INLINE V lms_step(Lanes& s, const double* u, double d) {
   const std::size_t L = s.L;
   const V y = dot_lanes(s, u);
   double uu = 0.0;
@@ -81,7 +60,7 @@ IMUBENCH_INLINE V lms_step(Lanes& s, const double* u, double d) {
 }
 
 // AdaptiveKernel::step_hrls1 (L = 1, closed form); the branch on a₁ ≠ 0 is a select per lane.
-IMUBENCH_INLINE V hrls1_step(Lanes& s, double v, double d) {
+IMUBENCH_LANE_INLINE V hrls1_step(Lanes& s, double v, double d) {
   const V y = 0.0 + s.w[0] * v, e = d - y;
   const V a3 = (*s.sl) * s.M[0], a1 = a3 * v;
   const V r2 = 1.0 + a1 * a1;
@@ -92,7 +71,7 @@ IMUBENCH_INLINE V hrls1_step(Lanes& s, double v, double d) {
 }
 
 // AdaptiveKernel::step_qrdrls1 (L = 1); v is shared, so its branch is one for all lanes.
-IMUBENCH_INLINE V qrdrls1_step(Lanes& s, double v, double d) {
+IMUBENCH_LANE_INLINE V qrdrls1_step(Lanes& s, double v, double d) {
   const V y = 0.0 + s.w[0] * v;
   V r00 = s.M[0] * (*s.sl), p0 = s.p[0] * (*s.sl);
   if (v != 0.0) {
@@ -109,7 +88,7 @@ IMUBENCH_INLINE V qrdrls1_step(Lanes& s, double v, double d) {
 // AdaptiveKernel::step_hrls on v = C u (L > 1): the pre-array, the Householder reflection, the gain.
 // Each a_j and t_i sums its terms in step()'s order, in a register; the scaling of S by λ^{-1/2}
 // happens row by row just before the row is reflected (it reads nothing else).
-IMUBENCH_INLINE V hrls_step(Lanes& s, const double* v, double d) {
+IMUBENCH_LANE_INLINE V hrls_step(Lanes& s, const double* v, double d) {
   const std::size_t L = s.L;
   V* S = s.M;
   V* a = s.a;
@@ -143,7 +122,7 @@ IMUBENCH_INLINE V hrls_step(Lanes& s, const double* v, double d) {
 
 // AdaptiveKernel::step_qrdrls on v = C u (L > 1): L Givens rotations (a zero one skipped per lane),
 // then the back substitution.
-IMUBENCH_INLINE V qrdrls_step(Lanes& s, const double* v, double d) {
+IMUBENCH_LANE_INLINE V qrdrls_step(Lanes& s, const double* v, double d) {
   const std::size_t L = s.L;
   V* R = s.M;
   V* p = s.p;
@@ -180,7 +159,7 @@ IMUBENCH_INLINE V qrdrls_step(Lanes& s, const double* v, double d) {
 // The whole record for kind K: shift x[k] into u (AdaptiveLimbFilter::step), v = C u for the rls
 // family at L > 1 (as step_n computes it), one lane step.
 template <AdaptiveKind K>
-IMUBENCH_INLINE void run_body(Lanes& s, const double* x, const double* d, std::size_t n, double* y) {
+IMUBENCH_LANE_INLINE void run_body(Lanes& s, const double* x, const double* d, std::size_t n, double* y) {
   const std::size_t L = s.L;
   double* u = s.u.data();
   double* v = s.v.data();

@@ -1,8 +1,10 @@
 #include "algorithms/fusion/kf.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "algorithms/core/conventions.hpp"
+#include "algorithms/fusion/angle_kalman_lanes.hpp"
 
 namespace imubench {
 
@@ -36,6 +38,12 @@ Kf::Kf(const Params& p) : LimbFilter(parse_limb_convention(p.convention)), commo
   if (!absolute_) check_kf_scale(p, "alpha", p.alpha), check_kf_scale(p, "beta", p.beta);
 }
 
+Descriptor Kf::describe() {
+  Descriptor d = LimbFilter::describe();
+  d.lane_params = {"alpha", "beta"};
+  return d;
+}
+
 void Kf::start(double z) {
   if (inmed_)
     kf_.init(0.0, kInmedP0);
@@ -64,6 +72,47 @@ void Kf::run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) {
   for (std::size_t k = 0; k < in.size(); ++k) {
     step(in.w_dps[k], in.z_deg[k], in.dt_s[k], common_.alpha, common_.beta);
     angle_deg.push_back(angle_deg_);
+  }
+}
+
+bool Kf::same_lane_model(const Kf& o) const {
+  return o.absolute_ == absolute_ && o.inmed_ == inmed_ && o.common_.joseph == common_.joseph && o.common_.init == common_.init &&
+         o.have_initial_ == have_initial_ && o.started_ == started_;
+}
+
+void Kf::run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbInputs& in,
+                             std::vector<std::vector<double>>& angle_deg) {
+  std::vector<Kf*> f;
+  for (LimbFilter* l : lanes) f.push_back(static_cast<Kf*>(l));  // run_lanes checked the class
+  LimbVariances v;
+  const auto constant_as_first = [&](const Kf* o) {
+    LimbVariances vo;
+    return o->var_.constant(vo) && vo.var_z == v.var_z && vo.var_w == v.var_w && f.front()->same_lane_model(*o);
+  };
+  if (in.size() == 0 || absolute_ || !f.front()->var_.constant(v) || !std::all_of(f.begin(), f.end(), constant_as_first))
+    return LimbFilter::run_recursion_lanes(lanes, in, angle_deg);
+  const std::size_t n = in.size();
+  const std::vector<std::uint8_t> sets = f.front()->noise_set_sequence(n);
+  std::vector<double> th(n * kParamLanes);
+  for (std::size_t c = 0; c < f.size(); c += kParamLanes) {
+    const std::size_t m = std::min(kParamLanes, f.size() - c);
+    AngleKalmanLaneNoise noise;
+    std::vector<const AngleKalman*> kalman;
+    for (std::size_t i = 0; i < m; ++i) {
+      Kf& fi = *f[c + i];
+      fi.start(in.z_deg[0]);  // step()'s start on the first sample
+      kalman.push_back(&fi.kf_);
+      const std::vector<std::pair<double, double>> ab = fi.noise_sets();
+      for (std::size_t s = 0; s < ab.size() && s < 2; ++s) {  // = step()'s noise terms of the set
+        noise.q_th[s][i] = ab[s].second * v.var_w, noise.q_b[s][i] = ab[s].second * v.var_z, noise.r[s][i] = ab[s].first * v.var_z;
+      }
+    }
+    run_angle_kalman_lanes(kalman, noise, in.w_dps.data(), in.z_deg.data(), in.dt_s.data(), sets.empty() ? nullptr : sets.data(),
+                           n, common_.joseph, th.data(), param_lane_level());
+    for (std::size_t i = 0; i < m; ++i) {
+      for (std::size_t k = 0; k < n; ++k) angle_deg[c + i].push_back(th[k * kParamLanes + i]);
+      f[c + i]->angle_deg_ = angle_deg[c + i].back();
+    }
   }
 }
 

@@ -12,7 +12,10 @@
 // Unit exception: computes in deg and deg/s (its parameters were defined so); inputs/outputs SI.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "algorithms/core/params.hpp"
 #include "algorithms/fusion/angle_kalman.hpp"
@@ -82,6 +85,8 @@ class Kf : public LimbFilter {
   struct Params : KfCommonParams {};
   static const ParamTable<Params>& param_table();
   explicit Kf(const Params& p);
+  /// Parameter lanes over α and β (angle_kalman_lanes.hpp); kf_quest inherits them.
+  static Descriptor describe();
 
   void prepare(const ImuSeries& series) override;
   void reset(double fs_hz, const Quat* initial) override;
@@ -98,6 +103,18 @@ class Kf : public LimbFilter {
   void start(double z);
   void prepare_limb(const ImuSeries& series, const LimbInputs& in) override;
   void run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) override;
+  /// Lanes on the record variances (the causal ones and the absolute form run each lane alone):
+  /// every lane started on the first sample, then run_angle_kalman_lanes.
+  void run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbInputs& in,
+                           std::vector<std::vector<double>>& angle_deg) override;
+  /// The scaled-form sets (α, β) of this filter's steps: kf one; kf_dynamic its smooth and intense ones.
+  virtual std::vector<std::pair<double, double>> noise_sets() const { return {{common_.alpha, common_.beta}}; }
+  /// The set of each of the n steps after reset() (empty: set 0 throughout); kf_dynamic reads its
+  /// marker, advanced as its steps would advance it.
+  virtual std::vector<std::uint8_t> noise_set_sequence(std::size_t /*n*/) { return {}; }
+  /// True when `o` (a filter of this class) steps on the same model as this one but for the lane
+  /// parameters, so the two can share lanes.
+  virtual bool same_lane_model(const Kf& o) const;
 
   KfCommonParams common_;
   bool absolute_ = false;  // form == "absolute", decided once rather than by a string compare per sample

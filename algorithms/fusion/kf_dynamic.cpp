@@ -24,6 +24,31 @@ KfDynamic::KfDynamic(const Params& p, const DetectorFactory& detectors)
   if (rq_) check_kf_scale(common_, "beta1", p.beta1), check_kf_scale(common_, "beta2", p.beta2);
 }
 
+Descriptor KfDynamic::describe() {
+  Descriptor d = LimbFilter::describe();
+  d.lane_params = {"alpha1", "alpha2", "beta1", "beta2"};
+  return d;
+}
+
+// gated_step()'s sets: (α1, β1) smooth, (α2, β2) intense, β = 1 unless switch = "RQ".
+std::vector<std::pair<double, double>> KfDynamic::noise_sets() const {
+  return {{sets_.alpha1, rq_ ? sets_.beta1 : 1.0}, {sets_.alpha2, rq_ ? sets_.beta2 : 1.0}};
+}
+
+std::vector<std::uint8_t> KfDynamic::noise_set_sequence(std::size_t n) {
+  std::vector<std::uint8_t> set(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    last_marker_ = marker_.next();
+    set[k] = last_marker_ != 0 ? 1 : 0;
+  }
+  return set;
+}
+
+bool KfDynamic::same_lane_model(const Kf& o) const {
+  const auto& d = static_cast<const KfDynamic&>(o);  // a filter of this class (run_lanes checked it)
+  return Kf::same_lane_model(o) && d.rq_ == rq_ && d.marker_.key() == marker_.key();
+}
+
 std::vector<SharedInput> KfDynamic::shared_inputs() {
   std::vector<SharedInput> in = Kf::shared_inputs();
   in.insert(in.begin(), marker_.shared_input());

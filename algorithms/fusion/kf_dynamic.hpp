@@ -46,6 +46,8 @@ class KfDynamic : public Kf {
   struct Params : KfCommonParams, MarkerParams, KfGatedSets {};
   static const ParamTable<Params>& param_table();
   KfDynamic(const Params& p, const DetectorFactory& detectors);
+  /// Parameter lanes over both sets (α1, α2, β1, β2), on one marker; kf_quest_dynamic inherits them.
+  static Descriptor describe();
 
   void prepare(const ImuSeries& series) override;
   void reset(double fs_hz, const Quat* initial) override;
@@ -58,6 +60,9 @@ class KfDynamic : public Kf {
   void gated_step(double w_dps, double z, double dt);
   void prepare_limb(const ImuSeries& series, const LimbInputs& in) override;
   void run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) override;
+  std::vector<std::pair<double, double>> noise_sets() const override;
+  std::vector<std::uint8_t> noise_set_sequence(std::size_t n) override;
+  bool same_lane_model(const Kf& o) const override;
 
   KfGatedSets sets_;
   GatedMarker marker_;

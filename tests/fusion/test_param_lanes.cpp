@@ -4,6 +4,7 @@
 // (11 parameter sets), with every lane parameter varied across the lanes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -66,12 +67,28 @@ std::vector<ParamSet> lane_sets(const AlgorithmInfo& a, const ParamSet& base) {
   return sets;
 }
 
-// Fixed parameters that reach the kernels' different paths: L = 1 (the closed forms), L > 1 (the DCT
-// and the loops), the (R) variants' detrended line, the record_min offset, the rig convention.
+bool has_choice(const AlgorithmInfo& a, const char* name, const char* value) {
+  const ParamSpec* p = spec_of(a, name);
+  return p != nullptr && std::find(p->choices.begin(), p->choices.end(), value) != p->choices.end();
+}
+
+// Fixed parameters that reach the kernels' different paths. Adaptive filters: L = 1 (the closed
+// forms), L > 1 (the DCT and the loops), the (R) variants' detrended line, the record_min offset,
+// the rig convention. Kalman filters: the defaults, Joseph form from x0 = 0, the author's inmed2014
+// form, the RQ switch, the causal variances (which run each lane alone).
 std::vector<ParamSet> bases(const AlgorithmInfo& a) {
-  std::vector<ParamSet> b{{{"offset_deg", 300.0}}, {{"offset_deg", 300.0}, {"L", std::int64_t{4}}},
-                          {{"offset_rule", std::string("record_min")}, {"L", std::int64_t{3}}, {"convention", std::string("rig")}}};
-  if (spec_of(a, "detrend") != nullptr) b.push_back({{"offset_deg", 300.0}, {"detrend", std::string("line")}, {"L", std::int64_t{2}}});
+  std::vector<ParamSet> b;
+  if (spec_of(a, "offset_deg") != nullptr) {
+    b = {{{"offset_deg", 300.0}}, {{"offset_deg", 300.0}, {"L", std::int64_t{4}}},
+         {{"offset_rule", std::string("record_min")}, {"L", std::int64_t{3}}, {"convention", std::string("rig")}}};
+    if (spec_of(a, "detrend") != nullptr) b.push_back({{"offset_deg", 300.0}, {"detrend", std::string("line")}, {"L", std::int64_t{2}}});
+    return b;
+  }
+  b = {{}, {{"convention", std::string("rig")}}};
+  if (spec_of(a, "joseph") != nullptr) b.push_back({{"joseph", true}, {"init", std::string("zero")}});
+  if (has_choice(a, "form", "inmed2014")) b.push_back({{"form", std::string("inmed2014")}});
+  if (has_choice(a, "switch", "RQ")) b.push_back({{"switch", std::string("RQ")}});
+  if (has_choice(a, "variance", "causal")) b.push_back({{"variance", std::string("causal")}});
   return b;
 }
 
@@ -127,7 +144,7 @@ TEST(ParamLanes, EveryLaneHasTheBitsOfItsOwnRunAtEveryIsaLevel) {
     }
   }
   set_param_lane_level(IsaLevel::x86_64_v4);  // back to the highest this CPU runs
-  EXPECT_GE(laned, 10u);                      // lms, nlms, mnlms, hrls, qrdrls and their (R) forms
+  EXPECT_GE(laned, 14u);  // lms, nlms, mnlms, hrls, qrdrls and their (R) forms; kf, kf_dynamic, kf_quest*
 }
 
 // The kernels themselves (no filter around them, so no fallback can hide a lane): each lane's
