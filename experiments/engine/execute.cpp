@@ -73,16 +73,33 @@ class ItemRunner {
     return evs;
   }
 
+  static const std::vector<std::string>& lane_params(const AlgorithmEntry& e) {
+    static const std::vector<std::string> none;
+    const AlgorithmInfo* info = find_algorithm(e.name);
+    return info != nullptr ? info->descriptor.lane_params : none;
+  }
+
   /// Groups the entry's grid points into lane batches when its algorithm has parameter lanes.
   void plan_lanes(const AlgorithmEntry& e) {
-    const AlgorithmInfo* info = find_algorithm(e.name);
     batches_.clear(), batch_of_.clear(), pending_.clear();
-    if (info == nullptr || info->descriptor.lane_params.empty()) return;
-    batches_ = lane_batches(e.points, info->descriptor.lane_params, kParamLanes);
+    if (lane_params(e).empty()) return;
+    batches_ = lane_batches(e.points, lane_params(e), kParamLanes);
     batch_of_.resize(e.grid_size());
     for (std::size_t b = 0; b < batches_.size(); ++b)
       for (std::size_t g : batches_[b]) batch_of_[g] = b;
     pending_.resize(e.grid_size());
+  }
+
+  /// The evaluations of `ps`, in order, in lane batches (the tuners' several points at once).
+  std::vector<Evaluation> evaluate_batched(std::size_t a, const AlgorithmEntry& e, const std::vector<ParamSet>& ps) const {
+    std::vector<Evaluation> out(ps.size());
+    for (const std::vector<std::size_t>& batch : lane_batches(ps, lane_params(e), kParamLanes)) {
+      std::vector<ParamSet> b;
+      for (std::size_t i : batch) b.push_back(ps[i]);
+      std::vector<Evaluation> evs = evaluate_lanes(a, e, b);
+      for (std::size_t k = 0; k < batch.size(); ++k) out[batch[k]] = std::move(evs[k]);
+    }
+    return out;
   }
 
   /// Grid point g's evaluation: its lane batch runs when its first point is asked for; the others
@@ -204,6 +221,17 @@ class ItemRunner {
       return std::isfinite(v) ? sign * v : 1e300;
     };
     p.residuals = [&](const std::vector<double>& x) { return evaluate(a, e, to_params(x)).residuals; };
+    if (!batches_.empty())  // the entry has parameter lanes
+      p.objectives = [&](const std::vector<std::vector<double>>& xs) {
+        std::vector<ParamSet> ps;
+        for (const auto& x : xs) ps.push_back(to_params(x));
+        std::vector<double> f;
+        for (const Evaluation& ev : evaluate_batched(a, e, ps)) {
+          const double v = headline(ev);
+          f.push_back(std::isfinite(v) ? sign * v : 1e300);
+        }
+        return f;
+      };
     if (e.tuner == "long_l") long_l_grid(e, sign, p);
     TuneResult r;
     Evaluation ev;

@@ -36,6 +36,18 @@ struct Counted {
     const double v = p->objective(x);
     return std::isfinite(v) ? v : std::numeric_limits<double>::max();
   }
+  /// The values at xs, through p->objectives when the problem has it.
+  std::vector<double> many(const std::vector<std::vector<double>>& xs) {
+    if (!p->objectives) {
+      std::vector<double> v;
+      for (const auto& x : xs) v.push_back((*this)(x));
+      return v;
+    }
+    evals += static_cast<int>(xs.size());
+    std::vector<double> v = p->objectives(xs);
+    for (double& f : v) f = std::isfinite(f) ? f : std::numeric_limits<double>::max();
+    return v;
+  }
 };
 
 double nlopt_trampoline(unsigned n, const double* x, double* grad, void* data) {
@@ -284,12 +296,11 @@ TuneResult run_long_l(const TuneProblem& p) {
   std::vector<std::size_t> pos(n, 0);
   for (const double L : p.long_l) {
     std::fill(pos.begin(), pos.end(), 0);
+    std::vector<std::vector<double>> xs;  // this length's points, evaluated together
     while (true) {  // the cartesian product of the other coordinates' candidates, last fastest
-      std::vector<double> x(n);
+      std::vector<double>& x = xs.emplace_back(n);
       x[0] = L;
       for (std::size_t k = 1; k < n; ++k) x[k] = cand[k][pos[k]];
-      const double f = c(x);
-      if (f < r.value) r.x = x, r.value = f;
       std::size_t k = n - 1;  // next combination: the last coordinate first, carrying leftwards
       for (; k >= 1; --k) {
         if (++pos[k] < cand[k].size()) break;
@@ -297,6 +308,9 @@ TuneResult run_long_l(const TuneProblem& p) {
       }
       if (k == 0) break;
     }
+    const std::vector<double> fs = c.many(xs);
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      if (fs[i] < r.value) r.x = xs[i], r.value = fs[i];
   }
   r.evaluations = c.evals;
   r.converged = true;

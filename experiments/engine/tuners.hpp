@@ -22,6 +22,9 @@ namespace imubench::engine {
 struct TuneProblem {
   std::function<double(const std::vector<double>&)> objective;                  ///< minimised
   std::function<std::vector<double>(const std::vector<double>&)> residuals;     ///< optional (gauss_newton, lm)
+  /// Optional: `objective` at several points, in order, computed together (the engine runs them in
+  /// parameter lanes, docs/architecture.md#parameter-lanes). long_l uses it for each length's points.
+  std::function<std::vector<double>(const std::vector<std::vector<double>>&)> objectives;
   std::vector<double> x0, lo, hi;
   /// Per coordinate: searched in u = log10(x) (needs 0 < lo); empty = every coordinate linear.
   std::vector<bool> log10;
