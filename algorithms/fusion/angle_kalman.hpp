@@ -19,6 +19,31 @@
 
 namespace imubench {
 
+/// The covariance arithmetic of AngleKalman::full_step, for one filter (T = double) or a vector of
+/// parameter lanes (angle_kalman_lanes.cpp), so both perform the same operations in the same order:
+/// from P, dt and the noise the gain k = P⁻Hᵀ/s (s = P⁻₀₀ + r) and P in place, updated as P⁻ − K s Kᵀ
+/// or, `joseph`, as (I − KH) P⁻ (I − KH)ᵀ + K r Kᵀ (positive semi-definite under round-off).
+/// P⁻ = Φ P Φᵀ + Q.
+template <class T>
+inline void kalman_update_covariance(T& p00, T& p01, T& p11, double dt, T q_th, T q_b, T r, bool joseph, T& k0, T& k1) {
+  const T a00 = p00 - dt * (2.0 * p01 - dt * p11) + q_th;
+  const T a01 = p01 - dt * p11;
+  const T a11 = p11 + q_b;
+  const T s = a00 + r;
+  k0 = a00 / s;
+  k1 = a01 / s;
+  if (!joseph) {
+    p00 = a00 - k0 * k0 * s;
+    p01 = a01 - k0 * k1 * s;
+    p11 = a11 - k1 * k1 * s;
+  } else {
+    const T m = 1.0 - k0;
+    p00 = m * m * a00 + k0 * k0 * r;
+    p01 = m * (a01 - k1 * a00) + k0 * k1 * r;
+    p11 = a11 - 2.0 * k1 * a01 + k1 * k1 * a00 + k1 * k1 * r;
+  }
+}
+
 struct AngleKalman {
   static constexpr double kFreezeTol = 1e-12;
   static constexpr double kDtTol = 1e-9;
@@ -94,26 +119,10 @@ struct AngleKalman {
 
   void full_step(double w, double z, double dt, double q_th, double q_b, double r, bool joseph) {
     th += dt * (w - b);
-    const double a00 = p00 - dt * (2.0 * p01 - dt * p11) + q_th;
-    const double a01 = p01 - dt * p11;
-    const double a11 = p11 + q_b;
-    const double s = a00 + r;
-    k0 = a00 / s;
-    k1 = a01 / s;
+    kalman_update_covariance(p00, p01, p11, dt, q_th, q_b, r, joseph, k0, k1);
     const double y = z - th;
     th += k0 * y;
     b += k1 * y;
-    if (!joseph) {
-      p00 = a00 - k0 * k0 * s;
-      p01 = a01 - k0 * k1 * s;
-      p11 = a11 - k1 * k1 * s;
-    } else {
-      // (I − KH) P⁻ (I − KH)ᵀ + K r Kᵀ: stays positive semi-definite under round-off.
-      const double m = 1.0 - k0;
-      p00 = m * m * a00 + k0 * k0 * r;
-      p01 = m * (a01 - k1 * a00) + k0 * k1 * r;
-      p11 = a11 - 2.0 * k1 * a01 + k1 * k1 * a00 + k1 * k1 * r;
-    }
   }
 };
 

@@ -50,24 +50,10 @@ IMUBENCH_LANE_INLINE void step_lanes(KalmanLanes& s, double w, double z, double 
   }
   // The full step (AngleKalman::full_step).
   const V th_pred = s.th + dt * (w - s.b);
-  const V a00 = s.p00 - dt * (2.0 * s.p01 - dt * s.p11) + q_th;
-  const V a01 = s.p01 - dt * s.p11;
-  const V a11 = s.p11 + q_b;
-  const V sv = a00 + r;
-  const V k0 = a00 / sv, k1 = a01 / sv;
+  V p00 = s.p00, p01 = s.p01, p11 = s.p11, k0, k1;
+  kalman_update_covariance(p00, p01, p11, dt, q_th, q_b, r, joseph, k0, k1);
   const V y = z - th_pred;
   const V t_full = th_pred + k0 * y, b_full = s.b + k1 * y;
-  V p00, p01, p11;
-  if (!joseph) {
-    p00 = a00 - k0 * k0 * sv;
-    p01 = a01 - k0 * k1 * sv;
-    p11 = a11 - k1 * k1 * sv;
-  } else {
-    const V m = 1.0 - k0;
-    p00 = m * m * a00 + k0 * k0 * r;
-    p01 = m * (a01 - k1 * a00) + k0 * k1 * r;
-    p11 = a11 - 2.0 * k1 * a01 + k1 * k1 * a00 + k1 * k1 * r;
-  }
   const LaneMask freeze = ~same & s.allow & settled(s.p00, p00) & settled(s.p01, p01) & settled(s.p11, p11);
   s.th = same ? t_steady : t_full;
   s.b = same ? b_steady : b_full;
