@@ -108,9 +108,10 @@ void run_batch(benchmark::State& st, const std::string& name, const ParamSet& pa
 
 // Parameter lanes (docs/architecture.md#parameter-lanes): run_lanes over kParamLanes parameter sets
 // that differ in the descriptor's lane parameters (each the default times 1 - 0.001 i), shared inputs
-// handed over as the study does; ns per sample per parameter set, next to fusion_batch/<name>, which
-// is one parameter set through run().
+// handed over as the study does, the outputs of run_batch (the 1-D angle, the 3-D quaternion); ns
+// per sample per parameter set, next to fusion_batch/<name>, which is one parameter set through run().
 void run_lanes(benchmark::State& st, const AlgorithmInfo& a, const ParamSet& params) {
+  const bool limb = a.descriptor.kind == AlgorithmKind::limb_angle_filter;
   std::vector<std::unique_ptr<OrientationFilter>> filters;
   std::vector<OrientationFilter*> lanes;
   for (std::size_t i = 0; i < kParamLanes; ++i) {
@@ -120,7 +121,7 @@ void run_lanes(benchmark::State& st, const AlgorithmInfo& a, const ParamSet& par
         if (spec.name == name) ps[name] = std::get<double>(spec.default_value) * (1.0 - 0.001 * static_cast<double>(i));
     lanes.push_back(filters.emplace_back(make_filter(a.name, ps)).get());
   }
-  const ImuSeries s = input_series(false);
+  const ImuSeries s = input_series(!limb && lanes.front()->uses_mag());
   std::vector<std::shared_ptr<const void>> shared;  // computed once, handed to every lane (the study's cache)
   for (SharedInput& in : lanes.front()->shared_inputs()) shared.push_back(in.compute(s));
   double sink = 0.0;
@@ -129,8 +130,8 @@ void run_lanes(benchmark::State& st, const AlgorithmInfo& a, const ParamSet& par
       std::vector<SharedInput> ins = f->shared_inputs();
       for (std::size_t j = 0; j < ins.size(); ++j) ins[j].use(shared[j]);
     }
-    const std::vector<FilterOutput> out = lanes.front()->run_lanes(lanes, s, false, true);
-    sink += out.back().angle_rad.back();
+    const std::vector<FilterOutput> out = lanes.front()->run_lanes(lanes, s, !limb, limb);
+    sink += limb ? out.back().angle_rad.back() : out.back().q_eb.back().w();
   }
   benchmark::DoNotOptimize(sink);
   per_sample(st, s.size() * kParamLanes);

@@ -1,29 +1,37 @@
 #include "algorithms/fusion/mahony.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <type_traits>
+#include <typeinfo>
 
 #include "algorithms/core/isa_levels.hpp"
+#include "algorithms/core/lane_vector.hpp"
 #include "algorithms/fusion/madgwick.hpp"
 
 namespace imubench {
 
 namespace {
-// One step in precision T. The evaluation order is the widely copied C code's (x-io 2011: half
-// vectors, reciprocal-square-root normalisation, gains doubled, a fixed sample period), because in
-// float32 the published BROAD numbers depend on it at the 0.01 deg level; in double the order is
-// immaterial. two_kp = 2 Kp and two_ki = 2 Ki multiply the half errors, so the law is e = 2 half_e.
-template <class T>
-[[gnu::always_inline]] inline void mahony_step(T q[4], T integral[3], T gx, T gy, T gz, T ax, T ay, T az, const T* m, T two_kp, T two_ki,
-                                               T dt) {
-  const T half = T(0.5), two = T(2), one = T(1);
+// One step: the state (q, integral) and the gains in T, the sample in S, both one precision (float32
+// or double), or T = MahonyLanes' vector of parameter lanes (mahony_lanes.hpp) over a double sample
+// that every lane shares; O supplies lift (S -> T), sqrt (correctly rounded in T) and select
+// (c ? a : b per lane), so the lanes perform this function's operations. The evaluation order is
+// the widely copied C code's (x-io 2011: half vectors, reciprocal-square-root normalisation, gains
+// doubled, a fixed sample period), because in float32 the published BROAD numbers depend on it at
+// the 0.01 deg level; in double the order is immaterial. two_kp = 2 Kp and two_ki = 2 Ki multiply
+// the half errors, so the law is e = 2 half_e.
+template <class T, class S, class O>
+[[gnu::always_inline]] inline void mahony_step(T q[4], T integral[3], S sgx, S sgy, S sgz, S ax, S ay, S az, const S* m, T two_kp, T two_ki,
+                                               S dt) {
+  const S half = S(0.5), two = S(2), one = S(1);
   T q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
-  if (!(ax == T(0) && ay == T(0) && az == T(0))) {
-    T r = one / std::sqrt(ax * ax + ay * ay + az * az);
+  T gx = O::lift(sgx), gy = O::lift(sgy), gz = O::lift(sgz);
+  if (!(ax == S(0) && ay == S(0) && az == S(0))) {
+    S r = one / std::sqrt(ax * ax + ay * ay + az * az);
     ax *= r, ay *= r, az *= r;
     T hex, hey, hez;
     if (m != nullptr) {
-      T mx = m[0], my = m[1], mz = m[2];
+      S mx = m[0], my = m[1], mz = m[2];
       r = one / std::sqrt(mx * mx + my * my + mz * mz);
       mx *= r, my *= r, mz *= r;
       const T q0q0 = q0 * q0, q0q1 = q0 * q1, q0q2 = q0 * q2, q0q3 = q0 * q3, q1q1 = q1 * q1, q1q2 = q1 * q2,
@@ -31,7 +39,7 @@ template <class T>
       // h = R(q) m̂ and b = [√(h_x² + h_y²), 0, h_z] (full size: Mahony's code has no halving bug).
       const T hx = two * (mx * (half - q2q2 - q3q3) + my * (q1q2 - q0q3) + mz * (q1q3 + q0q2));
       const T hy = two * (mx * (q1q2 + q0q3) + my * (half - q1q1 - q3q3) + mz * (q2q3 - q0q1));
-      const T bx = std::sqrt(hx * hx + hy * hy);
+      const T bx = O::sqrt(hx * hx + hy * hy);
       const T bz = two * (mx * (q1q3 - q0q2) + my * (q2q3 + q0q1) + mz * (half - q1q1 - q2q2));
       // ½ v̂ = ½ R(q)ᵀ e_z and ½ ŵ = ½ R(q)ᵀ b.
       const T vx = q1q3 - q0q2, vy = q0q1 + q2q3, vz = q0q0 - half + q3q3;
@@ -45,28 +53,38 @@ template <class T>
       const T vx = q1 * q3 - q0 * q2, vy = q0 * q1 + q2 * q3, vz = q0 * q0 - half + q3 * q3;
       hex = ay * vz - az * vy, hey = az * vx - ax * vz, hez = ax * vy - ay * vx;
     }
-    if (two_ki > T(0)) {
-      integral[0] += two_ki * hex * dt, integral[1] += two_ki * hey * dt, integral[2] += two_ki * hez * dt;
-      gx += integral[0], gy += integral[1], gz += integral[2];
-    } else {
-      integral[0] = integral[1] = integral[2] = T(0);  // no wind-up while the integral term is off
-    }
+    // Ki > 0: the integral term; else no wind-up while it is off (integral 0, the rate unchanged).
+    const auto on = two_ki > S(0);
+    integral[0] = O::select(on, integral[0] + two_ki * hex * dt, O::lift(S(0)));
+    integral[1] = O::select(on, integral[1] + two_ki * hey * dt, O::lift(S(0)));
+    integral[2] = O::select(on, integral[2] + two_ki * hez * dt, O::lift(S(0)));
+    gx = O::select(on, gx + integral[0], gx), gy = O::select(on, gy + integral[1], gy), gz = O::select(on, gz + integral[2], gz);
     gx += two_kp * hex, gy += two_kp * hey, gz += two_kp * hez;
   }
-  const T hdt = half * dt;
+  const S hdt = half * dt;
   gx *= hdt, gy *= hdt, gz *= hdt;
   const T a0 = q0, a1 = q1, a2 = q2;
   q0 += -a1 * gx - a2 * gy - q3 * gz;
   q1 += a0 * gx + a2 * gz - q3 * gy;
   q2 += a0 * gy - a1 * gz + q3 * gx;
   q3 += a0 * gz + a1 * gy - a2 * gx;
-  const T r = one / std::sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
+  const T r = one / O::sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
   q[0] = q0 * r, q[1] = q1 * r, q[2] = q2 * r, q[3] = q3 * r;
 }
+
+// mahony_step's operations on one filter of precision T.
+template <class T>
+struct ScalarOps {
+  static T lift(T x) { return x; }
+  static T sqrt(T x) { return std::sqrt(x); }
+  static T select(bool c, T a, T b) { return c ? a : b; }
+};
 }  // namespace
 
 Descriptor Mahony::describe() {
   Descriptor d;
+  d.lane_params = {"kp", "ki"};  // parameter lanes of the double form (run_lanes)
+  d.bench_batch = true;          // the double batch loop, beside its lanes
   // BROAD's C code's form at BROAD's TAGP, from the example code's start.
   d.bench.push_back(
       {"", {{"kp", 0.74}, {"ki", 0.0012}, {"precision", std::string("float32")}, {"init", std::string("broad_example")}}, "broad"});
@@ -95,8 +113,8 @@ template <class T>
                                                  T dt_fixed, double dt) {
   T mt[3];
   if (m) mt[0] = T(m->x()), mt[1] = T(m->y()), mt[2] = T(m->z());
-  mahony_step<T>(q, integral, T(g.x()), T(g.y()), T(g.z()), T(a.x()), T(a.y()), T(a.z()), m ? mt : nullptr, two_kp, two_ki,
-                 dt_fixed > T(0) ? dt_fixed : T(dt));
+  mahony_step<T, T, ScalarOps<T>>(q, integral, T(g.x()), T(g.y()), T(g.z()), T(a.x()), T(a.y()), T(a.z()), m ? mt : nullptr, two_kp,
+                                  two_ki, dt_fixed > T(0) ? dt_fixed : T(dt));
 }
 
 /// What the batch loop needs besides the series and the state.
@@ -165,6 +183,96 @@ FilterOutput Mahony::run_batch(const ImuSeries& s, bool with_q, bool with_angle)
   static const MahonyLoop<double> dloop = pick_loop<double>();
   const LoopArgs args{mag, with_q, with_angle, p_.kp, p_.ki, dt_f32_, conv_};
   f32_ ? floop(st_.f, if_, s, 1, args, out) : dloop(st_.d, i_, s, 1, args, out);
+  return out;
+}
+
+namespace {
+// mahony_step's operations on kParamLanes filters at once (core/lane_vector.hpp).
+struct LaneOps {
+  IMUBENCH_LANE_INLINE static lanes::V lift(double x) { return lanes::splat(x); }
+  IMUBENCH_LANE_INLINE static lanes::V sqrt(lanes::V x) { return lanes::sqrt_lanes(x); }
+  IMUBENCH_LANE_INLINE static lanes::V select(lanes::LaneMask c, lanes::V a, lanes::V b) { return c ? a : b; }
+};
+
+// mahony_loop's double path from sample 1 on for every lane; q after sample k to qs[(4 k + c) W + l].
+IMUBENCH_LANE_INLINE void mahony_lanes_loop(double* qd, double* id, const ImuSeries& s, bool mag, const double* kp, const double* ki,
+                                            double* qs) {
+  using lanes::V;
+  constexpr std::size_t W = lanes::W;
+  V q[4], integral[3], two_kp, two_ki;
+  std::memcpy(q, qd, sizeof q), std::memcpy(integral, id, sizeof integral);
+  std::memcpy(&two_kp, kp, sizeof two_kp), std::memcpy(&two_ki, ki, sizeof two_ki);
+  two_kp = 2.0 * two_kp, two_ki = 2.0 * two_ki;
+  for (std::size_t k = 1; k < s.size(); ++k) {
+    const Vec3* m = mag && s.mag_b[k].squaredNorm() > 0.0 ? &s.mag_b[k] : nullptr;  // Filter3D::mag_or_null
+    const double mt[3] = {m ? m->x() : 0.0, m ? m->y() : 0.0, m ? m->z() : 0.0};
+    const Vec3 &g = s.gyr_b[k], &a = s.acc_b[k];
+    mahony_step<V, double, LaneOps>(q, integral, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? mt : nullptr, two_kp, two_ki,
+                                    s.t_s[k] - s.t_s[k - 1]);
+    std::memcpy(qs + 4 * k * W, q, sizeof q);
+  }
+}
+
+#define IMUBENCH_MAHONY_LANES(LEVEL, ATTR)                                                                               \
+  ATTR void mahony_lanes_##LEVEL(double* q, double* i, const ImuSeries& s, bool mag, const double* kp, const double* ki, \
+                                 double* qs) {                                                                          \
+    mahony_lanes_loop(q, i, s, mag, kp, ki, qs);                                                                         \
+  }
+IMUBENCH_MAHONY_LANES(baseline, )
+IMUBENCH_MAHONY_LANES(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
+IMUBENCH_MAHONY_LANES(x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
+#undef IMUBENCH_MAHONY_LANES
+
+using MahonyLanes = void (*)(double*, double*, const ImuSeries&, bool, const double*, const double*, double*);
+MahonyLanes lanes_at(IsaLevel level) {
+  if (level == IsaLevel::x86_64_v4 && cpu_runs(level)) return mahony_lanes_x86_64_v4;
+  if (level == IsaLevel::x86_64_v3 && cpu_runs(level)) return mahony_lanes_x86_64_v3;
+  return mahony_lanes_baseline;
+}
+}  // namespace
+
+bool Mahony::shares_lanes_with(const Mahony& o) const {
+  return typeid(o) == typeid(Mahony) && !o.f32_ && o.uses_mag() == uses_mag() && o.conv_ == conv_ && o.p_.init == p_.init;
+}
+
+std::vector<FilterOutput> Mahony::run_lanes(const std::vector<OrientationFilter*>& lanes, const ImuSeries& s, bool with_q,
+                                            bool with_angle) {
+  std::vector<Mahony*> f;
+  for (OrientationFilter* l : lanes) {
+    auto* m = dynamic_cast<Mahony*>(l);
+    if (m == nullptr || f32_ || !shares_lanes_with(*m) || s.size() == 0) return OrientationFilter::run_lanes(lanes, s, with_q, with_angle);
+    f.push_back(m);
+  }
+  constexpr std::size_t W = kParamLanes;
+  const bool mag = uses_mag() && s.has_mag;
+  std::vector<FilterOutput> out;
+  std::vector<double> qs(4 * W * s.size());
+  for (std::size_t c = 0; c < f.size(); c += W) {
+    const std::size_t n = std::min(W, f.size() - c);
+    double q[4 * W], integral[3 * W], kp[W], ki[W];
+    for (std::size_t l = 0; l < W; ++l) {
+      Mahony& m = *f[c + (l < n ? l : 0)];  // the padding lanes copy the batch's first
+      if (l < n) {  // run_batch's start: the first sample through update()
+        FilterOutput& o = out.emplace_back(m.begin_run(s, with_q, with_angle));
+        m.update(s.gyr_b[0], s.acc_b[0], mag ? &s.mag_b[0] : nullptr, s.dt(0));
+        if (with_q) o.q_eb.push_back(m.q_eb());
+        if (with_angle) o.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(m.q_eb(), conv_)));
+      }
+      for (int i = 0; i < 4; ++i) q[i * W + l] = m.st_.d[i];
+      for (int i = 0; i < 3; ++i) integral[i * W + l] = m.i_[i];
+      kp[l] = m.p_.kp, ki[l] = m.p_.ki;
+    }
+    lanes_at(param_lane_level())(q, integral, s, mag, kp, ki, qs.data());
+    for (std::size_t l = 0; l < n; ++l) {
+      FilterOutput& o = out[c + l];
+      for (std::size_t k = 1; k < s.size(); ++k) {
+        const double* qk = &qs[4 * k * W + l];
+        const Quat e = nwu_to_enu(Quat(qk[0], qk[W], qk[2 * W], qk[3 * W]));  // q_eb()
+        if (with_q) o.q_eb.push_back(e);
+        if (with_angle) o.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(e, conv_)));  // Filter3D::angle()
+      }
+    }
+  }
   return out;
 }
 

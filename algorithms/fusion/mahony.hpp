@@ -31,12 +31,17 @@ class Mahony : public Filter3D {
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
   Quat q_eb() const override;
   Diagnostics diagnostics() const override;
+  /// Parameter lanes over kp and ki (double precision; float32 runs each lane alone).
+  std::vector<FilterOutput> run_lanes(const std::vector<OrientationFilter*>& lanes, const ImuSeries& series, bool with_q,
+                                      bool with_angle) override;
 
  protected:
   /// A loop over the series with the state in locals; the same numbers as run_streaming.
   FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) override;
 
  private:
+  /// True when `o` runs the same double-precision loop as this filter but for kp and ki.
+  bool shares_lanes_with(const Mahony& o) const;
   Params p_;
   bool f32_;
   NativeAttitude st_;

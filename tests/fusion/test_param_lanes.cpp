@@ -42,9 +42,12 @@ const ParamSpec* spec_of(const AlgorithmInfo& a, const std::string& name) {
 
 // Lane i's value of a lane parameter: the forgetting factors over the thesis grid's range, the
 // others the default times a factor from 10^-2 to 10^0.5 (stable for the lms family at L <= 4 on the
-// 300 deg offset), in a different order per parameter so that no two lanes share a parameter set.
-double lane_value(const std::string& name, double def, std::size_t i, std::size_t salt) {
+// 300 deg offset), in a different order per parameter so that no two lanes share a parameter set;
+// a parameter that may be 0 (mahony's ki: the integral term off) is 0 in one lane.
+double lane_value(const ParamSpec& spec, double def, std::size_t i, std::size_t salt) {
+  const std::string& name = spec.name;
   const std::size_t j = (i * (2 * salt + 3)) % kSets;
+  if (spec.min == 0.0 && j == 1) return 0.0;
   if (name == "lambda" || name == "rho") {
     static const double lam[kSets] = {0.9, 0.95, 0.98, 0.99, 0.995, 1.0, 0.97, 0.999, 0.93, 0.985, 0.96};
     return lam[j];
@@ -62,7 +65,7 @@ std::vector<ParamSet> lane_sets(const AlgorithmInfo& a, const ParamSet& base) {
       ADD_FAILURE() << a.name << ": lane parameter '" << lanes[n] << "' is not a real parameter of it";
       continue;
     }
-    for (std::size_t i = 0; i < kSets; ++i) sets[i][lanes[n]] = lane_value(lanes[n], std::get<double>(spec->default_value), i, n);
+    for (std::size_t i = 0; i < kSets; ++i) sets[i][lanes[n]] = lane_value(*spec, std::get<double>(spec->default_value), i, n);
   }
   return sets;
 }
@@ -75,7 +78,8 @@ bool has_choice(const AlgorithmInfo& a, const char* name, const char* value) {
 // Fixed parameters that reach the kernels' different paths. Adaptive filters: L = 1 (the closed
 // forms), L > 1 (the DCT and the loops), the (R) variants' detrended line, the record_min offset,
 // the rig convention. Kalman filters: the defaults, Joseph form from x0 = 0, the author's inmed2014
-// form, the RQ switch, the causal variances (which run each lane alone).
+// form, the RQ switch, the causal variances (which run each lane alone). Attitude filters: MARG,
+// IMU from the identity, float32 (which runs each lane alone).
 std::vector<ParamSet> bases(const AlgorithmInfo& a) {
   std::vector<ParamSet> b;
   if (spec_of(a, "offset_deg") != nullptr) {
@@ -85,6 +89,9 @@ std::vector<ParamSet> bases(const AlgorithmInfo& a) {
     return b;
   }
   b = {{}, {{"convention", std::string("rig")}}};
+  if (has_choice(a, "mode", "6d")) b.push_back({{"mode", std::string("6d")}});
+  if (has_choice(a, "init", "identity")) b.push_back({{"mode", std::string("6d")}, {"init", std::string("identity")}});
+  if (has_choice(a, "precision", "float32")) b.push_back({{"precision", std::string("float32")}});  // run alone
   if (spec_of(a, "joseph") != nullptr) b.push_back({{"joseph", true}, {"init", std::string("zero")}});
   if (has_choice(a, "form", "inmed2014")) b.push_back({{"form", std::string("inmed2014")}});
   if (has_choice(a, "switch", "RQ")) b.push_back({{"switch", std::string("RQ")}});
@@ -144,7 +151,7 @@ TEST(ParamLanes, EveryLaneHasTheBitsOfItsOwnRunAtEveryIsaLevel) {
     }
   }
   set_param_lane_level(IsaLevel::x86_64_v4);  // back to the highest this CPU runs
-  EXPECT_GE(laned, 14u);  // lms, nlms, mnlms, hrls, qrdrls and their (R) forms; kf, kf_dynamic, kf_quest*
+  EXPECT_GE(laned, 15u);  // lms, nlms, mnlms, hrls, qrdrls and their (R) forms; kf, kf_dynamic, kf_quest*; mahony
 }
 
 // The kernels themselves (no filter around them, so no fallback can hide a lane): each lane's
