@@ -13,8 +13,8 @@ namespace imubench {
 
 namespace {
 // One step: the state (q, integral) and the gains in T, the sample in S, both one precision (float32
-// or double), or T = MahonyLanes' vector of parameter lanes (mahony_lanes.hpp) over a double sample
-// that every lane shares; O supplies lift (S -> T), sqrt (correctly rounded in T) and select
+// or double), or T a vector of parameter lanes (core/lane_vector.hpp, Mahony::run_lanes) over a
+// double sample that every lane shares; O supplies lift (S -> T), sqrt (correctly rounded in T) and select
 // (c ? a : b per lane), so the lanes perform this function's operations. The evaluation order is
 // the widely copied C code's (x-io 2011: half vectors, reciprocal-square-root normalisation, gains
 // doubled, a fixed sample period), because in float32 the published BROAD numbers depend on it at
