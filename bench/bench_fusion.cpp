@@ -165,7 +165,8 @@ const bool registered = [] {
           run_batch(st, n, v.params, limb);
       });
       if (!d.lane_params.empty())
-        benchmark::RegisterBenchmark(("fusion_lanes/" + a->name + suffix).c_str(), [a, v](benchmark::State& st) { run_lanes(st, *a, v.params); });
+        benchmark::RegisterBenchmark(("fusion_lanes/" + a->name + suffix).c_str(),
+                                     [a, v](benchmark::State& st) { run_lanes(st, *a, v.params); });
     }
   }
   return true;

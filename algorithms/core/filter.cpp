@@ -31,8 +31,8 @@ FilterOutput OrientationFilter::run_streaming(const ImuSeries& s, bool with_q, b
   return out;
 }
 
-std::vector<FilterOutput> OrientationFilter::run_lanes(const std::vector<OrientationFilter*>& lanes, const ImuSeries& s,
-                                                       bool with_q, bool with_angle) {
+std::vector<FilterOutput> OrientationFilter::run_lanes(const std::vector<OrientationFilter*>& lanes, const ImuSeries& s, bool with_q,
+                                                       bool with_angle) {
   std::vector<FilterOutput> out;
   out.reserve(lanes.size());
   for (OrientationFilter* f : lanes) out.push_back(f->run(s, with_q, with_angle));

@@ -68,8 +68,8 @@ class OrientationFilter {
   /// from a parameter set that differs from this one's only in the descriptor's `lane_params`; a
   /// filter with a lane kernel runs them together, one per SIMD lane. The lanes' state afterwards is
   /// unspecified (run them again to use them). Default: run() of each lane in turn.
-  virtual std::vector<FilterOutput> run_lanes(const std::vector<OrientationFilter*>& lanes, const ImuSeries& series,
-                                              bool with_q, bool with_angle);
+  virtual std::vector<FilterOutput> run_lanes(const std::vector<OrientationFilter*>& lanes, const ImuSeries& series, bool with_q,
+                                              bool with_angle);
 
  protected:
   /// The start of a run: the SI check, prepare(series), reset(fs, nullptr), and the outputs the

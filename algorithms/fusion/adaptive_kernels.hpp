@@ -63,9 +63,7 @@ class AdaptiveKernel {
     double sigma2;
     bool first;
   };
-  LaneSeed lane_seed() const {
-    return {p_, L_, p_.kind == AdaptiveKind::hrls ? sl_hrls_ : sl_qrd_, w_, M_, p_vec_, dct_, sigma2_, first_};
-  }
+  LaneSeed lane_seed() const { return {p_, L_, p_.kind == AdaptiveKind::hrls ? sl_hrls_ : sl_qrd_, w_, M_, p_vec_, dct_, sigma2_, first_}; }
 
  private:
   double step_lms(const double* u, double d);

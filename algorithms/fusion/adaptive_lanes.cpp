@@ -26,12 +26,12 @@ struct Lanes {
   Lanes& operator=(const Lanes&) = delete;
   AdaptiveKind kind;
   std::size_t L;
-  bool first = true;             // mnlms: σ² starts from the first u₀²
+  bool first = true;  // mnlms: σ² starts from the first u₀²
   std::vector<double> buf;
   V *mu, *eps, *rho, *sl, *sigma2;  // one each
   V *w, *p, *a, *x, *M;             // L each (a, x: scratch of hrls, qrdrls), M: L × L (row-major)
-  const double* dct = nullptr;   // C (rls family at L > 1), shared by the lanes
-  std::vector<double> u, v;      // regressor u and v = C u, shared
+  const double* dct = nullptr;      // C (rls family at L > 1), shared by the lanes
+  std::vector<double> u, v;         // regressor u and v = C u, shared
 };
 
 // The a-priori output y = wᵀv of every lane (0.0 + w₀v₀ + ..., the order of step()).
@@ -170,32 +170,42 @@ IMUBENCH_LANE_INLINE void run_body(Lanes& s, const double* x, const double* d, s
     if constexpr (K == AdaptiveKind::lms || K == AdaptiveKind::nlms || K == AdaptiveKind::mnlms) {
       yk = lms_step<K>(s, u, d[k]);
     } else if (L == 1) {
-      if constexpr (K == AdaptiveKind::hrls) yk = hrls1_step(s, u[0], d[k]);
-      else yk = qrdrls1_step(s, u[0], d[k]);
+      if constexpr (K == AdaptiveKind::hrls)
+        yk = hrls1_step(s, u[0], d[k]);
+      else
+        yk = qrdrls1_step(s, u[0], d[k]);
     } else {
       for (std::size_t i = 0; i < L; ++i) {
         double t = 0.0;
         for (std::size_t j = 0; j < L; ++j) t += s.dct[i * L + j] * u[j];
         v[i] = t;
       }
-      if constexpr (K == AdaptiveKind::hrls) yk = hrls_step(s, v, d[k]);
-      else yk = qrdrls_step(s, v, d[k]);
+      if constexpr (K == AdaptiveKind::hrls)
+        yk = hrls_step(s, v, d[k]);
+      else
+        yk = qrdrls_step(s, v, d[k]);
     }
     std::memcpy(y + k * W, &yk, sizeof yk);
   }
 }
 
-#define IMUBENCH_ADAPTIVE_LANES(NAME, TARGET)                                                          \
-  TARGET void run_##NAME(Lanes& s, const double* x, const double* d, std::size_t n, double* y) {       \
-    switch (s.kind) {                                                                                  \
-      case AdaptiveKind::lms: return run_body<AdaptiveKind::lms>(s, x, d, n, y);                       \
-      case AdaptiveKind::nlms: return run_body<AdaptiveKind::nlms>(s, x, d, n, y);                     \
-      case AdaptiveKind::mnlms: return run_body<AdaptiveKind::mnlms>(s, x, d, n, y);                   \
-      case AdaptiveKind::hrls: return run_body<AdaptiveKind::hrls>(s, x, d, n, y);                     \
-      case AdaptiveKind::qrdrls: return run_body<AdaptiveKind::qrdrls>(s, x, d, n, y);                 \
-      case AdaptiveKind::rls: break;                                                                   \
-    }                                                                                                  \
-    throw std::logic_error("run_adaptive_lanes: rls has no lane kernel");                              \
+#define IMUBENCH_ADAPTIVE_LANES(NAME, TARGET)                                                    \
+  TARGET void run_##NAME(Lanes& s, const double* x, const double* d, std::size_t n, double* y) { \
+    switch (s.kind) {                                                                            \
+      case AdaptiveKind::lms:                                                                    \
+        return run_body<AdaptiveKind::lms>(s, x, d, n, y);                                       \
+      case AdaptiveKind::nlms:                                                                   \
+        return run_body<AdaptiveKind::nlms>(s, x, d, n, y);                                      \
+      case AdaptiveKind::mnlms:                                                                  \
+        return run_body<AdaptiveKind::mnlms>(s, x, d, n, y);                                     \
+      case AdaptiveKind::hrls:                                                                   \
+        return run_body<AdaptiveKind::hrls>(s, x, d, n, y);                                      \
+      case AdaptiveKind::qrdrls:                                                                 \
+        return run_body<AdaptiveKind::qrdrls>(s, x, d, n, y);                                    \
+      case AdaptiveKind::rls:                                                                    \
+        break;                                                                                   \
+    }                                                                                            \
+    throw std::logic_error("run_adaptive_lanes: rls has no lane kernel");                        \
   }
 
 IMUBENCH_ADAPTIVE_LANES(baseline, )
@@ -227,8 +237,8 @@ void seed_lanes(Lanes& s, const std::vector<const AdaptiveKernel*>& kernels) {
 
 bool adaptive_kind_has_lanes(AdaptiveKind kind) { return kind != AdaptiveKind::rls; }
 
-void run_adaptive_lanes(const std::vector<const AdaptiveKernel*>& kernels, const double* x, const double* d, std::size_t n,
-                        double* y, IsaLevel level) {
+void run_adaptive_lanes(const std::vector<const AdaptiveKernel*>& kernels, const double* x, const double* d, std::size_t n, double* y,
+                        IsaLevel level) {
   if (kernels.empty() || kernels.size() > W) throw std::invalid_argument("run_adaptive_lanes: 1 to kParamLanes kernels");
   Lanes s(kernels.front()->kind(), kernels.front()->lane_seed().L);
   seed_lanes(s, kernels);

@@ -23,7 +23,7 @@ bool adaptive_kind_has_lanes(AdaptiveKind kind);
 /// regressor as AdaptiveLimbFilter::step shifts it in (u = [x_k, x_{k−1}, ...], zeros before the
 /// first sample), d[k] is the desired value; y[k * kParamLanes + i] is what kernels[i]->step would
 /// return at sample k (columns past kernels.size() are undefined). The kernels are not changed.
-void run_adaptive_lanes(const std::vector<const AdaptiveKernel*>& kernels, const double* x, const double* d, std::size_t n,
-                        double* y, IsaLevel level);
+void run_adaptive_lanes(const std::vector<const AdaptiveKernel*>& kernels, const double* x, const double* d, std::size_t n, double* y,
+                        IsaLevel level);
 
 }  // namespace imubench

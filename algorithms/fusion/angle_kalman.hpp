@@ -25,7 +25,8 @@ namespace imubench {
 /// or, `joseph`, as (I − KH) P⁻ (I − KH)ᵀ + K r Kᵀ (positive semi-definite under round-off).
 /// P⁻ = Φ P Φᵀ + Q.
 template <class T>
-inline void kalman_update_covariance(T& p00, T& p01, T& p11, double dt, T q_th, T q_b, T r, bool joseph, T& k0, T& k1) {
+[[gnu::always_inline]] inline void kalman_update_covariance(T& p00, T& p01, T& p11, double dt, T q_th, T q_b, T r, bool joseph, T& k0,
+                                                            T& k1) {
   const T a00 = p00 - dt * (2.0 * p01 - dt * p11) + q_th;
   const T a01 = p01 - dt * p11;
   const T a11 = p11 + q_b;

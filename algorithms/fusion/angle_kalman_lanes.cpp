@@ -24,9 +24,7 @@ struct KalmanLanes {
 };
 
 // |after − before| <= tol |after| (AngleKalman::settled).
-IMUBENCH_LANE_INLINE LaneMask settled(V before, V after) {
-  return abs_lanes(after - before) <= AngleKalman::kFreezeTol * abs_lanes(after);
-}
+IMUBENCH_LANE_INLINE LaneMask settled(V before, V after) { return abs_lanes(after - before) <= AngleKalman::kFreezeTol * abs_lanes(after); }
 
 IMUBENCH_LANE_INLINE bool every_lane(LaneMask m) {
   std::int64_t all = -1;
@@ -37,8 +35,8 @@ IMUBENCH_LANE_INLINE bool every_lane(LaneMask m) {
 // AngleKalman::step of every lane on one sample with noise set `set`.
 IMUBENCH_LANE_INLINE void step_lanes(KalmanLanes& s, double w, double z, double dt, int set, bool joseph) {
   const V q_th = s.q_th[set], q_b = s.q_b[set], r = s.r[set];
-  const LaneMask same = s.frozen & (abs_lanes(dt - s.f_dt) <= AngleKalman::kDtTol * s.f_dt) & (q_th == s.f_qth) &
-                        (q_b == s.f_qb) & (r == s.f_r);
+  const LaneMask same =
+      s.frozen & (abs_lanes(dt - s.f_dt) <= AngleKalman::kDtTol * s.f_dt) & (q_th == s.f_qth) & (q_b == s.f_qb) & (r == s.f_r);
   // The steady map (AngleKalman::steady); when every lane takes it, nothing else changes.
   const V a = 1.0 - s.k0, ad = a * dt, e = 1.0 + s.k1 * dt;
   const V u0 = ad * w + s.k0 * z, u1 = s.k1 * (z - dt * w);
@@ -72,10 +70,10 @@ IMUBENCH_LANE_INLINE void run_body(KalmanLanes& s, const double* w, const double
   }
 }
 
-#define IMUBENCH_KALMAN_LANES(NAME, TARGET)                                                                          \
-  TARGET void run_##NAME(KalmanLanes& s, const double* w, const double* z, const double* dt, const std::uint8_t* set, \
-                         std::size_t n, bool joseph, double* th) {                                                   \
-    run_body(s, w, z, dt, set, n, joseph, th);                                                                       \
+#define IMUBENCH_KALMAN_LANES(NAME, TARGET)                                                                                          \
+  TARGET void run_##NAME(KalmanLanes& s, const double* w, const double* z, const double* dt, const std::uint8_t* set, std::size_t n, \
+                         bool joseph, double* th) {                                                                                  \
+    run_body(s, w, z, dt, set, n, joseph, th);                                                                                       \
   }
 
 IMUBENCH_KALMAN_LANES(baseline, )

@@ -80,8 +80,7 @@ bool Kf::same_lane_model(const Kf& o) const {
          o.have_initial_ == have_initial_ && o.started_ == started_;
 }
 
-void Kf::run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbInputs& in,
-                             std::vector<std::vector<double>>& angle_deg) {
+void Kf::run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbInputs& in, std::vector<std::vector<double>>& angle_deg) {
   std::vector<Kf*> f;
   for (LimbFilter* l : lanes) f.push_back(static_cast<Kf*>(l));  // run_lanes checked the class
   LimbVariances v;
@@ -89,7 +88,7 @@ void Kf::run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbIn
     LimbVariances vo;
     return o->var_.constant(vo) && vo.var_z == v.var_z && vo.var_w == v.var_w && f.front()->same_lane_model(*o);
   };
-  if (in.size() == 0 || absolute_ || !f.front()->var_.constant(v) || !std::all_of(f.begin(), f.end(), constant_as_first))
+  if (in.size() == 0 || f.front()->absolute_ || !f.front()->var_.constant(v) || !std::all_of(f.begin(), f.end(), constant_as_first))
     return LimbFilter::run_recursion_lanes(lanes, in, angle_deg);
   const std::size_t n = in.size();
   const std::vector<std::uint8_t> sets = f.front()->noise_set_sequence(n);
@@ -107,8 +106,8 @@ void Kf::run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbIn
         noise.q_th[s][i] = ab[s].second * v.var_w, noise.q_b[s][i] = ab[s].second * v.var_z, noise.r[s][i] = ab[s].first * v.var_z;
       }
     }
-    run_angle_kalman_lanes(kalman, noise, in.w_dps.data(), in.z_deg.data(), in.dt_s.data(), sets.empty() ? nullptr : sets.data(),
-                           n, common_.joseph, th.data(), param_lane_level());
+    run_angle_kalman_lanes(kalman, noise, in.w_dps.data(), in.z_deg.data(), in.dt_s.data(), sets.empty() ? nullptr : sets.data(), n,
+                           f.front()->common_.joseph, th.data(), param_lane_level());
     for (std::size_t i = 0; i < m; ++i) {
       for (std::size_t k = 0; k < n; ++k) angle_deg[c + i].push_back(th[k * kParamLanes + i]);
       f[c + i]->angle_deg_ = angle_deg[c + i].back();

@@ -113,8 +113,8 @@ template <class T>
                                                  T dt_fixed, double dt) {
   T mt[3];
   if (m) mt[0] = T(m->x()), mt[1] = T(m->y()), mt[2] = T(m->z());
-  mahony_step<T, T, ScalarOps<T>>(q, integral, T(g.x()), T(g.y()), T(g.z()), T(a.x()), T(a.y()), T(a.z()), m ? mt : nullptr, two_kp,
-                                  two_ki, dt_fixed > T(0) ? dt_fixed : T(dt));
+  mahony_step<T, T, ScalarOps<T>>(q, integral, T(g.x()), T(g.y()), T(g.z()), T(a.x()), T(a.y()), T(a.z()), m ? mt : nullptr, two_kp, two_ki,
+                                  dt_fixed > T(0) ? dt_fixed : T(dt));
 }
 
 /// What the batch loop needs besides the series and the state.
@@ -194,36 +194,38 @@ struct LaneOps {
   IMUBENCH_LANE_INLINE static lanes::V select(lanes::LaneMask c, lanes::V a, lanes::V b) { return c ? a : b; }
 };
 
-// mahony_loop's double path from sample 1 on for every lane; q after sample k to qs[(4 k + c) W + l].
-IMUBENCH_LANE_INLINE void mahony_lanes_loop(double* qd, double* id, const ImuSeries& s, bool mag, const double* kp, const double* ki,
-                                            double* qs) {
+// mahony_loop's double path over samples [k0, k1) for every lane, the state (qd, id) read and written
+// back; q after sample k to qs[(4 (k − k0) + c) W + l].
+IMUBENCH_LANE_INLINE void mahony_lanes_loop(double* qd, double* id, const ImuSeries& s, std::size_t k0, std::size_t k1, bool mag,
+                                            const double* kp, const double* ki, double* qs) {
   using lanes::V;
   constexpr std::size_t W = lanes::W;
   V q[4], integral[3], two_kp, two_ki;
   std::memcpy(q, qd, sizeof q), std::memcpy(integral, id, sizeof integral);
   std::memcpy(&two_kp, kp, sizeof two_kp), std::memcpy(&two_ki, ki, sizeof two_ki);
   two_kp = 2.0 * two_kp, two_ki = 2.0 * two_ki;
-  for (std::size_t k = 1; k < s.size(); ++k) {
+  for (std::size_t k = k0; k < k1; ++k) {
     const Vec3* m = mag && s.mag_b[k].squaredNorm() > 0.0 ? &s.mag_b[k] : nullptr;  // Filter3D::mag_or_null
     const double mt[3] = {m ? m->x() : 0.0, m ? m->y() : 0.0, m ? m->z() : 0.0};
     const Vec3 &g = s.gyr_b[k], &a = s.acc_b[k];
     mahony_step<V, double, LaneOps>(q, integral, g.x(), g.y(), g.z(), a.x(), a.y(), a.z(), m ? mt : nullptr, two_kp, two_ki,
                                     s.t_s[k] - s.t_s[k - 1]);
-    std::memcpy(qs + 4 * k * W, q, sizeof q);
+    std::memcpy(qs + 4 * (k - k0) * W, q, sizeof q);
   }
+  std::memcpy(qd, q, sizeof q), std::memcpy(id, integral, sizeof integral);
 }
 
-#define IMUBENCH_MAHONY_LANES(LEVEL, ATTR)                                                                               \
-  ATTR void mahony_lanes_##LEVEL(double* q, double* i, const ImuSeries& s, bool mag, const double* kp, const double* ki, \
-                                 double* qs) {                                                                          \
-    mahony_lanes_loop(q, i, s, mag, kp, ki, qs);                                                                         \
+#define IMUBENCH_MAHONY_LANES(LEVEL, ATTR)                                                                                             \
+  ATTR void mahony_lanes_##LEVEL(double* q, double* i, const ImuSeries& s, std::size_t k0, std::size_t k1, bool mag, const double* kp, \
+                                 const double* ki, double* qs) {                                                                       \
+    mahony_lanes_loop(q, i, s, k0, k1, mag, kp, ki, qs);                                                                               \
   }
 IMUBENCH_MAHONY_LANES(baseline, )
 IMUBENCH_MAHONY_LANES(x86_64_v3, IMUBENCH_TARGET_X86_64_V3)
 IMUBENCH_MAHONY_LANES(x86_64_v4, IMUBENCH_TARGET_X86_64_V4)
 #undef IMUBENCH_MAHONY_LANES
 
-using MahonyLanes = void (*)(double*, double*, const ImuSeries&, bool, const double*, const double*, double*);
+using MahonyLanes = void (*)(double*, double*, const ImuSeries&, std::size_t, std::size_t, bool, const double*, const double*, double*);
 MahonyLanes lanes_at(IsaLevel level) {
   if (level == IsaLevel::x86_64_v4 && cpu_runs(level)) return mahony_lanes_x86_64_v4;
   if (level == IsaLevel::x86_64_v3 && cpu_runs(level)) return mahony_lanes_x86_64_v3;
@@ -246,13 +248,15 @@ std::vector<FilterOutput> Mahony::run_lanes(const std::vector<OrientationFilter*
   constexpr std::size_t W = kParamLanes;
   const bool mag = uses_mag() && s.has_mag;
   std::vector<FilterOutput> out;
-  std::vector<double> qs(4 * W * s.size());
+  constexpr std::size_t kChunk = 1024;  // samples per kernel call: the attitudes in flight stay small
+  std::vector<double> qs(4 * W * kChunk);
+  const MahonyLanes run = lanes_at(param_lane_level());
   for (std::size_t c = 0; c < f.size(); c += W) {
     const std::size_t n = std::min(W, f.size() - c);
     double q[4 * W], integral[3 * W], kp[W], ki[W];
     for (std::size_t l = 0; l < W; ++l) {
       Mahony& m = *f[c + (l < n ? l : 0)];  // the padding lanes copy the batch's first
-      if (l < n) {  // run_batch's start: the first sample through update()
+      if (l < n) {                          // run_batch's start: the first sample through update()
         FilterOutput& o = out.emplace_back(m.begin_run(s, with_q, with_angle));
         m.update(s.gyr_b[0], s.acc_b[0], mag ? &s.mag_b[0] : nullptr, s.dt(0));
         if (with_q) o.q_eb.push_back(m.q_eb());
@@ -262,14 +266,17 @@ std::vector<FilterOutput> Mahony::run_lanes(const std::vector<OrientationFilter*
       for (int i = 0; i < 3; ++i) integral[i * W + l] = m.i_[i];
       kp[l] = m.p_.kp, ki[l] = m.p_.ki;
     }
-    lanes_at(param_lane_level())(q, integral, s, mag, kp, ki, qs.data());
-    for (std::size_t l = 0; l < n; ++l) {
-      FilterOutput& o = out[c + l];
-      for (std::size_t k = 1; k < s.size(); ++k) {
-        const double* qk = &qs[4 * k * W + l];
-        const Quat e = nwu_to_enu(Quat(qk[0], qk[W], qk[2 * W], qk[3 * W]));  // q_eb()
-        if (with_q) o.q_eb.push_back(e);
-        if (with_angle) o.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(e, conv_)));  // Filter3D::angle()
+    for (std::size_t k0 = 1; k0 < s.size(); k0 += kChunk) {
+      const std::size_t k1 = std::min(s.size(), k0 + kChunk);
+      run(q, integral, s, k0, k1, mag, kp, ki, qs.data());
+      for (std::size_t l = 0; l < n; ++l) {
+        FilterOutput& o = out[c + l];
+        for (std::size_t k = k0; k < k1; ++k) {
+          const double* qk = &qs[4 * (k - k0) * W + l];
+          const Quat e = nwu_to_enu(Quat(qk[0], qk[W], qk[2 * W], qk[3 * W]));  // q_eb()
+          if (with_q) o.q_eb.push_back(e);
+          if (with_angle) o.angle_rad.push_back(deg2rad(limb_angle_of_quat_deg(e, conv_)));  // Filter3D::angle()
+        }
       }
     }
   }

@@ -83,7 +83,8 @@ bool has_choice(const AlgorithmInfo& a, const char* name, const char* value) {
 std::vector<ParamSet> bases(const AlgorithmInfo& a) {
   std::vector<ParamSet> b;
   if (spec_of(a, "offset_deg") != nullptr) {
-    b = {{{"offset_deg", 300.0}}, {{"offset_deg", 300.0}, {"L", std::int64_t{4}}},
+    b = {{{"offset_deg", 300.0}},
+         {{"offset_deg", 300.0}, {"L", std::int64_t{4}}},
          {{"offset_rule", std::string("record_min")}, {"L", std::int64_t{3}}, {"convention", std::string("rig")}}};
     if (spec_of(a, "detrend") != nullptr) b.push_back({{"offset_deg", 300.0}, {"detrend", std::string("line")}, {"L", std::int64_t{2}}});
     return b;
@@ -151,7 +152,7 @@ TEST(ParamLanes, EveryLaneHasTheBitsOfItsOwnRunAtEveryIsaLevel) {
     }
   }
   set_param_lane_level(IsaLevel::x86_64_v4);  // back to the highest this CPU runs
-  EXPECT_GE(laned, 15u);  // lms, nlms, mnlms, hrls, qrdrls and their (R) forms; kf, kf_dynamic, kf_quest*; mahony
+  EXPECT_GE(laned, 15u);                      // lms, nlms, mnlms, hrls, qrdrls and their (R) forms; kf, kf_dynamic, kf_quest*; mahony
 }
 
 // The kernels themselves (no filter around them, so no fallback can hide a lane): each lane's
