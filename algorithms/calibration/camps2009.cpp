@@ -6,8 +6,10 @@
 namespace imubench {
 
 const ParamTable<Camps2009::Params>& Camps2009::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params),
-        choice<Params>("form", &Params::form, {{"published", Params::Form::published}, {"olivares2015", Params::Form::olivares2015}}, "parameterisation of C")};
+  static const ParamTable<Params> t{
+      IMUBENCH_NORM_COMMON_FIELDS(Params),
+      choice<Params>("form", &Params::form, {{"published", Params::Form::published}, {"olivares2015", Params::Form::olivares2015}},
+                     "parameterisation of C")};
   return t;
 }
 

@@ -17,10 +17,12 @@ Descriptor Ferraris1995::describe() {
 
 const ParamTable<Ferraris1995::Params>& Ferraris1995::param_table() {
   static const ParamTable<Params> t{
-      choice<Params>("sensor", &Params::sensor, {{"acc", Triad::acc}, {"gyr", Triad::gyr}}, "triad: acc (six poses) or gyr (+ three rotations)"),
+      choice<Params>("sensor", &Params::sensor, {{"acc", Triad::acc}, {"gyr", Triad::gyr}},
+                     "triad: acc (six poses) or gyr (+ three rotations)"),
       choice<Params>("bias_form", &Params::bias_form, {{"column_mean", BiasForm::column_mean}, {"imucal_diag", BiasForm::imucal_diag}},
-             "accelerometer bias from B"),
-      choice<Params>("compat", &Params::compat, {{"none", Compat::none}, {"imucal", Compat::imucal}}, "imucal-compatible arithmetic (regression)"),
+                     "accelerometer bias from B"),
+      choice<Params>("compat", &Params::compat, {{"none", Compat::none}, {"imucal", Compat::imucal}},
+                     "imucal-compatible arithmetic (regression)"),
       real("expected_angle_deg", &Params::expected_angle_deg, -7200, 7200, "deg",
            "told rotation angle; 0 = 360 with sign from data (imucal: -360)"),
       real("fs_hz", &Params::fs_hz, 0, 1e6, "Hz", "rate of the imucal rectangle sum; 0 = from t_s"),

@@ -7,9 +7,11 @@
 namespace imubench {
 
 const ParamTable<Lotters1998::Params>& Lotters1998::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params),
-        choice<Params>("mode", &Params::mode, {{"batch", Params::Mode::batch}, {"recursive", Params::Mode::recursive}}, "batch LM or the recursive in-use form"),
-        real<Params>("mu", &Params::mu, 0.0, 1.0, "", "step of the recursive form")};
+  static const ParamTable<Params> t{
+      IMUBENCH_NORM_COMMON_FIELDS(Params),
+      choice<Params>("mode", &Params::mode, {{"batch", Params::Mode::batch}, {"recursive", Params::Mode::recursive}},
+                     "batch LM or the recursive in-use form"),
+      real<Params>("mu", &Params::mu, 0.0, 1.0, "", "step of the recursive form")};
   return t;
 }
 

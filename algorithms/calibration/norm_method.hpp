@@ -43,17 +43,27 @@ struct NormCommon {
 
 /// The NormCommon fields of a ParamTable (P derives from NormCommon).
 #define IMUBENCH_NORM_COMMON_FIELDS(P)                                                               \
-  choice<P>("sensor", &P::sensor, {{"auto", ::imubench::calib::NormSensor::session}, {"acc", ::imubench::calib::NormSensor::acc}, {"mag", ::imubench::calib::NormSensor::mag}}, \
-            "triad: auto (session kind), acc or mag"),                                                             \
-      choice<P>("input", &P::input,                                                                                \
-                {{"auto", ::imubench::calib::NormInput::by_sensor}, {"pose_means", ::imubench::calib::NormInput::pose_means}, {"samples", ::imubench::calib::NormInput::samples}}, \
-                "fitted points: auto (acc pose means, mag samples), pose_means or samples"),                       \
+  choice<P>("sensor", &P::sensor,                                                                    \
+            {{"auto", ::imubench::calib::NormSensor::session},                                       \
+             {"acc", ::imubench::calib::NormSensor::acc},                                            \
+             {"mag", ::imubench::calib::NormSensor::mag}},                                           \
+            "triad: auto (session kind), acc or mag"),                                               \
+      choice<P>("input", &P::input,                                                                  \
+                {{"auto", ::imubench::calib::NormInput::by_sensor},                                  \
+                 {"pose_means", ::imubench::calib::NormInput::pose_means},                           \
+                 {"samples", ::imubench::calib::NormInput::samples}},                                \
+                "fitted points: auto (acc pose means, mag samples), pose_means or samples"),         \
       real<P>("ref_norm", &P::ref_norm, 0.0, 1e9, "", "reference norm; 0 = the session's ref_norm"), \
-      choice<P>("solver", &P::solver, {{"lm", ::imubench::calib::NormSolver::lm}, {"subplex", ::imubench::calib::NormSolver::subplex}, {"bobyqa", ::imubench::calib::NormSolver::bobyqa}}, \
-                "Ceres LM or NLopt cross-check"),                                                                  \
-      choice<P>("coverage_policy", &P::coverage_policy,                                                            \
-                {{"warn", ::imubench::calib::CoveragePolicy::warn}, {"refuse", ::imubench::calib::CoveragePolicy::refuse}, {"off", ::imubench::calib::CoveragePolicy::off}}, \
-                "input-data coverage check before the fit (docs/studies/calibration.md)"),                         \
+      choice<P>("solver", &P::solver,                                                                \
+                {{"lm", ::imubench::calib::NormSolver::lm},                                          \
+                 {"subplex", ::imubench::calib::NormSolver::subplex},                                \
+                 {"bobyqa", ::imubench::calib::NormSolver::bobyqa}},                                 \
+                "Ceres LM or NLopt cross-check"),                                                    \
+      choice<P>("coverage_policy", &P::coverage_policy,                                              \
+                {{"warn", ::imubench::calib::CoveragePolicy::warn},                                  \
+                 {"refuse", ::imubench::calib::CoveragePolicy::refuse},                              \
+                 {"off", ::imubench::calib::CoveragePolicy::off}},                                   \
+                "input-data coverage check before the fit (docs/studies/calibration.md)"),           \
       real<P>("coverage_threshold", &P::coverage_threshold, 0.0, 8000.0, "bins",                     \
               "empty-bin threshold of the coverage check; 0 = report only")
 

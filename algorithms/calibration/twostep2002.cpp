@@ -8,8 +8,10 @@
 namespace imubench {
 
 const ParamTable<Twostep2002::Params>& Twostep2002::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_NORM_COMMON_FIELDS(Params),
-        choice<Params>("variant", &Params::variant, {{"full", Params::Variant::full}, {"bias_only", Params::Variant::bias_only}}, "D symmetric + b, or b only")};
+  static const ParamTable<Params> t{
+      IMUBENCH_NORM_COMMON_FIELDS(Params),
+      choice<Params>("variant", &Params::variant, {{"full", Params::Variant::full}, {"bias_only", Params::Variant::bias_only}},
+                     "D symmetric + b, or b only")};
   return t;
 }
 

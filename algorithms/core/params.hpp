@@ -136,9 +136,8 @@ typename ParamTable<P>::Field boolean(std::string name, bool P::*member, std::st
 /// shows them); the text is what configs, run folders and tables see. The member may belong to a
 /// base of P (the parameters several algorithms share).
 template <class P, class E, class Owner>
-  requires std::is_enum_v<E> && std::is_base_of_v<Owner, P>
-typename ParamTable<P>::Field choice(std::string name, E Owner::*member, std::vector<std::pair<std::string, E>> names,
-                                     std::string doc) {
+requires std::is_enum_v<E> && std::is_base_of_v<Owner, P>
+typename ParamTable<P>::Field choice(std::string name, E Owner::*member, std::vector<std::pair<std::string, E>> names, std::string doc) {
   std::vector<std::string> texts;
   for (const auto& n : names) texts.push_back(n.first);
   ParamSpec spec{std::move(name), ParamType::choice, std::string(), -INFINITY, INFINITY, std::move(texts), "", std::move(doc)};

@@ -396,7 +396,8 @@ std::vector<SharedInput> Vqf::shared_inputs() {
   std::string key = "vqf|inclination";
   for (const auto& [name, value] : param_table().values(p_))
     if (!heading_only(name)) key += "|" + name + "=" + param_value_str(value);
-  return {{key, [p = p_](const ImuSeries& s) -> std::shared_ptr<const void> {
+  return {{key,
+           [p = p_](const ImuSeries& s) -> std::shared_ptr<const void> {
              return std::make_shared<const VqfInclinationPass>(Vqf(p).inclination_pass(s));
            },
            [this](std::shared_ptr<const void> in) { preset_pass_ = std::static_pointer_cast<const VqfInclinationPass>(std::move(in)); }}};

@@ -4,11 +4,11 @@
 #include <fmt/ranges.h>
 #include <array>
 #include <cmath>
-#include <initializer_list>
-#include <iterator>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 

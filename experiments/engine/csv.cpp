@@ -1,10 +1,10 @@
 #include "experiments/engine/csv.hpp"
 
-#include <cmath>
 #include <fmt/compile.h>
 #include <fmt/format.h>
-#include <iterator>
+#include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 

@@ -266,7 +266,7 @@ class ItemRunner {
   const Plan& plan_;
   const SourceItem& item_;
   TunedOptima tuned_;
-  std::vector<double> grid_v_;  // the current entry's grid values
+  std::vector<double> grid_v_;                      // the current entry's grid values
   std::vector<std::vector<std::size_t>> batches_;   // the current entry's lane batches (none: no lanes)
   std::vector<std::size_t> batch_of_;               // grid point -> its batch
   std::vector<std::optional<Evaluation>> pending_;  // evaluated with an earlier point of their batch

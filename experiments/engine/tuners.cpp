@@ -297,7 +297,7 @@ TuneResult run_long_l(const TuneProblem& p) {
   for (const double L : p.long_l) {
     std::fill(pos.begin(), pos.end(), 0);
     std::vector<std::vector<double>> xs;  // this length's points, evaluated together
-    while (true) {  // the cartesian product of the other coordinates' candidates, last fastest
+    while (true) {                        // the cartesian product of the other coordinates' candidates, last fastest
       std::vector<double>& x = xs.emplace_back(n);
       x[0] = L;
       for (std::size_t k = 1; k < n; ++k) x[k] = cand[k][pos[k]];

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fmt/format.h>
 #include <random>
 
 #include "experiments/engine/csv.hpp"

@@ -231,32 +231,32 @@ TEST(Vqf, RunFromASharedInclinationPassEqualsThePlainRunBitwise) {
   std::size_t shared = 0;
   for (const char* form : {"authors", "early_rejection"})
     for (const double tau_acc : {0.5, 3.0}) {
-        Vqf::Params base;
-        base.form = form, base.tau_acc = tau_acc;
-        const ImuSeries& in = s;
-        Vqf first(base);
-        const auto inputs = first.shared_inputs();
-        ASSERT_EQ(inputs.size(), 1u);
-        const auto pass = inputs.front().compute(in);
-        for (const double tau_mag : {1.0, 9.0, 40.0})
-          for (const double max_reject : {5.0, 60.0}) {
-            Vqf::Params p = base;
-            p.tau_mag = tau_mag, p.mag_max_rejection_time = max_reject, p.mag_new_time = 10.0;
-            Vqf plain(p), from_pass(p);
-            auto mine = from_pass.shared_inputs();
-            ASSERT_EQ(mine.front().key, inputs.front().key) << "the heading parameters are not in the key";
-            mine.front().use(pass);
-            const FilterOutput a = plain.run(in), b = from_pass.run(in);
-            ASSERT_EQ(a.q_eb.size(), b.q_eb.size());
-            for (std::size_t k = 0; k < a.q_eb.size(); ++k)
-              ASSERT_EQ(a.q_eb[k].coeffs(), b.q_eb[k].coeffs()) << form << " tau_mag " << tau_mag << " sample " << k;
-            EXPECT_EQ(a.angle_rad, b.angle_rad);
-            EXPECT_EQ(plain.diagnostics(), from_pass.diagnostics());
-            EXPECT_EQ(plain.state().bias_p, from_pass.state().bias_p);
-            EXPECT_EQ(plain.state().mag_candidate_t, from_pass.state().mag_candidate_t);
-            ++shared;
-          }
-      }
+      Vqf::Params base;
+      base.form = form, base.tau_acc = tau_acc;
+      const ImuSeries& in = s;
+      Vqf first(base);
+      const auto inputs = first.shared_inputs();
+      ASSERT_EQ(inputs.size(), 1u);
+      const auto pass = inputs.front().compute(in);
+      for (const double tau_mag : {1.0, 9.0, 40.0})
+        for (const double max_reject : {5.0, 60.0}) {
+          Vqf::Params p = base;
+          p.tau_mag = tau_mag, p.mag_max_rejection_time = max_reject, p.mag_new_time = 10.0;
+          Vqf plain(p), from_pass(p);
+          auto mine = from_pass.shared_inputs();
+          ASSERT_EQ(mine.front().key, inputs.front().key) << "the heading parameters are not in the key";
+          mine.front().use(pass);
+          const FilterOutput a = plain.run(in), b = from_pass.run(in);
+          ASSERT_EQ(a.q_eb.size(), b.q_eb.size());
+          for (std::size_t k = 0; k < a.q_eb.size(); ++k)
+            ASSERT_EQ(a.q_eb[k].coeffs(), b.q_eb[k].coeffs()) << form << " tau_mag " << tau_mag << " sample " << k;
+          EXPECT_EQ(a.angle_rad, b.angle_rad);
+          EXPECT_EQ(plain.diagnostics(), from_pass.diagnostics());
+          EXPECT_EQ(plain.state().bias_p, from_pass.state().bias_p);
+          EXPECT_EQ(plain.state().mag_candidate_t, from_pass.state().mag_candidate_t);
+          ++shared;
+        }
+    }
   EXPECT_EQ(shared, 24u);
   Vqf::Params other;
   other.tau_acc = 0.5;
