@@ -16,8 +16,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ws.reference = ws.root / "reference";
   ws.results = ws.root / "build" / "fuzz-results";  // read only (needs); never written
   for (const bool quick : {false, true}) {
+    imubench::engine::LoadOptions options;
+    options.quick = quick;
     try {
-      (void)imubench::engine::make_plan(imubench::engine::parse_config(text, "fuzz.toml", {.quick = quick}), ws);
+      (void)imubench::engine::make_plan(imubench::engine::parse_config(text, "fuzz.toml", options), ws);
     } catch (const std::exception&) {
     }
   }
