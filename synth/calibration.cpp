@@ -136,8 +136,12 @@ class Session final : public Motion {
         const double az = 2.0 * kPi * script.uniform();
         const Vec3 axis_e(std::cos(az), std::sin(az), 0.0);
         const Vec3 axis_b = q.conjugate() * axis_e;
-        q = turn(q, axis_b, draw(script, c_.tilt) * (script.uniform() < 0.5 ? -1 : 1), draw(script, c_.turn_rate),
-                 label(turn_name(n_turn++)));
+        // One draw per statement: a call's arguments are evaluated in an unspecified order (GCC right
+        // to left, Clang left to right); this is GCC's, in which the committed sessions were drawn.
+        const double rate = draw(script, c_.turn_rate);
+        const double size = draw(script, c_.tilt);
+        const double angle = script.uniform() < 0.5 ? -size : size;
+        q = turn(q, axis_b, angle, rate, label(turn_name(n_turn++)));
         h(q);
       }
     }
@@ -150,8 +154,10 @@ class Session final : public Motion {
       h(q);
       for (long k = 1; k < c_.n_poses; ++k) {
         const Vec3 axis_b = q.conjugate() * Vec3::UnitZ();
-        q = turn(q, axis_b, draw(script, c_.yaw) * (script.uniform() < 0.5 ? -1 : 1), draw(script, c_.turn_rate),
-                 label(turn_name(n_turn++)));
+        const double rate = draw(script, c_.turn_rate);  // the order of the tilts' draws
+        const double size = draw(script, c_.yaw);
+        const double angle = script.uniform() < 0.5 ? -size : size;
+        q = turn(q, axis_b, angle, rate, label(turn_name(n_turn++)));
         h(q);
       }
     }

@@ -2,7 +2,7 @@
 // AVX2, x86-64-v4 = AVX-512) and the one check of which of them this CPU runs. A loop is compiled
 // once per level with IMUBENCH_TARGET_X86_64_V3 / _V4 and picked once per process; the project
 // compiles with -ffp-contract=off, so elementwise IEEE arithmetic gives the same bits at every level.
-// Off x86-64 (or without GCC's target attributes) only the baseline exists.
+// Off x86-64 (or without GCC's or Clang's target attributes) only the baseline exists.
 #pragma once
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -25,8 +25,18 @@ inline bool cpu_runs(IsaLevel level) {
   __builtin_cpu_init();
   switch (level) {
     case IsaLevel::baseline: return true;
+#if defined(__clang__)
+    // Clang 14 knows no level names here: the features of each level that its compiled code uses.
+    case IsaLevel::x86_64_v3:
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
+             __builtin_cpu_supports("bmi2");
+    case IsaLevel::x86_64_v4:
+      return cpu_runs(IsaLevel::x86_64_v3) && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+             __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512cd");
+#else
     case IsaLevel::x86_64_v3: return __builtin_cpu_supports("x86-64-v3");
     case IsaLevel::x86_64_v4: return __builtin_cpu_supports("x86-64-v4");
+#endif
   }
   return false;
 #else

@@ -20,10 +20,17 @@ namespace imubench::lanes {
 
 inline constexpr std::size_t W = kParamLanes;
 
-// Aligned as a double and aliasing doubles: the state lives in double arrays, because GCC caps a
-// vector type's alignment at the widest register of the level a function is built for, so memory
-// the baseline code allocates would not give the AVX-512 code the 64 bytes aligned loads assume.
+// Aliasing doubles (the state is copied in and out of double arrays). Under GCC aligned as a
+// double: GCC caps a vector type's alignment at the widest register of the level a function is
+// built for, so memory the baseline code allocates would not give the AVX-512 code the 64 bytes
+// aligned loads assume. Clang lays the type out once per file (64 bytes, whatever the level) and
+// drops an alignment attribute in template arguments, so there it keeps its own alignment and every
+// V lives in V-typed storage.
+#if defined(__clang__)
+typedef double V __attribute__((vector_size(W * sizeof(double)), may_alias));
+#else
 typedef double V __attribute__((vector_size(W * sizeof(double)), aligned(alignof(double)), may_alias));
+#endif
 typedef std::int64_t LaneMask __attribute__((vector_size(W * sizeof(double))));
 static_assert(sizeof(V) == W * sizeof(double));
 

@@ -91,10 +91,12 @@ void handle_nonfinite(LoadedRecording& out, const RecordingOptions& o, const std
       bad[k] = 1;
     }
   };
-  for (auto [name, v] : {std::pair{"gyr", &s.gyr_b}, std::pair{"acc", &s.acc_b}, std::pair{"mag", &s.mag_b}})
+  for (const auto& triad : {std::pair{"gyr", &s.gyr_b}, std::pair{"acc", &s.acc_b}, std::pair{"mag", &s.mag_b}}) {
+    const std::vector<Vec3>& v = *triad.second;  // not a structured binding: Clang 14 cannot capture one
     scan(
-        name, [&](std::size_t k) { return (*v)[k].allFinite(); },
-        [&](std::size_t k) { return fmt::format("{}, {}, {}", (*v)[k].x(), (*v)[k].y(), (*v)[k].z()); }, v->size());
+        triad.first, [&](std::size_t k) { return v[k].allFinite(); },
+        [&](std::size_t k) { return fmt::format("{}, {}, {}", v[k].x(), v[k].y(), v[k].z()); }, v.size());
+  }
   scan(
       "temp_c", [&](std::size_t k) { return std::isfinite(s.temp_c[k]); }, [&](std::size_t k) { return fmt::format("{}", s.temp_c[k]); },
       s.temp_c.size());
