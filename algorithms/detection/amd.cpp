@@ -18,7 +18,7 @@ const ParamTable<Amd::Params>& Amd::param_table() {
 
 double Amd::threshold() const {
   if (p_.threshold >= 0.0) return p_.threshold;
-  return p_.form == "olivares2015" ? 0.0011 : 1.0;
+  return p_.form == detection::MagnitudeForm::olivares2015 ? 0.0011 : 1.0;
 }
 
 }  // namespace imubench

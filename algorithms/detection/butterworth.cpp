@@ -8,12 +8,11 @@
 
 namespace imubench::detection {
 
-std::vector<Sos> butterworth_sos(int order, double fc_hz, double fs_hz, const std::string& type) {
+std::vector<Sos> butterworth_sos(int order, double fc_hz, double fs_hz, Pass pass) {
   if (order < 1) throw std::invalid_argument("butterworth: order must be >= 1");
   if (!(fs_hz > 0.0) || !(fc_hz > 0.0) || !(fc_hz < 0.5 * fs_hz))
     throw std::invalid_argument("butterworth: cut-off must lie in (0, fs/2)");
-  const bool low = type == "lowpass";
-  if (!low && type != "highpass") throw std::invalid_argument("butterworth: type must be lowpass or highpass");
+  const bool low = pass == Pass::low;
   const double fs2 = 2.0 * fs_hz;
   const double warped = fs2 * std::tan(kPi * fc_hz / fs_hz);
   std::vector<Sos> out;

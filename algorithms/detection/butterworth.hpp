@@ -7,7 +7,6 @@
 
 #include <array>
 #include <complex>
-#include <string>
 #include <vector>
 
 namespace imubench::detection {
@@ -17,8 +16,10 @@ struct Sos {
   double b0 = 1, b1 = 0, b2 = 0, a1 = 0, a2 = 0;
 };
 
-/// Butterworth of `order` at cut-off `fc_hz` (< fs/2), "lowpass" or "highpass"; unit gain in the pass band.
-std::vector<Sos> butterworth_sos(int order, double fc_hz, double fs_hz, const std::string& type);
+enum class Pass { low, high };
+
+/// Butterworth low- or high-pass of `order` at cut-off `fc_hz` (< fs/2); unit gain in the pass band.
+std::vector<Sos> butterworth_sos(int order, double fc_hz, double fs_hz, Pass pass);
 
 /// Complex frequency response of the cascade at f_hz.
 std::complex<double> sos_response(const std::vector<Sos>& sos, double f_hz, double fs_hz);

@@ -1,26 +1,16 @@
 #include "algorithms/detection/detection_input.hpp"
 
-#include <stdexcept>
-
 #include "algorithms/core/conventions.hpp"
 
 namespace imubench::detection {
 
-double acc_scale(const std::string& units) {
-  if (units == "g_dps") return 1.0 / kStandardGravity;
-  if (units == "si") return 1.0;
-  throw std::invalid_argument("detector units must be 'g_dps' or 'si', got '" + units + "'");
-}
+double acc_scale(Units units) { return units == Units::g_dps ? 1.0 / kStandardGravity : 1.0; }
 
-double gyr_scale(const std::string& units) {
-  if (units == "g_dps") return kRadToDeg;
-  if (units == "si") return 1.0;
-  throw std::invalid_argument("detector units must be 'g_dps' or 'si', got '" + units + "'");
-}
+double gyr_scale(Units units) { return units == Units::g_dps ? kRadToDeg : 1.0; }
 
-double gravity_in_units(double gravity_m_s2, const std::string& units) { return gravity_m_s2 * acc_scale(units); }
+double gravity_in_units(double gravity_m_s2, Units units) { return gravity_m_s2 * acc_scale(units); }
 
-DetectorSignals to_detector_units(const ImuSeries& series, const std::string& units, const char* who) {
+DetectorSignals to_detector_units(const ImuSeries& series, Units units, const char* who) {
   require_si(series, who);
   const double ka = acc_scale(units), kg = gyr_scale(units);
   DetectorSignals s;
@@ -33,35 +23,41 @@ DetectorSignals to_detector_units(const ImuSeries& series, const std::string& un
   return s;
 }
 
-std::vector<double> scalar_input(const DetectorSignals& s, const std::string& input) {
+std::vector<double> scalar_input(const DetectorSignals& s, ScalarInput input) {
   std::vector<double> x(s.size());
-  if (input == "acc") {
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] = s.acc[k].norm();
-  } else if (input == "gyr") {
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] = s.gyr[k].norm();
-  } else if (input == "sum") {
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] = s.acc[k].norm() + s.gyr[k].norm();
-  } else if (input == "prod") {
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] = s.acc[k].norm() * s.gyr[k].norm();
-  } else {
-    throw std::invalid_argument("detector input must be acc, sum, prod or gyr, got '" + input + "'");
+  switch (input) {
+    case ScalarInput::acc:
+      for (std::size_t k = 0; k < x.size(); ++k) x[k] = s.acc[k].norm();
+      break;
+    case ScalarInput::gyr:
+      for (std::size_t k = 0; k < x.size(); ++k) x[k] = s.gyr[k].norm();
+      break;
+    case ScalarInput::sum:
+      for (std::size_t k = 0; k < x.size(); ++k) x[k] = s.acc[k].norm() + s.gyr[k].norm();
+      break;
+    case ScalarInput::prod:
+      for (std::size_t k = 0; k < x.size(); ++k) x[k] = s.acc[k].norm() * s.gyr[k].norm();
+      break;
   }
   return x;
 }
 
-std::vector<double> map_windows(const std::vector<double>& v, std::size_t w, std::size_t len, const std::string& align) {
+std::vector<double> map_windows(const std::vector<double>& v, std::size_t w, std::size_t len, Align align) {
   std::vector<double> out(len, 0.0);
   if (len == 0) return out;
-  if (align == "centre") {
-    for (std::size_t n = 0; n < len; ++n) out[n] = v[centre_start(n, w, len)];
-  } else if (align == "authors") {
-    const std::size_t last = len - w;
-    for (std::size_t n = 0; n < len; ++n) out[n] = v[n < last ? n : last];
-  } else if (align == "block") {
-    for (std::size_t b = 0; (b + 1) * w <= len; ++b)
-      for (std::size_t n = b * w; n < (b + 1) * w; ++n) out[n] = v[b * w];
-  } else {
-    throw std::invalid_argument("align must be centre, authors or block, got '" + align + "'");
+  switch (align) {
+    case Align::centre:
+      for (std::size_t n = 0; n < len; ++n) out[n] = v[centre_start(n, w, len)];
+      break;
+    case Align::authors: {
+      const std::size_t last = len - w;
+      for (std::size_t n = 0; n < len; ++n) out[n] = v[n < last ? n : last];
+      break;
+    }
+    case Align::block:
+      for (std::size_t b = 0; (b + 1) * w <= len; ++b)
+        for (std::size_t n = b * w; n < (b + 1) * w; ++n) out[n] = v[b * w];
+      break;
   }
   return out;
 }

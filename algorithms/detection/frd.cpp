@@ -21,10 +21,10 @@ const ParamTable<Frd::Params>& Frd::param_table() {
       real("hp_hz", &Params::hp_hz, 1e-6, 1e6, "Hz", "high-pass cut-off, < fs/2 (default 0.3)"),
       integer("lp_order", &Params::lp_order, 1, 20, "", "low-pass Butterworth order (default 2)"),
       real("lp_hz", &Params::lp_hz, 1e-6, 1e6, "Hz", "low-pass cut-off, < fs/2 (default 1.0)"),
-      choice("rect", &Params::rect, {"abs", "square"}, "full-wave rectification"),
+      choice<Params>("rect", &Params::rect, {{"abs", Rect::abs}, {"square", Rect::square}}, "full-wave rectification"),
       real("threshold", &Params::threshold, -1e30, 1e30, "input units", "decision threshold (default 0.05, reconstruction)"),
-      choice("input", &Params::input, {"acc", "sum", "prod", "gyr"}, "scalar input |a|, |a|+|w|, |a||w|, |w|"),
-      choice("units", &Params::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")};
+      detection::input_choice<Params>(&Params::input),
+      detection::units_choice<Params>(&Params::units)};
   return t;
 }
 
@@ -34,10 +34,10 @@ std::vector<double> Frd::score(const ImuSeries& series) const {
   const auto s = detection::to_detector_units(series, p_.units, "frd");
   auto x = detection::scalar_input(s, p_.input);
   if (x.empty()) return x;
-  const auto hp = detection::butterworth_sos(p_.hp_order, p_.hp_hz, series.fs_hz, "highpass");
-  const auto lp = detection::butterworth_sos(p_.lp_order, p_.lp_hz, series.fs_hz, "lowpass");
+  const auto hp = detection::butterworth_sos(p_.hp_order, p_.hp_hz, series.fs_hz, detection::Pass::high);
+  const auto lp = detection::butterworth_sos(p_.lp_order, p_.lp_hz, series.fs_hz, detection::Pass::low);
   x = detection::sos_filtfilt(hp, x);
-  for (double& v : x) v = p_.rect == "square" ? v * v : std::abs(v);
+  for (double& v : x) v = p_.rect == Rect::square ? v * v : std::abs(v);
   return detection::sos_filtfilt(lp, x);
 }
 

@@ -5,17 +5,18 @@
 // window. O(L).
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/detector.hpp"
 #include "algorithms/core/params.hpp"
+#include "algorithms/detection/detector_choices.hpp"
 
 namespace imubench {
 
 class Frd final : public MotionDetector {
  public:
+  enum class Rect { abs, square };
   struct Params {
     /// High-pass order. Default 4 (reconstruction).
     int hp_order = 4;
@@ -25,15 +26,15 @@ class Frd final : public MotionDetector {
     int lp_order = 2;
     /// Low-pass cut-off (Hz, < fs/2). Default 1.0 (reconstruction).
     double lp_hz = 1.0;
-    /// Rectification: "abs" (default) or "square".
-    std::string rect = "abs";
+    /// Rectification: abs (default) or square.
+    Rect rect = Rect::abs;
     /// Decision threshold (input units, squared for rect = square). Default 0.05 (reconstruction,
     /// no thesis value).
     double threshold = 0.05;
-    /// Scalar input: "acc", "sum", "prod", "gyr" (detector units). Default acc.
-    std::string input = "acc";
-    /// "g_dps" (default) or "si".
-    std::string units = "g_dps";
+    /// Scalar input: acc, sum, prod, gyr (detector units). Default acc.
+    detection::ScalarInput input = detection::ScalarInput::acc;
+    /// g_dps (default) or si.
+    detection::Units units = detection::Units::g_dps;
   };
   static const ParamTable<Params>& param_table();
   explicit Frd(const Params& p);

@@ -16,7 +16,8 @@ const ParamTable<Ltsd::Params>& Ltsd::param_table() {
       integer("hop", &Params::hop, 1, 1e6, "samples", "frame advance H, 1..W: the thesis's Overlap (default 2)"),
       real("threshold", &Params::threshold, -1e3, 1e3, "dB", "decision threshold (default 5.42, thesis real optimum)"),
       integer("order", &Params::order, 0, 1000, "frames", "long-term envelope order (default 8)"),
-      choice("envelope", &Params::envelope, {"causal", "symmetric"}, "envelope frames [f-order, f] or [f-order, f+order]"),
+      choice<Params>("envelope", &Params::envelope, {{"causal", Envelope::causal}, {"symmetric", Envelope::symmetric}},
+                     "envelope frames [f-order, f] or [f-order, f+order]"),
       IMUBENCH_SPECTRAL_FIELDS(Params)};
   return t;
 }

@@ -7,8 +7,6 @@
 // threshold). The engine is shared with fsd.
 #pragma once
 
-#include <string>
-
 #include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/params.hpp"
 #include "algorithms/detection/spectral_common.hpp"
@@ -17,6 +15,7 @@ namespace imubench {
 
 class Ltsd final : public detection::SpectralDetector {
  public:
+  enum class Envelope { causal, symmetric };
   struct Params : detection::SpectralParams {
     /// Frame length W (samples, >= 2). Default 14 (authors' 2015 setting = thesis real optimum).
     int window = 14;
@@ -26,13 +25,12 @@ class Ltsd final : public detection::SpectralDetector {
     double threshold = 5.42;
     /// Envelope order (frames). Default 8; 0 makes ltsd equal fsd.
     int order = 8;
-    /// "causal" (J = [f-order, f], default) or "symmetric" (J = [f-order, f+order]).
-    std::string envelope = "causal";
+    /// causal (J = [f-order, f], default) or symmetric (J = [f-order, f+order]).
+    Envelope envelope = Envelope::causal;
   };
   static const ParamTable<Params>& param_table();
   static Descriptor describe();
-  explicit Ltsd(const Params& p)
-      : SpectralDetector("ltsd", p, p.window, p.hop, p.threshold, p.order, p.envelope == "symmetric") {}
+  explicit Ltsd(const Params& p) : SpectralDetector("ltsd", p, p.window, p.hop, p.threshold, p.order, p.envelope == Envelope::symmetric) {}
 };
 
 }  // namespace imubench

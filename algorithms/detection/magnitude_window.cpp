@@ -149,8 +149,7 @@ std::vector<double> olivares2015_score(const DetectorSignals& s, const Magnitude
 std::vector<double> magnitude_score(const DetectorSignals& s, const MagnitudeConfig& c) {
   const std::size_t len = s.size();
   if (len == 0) return {};
-  if (c.form == "olivares2015") return olivares2015_score(s, c);
-  if (c.form != "sum") throw std::invalid_argument("magnitude detector: form must be 'sum' or 'olivares2015'");
+  if (c.form == MagnitudeForm::olivares2015) return olivares2015_score(s, c);
   const std::vector<double> v = magnitude_window_values(s, c);
   return map_windows(v, effective_window(c.window, len), len, c.align);
 }

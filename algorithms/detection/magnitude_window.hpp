@@ -4,7 +4,6 @@
 // per-sample `olivares2015` form of the authors' 2015 MATLAB code.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "algorithms/core/descriptor.hpp"
@@ -19,12 +18,14 @@ namespace imubench::detection {
 Descriptor magnitude_descriptor();
 
 enum class MagnitudeKind { amvd, amd, ared, shod };
+/// sum: Skog's windowed sum; olivares2015: the authors' per-sample form (ignores align).
+enum class MagnitudeForm { sum, olivares2015 };
 
 struct MagnitudeConfig {
   MagnitudeKind kind = MagnitudeKind::amvd;
   std::size_t window = 16;  ///< W (samples)
-  std::string form = "sum";  ///< "sum" (Skog windowed sum) or "olivares2015"
-  std::string align = "centre";
+  MagnitudeForm form = MagnitudeForm::sum;
+  Align align = Align::centre;
   double var_acc = 1.0;  ///< sigma_a^2 in detector units
   double var_gyr = 1.0;  ///< sigma_w^2 in detector units
   double gravity = 1.0;  ///< g of amd/shod in detector units (sum form)
@@ -46,16 +47,16 @@ struct MagnitudeParams {
   double var_acc = 1.0;           ///< sigma_a^2 (detector acc units squared)
   double var_gyr = 1.0;           ///< sigma_w^2 (detector rate units squared)
   double gravity_m_s2 = 9.80665;  ///< g of the sum form (amd, shod)
-  std::string form = "sum";       ///< "sum" (Skog windowed sum) or "olivares2015" (authors' per-sample form, ignores align)
-  std::string align = "centre";   ///< "centre", "authors" or "block" (pyshoe)
-  std::string units = "g_dps";    ///< "g_dps" or "si": the units of the variances and the score
+  MagnitudeForm form = MagnitudeForm::sum;  ///< sum or olivares2015
+  Align align = Align::centre;              ///< centre, authors or block (pyshoe)
+  Units units = Units::g_dps;               ///< g_dps or si: the units of the variances and the score
 };
 
 /// The table fields every magnitude detector shares (P derives from MagnitudeParams).
-#define IMUBENCH_MAGNITUDE_FORM_FIELDS(P)                                                                                    \
-  choice<P>("form", &P::form, {"sum", "olivares2015"}, "sum: Skog windowed sum; olivares2015: authors' per-sample form"),    \
-      choice<P>("align", &P::align, {"centre", "authors", "block"}, "window-to-sample mapping (docs/studies/detection.md)"), \
-      choice<P>("units", &P::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")
+#define IMUBENCH_MAGNITUDE_FORM_FIELDS(P)                                                                                         \
+  choice<P>("form", &P::form, {{"sum", detection::MagnitudeForm::sum}, {"olivares2015", detection::MagnitudeForm::olivares2015}}, \
+            "sum: Skog windowed sum; olivares2015: authors' per-sample form"),                                                    \
+      detection::align_choice<P>(&P::align, "window", true), detection::units_choice<P>(&P::units)
 
 /// The score of a magnitude detector of kind k with these parameters on an SI series.
 std::vector<double> magnitude_detector_score(const ImuSeries& series, MagnitudeKind k, const MagnitudeParams& p);

@@ -18,10 +18,11 @@ const ParamTable<Mbcd::Params>& Mbcd::param_table() {
       integer("window", &Params::window, 2, 1e5, "samples", "buffer length N (default 13)"),
       real("lambda", &Params::lambda, 1e-12, 1e12, "input units", "Gaussian kernel bandwidth (default 30)"),
       real("threshold", &Params::threshold, -1e30, 1e30, "nats", "decision threshold (default 3.5e-6, thesis MBCD-ACC)"),
-      choice("form", &Params::form, {"published", "olivares2015"}, "published CUSUM or the authors' 2015 variant"),
-      choice("input", &Params::input, {"acc", "sum", "prod", "gyr"}, "scalar input |a|, |a|+|w|, |a||w|, |w|"),
-      choice("align", &Params::align, {"centre", "authors"}, "buffer-to-sample mapping (docs/studies/detection.md)"),
-      choice("units", &Params::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")};
+      choice<Params>("form", &Params::form, {{"published", Form::published}, {"olivares2015", Form::olivares2015}},
+                     "published CUSUM or the authors' 2015 variant"),
+      detection::input_choice<Params>(&Params::input),
+      detection::align_choice<Params>(&Params::align, "buffer"),
+      detection::units_choice<Params>(&Params::units)};
   return t;
 }
 
@@ -31,10 +32,12 @@ std::vector<double> Mbcd::score(const ImuSeries& series) const {
   const auto s = detection::to_detector_units(series, p_.units, "mbcd");
   const auto x = detection::scalar_input(s, p_.input);
   const std::size_t n = static_cast<std::size_t>(p_.window);
-  if (p_.form == "olivares2015")
-    return detection::map_buffers(detection::mbcd_olivares2015(x, n, p_.lambda), n, x.size(), "start", 0.0, true);
+  using detection::BufferMap;
+  if (p_.form == Form::olivares2015)
+    return detection::map_buffers(detection::mbcd_olivares2015(x, n, p_.lambda), n, x.size(), BufferMap::start, 0.0, true);
   const auto v = detection::mbcd_published(x, n, p_.lambda);
-  return detection::map_buffers(v, n, x.size(), p_.align == "centre" ? "centre" : "start", 0.0, true);
+  const BufferMap map = p_.align == detection::Align::centre ? BufferMap::centre : BufferMap::start;
+  return detection::map_buffers(v, n, x.size(), map, 0.0, true);
 }
 
 }  // namespace imubench

@@ -6,17 +6,18 @@
 // before/after windows, max(0, .), buffer-start alignment).
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/detector.hpp"
 #include "algorithms/core/params.hpp"
+#include "algorithms/detection/detector_choices.hpp"
 
 namespace imubench {
 
 class Mbcd final : public MotionDetector {
  public:
+  enum class Form { published, olivares2015 };
   struct Params {
     /// Buffer length N = W (samples, >= 2). Default 13 (thesis real optimum 12.62).
     int window = 13;
@@ -24,15 +25,15 @@ class Mbcd final : public MotionDetector {
     double lambda = 30.0;
     /// Decision threshold (nats). Default 3.5e-6 (thesis MBCD-ACC 3.468e-6).
     double threshold = 3.5e-6;
-    /// "published" (default) or "olivares2015".
-    std::string form = "published";
-    /// Scalar input: "acc", "sum", "prod", "gyr" (detector units). Default acc.
-    std::string input = "acc";
-    /// "centre" (default) or "authors" (buffer start, tail = last valid value). olivares2015
-    /// always uses the authors' mapping.
-    std::string align = "centre";
-    /// "g_dps" (default) or "si".
-    std::string units = "g_dps";
+    /// published (default) or olivares2015.
+    Form form = Form::published;
+    /// Scalar input: acc, sum, prod, gyr (detector units). Default acc.
+    detection::ScalarInput input = detection::ScalarInput::acc;
+    /// centre (default) or authors (buffer start, tail = last valid value). olivares2015 always
+    /// uses the authors' mapping.
+    detection::Align align = detection::Align::centre;
+    /// g_dps (default) or si.
+    detection::Units units = detection::Units::g_dps;
   };
   static const ParamTable<Params>& param_table();
   explicit Mbcd(const Params& p);

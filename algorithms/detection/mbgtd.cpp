@@ -19,11 +19,13 @@ const ParamTable<Mbgtd::Params>& Mbgtd::param_table() {
       integer("window", &Params::window, 2, 1e5, "samples", "buffer length N (default 13)"),
       real("threshold", &Params::threshold, 0.0, 1e30, "input units (x samples^2 for sum)",
            "decision threshold (default 1.55, thesis MBGTD-ACC)"),
-      choice("norm", &Params::norm, {"sum", "mean", "pyshoe"}, "unnormalised sum, normalised C_ij, or pyshoe's form"),
-      choice("space", &Params::space, {"scalar", "vec3"}, "distances on the scalar input or on the acceleration vector"),
-      choice("input", &Params::input, {"acc", "sum", "prod", "gyr"}, "scalar input |a|, |a|+|w|, |a||w|, |w|"),
-      choice("align", &Params::align, {"centre", "authors"}, "buffer-to-sample mapping (docs/studies/detection.md)"),
-      choice("units", &Params::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")};
+      choice<Params>("norm", &Params::norm, {{"sum", Norm::sum}, {"mean", Norm::mean}, {"pyshoe", Norm::pyshoe}},
+                     "unnormalised sum, normalised C_ij, or pyshoe's form"),
+      choice<Params>("space", &Params::space, {{"scalar", Space::scalar}, {"vec3", Space::vec3}},
+                     "distances on the scalar input or on the acceleration vector"),
+      detection::input_choice<Params>(&Params::input),
+      detection::align_choice<Params>(&Params::align, "buffer"),
+      detection::units_choice<Params>(&Params::units)};
   return t;
 }
 
@@ -32,16 +34,12 @@ Mbgtd::Mbgtd(const Params& p) : p_(p) {}
 std::vector<double> Mbgtd::score(const ImuSeries& series) const {
   const auto s = detection::to_detector_units(series, p_.units, "mbgtd");
   const std::size_t n = static_cast<std::size_t>(p_.window);
-  std::vector<double> v;
-  if (p_.space == "vec3") {
-    v = p_.norm == "sum" ? detection::mbgtd_sum(s.acc, n) : detection::mbgtd_normalised(s.acc, n, p_.norm);
-  } else {
-    const auto x = detection::scalar_input(s, p_.input);
-    v = p_.norm == "sum" ? detection::mbgtd_sum(x, n) : detection::mbgtd_normalised(x, n, p_.norm);
-  }
-  if (p_.align == "centre") return detection::map_buffers(v, n, s.size(), "centre");
-  if (p_.norm == "pyshoe") return detection::map_buffers(v, n, s.size(), "start", 1.0);
-  return detection::map_buffers(v, n, s.size(), "end", 0.0);
+  const auto v = p_.space == Space::vec3 ? detection::mbgtd_statistic(s.acc, n, p_.norm)
+                                         : detection::mbgtd_statistic(detection::scalar_input(s, p_.input), n, p_.norm);
+  using detection::BufferMap;
+  if (p_.align == detection::Align::centre) return detection::map_buffers(v, n, s.size(), BufferMap::centre);
+  if (p_.norm == Norm::pyshoe) return detection::map_buffers(v, n, s.size(), BufferMap::start, 1.0);
+  return detection::map_buffers(v, n, s.size(), BufferMap::end, 0.0);
 }
 
 }  // namespace imubench

@@ -70,11 +70,10 @@ std::vector<double> mbgtd_sum_impl(const std::vector<P>& x, std::size_t n_req) {
 }
 
 template <class P>
-std::vector<double> mbgtd_norm_impl(const std::vector<P>& x, std::size_t n_req, const std::string& norm) {
+std::vector<double> mbgtd_norm_impl(const std::vector<P>& x, std::size_t n_req, MbgtdNorm norm) {
   const std::size_t len = x.size();
   if (len == 0) return {};
   if (n_req < 2) throw std::invalid_argument("mbgtd: window must be >= 2");
-  if (norm != "mean" && norm != "pyshoe") throw std::invalid_argument("mbgtd: norm must be sum, mean or pyshoe");
   const std::size_t n = effective_window(n_req, len);
   const std::size_t m = len - n + 1;
   std::vector<double> v(m);
@@ -90,7 +89,7 @@ std::vector<double> mbgtd_norm_impl(const std::vector<P>& x, std::size_t n_req, 
       for (std::size_t j = n; j-- > 0;) suf[p * (n + 1) + j] = suf[p * (n + 1) + j + 1] + d[p * n + j];
     }
     double best = 0.0;
-    if (norm == "mean") {
+    if (norm == MbgtdNorm::mean) {
       // 0-based: before [i, j-1], after [j, n-1]; sizes (j-i), (n-j).
       for (std::size_t j = 1; j < n; ++j) {
         double cum = 0.0;
@@ -225,11 +224,11 @@ void check_mbcd(std::size_t n, double lambda) {
 
 std::vector<double> mbgtd_sum(const std::vector<double>& x, std::size_t n) { return mbgtd_sum_impl(x, n); }
 std::vector<double> mbgtd_sum(const std::vector<Vec3>& x, std::size_t n) { return mbgtd_sum_impl(x, n); }
-std::vector<double> mbgtd_normalised(const std::vector<double>& x, std::size_t n, const std::string& norm) {
-  return mbgtd_norm_impl(x, n, norm);
+std::vector<double> mbgtd_statistic(const std::vector<double>& x, std::size_t n, MbgtdNorm norm) {
+  return norm == MbgtdNorm::sum ? mbgtd_sum_impl(x, n) : mbgtd_norm_impl(x, n, norm);
 }
-std::vector<double> mbgtd_normalised(const std::vector<Vec3>& x, std::size_t n, const std::string& norm) {
-  return mbgtd_norm_impl(x, n, norm);
+std::vector<double> mbgtd_statistic(const std::vector<Vec3>& x, std::size_t n, MbgtdNorm norm) {
+  return norm == MbgtdNorm::sum ? mbgtd_sum_impl(x, n) : mbgtd_norm_impl(x, n, norm);
 }
 
 // Kernel sums are accumulated by additions only (never as differences of prefix sums), because with
@@ -546,22 +545,24 @@ std::vector<double> mbcd_olivares2015(const std::vector<double>& x, std::size_t 
   return v;
 }
 
-std::vector<double> map_buffers(const std::vector<double>& v, std::size_t n_req, std::size_t len, const std::string& mode,
-                                double fill, bool tail_last) {
+std::vector<double> map_buffers(const std::vector<double>& v, std::size_t n_req, std::size_t len, BufferMap mode, double fill,
+                                bool tail_last) {
   std::vector<double> out(len, fill);
   if (len == 0) return out;
   const std::size_t n = effective_window(n_req, len);
   const std::size_t last = len - n;
-  if (mode == "centre") {
-    for (std::size_t k = 0; k < len; ++k) out[k] = v[centre_start(k, n, len)];
-  } else if (mode == "end") {
-    for (std::size_t k = n - 1; k < len; ++k) out[k] = v[k - (n - 1)];
-  } else if (mode == "start") {
-    for (std::size_t k = 0; k <= last; ++k) out[k] = v[k];
-    if (tail_last)
-      for (std::size_t k = last + 1; k < len; ++k) out[k] = v[last];
-  } else {
-    throw std::invalid_argument("memory detector: unknown buffer mapping '" + mode + "'");
+  switch (mode) {
+    case BufferMap::centre:
+      for (std::size_t k = 0; k < len; ++k) out[k] = v[centre_start(k, n, len)];
+      break;
+    case BufferMap::end:
+      for (std::size_t k = n - 1; k < len; ++k) out[k] = v[k - (n - 1)];
+      break;
+    case BufferMap::start:
+      for (std::size_t k = 0; k <= last; ++k) out[k] = v[k];
+      if (tail_last)
+        for (std::size_t k = last + 1; k < len; ++k) out[k] = v[last];
+      break;
   }
   return out;
 }

@@ -5,22 +5,24 @@
 #pragma once
 
 #include <cstddef>
-#include <string>
 #include <vector>
 
 #include "algorithms/core/types.hpp"
 
 namespace imubench::detection {
 
-/// mbgtd, norm "sum": T = max_j S(j), S(j) = sum_{p<j} sum_{q>=j} d_pq; O(N) per slide with a full
+/// mbgtd's norms: the unnormalised sum, the slide's normalised C_ij, or pyshoe's form.
+enum class MbgtdNorm { sum, mean, pyshoe };
+
+/// mbgtd, norm sum: T = max_j S(j), S(j) = sum_{p<j} sum_{q>=j} d_pq; O(N) per slide with a full
 /// recompute every 4096 steps. Scalar (|x_p - x_q|) or vector (|a_p - a_q|) distances.
 std::vector<double> mbgtd_sum(const std::vector<double>& x, std::size_t n);
 std::vector<double> mbgtd_sum(const std::vector<Vec3>& x, std::size_t n);
 
-/// mbgtd, norm "mean" (max_{i<j} sum/((j-i)(N-j+1))) or "pyshoe" (before [1,s], after [t,N],
-/// divided by (t-s)(N-t+2)); O(N^2) per buffer.
-std::vector<double> mbgtd_normalised(const std::vector<double>& x, std::size_t n, const std::string& norm);
-std::vector<double> mbgtd_normalised(const std::vector<Vec3>& x, std::size_t n, const std::string& norm);
+/// mbgtd of any norm: sum as mbgtd_sum; mean (max_{i<j} sum/((j-i)(N-j+1))) or pyshoe (before
+/// [1,s], after [t,N], divided by (t-s)(N-t+2)) in O(N^2) per buffer.
+std::vector<double> mbgtd_statistic(const std::vector<double>& x, std::size_t n, MbgtdNorm norm);
+std::vector<double> mbgtd_statistic(const std::vector<Vec3>& x, std::size_t n, MbgtdNorm norm);
 
 /// mbcd, published Gaussian-kernel CUSUM: T = max_{i<j} sum_{l=j}^N log(mean_{k in [j,N]} w_lk /
 /// mean_{k in [i,j-1]} w_lk), w_lk = exp(-((x_l - x_k)/lambda)^2 / 2).
@@ -30,10 +32,11 @@ std::vector<double> mbcd_published(const std::vector<double>& x, std::size_t n, 
 /// log(mu_m / nu_m(i))).
 std::vector<double> mbcd_olivares2015(const std::vector<double>& x, std::size_t n, double lambda);
 
-/// Buffer values -> samples. "centre": clamped centred buffer; "end": buffer ending at the sample
-/// (first N-1 samples get `head`); "start": buffer starting at the sample (last N-1 samples get
-/// `tail`, or the last valid value when tail_last is set).
-std::vector<double> map_buffers(const std::vector<double>& v, std::size_t n, std::size_t len, const std::string& mode,
-                                double fill = 0.0, bool tail_last = false);
+/// Buffer values -> samples. centre: clamped centred buffer; end: buffer ending at the sample
+/// (first N-1 samples get `fill`); start: buffer starting at the sample (last N-1 samples get
+/// `fill`, or the last valid value when tail_last is set).
+enum class BufferMap { centre, end, start };
+std::vector<double> map_buffers(const std::vector<double>& v, std::size_t n, std::size_t len, BufferMap mode, double fill = 0.0,
+                                bool tail_last = false);
 
 }  // namespace imubench::detection

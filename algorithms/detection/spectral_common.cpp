@@ -81,8 +81,7 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
   if (c.window < 2) throw std::invalid_argument("spectral detector: window must be >= 2");
   if (c.hop < 1 || c.hop > c.window) throw std::invalid_argument("spectral detector: hop must be in [1, window]");
   if (c.nfft < c.window || c.nfft % 2 != 0) throw std::invalid_argument("spectral detector: nfft must be even and >= window");
-  if (c.align != "centre" && c.align != "authors")
-    throw std::invalid_argument("spectral detector: align must be centre or authors");
+  if (c.align == Align::block) throw std::invalid_argument("spectral detector: align must be centre or authors");
   if (len_ == 0) return;
   w_ = std::min(c.window, len_);
   frames_ = (len_ - w_) / c.hop + 1;
@@ -106,7 +105,7 @@ SpectralFrames::SpectralFrames(const std::vector<double>& x, const SpectralConfi
   if (c.order > 0) envelope(c.order, c.symmetric);
   // Frame of each sample.
   sample_frame_.assign(len_, -1);
-  if (c.align == "centre") {
+  if (c.align == Align::centre) {
     // nearest frame centre f H + (W-1)/2, ties to the earlier frame
     const double hh = static_cast<double>(c.hop), half = 0.5 * static_cast<double>(w_ - 1);
     for (std::size_t n = 0; n < len_; ++n) {
@@ -232,7 +231,7 @@ SpectralDetector::SpectralDetector(const char* name, const SpectralParams& p, in
   c_.init_frames = static_cast<std::size_t>(p.init_frames);
   c_.order = static_cast<std::size_t>(order);
   c_.symmetric = symmetric;
-  c_.gated = p.noise_update == "gated";
+  c_.gated = p.noise_update == SpectralParams::NoiseUpdate::gated;
   c_.alpha = p.alpha;
   c_.align = p.align;
 }

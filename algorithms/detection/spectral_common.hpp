@@ -15,6 +15,7 @@
 #include "algorithms/core/detector.hpp"
 #include "algorithms/core/params.hpp"
 #include "algorithms/core/types.hpp"
+#include "algorithms/detection/detector_choices.hpp"
 
 namespace imubench::detection {
 
@@ -27,7 +28,7 @@ struct SpectralConfig {
   bool symmetric = false;       ///< ltsd envelope over [f-order, f+order] instead of [f-order, f]
   bool gated = true;            ///< noise update on inactive frames (else frozen)
   double alpha = 0.98;          ///< noise update factor
-  std::string align = "centre"; ///< frame -> sample: "centre" or "authors"
+  Align align = Align::centre;  ///< frame -> sample: centre or authors
 };
 
 /// Magnitude spectra (NFFT/2 bins per frame) of the frames of x, and the envelope used by V(f).
@@ -75,31 +76,30 @@ class SpectralCache final : public ScoreCache {
 /// The parameters fsd and ltsd share (their window, hop and threshold defaults differ and live in
 /// each detector's Params).
 struct SpectralParams {
-  /// Scalar input: "acc" |a|, "sum" |a|+|w|, "prod" |a||w|, "gyr" |w| (detector units). Default acc.
-  std::string input = "acc";
+  /// Scalar input: acc |a|, sum |a|+|w|, prod |a||w|, gyr |w| (detector units). Default acc.
+  ScalarInput input = ScalarInput::acc;
   /// FFT size (zero padding, even, >= W). Default 512.
   int nfft = 512;
   /// Frames averaged into the initial noise spectrum (scored 0 dB, inactive). Default 1.
   int init_frames = 1;
   /// Noise update factor alpha of N <- alpha N + (1-alpha) X. Default 0.98.
   double alpha = 0.98;
-  /// "gated" (update on inactive frames, default, as the authors) or "frozen".
-  std::string noise_update = "gated";
-  /// Frame -> sample: "centre" (nearest frame centre, default) or "authors" (last frame covering).
-  std::string align = "centre";
-  /// "g_dps" (default) or "si": units of the input magnitudes.
-  std::string units = "g_dps";
+  /// gated (update on inactive frames, default, as the authors) or frozen.
+  enum class NoiseUpdate { gated, frozen } noise_update = NoiseUpdate::gated;
+  /// Frame -> sample: centre (nearest frame centre, default) or authors (last frame covering).
+  Align align = Align::centre;
+  /// g_dps (default) or si: units of the input magnitudes.
+  Units units = Units::g_dps;
 };
 
 /// The ParamTable fields of SpectralParams, for a Params struct P derived from it.
-#define IMUBENCH_SPECTRAL_FIELDS(P)                                                                                 \
-  choice<P>("input", &P::input, {"acc", "sum", "prod", "gyr"}, "scalar input |a|, |a|+|w|, |a||w|, |w|"),           \
-      integer<P, int>("nfft", &P::nfft, 2, 1 << 20, "bins", "FFT size, even, >= W (default 512)"),                  \
-      integer<P, int>("init_frames", &P::init_frames, 1, 1e6, "frames", "initial noise frames (default 1)"),        \
-      real<P>("alpha", &P::alpha, 0.0, 1.0, "", "noise update factor (default 0.98)"),                              \
-      choice<P>("noise_update", &P::noise_update, {"gated", "frozen"}, "noise update on inactive frames, or none"), \
-      choice<P>("align", &P::align, {"centre", "authors"}, "frame-to-sample mapping (docs/studies/detection.md)"),  \
-      choice<P>("units", &P::units, {"g_dps", "si"}, "detector units: g and deg/s, or m/s^2 and rad/s")
+#define IMUBENCH_SPECTRAL_FIELDS(P)                                                                                                   \
+  detection::input_choice<P>(&P::input), integer<P, int>("nfft", &P::nfft, 2, 1 << 20, "bins", "FFT size, even, >= W (default 512)"), \
+      integer<P, int>("init_frames", &P::init_frames, 1, 1e6, "frames", "initial noise frames (default 1)"),                          \
+      real<P>("alpha", &P::alpha, 0.0, 1.0, "", "noise update factor (default 0.98)"),                                                \
+      choice<P>("noise_update", &P::noise_update, {{"gated", P::NoiseUpdate::gated}, {"frozen", P::NoiseUpdate::frozen}},             \
+                "noise update on inactive frames, or none"),                                                                          \
+      detection::align_choice<P>(&P::align, "frame"), detection::units_choice<P>(&P::units)
 
 /// fsd and ltsd: one engine, configured by window, hop, envelope order and the shared parameters.
 class SpectralDetector : public MotionDetector {
@@ -120,7 +120,8 @@ class SpectralDetector : public MotionDetector {
   std::unique_ptr<SpectralCache> cache(const ImuSeries& series) const;
   const char* name_;
   SpectralConfig c_;
-  std::string input_, units_;
+  ScalarInput input_;
+  Units units_;
   double threshold_;
 };
 

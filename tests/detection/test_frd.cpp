@@ -20,13 +20,14 @@ TEST(Frd, SinglePassIsMinus3dBAtCutoffWithin005) {
   for (double fs : {40.0, 200.0, 285.714})
     for (int order : {1, 2, 3, 4, 6})
       for (double fc : {0.1, 0.3, 1.0, 5.0})
-        for (const std::string type : {"lowpass", "highpass"}) {
-          const auto sos = butterworth_sos(order, fc, fs, type);
+        for (const detection::Pass pass : {detection::Pass::low, detection::Pass::high}) {
+          const std::string type = pass == detection::Pass::low ? "lowpass" : "highpass";
+          const auto sos = butterworth_sos(order, fc, fs, pass);
           const double db = 20.0 * std::log10(std::abs(sos_response(sos, fc, fs)));
           EXPECT_NEAR(db, -3.0103, 0.05) << type << " order " << order << " fc " << fc << " fs " << fs;
           // pass band and stop band
-          const double pass = type == "lowpass" ? fc / 50 : std::min(0.45 * fs, fc * 50);
-          EXPECT_NEAR(std::abs(sos_response(sos, pass, fs)), 1.0, 5e-3) << type;  // first order at 3.6 fc: 0.998
+          const double f_pass = pass == detection::Pass::low ? fc / 50 : std::min(0.45 * fs, fc * 50);
+          EXPECT_NEAR(std::abs(sos_response(sos, f_pass, fs)), 1.0, 5e-3) << type;  // first order at 3.6 fc: 0.998
         }
 }
 
@@ -34,7 +35,7 @@ TEST(Frd, ZeroPhaseKeepsAPassBandSinusoidInPlaceTo1e3) {
   const double fs = 40, f = 0.2;
   std::vector<double> x(2000);
   for (std::size_t k = 0; k < x.size(); ++k) x[k] = std::sin(2 * kPi * f * static_cast<double>(k) / fs);
-  const auto y = sos_filtfilt(butterworth_sos(2, 2.0, fs, "lowpass"), x);
+  const auto y = sos_filtfilt(butterworth_sos(2, 2.0, fs, detection::Pass::low), x);
   for (std::size_t k = 200; k < 1800; ++k) ASSERT_NEAR(y[k], x[k], 1e-3) << k;
 }
 

@@ -15,7 +15,7 @@ namespace {
 
 using detection::mbcd_olivares2015;
 using detection::mbcd_published;
-using detection::mbgtd_normalised;
+using detection::mbgtd_statistic;
 using detection::mbgtd_sum;
 
 std::vector<double> random_walkish(std::size_t n, unsigned seed, double scale = 0.2) {
@@ -108,7 +108,7 @@ TEST(Memory, MbgtdNormalisedFormsEqualBruteForceTo1e12) {
   const auto x = random_walkish(400, 6);
   for (const std::string norm : {"mean", "pyshoe"})
     for (std::size_t n : {2u, 3u, 5u, 8u, 13u}) {
-      const auto v = mbgtd_normalised(x, n, norm);
+      const auto v = mbgtd_statistic(x, n, norm == "mean" ? detection::MbgtdNorm::mean : detection::MbgtdNorm::pyshoe);
       for (std::size_t s = 0; s < v.size(); s += 7) ASSERT_NEAR(v[s], brute_mbgtd(x, s, n, norm), 1e-12) << norm << n;
     }
 }

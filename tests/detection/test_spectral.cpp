@@ -63,7 +63,7 @@ TEST(Spectral, AuthorsAlignmentLeavesTailUnscored) {
   const auto sig = test::rest_motion_rest(40, 0.5, 0.25);
   ASSERT_EQ(sig.series.size(), 50u);
   detection::SpectralConfig c;
-  c.align = "authors";
+  c.align = detection::Align::authors;
   std::vector<double> x(50);
   for (std::size_t k = 0; k < 50; ++k) x[k] = 1.0 + 0.1 * std::sin(0.7 * static_cast<double>(k));
   detection::SpectralFrames f(x, c);
