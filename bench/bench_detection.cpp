@@ -91,7 +91,7 @@ const int registered = [] {
   for (const imubench::AlgorithmInfo* a : imubench::algorithms_of(imubench::Family::detector)) {
     std::vector<std::string> inputs{""}, forms{""};
     for (const auto& p : a->params) {
-      if (p.name == "input") inputs = {"acc", "sum", "prod", "gyr"};
+      if (p.name == "input") inputs = p.choices;
       if (p.name == "form") forms = p.choices;
     }
     for (const auto& in : inputs)
