@@ -10,6 +10,7 @@
 #include <string>
 
 #include "algorithms/registry.hpp"
+#include "tests/support/random_draws.hpp"
 
 namespace imubench {
 namespace {
@@ -26,8 +27,8 @@ CalibSession sphere_session(std::size_t n) {
   s.kind = SensorKind::acc;
   s.ref_norm = 9.80665;
   for (std::size_t k = 0; k < n; ++k) {
-    Vec3 d(nd(rng), nd(rng), nd(rng));
-    s.y.push_back(m.apply(9.80665 * d.normalized()) + 0.01 * Vec3(nd(rng), nd(rng), nd(rng)));
+    Vec3 d = test::draw_vec3(rng, nd);
+    s.y.push_back(m.apply(9.80665 * d.normalized()) + 0.01 * test::draw_vec3(rng, nd));
     s.t_s.push_back(0.01 * static_cast<double>(k));
   }
   return s;

@@ -12,6 +12,7 @@
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/registry.hpp"
+#include "tests/support/random_draws.hpp"
 
 namespace {
 
@@ -32,8 +33,8 @@ const ImuSeries& bench_signal() {
       const double t = static_cast<double>(k) / 40.0;
       const bool moving = static_cast<int>(t / 10.0) % 2 == 1;
       const double ph = 2.0 * imubench::kPi * 1.8 * t;
-      Vec3 a = g + 0.01 * imubench::kStandardGravity * Vec3(nd(rng), nd(rng), nd(rng));
-      Vec3 w = imubench::deg2rad(1.0) * Vec3(nd(rng), nd(rng), nd(rng));
+      Vec3 a = g + 0.01 * imubench::kStandardGravity * imubench::test::draw_vec3(rng, nd);
+      Vec3 w = imubench::deg2rad(1.0) * imubench::test::draw_vec3(rng, nd);
       if (moving) {
         a += 0.3 * imubench::kStandardGravity * Vec3(std::sin(ph), 0.5 * std::cos(ph), 0.2 * std::sin(2 * ph));
         w += imubench::deg2rad(100.0) * Vec3(0.3 * std::cos(ph), std::sin(ph), 0.1);

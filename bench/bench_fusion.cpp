@@ -15,6 +15,7 @@
 #include "algorithms/core/param_lanes.hpp"
 #include "algorithms/core/quaternion.hpp"
 #include "algorithms/registry.hpp"
+#include "tests/support/random_draws.hpp"
 
 namespace {
 using namespace imubench;
@@ -32,9 +33,9 @@ Input tumbling(double fs) {
   const Vec3 w(0.3, -0.2, 0.25);
   for (int k = 0; k < 4096; ++k) {
     const Quat q = quat_exp(w * (k / fs));
-    s.gyr.push_back(w + 0.002 * Vec3(n(rng), n(rng), n(rng)));
-    s.acc.push_back(q.conjugate() * Vec3(0, 0, earth.gravity_m_s2) + 0.05 * Vec3(n(rng), n(rng), n(rng)));
-    s.mag.push_back(q.conjugate() * earth.m_e() + 0.3 * Vec3(n(rng), n(rng), n(rng)));
+    s.gyr.push_back(w + 0.002 * test::draw_vec3(rng, n));
+    s.acc.push_back(q.conjugate() * Vec3(0, 0, earth.gravity_m_s2) + 0.05 * test::draw_vec3(rng, n));
+    s.mag.push_back(q.conjugate() * earth.m_e() + 0.3 * test::draw_vec3(rng, n));
   }
   return s;
 }

@@ -6,6 +6,9 @@ Descriptor Fsd::describe() {
   Descriptor d;
   d.bench = {{"noise_update=frozen", {{"noise_update", std::string("frozen")}}}};
   d.tests.min_daily_accuracy = 0.93;  // a proposal's best input sees the rotation-only bouts
+  // The authors' one initial noise frame leaves a clean |a| signal's result to its noise draw
+  // (docs/studies/detection.md#spectral-detectors-fsd-and-ltsd): the tests average five.
+  d.tests.params = {{"init_frames", std::int64_t{5}}};
   return d;
 }
 

@@ -11,6 +11,7 @@
 #include "algorithms/core/calibrator.hpp"
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/registry.hpp"
+#include "tests/support/random_draws.hpp"
 
 namespace imubench::test {
 
@@ -54,7 +55,7 @@ inline std::vector<Vec3> uniform_directions(std::size_t n, std::uint64_t seed) {
   std::normal_distribution<double> nd(0.0, 1.0);
   std::vector<Vec3> d;
   while (d.size() < n) {
-    Vec3 v(nd(rng), nd(rng), nd(rng));
+    Vec3 v = test::draw_vec3(rng, nd);
     if (v.norm() > 1e-6) d.push_back(v.normalized());
   }
   return d;
@@ -75,7 +76,7 @@ inline CalibSession six_position_session(const SensorModel& m, double ref, std::
     p.begin = s.y.size();
     for (std::size_t i = 0; i < per_pose; ++i) {
       Vec3 y = m.apply(u);
-      if (noise_sd > 0) y += Vec3(nd(rng), nd(rng), nd(rng)) * noise_sd;
+      if (noise_sd > 0) y += test::draw_vec3(rng, nd) * noise_sd;
       s.t_s.push_back(static_cast<double>(s.y.size()) * 0.01);
       s.y.push_back(y);
     }

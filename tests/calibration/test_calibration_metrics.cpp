@@ -12,6 +12,7 @@
 #include "algorithms/core/conventions.hpp"
 #include "calib_test_util.hpp"
 #include "synth/synth.hpp"
+#include "tests/support/random_draws.hpp"
 
 namespace imubench {
 namespace {
@@ -25,7 +26,7 @@ std::vector<ScoredPose> six_poses(const Mat3& R, double noise, std::size_t n, st
     p.label = l;
     Vec3 r;
     EXPECT_TRUE(six_position_reference(l, r));
-    for (std::size_t k = 0; k < n; ++k) p.u.push_back(R * r + noise * Vec3(nd(rng), nd(rng), nd(rng)));
+    for (std::size_t k = 0; k < n; ++k) p.u.push_back(R * r + noise * test::draw_vec3(rng, nd));
     out.push_back(p);
   }
   return out;

@@ -7,6 +7,7 @@
 #include "algorithms/calibration/static_detector.hpp"
 #include "algorithms/registry.hpp"
 #include "calibration/calib_test_util.hpp"
+#include "tests/support/random_draws.hpp"
 
 namespace imubench {
 namespace {
@@ -244,7 +245,7 @@ TEST(StaticDetector, FindsTheHeldPosesOfASyntheticSession) {
   std::vector<Vec3> y;
   const auto dirs = test::uniform_directions(15, 4);
   for (int p = 0; p < 15; ++p) {
-    for (int i = 0; i < (p == 0 ? 3000 : 400); ++i) y.push_back(9.8 * dirs[static_cast<std::size_t>(p)] + Vec3(nd(rng), nd(rng), nd(rng)));
+    for (int i = 0; i < (p == 0 ? 3000 : 400); ++i) y.push_back(9.8 * dirs[static_cast<std::size_t>(p)] + test::draw_vec3(rng, nd));
     for (int i = 0; i < 150; ++i) y.push_back(9.8 * dirs[static_cast<std::size_t>(p)] + Vec3(3.0 * std::sin(0.1 * i), 2.0, -1.0) * std::sin(0.02 * i));
   }
   const auto poses = detect_static_intervals(y, {});

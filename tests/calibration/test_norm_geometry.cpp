@@ -9,6 +9,7 @@
 #include "algorithms/calibration/norm_method.hpp"
 #include "algorithms/registry.hpp"
 #include "calibration/calib_test_util.hpp"
+#include "tests/support/random_draws.hpp"
 
 namespace imubench {
 namespace {
@@ -29,11 +30,11 @@ CalibSession four_six_position_sets(const SensorModel& m, std::uint64_t seed) {
   for (int set = 0; set < 4; ++set)
     for (int k = 0; k < 6; ++k) {
       Vec3 d = (k % 2 == 0 ? 1.0 : -1.0) * Vec3::Unit(k / 2);
-      d = (d + place * Vec3(nd(rng), nd(rng), nd(rng))).normalized();
+      d = (d + place * test::draw_vec3(rng, nd)).normalized();
       StaticPose p;
       p.begin = s.y.size();
       for (int i = 0; i < 200; ++i) {
-        s.y.push_back(m.apply(g * d) + noise * Vec3(nd(rng), nd(rng), nd(rng)));
+        s.y.push_back(m.apply(g * d) + noise * test::draw_vec3(rng, nd));
         s.t_s.push_back(0.025 * static_cast<double>(s.y.size()));
       }
       p.end = s.y.size();
@@ -78,7 +79,7 @@ TEST_P(NormGeometry, FiftyNoisyPosesRecoverTheGramMatrixTo1e3AndBiasTo3mg) {
   const double g = kStandardGravity;
   CalibSession s = test::pose_session(truth, g, test::uniform_directions(50, 43));
   for (auto& p : s.poses) {  // a 100-sample mean of 5 mg noise: 0.5 mg per axis
-    p.mean += 0.0005 * g * Vec3(nd(rng), nd(rng), nd(rng));
+    p.mean += 0.0005 * g * test::draw_vec3(rng, nd);
     s.y[p.begin] = p.mean;
   }
   const CalibResult r = make_calibrator(name)->calibrate(s);
@@ -131,8 +132,7 @@ TEST(Twostep2002, NoisyMagnetometerSphereRecoversTheModelLikeCamps2009To1e3) {
   CalibSession s;
   s.kind = SensorKind::mag;
   s.ref_norm = kDefaultFieldUt;
-  for (const auto& d : test::uniform_directions(4000, 53))
-    s.y.push_back(truth.apply(kDefaultFieldUt * d) + 0.3 * Vec3(nd(rng), nd(rng), nd(rng)));
+  for (const auto& d : test::uniform_directions(4000, 53)) s.y.push_back(truth.apply(kDefaultFieldUt * d) + 0.3 * test::draw_vec3(rng, nd));
   const CalibResult t = make_calibrator("twostep2002")->calibrate(s);
   const CalibResult c = make_calibrator("camps2009")->calibrate(s);
   ASSERT_TRUE(t.status.is_ok()) << t.status.code << " " << t.status.message;

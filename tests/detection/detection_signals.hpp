@@ -9,6 +9,7 @@
 
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/types.hpp"
+#include "tests/support/random_draws.hpp"
 
 namespace imubench::test {
 
@@ -47,8 +48,8 @@ inline LabelledSignal rest_motion_rest(double fs = 40.0, double rest_s = 10.0, d
       a += acc_amp_g * g * (std::sin(ph) * gdir + 0.5 * std::cos(ph) * ax1);
       w = deg2rad(gyr_amp_dps) * (std::sin(ph) * ax2 + 0.3 * std::cos(2 * ph) * gdir);
     }
-    a += sigma_a_g * g * Vec3(nd(rng), nd(rng), nd(rng));
-    w += deg2rad(sigma_w_dps) * Vec3(nd(rng), nd(rng), nd(rng));
+    a += sigma_a_g * g * test::draw_vec3(rng, nd);
+    w += deg2rad(sigma_w_dps) * test::draw_vec3(rng, nd);
     s.acc_b.push_back(a);
     s.gyr_b.push_back(w);
     out.active.push_back(moving ? 1 : 0);

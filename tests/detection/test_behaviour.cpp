@@ -1,6 +1,7 @@
 // Behavioural test over the registry (docs/studies/detection.md#tests, the first item): every
-// detector and each of its input / form variants, at default non-threshold parameters, finds the
-// rest windows of a clean rest - walking-like motion - rest signal at 40 Hz.
+// detector and each of its input / form variants, at default non-threshold parameters but for its
+// descriptor's test hints, finds the rest windows of a clean rest - walking-like motion - rest
+// signal at 40 Hz.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,7 +36,7 @@ std::vector<Variant> all_variants() {
     }
     for (const auto& in : inputs)
       for (const auto& f : forms) {
-        Variant v{a.name, {}};
+        Variant v{a.name, a.descriptor.tests.params};
         if (!in.empty()) v.params["input"] = in;
         if (!f.empty()) v.params["form"] = f;
         out.push_back(v);

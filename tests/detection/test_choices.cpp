@@ -32,7 +32,9 @@ TEST(DetectorChoices, EveryTextGivesItsOwnScore) {
       if (p.type != ParamType::choice) continue;
       std::vector<std::vector<double>> scores;
       for (const auto& text : p.choices) {
-        const auto score = make_detector(a.name, {{p.name, text}})->score(sig.series);
+        ParamSet ps = a.descriptor.tests.params;  // e.g. fsd/ltsd's noise estimate that does not stall at rest
+        ps[p.name] = text;
+        const auto score = make_detector(a.name, ps)->score(sig.series);
         for (std::size_t k = 0; k < scores.size(); ++k)
           EXPECT_NE(score, scores[k]) << a.name << " " << p.name << ": " << text << " scores as " << p.choices[k];
         scores.push_back(score);

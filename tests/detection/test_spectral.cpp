@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "algorithms/core/detection_metrics.hpp"
 #include "algorithms/detection/spectral_common.hpp"
 #include "algorithms/registry.hpp"
 #include "detection/detection_signals.hpp"
@@ -55,6 +56,29 @@ TEST(Spectral, SweepEqualsPerThresholdRun) {
       EXPECT_EQ(counts[i].tn, c.tn) << name << " th " << th[i];
       EXPECT_EQ(counts[i].fn, c.fn) << name << " th " << th[i];
     }
+  }
+}
+
+// The authors' single initial noise frame (docs/studies/detection.md#spectral-detectors-fsd-and-ltsd):
+// on |a| the clean signal's result depends on its noise draw, on five frames far less. AUC over the
+// behavioural test's thresholds, 12 noise draws of rest_motion_rest.
+TEST(Spectral, OneInitialFrameOnAccFailsOnSomeNoiseDrawsFiveDoNot) {
+  std::vector<double> th;
+  for (double t = 0; t <= 28; t += 0.5) th.push_back(t);
+  for (const std::int64_t init : {1, 5}) {
+    int below = 0;
+    double worst = 1.0;
+    for (unsigned seed = 1; seed <= 12; ++seed) {
+      const auto sig = test::rest_motion_rest(40.0, 10.0, 10.0, 1.8, 0.3, 100.0, 0.01, 1.0, seed);
+      const auto det = make_detector("ltsd", {{"input", std::string("acc")}, {"init_frames", init}});
+      const double auc = auc_trapezoid(det->prepare(sig.series)->sweep(sig.active, th));
+      below += auc < 0.9 ? 1 : 0;
+      worst = std::min(worst, auc);
+    }
+    if (init == 1)
+      EXPECT_GE(below, 3) << "worst AUC " << worst;  // measured: 6 of 12 below 0.9, the worst 0.43
+    else
+      EXPECT_EQ(below, 0) << "worst AUC " << worst;  // measured: the worst 0.91
   }
 }
 

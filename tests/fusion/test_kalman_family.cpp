@@ -12,6 +12,7 @@
 #include "algorithms/registry.hpp"
 #include "fusion/fusion_test_signals.hpp"
 #include "synth/synth.hpp"
+#include "tests/support/random_draws.hpp"
 
 using namespace imubench;
 using namespace imubench::test;
@@ -133,9 +134,9 @@ TEST(Ekf, MeasurementJacobianMatchesCentralDifferencesTo1e6) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> nd;
   for (int t = 0; t < 20; ++t) {
-    Eigen::Vector4d q(nd(rng), nd(rng), nd(rng), nd(rng));
+    Eigen::Vector4d q = test::draw_quat(rng, nd).coeffs();
     q.normalize();
-    const Vec3 v = Vec3(nd(rng), nd(rng), nd(rng)).normalized();
+    const Vec3 v = test::draw_vec3(rng, nd).normalized();
     const auto J = ekf_rotate_t_jacobian(q, v);
     const Quat qq(q[0], q[1], q[2], q[3]);
     EXPECT_LT((ekf_rotate_t(q, v) - qq.conjugate() * v).norm(), 1e-12);

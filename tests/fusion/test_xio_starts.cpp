@@ -9,6 +9,7 @@
 #include "algorithms/fusion/madgwick.hpp"
 #include "algorithms/registry.hpp"
 #include "fusion/fusion_test_signals.hpp"
+#include "tests/support/random_draws.hpp"
 
 using namespace imubench;
 using namespace imubench::test;
@@ -49,7 +50,7 @@ TEST(XioFrame, NwuToEnuEqualsTheQuaternionProductBitwise) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
   for (int i = 0; i < 1000; ++i) {
-    const Quat q = Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
+    const Quat q = test::draw_quat(rng, n).normalized();
     EXPECT_EQ(nwu_to_enu(q).coeffs(), (z90 * q).coeffs());
     EXPECT_EQ(enu_to_nwu(q).coeffs(), (z90.conjugate() * q).coeffs());
   }
