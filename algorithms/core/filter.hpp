@@ -15,8 +15,18 @@
 
 namespace imubench {
 
-/// Observable internal values (Fusion-style flags and gains), name -> value.
+/// Observable internal values (Fusion-style flags and gains), name -> value: the registry-level view
+/// of a filter's typed internals (e.g. Kf::Internals, returned by Kf::internals()).
 using Diagnostics = std::vector<std::pair<std::string, double>>;
+
+/// The name/value view of typed internals `s`, whose `s.each(f)` calls f(name, value) once per field
+/// (a flag as 1 or 0): each() is the one place a filter names its fields.
+template <class S>
+Diagnostics diagnostics_of(const S& s) {
+  Diagnostics d;
+  s.each([&d](const char* name, double value) { d.emplace_back(name, value); });
+  return d;
+}
 
 struct FilterOutput {
   std::vector<Quat> q_eb;         ///< one per input sample
@@ -51,6 +61,7 @@ class OrientationFilter {
   virtual bool is_limb_angle() const { return false; }
   /// True when update() uses the magnetometer (9D mode) — the caller passes mag_b only then.
   virtual bool uses_mag() const { return false; }
+  /// The name/value view of the filter's typed internals (diagnostics_of); none by default.
   virtual Diagnostics diagnostics() const { return {}; }
   /// The shareable precomputations of this filter's next run (see SharedInput); none by default.
   virtual std::vector<SharedInput> shared_inputs() { return {}; }

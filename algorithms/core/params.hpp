@@ -132,12 +132,25 @@ typename ParamTable<P>::Field boolean(std::string name, bool P::*member, std::st
           [member](const P& p) { return ParamValue(p.*member); }};
 }
 
+/// The accepted texts of a choice held as an enum, each with its value, in the order `list` shows them.
+template <class E>
+using ChoiceNames = std::vector<std::pair<std::string, E>>;
+
+/// The text of `e` in `names` (what configs, run folders and keys see); a value outside `names` as
+/// its number.
+template <class E>
+std::string choice_text(const ChoiceNames<E>& names, E e) {
+  for (const auto& [t, v] : names)
+    if (v == e) return t;
+  return std::to_string(static_cast<long long>(e));
+}
+
 /// A choice held as an enum: `names` pairs each accepted text with its value (in the order `list`
 /// shows them); the text is what configs, run folders and tables see. The member may belong to a
 /// base of P (the parameters several algorithms share).
 template <class P, class E, class Owner>
 requires std::is_enum_v<E> && std::is_base_of_v<Owner, P>
-typename ParamTable<P>::Field choice(std::string name, E Owner::*member, std::vector<std::pair<std::string, E>> names, std::string doc) {
+typename ParamTable<P>::Field choice(std::string name, E Owner::*member, ChoiceNames<E> names, std::string doc) {
   std::vector<std::string> texts;
   for (const auto& n : names) texts.push_back(n.first);
   ParamSpec spec{std::move(name), ParamType::choice, std::string(), -INFINITY, INFINITY, std::move(texts), "", std::move(doc)};
@@ -147,11 +160,7 @@ typename ParamTable<P>::Field choice(std::string name, E Owner::*member, std::ve
             for (const auto& [t, e] : names)
               if (t == text) p.*member = e;
           },
-          [member, names](const P& p) {
-            for (const auto& [t, e] : names)
-              if (e == p.*member) return ParamValue(t);
-            return ParamValue(std::to_string(static_cast<long long>(p.*member)));  // a value outside `names`
-          }};
+          [member, names](const P& p) { return ParamValue(choice_text(names, p.*member)); }};
 }
 
 template <class P>

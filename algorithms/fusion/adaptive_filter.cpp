@@ -17,7 +17,7 @@ AdaptiveKernelParams kernel_params(const AdaptiveParams& p, AdaptiveKind kind) {
   k.L = static_cast<std::size_t>(p.L);
   k.mu = p.mu, k.eps = p.eps, k.rho = p.rho, k.lambda = p.lambda;
   k.p0 = p.delta;
-  if (p.delta_semantics == "toolbox") {
+  if (p.delta_semantics == AdaptiveParams::DeltaSemantics::toolbox) {
     if (kind == AdaptiveKind::hrls) k.p0 = p.delta * p.delta;                   // S(0) = δI
     if (kind == AdaptiveKind::qrdrls) k.p0 = 1.0 / (p.delta * p.delta);         // R(0) = δI
   }
@@ -47,14 +47,15 @@ std::vector<std::string> AdaptiveLimbFilter::lane_params_of(AdaptiveKind kind) {
 }
 
 AdaptiveLimbFilter::AdaptiveLimbFilter(const AdaptiveParams& p, AdaptiveKind kind, bool drift)
-    : LimbFilter(parse_limb_convention(p.convention)), p_(p), drift_(drift), kernel_(kernel_params(p, kind)), offset_(p.offset_deg) {}
+    : LimbFilter(p.convention), p_(p), drift_(drift), kernel_(kernel_params(p, kind)), offset_(p.offset_deg) {}
 
 template <class Ta, class Wdt>
 void AdaptiveLimbFilter::scan_record(std::size_t size, Ta ta_of, Wdt wdt_of) {
   offset_ = p_.offset_deg;
   have_line_ = false;
-  const bool line = drift_ && p_.detrend == "line" && size >= 2;
-  if (p_.offset_rule != "record_min" && !line) return;
+  const bool record_min = p_.offset_rule == AdaptiveParams::OffsetRule::record_min;
+  const bool line = drift_ && p_.detrend == AdaptiveParams::Detrend::line && size >= 2;
+  if (!record_min && !line) return;
   // θg(k) as step() integrates it, and the least-squares line of the drift b(k) = θg(k) − θa(k)
   // (non-causal, as documented).
   double tg = 0.0, lo = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
@@ -66,7 +67,7 @@ void AdaptiveLimbFilter::scan_record(std::size_t size, Ta ta_of, Wdt wdt_of) {
     const double x = static_cast<double>(k), y = tg - ta;
     sx += x, sy += y, sxx += x * x, sxy += x * y;
   }
-  if (p_.offset_rule == "record_min") offset_ = p_.offset_deg - lo;
+  if (record_min) offset_ = p_.offset_deg - lo;
   if (!line) return;
   const double n = static_cast<double>(size);
   const double den = n * sxx - sx * sx;
@@ -152,10 +153,6 @@ void AdaptiveLimbFilter::run_recursion_lanes(const std::vector<LimbFilter*>& lan
       fi.n_ = n;
     }
   }
-}
-
-Diagnostics AdaptiveLimbFilter::diagnostics() const {
-  return {{"w0", kernel_.weights()[0]}, {"theta_g_deg", theta_g_}, {"offset_deg", offset_}, {"diverged", diverged_ ? 1.0 : 0.0}};
 }
 
 }  // namespace imubench

@@ -25,6 +25,9 @@
 namespace imubench {
 
 struct AdaptiveParams {
+  enum class DeltaSemantics { covariance, toolbox };
+  enum class OffsetRule { fixed, record_min };
+  enum class Detrend { none, line };
   /// Filter length L (taps), default 1 (the thesis optimum).
   int L = 1;
   /// Step size μ (lms, nlms, mnlms); per-method default (lms 1e-6, nlms 0.1, mnlms 0.1).
@@ -39,40 +42,43 @@ struct AdaptiveParams {
   double delta = 100.0;
   /// "covariance": P(0) = δI for all three (so hrls ≡ qrdrls ≡ rls); "toolbox" (RECONSTRUCTION of
   /// the MATLAB adaptfilt arguments): rls P(0) = δI, hrls S(0) = δI, qrdrls R(0) = δI.
-  std::string delta_semantics = "covariance";
+  DeltaSemantics delta_semantics = DeltaSemantics::covariance;
   /// Allow λ > 1 (only to rerun the thesis's λ > 1 grid points; may diverge). Default false.
   bool allow_lambda_gt1 = false;
   /// Offset added to θg and θa before filtering and removed from the output (deg), default 0; with
   /// offset_rule = "record_min" the smallest offset (see the file comment).
   double offset_deg = 0.0;
   /// "fixed" (default: the authors' code) or "record_min" (offset_deg + max(0, −min θg) over the record).
-  std::string offset_rule = "fixed";
+  OffsetRule offset_rule = OffsetRule::fixed;
   /// (R) variants: "none" (desired = b) or "line" (least-squares line of b over the record, prepare()).
-  std::string detrend = "none";
+  Detrend detrend = Detrend::none;
   /// Angle convention: "pitch" (thesis projection, default) or "rig".
-  std::string convention = "pitch";
+  LimbConvention convention = LimbConvention::pitch;
 };
 
 #define IMUBENCH_ADAPTIVE_LEN_FIELD(P) integer<P, int>("L", &P::L, 1, 1000, "taps", "filter length; default 1")
-#define IMUBENCH_ADAPTIVE_TAIL_FIELDS(P)                                                                          \
-  real<P>("offset_deg", &P::offset_deg, -1e6, 1e6, "deg", "offset added to the inputs, removed from the output"), \
-      choice<P>("offset_rule", &P::offset_rule, {"fixed", "record_min"},                                          \
-                "fixed: offset_deg; record_min: offset_deg + max(0, -min gyro angle) over the record"),           \
-      choice<P>("convention", &P::convention, limb_convention_choices(), "angle convention: pitch or rig")
+#define IMUBENCH_ADAPTIVE_TAIL_FIELDS(P)                                                                                \
+  real<P>("offset_deg", &P::offset_deg, -1e6, 1e6, "deg", "offset added to the inputs, removed from the output"),       \
+      choice<P>("offset_rule", &P::offset_rule,                                                                         \
+                {{"fixed", AdaptiveParams::OffsetRule::fixed}, {"record_min", AdaptiveParams::OffsetRule::record_min}}, \
+                "fixed: offset_deg; record_min: offset_deg + max(0, -min gyro angle) over the record"),                 \
+      choice<P>("convention", &P::convention, limb_convention_names(), "angle convention: pitch or rig")
 #define IMUBENCH_LMS_FIELDS(P)                                                                  \
   IMUBENCH_ADAPTIVE_LEN_FIELD(P), real<P>("mu", &P::mu, 0.0, 1e12, "", "step size mu"),          \
       real<P>("eps", &P::eps, 0.0, 1e12, "deg^2", "normalisation regulariser; default 1e-6"),   \
       real<P>("rho", &P::rho, 0.0, 1.0, "", "mnlms power forgetting; default 0.99 (reconstruction)"), \
       IMUBENCH_ADAPTIVE_TAIL_FIELDS(P)
-#define IMUBENCH_RLS_FIELDS(P)                                                                              \
+#define IMUBENCH_RLS_FIELDS(P)                                                                                                      \
   IMUBENCH_ADAPTIVE_LEN_FIELD(P), real<P>("lambda", &P::lambda, 1e-6, 2.0, "", "forgetting factor; (0,1] unless allow_lambda_gt1"), \
-      real<P>("delta", &P::delta, 1e-15, 1e15, "", "initialisation: P(0) = delta I (covariance semantics)"),      \
-      choice<P>("delta_semantics", &P::delta_semantics, {"covariance", "toolbox"},                              \
-                "covariance: P(0) = delta I for all; toolbox: MATLAB adaptfilt meaning (reconstruction)"),     \
-      boolean<P>("allow_lambda_gt1", &P::allow_lambda_gt1, "allow lambda > 1 (thesis grid points; may diverge)"), \
+      real<P>("delta", &P::delta, 1e-15, 1e15, "", "initialisation: P(0) = delta I (covariance semantics)"),                        \
+      choice<P>("delta_semantics", &P::delta_semantics,                                                                             \
+                {{"covariance", AdaptiveParams::DeltaSemantics::covariance}, {"toolbox", AdaptiveParams::DeltaSemantics::toolbox}}, \
+                "covariance: P(0) = delta I for all; toolbox: MATLAB adaptfilt meaning (reconstruction)"),                          \
+      boolean<P>("allow_lambda_gt1", &P::allow_lambda_gt1, "allow lambda > 1 (thesis grid points; may diverge)"),                   \
       IMUBENCH_ADAPTIVE_TAIL_FIELDS(P)
-#define IMUBENCH_DETREND_FIELD(P) \
-  choice<P>("detrend", &P::detrend, {"none", "line"}, "(R) desired: raw drift or its least-squares line")
+#define IMUBENCH_DETREND_FIELD(P)                                                                                       \
+  choice<P>("detrend", &P::detrend, {{"none", AdaptiveParams::Detrend::none}, {"line", AdaptiveParams::Detrend::line}}, \
+            "(R) desired: raw drift or its least-squares line")
 
 class AdaptiveLimbFilter : public LimbFilter {
  public:
@@ -91,7 +97,20 @@ class AdaptiveLimbFilter : public LimbFilter {
   void prepare(const ImuSeries& series) override;
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
-  Diagnostics diagnostics() const override;
+
+  /// The kernel's gain and the scheme's inputs after the last sample (deg, as the filter computes).
+  struct Internals {
+    double w0 = 0.0;           ///< first weight w₀: with L = 1 the gain, w ≈ (θa + c)/(θg + c) (dimensionless)
+    double theta_g_deg = 0.0;  ///< integrated gyro angle θg (deg)
+    double offset_deg = 0.0;   ///< offset c in use (deg; offset_rule)
+    bool diverged = false;     ///< an output was not finite since reset()
+    template <class F>
+    void each(F&& f) const {
+      f("w0", w0), f("theta_g_deg", theta_g_deg), f("offset_deg", offset_deg), f("diverged", diverged);
+    }
+  };
+  Internals internals() const { return {kernel_.weights()[0], theta_g_, offset_, diverged_}; }
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
 
  protected:
   void prepare_limb(const ImuSeries& series, const LimbInputs& in) override;

@@ -30,7 +30,8 @@ class Ekf : public Filter3D {
     ekf_.update(gyr_b, acc_b, mag_or_null(mag_b), dt, {p_.sigma_w, p_.sigma_obs});
   }
   Quat q_eb() const override { return ekf_.q_eb(); }
-  Diagnostics diagnostics() const override { return {{"p_trace", ekf_.p_trace()}}; }
+  EkfInternals internals() const { return {ekf_.p_trace()}; }
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
 
  private:
   Params p_;

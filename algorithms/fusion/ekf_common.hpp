@@ -73,6 +73,15 @@ class DipReference {
   int n_ = 0;
 };
 
+/// The state the EKF variants and ukf report.
+struct EkfInternals {
+  double p_trace = 0.0;  ///< trace of the covariance P (ekf: of q, 4×4; ukf: of the error rotation, 3×3, rad²)
+  template <class F>
+  void each(F&& f) const {
+    f("p_trace", p_trace);
+  }
+};
+
 /// One (σ_w, σ_obs) set.
 struct EkfNoise {
   double sigma_w, sigma_obs;

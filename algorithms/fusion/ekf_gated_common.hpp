@@ -37,18 +37,21 @@ class EkfGatedBase : public Filter3D {
     marker_.reset();
   }
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override {
-    last_ = marker_.next();
-    const EkfNoise n = last_ ? EkfNoise{sets_.sigma_w2, sets_.sigma_obs2} : EkfNoise{sets_.sigma_w1, sets_.sigma_obs1};
+    const EkfNoise n = marker_.next() != 0 ? EkfNoise{sets_.sigma_w2, sets_.sigma_obs2} : EkfNoise{sets_.sigma_w1, sets_.sigma_obs1};
     ekf_.update(gyr_b, acc_b, mag_or_null(mag_b), dt, n);
   }
   Quat q_eb() const override { return ekf_.q_eb(); }
   std::vector<SharedInput> shared_inputs() override { return {marker_.shared_input()}; }
-  Diagnostics diagnostics() const override {
-    return {{"p_trace", ekf_.p_trace()},
-            {"marker", last_},
-            {"intense_fraction", marker_.intense_fraction()},
-            {"marker_missing", static_cast<double>(marker_.missing())}};
-  }
+  /// The EKF's state and the marker's.
+  struct Internals : EkfInternals {
+    MarkerInternals marker;
+    template <class F>
+    void each(F&& f) const {
+      EkfInternals::each(f), marker.each(f);
+    }
+  };
+  Internals internals() const { return {{ekf_.p_trace()}, marker_.internals()}; }
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
 
  protected:
   EkfAttitude& attitude() { return ekf_; }
@@ -57,7 +60,6 @@ class EkfGatedBase : public Filter3D {
   EkfGatedSets sets_;
   GatedMarker marker_;
   EkfAttitude ekf_;
-  int last_ = 0;
 };
 
 }  // namespace imubench

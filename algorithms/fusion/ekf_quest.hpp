@@ -31,7 +31,8 @@ class EkfQuest : public Filter3D {
   }
   Quat q_eb() const override { return ekf_.q_eb(); }
   std::vector<SharedInput> shared_inputs() override { return {ekf_.quest_input(uses_mag())}; }
-  Diagnostics diagnostics() const override { return {{"p_trace", ekf_.p_trace()}}; }
+  EkfInternals internals() const { return {ekf_.p_trace()}; }
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
 
  private:
   Params p_;

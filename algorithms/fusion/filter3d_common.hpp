@@ -4,8 +4,6 @@
 // Not an algorithm itself (no registry line).
 #pragma once
 
-#include <string>
-
 #include "algorithms/core/filter.hpp"
 #include "algorithms/core/params.hpp"
 #include "algorithms/core/quaternion.hpp"
@@ -13,21 +11,28 @@
 
 namespace imubench {
 
+/// The sensors a filter fuses: "6d" (IMU: gyroscope and accelerometer) or "9d" (MARG: and the
+/// magnetometer whenever the series has one).
+enum class SensorMode { six_d, nine_d };
+inline const ChoiceNames<SensorMode>& sensor_mode_names() {
+  static const ChoiceNames<SensorMode> n{{"6d", SensorMode::six_d}, {"9d", SensorMode::nine_d}};
+  return n;
+}
+
 struct Filter3DCommonParams {
   /// "9d" (default: MARG, uses the magnetometer whenever the series has one) or "6d" (IMU only).
-  std::string mode = "9d";
+  SensorMode mode = SensorMode::nine_d;
   /// Convention of angle(): "pitch" (thesis projection, default) or "rig" (Wagyromag).
-  std::string convention = "pitch";
+  LimbConvention convention = LimbConvention::pitch;
 };
 
-#define IMUBENCH_3D_COMMON_FIELDS(P)                                                            \
-  choice<P>("mode", &P::mode, {"6d", "9d"}, "6d: IMU only; 9d: MARG when mag data are present"), \
-      choice<P>("convention", &P::convention, limb_convention_choices(), "angle() convention: pitch or rig")
+#define IMUBENCH_3D_COMMON_FIELDS(P)                                                                    \
+  choice<P>("mode", &P::mode, sensor_mode_names(), "6d: IMU only; 9d: MARG when mag data are present"), \
+      choice<P>("convention", &P::convention, limb_convention_names(), "angle() convention: pitch or rig")
 
 class Filter3D : public OrientationFilter {
  public:
-  explicit Filter3D(const Filter3DCommonParams& p)
-      : conv_(parse_limb_convention(p.convention)), mag_(p.mode == "9d") {}
+  explicit Filter3D(const Filter3DCommonParams& p) : conv_(p.convention), mag_(p.mode == SensorMode::nine_d) {}
   bool uses_mag() const override { return mag_; }
   double angle() const override { return deg2rad(limb_angle_of_quat_deg(q_eb(), conv_)); }
 

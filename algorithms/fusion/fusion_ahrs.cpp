@@ -45,22 +45,24 @@ Descriptor FusionAhrs::describe() {
 }
 
 const ParamTable<FusionAhrs::Params>& FusionAhrs::param_table() {
-  static const ParamTable<Params> t{IMUBENCH_3D_COMMON_FIELDS(Params),
-                                    real<Params>("gain", &Params::gain, 0.0, 100.0, "", "gain after the 3 s start-up ramp; default 0.5"),
-                                    real<Params>("gyroscope_range", &Params::gyroscope_range, 0.0, 1e5, "deg/s",
-                                                 "rate that restarts the start-up ramp (x 0.98); default 0 = off"),
-                                    real<Params>("acceleration_rejection", &Params::acceleration_rejection, 0.0, 180.0, "deg",
-                                                 "feedback angle beyond which the accelerometer is ignored; default 90"),
-                                    real<Params>("magnetic_rejection", &Params::magnetic_rejection, 0.0, 180.0, "deg",
-                                                 "feedback angle beyond which the magnetometer is ignored; default 90"),
-                                    real<Params>("recovery_trigger_period", &Params::recovery_trigger_period, 0.0, 1e4, "s",
-                                                 "longest rejection before recovery; default 0 = rejection off"),
-                                    choice<Params>("inverse_sqrt", &Params::inverse_sqrt, {"approximate", "exact"},
-                                                   "approximate: the library's fast inverse square root (default); exact: 1/sqrt")};
+  static const ParamTable<Params> t{
+      IMUBENCH_3D_COMMON_FIELDS(Params),
+      real<Params>("gain", &Params::gain, 0.0, 100.0, "", "gain after the 3 s start-up ramp; default 0.5"),
+      real<Params>("gyroscope_range", &Params::gyroscope_range, 0.0, 1e5, "deg/s",
+                   "rate that restarts the start-up ramp (x 0.98); default 0 = off"),
+      real<Params>("acceleration_rejection", &Params::acceleration_rejection, 0.0, 180.0, "deg",
+                   "feedback angle beyond which the accelerometer is ignored; default 90"),
+      real<Params>("magnetic_rejection", &Params::magnetic_rejection, 0.0, 180.0, "deg",
+                   "feedback angle beyond which the magnetometer is ignored; default 90"),
+      real<Params>("recovery_trigger_period", &Params::recovery_trigger_period, 0.0, 1e4, "s",
+                   "longest rejection before recovery; default 0 = rejection off"),
+      choice<Params>("inverse_sqrt", &Params::inverse_sqrt,
+                     {{"approximate", Params::InverseSqrt::approximate}, {"exact", Params::InverseSqrt::exact}},
+                     "approximate: the library's fast inverse square root (default); exact: 1/sqrt")};
   return t;
 }
 
-FusionAhrs::FusionAhrs(const Params& p) : Filter3D(p), p_(p), approx_(p.inverse_sqrt == "approximate") {
+FusionAhrs::FusionAhrs(const Params& p) : Filter3D(p), p_(p), approx_(p.inverse_sqrt == Params::InverseSqrt::approximate) {
   c_.gain = static_cast<float>(p.gain);
   c_.gyr_range_dps = p.gyroscope_range == 0.0 ? FLT_MAX : 0.98f * static_cast<float>(p.gyroscope_range);
   c_.ramp_step = (kStartupGain - c_.gain) / kStartupPeriod;
@@ -274,19 +276,19 @@ FilterOutput FusionAhrs::run_batch(const ImuSeries& s, bool with_q, bool with_an
   return out;
 }
 
-Diagnostics FusionAhrs::diagnostics() const {
+FusionAhrs::Internals FusionAhrs::internals() const {
   auto error_deg = [](const Rejection& r) {
     return rad2deg(std::asin(std::min(1.0, 2.0 * std::sqrt(double(dot(r.half_feedback, r.half_feedback))))));
   };
-  return {{"ramped_gain", s_.ramped_gain},
-          {"startup", s_.startup ? 1.0 : 0.0},
-          {"angular_rate_recovery", s_.angular_rate_recovery ? 1.0 : 0.0},
-          {"acceleration_error_deg", error_deg(s_.acc)},
-          {"accelerometer_ignored", s_.acc.ignored ? 1.0 : 0.0},
-          {"acceleration_recovery", s_.acc.trigger > s_.acc.timeout ? 1.0 : 0.0},
-          {"magnetic_error_deg", error_deg(s_.mag)},
-          {"magnetometer_ignored", s_.mag.ignored ? 1.0 : 0.0},
-          {"magnetic_recovery", s_.mag.trigger > s_.mag.timeout ? 1.0 : 0.0}};
+  return {.ramped_gain = s_.ramped_gain,
+          .startup = s_.startup,
+          .angular_rate_recovery = s_.angular_rate_recovery,
+          .acceleration_error_deg = error_deg(s_.acc),
+          .accelerometer_ignored = s_.acc.ignored,
+          .acceleration_recovery = s_.acc.trigger > s_.acc.timeout,
+          .magnetic_error_deg = error_deg(s_.mag),
+          .magnetometer_ignored = s_.mag.ignored,
+          .magnetic_recovery = s_.mag.trigger > s_.mag.timeout};
 }
 
 }  // namespace imubench

@@ -42,8 +42,9 @@ class FusionAhrs : public Filter3D {
     /// Longest rejection before the sensor is used again anyway (s; the library counts samples,
     /// round(period·fs)); default 0 = rejection off (the library's default).
     double recovery_trigger_period = 0.0;
+    enum class InverseSqrt { approximate, exact };
     /// "approximate" (default, the library's fast inverse square root) or "exact".
-    std::string inverse_sqrt = "approximate";
+    InverseSqrt inverse_sqrt = InverseSqrt::approximate;
   };
   static const ParamTable<Params>& param_table();
   explicit FusionAhrs(const Params& p);
@@ -52,7 +53,29 @@ class FusionAhrs : public Filter3D {
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
   Quat q_eb() const override;
-  Diagnostics diagnostics() const override;
+
+  /// After the last sample: the library's flags (FusionAhrsFlags) as bools, its internal states
+  /// (FusionAhrsInternalStates, without the recovery-trigger fractions) as numbers, and the gain.
+  struct Internals {
+    double ramped_gain = 0.0;             ///< the gain k in use (10 at start, ramped down to `gain`)
+    bool startup = false;                 ///< the start-up ramp is running (flag; the library's initialising)
+    bool angular_rate_recovery = false;   ///< the ramp was restarted by a rate beyond gyroscope_range (flag)
+    double acceleration_error_deg = 0.0;  ///< angle between measured and estimated gravity (deg, 90 beyond 90)
+    bool accelerometer_ignored = false;   ///< the accelerometer's feedback was rejected
+    bool acceleration_recovery = false;   ///< rejected longer than the recovery period: used anyway (flag)
+    double magnetic_error_deg = 0.0;      ///< as acceleration_error_deg for the field's horizontal direction
+    bool magnetometer_ignored = false;    ///< the magnetometer's feedback was rejected
+    bool magnetic_recovery = false;       ///< as acceleration_recovery for the magnetometer (flag)
+    template <class F>
+    void each(F&& f) const {
+      f("ramped_gain", ramped_gain), f("startup", startup), f("angular_rate_recovery", angular_rate_recovery);
+      f("acceleration_error_deg", acceleration_error_deg), f("accelerometer_ignored", accelerometer_ignored);
+      f("acceleration_recovery", acceleration_recovery), f("magnetic_error_deg", magnetic_error_deg);
+      f("magnetometer_ignored", magnetometer_ignored), f("magnetic_recovery", magnetic_recovery);
+    }
+  };
+  Internals internals() const;
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
 
  protected:
   /// The batch form: the same steps without the virtual calls (bitwise the streaming numbers).
@@ -63,7 +86,7 @@ class FusionAhrs : public Filter3D {
   struct Rejection {
     int trigger = 0, timeout = 0;
     bool ignored = false;
-    float half_feedback[3] = {0, 0, 0};  ///< the last feedback, ½ e (for the diagnostics)
+    float half_feedback[3] = {0, 0, 0};  ///< the last feedback, ½ e (for internals())
   };
   /// What a run does not change (from the params and the sample rate).
   struct Settings {

@@ -6,15 +6,16 @@
 
 namespace imubench {
 
-GatedMarker::GatedMarker(const MarkerParams& p, DetectorFactory detectors) : p_(p), detectors_(std::move(detectors)), key_(p.detector) {
-  if (p_.detector == "oracle") return;
+GatedMarker::GatedMarker(const MarkerParams& p, DetectorFactory detectors)
+    : p_(p), detectors_(std::move(detectors)), oracle_(p.detector == "oracle"), key_(p.detector) {
+  if (oracle_) return;
   const std::vector<ParamSpec>* specs = detectors_.params(p_.detector);
   if (specs == nullptr) throw ParamError("marker: '" + p_.detector + "' is neither a registered detector nor oracle");
   double th = p_.detector_threshold;
   if (std::isnan(th) && p_.detector == "fsd") th = 6.0;
   for (const auto& s : *specs) {
     if (s.name == "threshold" && !std::isnan(th)) detector_params_["threshold"] = th;
-    if (s.name == "align") detector_params_["align"] = p_.align;
+    if (s.name == "align") detector_params_["align"] = choice_text(MarkerParams::align_names(), p_.align);
   }
   (void)detectors_.make(p_.detector, detector_params_);  // validates the settings
   key_ = p_.detector;
@@ -22,7 +23,7 @@ GatedMarker::GatedMarker(const MarkerParams& p, DetectorFactory detectors) : p_(
 }
 
 std::shared_ptr<const MarkerSeq> GatedMarker::compute(const ImuSeries& s) const {
-  if (p_.detector == "oracle") {
+  if (oracle_) {
     if (!s.truth || s.truth->intensity.size() != s.size())
       throw std::invalid_argument("gated filter: detector = oracle needs the synthesizer's intensity class "
                                   "(truth.intensity) for every sample of '" + s.source + "'");

@@ -21,6 +21,12 @@
 namespace imubench {
 
 struct MarkerParams {
+  enum class Align { authors, centre };
+  /// The texts of `align`: the values of the detectors' own `align` parameter.
+  static const ChoiceNames<Align>& align_names() {
+    static const ChoiceNames<Align> n{{"authors", Align::authors}, {"centre", Align::centre}};
+    return n;
+  }
   /// Marker source: a registered detector (default "fsd", the thesis/INMED gating) or "oracle"
   /// (truth.intensity of a synthesized series, synthetic data only).
   std::string detector = "fsd";
@@ -30,17 +36,28 @@ struct MarkerParams {
   /// Window/frame-to-sample mapping passed to detectors that have one: "authors" (default, as
   /// INMED 2014: the frame decision written to all its samples, later frames overwrite) or
   /// "centre".
-  std::string align = "authors";
+  Align align = Align::authors;
 };
 
 #define IMUBENCH_MARKER_FIELDS(P)                                                                                                      \
   choice<P>("detector", &P::detector, {}, "marker source: a registered detector (default fsd) or oracle (synthetic intensity class)"), \
       real<P>("detector_threshold", &P::detector_threshold, -1e12, 1e12, "detector units",                                             \
               "detector threshold; NaN = 6 dB for fsd, the detector's default otherwise"),                                             \
-      choice<P>("align", &P::align, {"authors", "centre"}, "detector frame-to-sample mapping; default authors")
+      choice<P>("align", &P::align, MarkerParams::align_names(), "detector frame-to-sample mapping; default authors")
 
 /// One marker sample per series sample (1 intense).
 using MarkerSeq = std::vector<std::uint8_t>;
+
+/// The marker's state: what the gated filters report beside their own.
+struct MarkerInternals {
+  int marker = 0;                  ///< the last sample's marker (1 intense)
+  double intense_fraction = 0.0;   ///< fraction of the prepared samples marked intense
+  std::size_t marker_missing = 0;  ///< samples without a marker since the last prepare (the smooth set used)
+  template <class F>
+  void each(F&& f) const {
+    f("marker", marker), f("intense_fraction", intense_fraction), f("marker_missing", static_cast<double>(marker_missing));
+  }
+};
 
 class GatedMarker {
  public:
@@ -57,19 +74,20 @@ class GatedMarker {
   /// instead of running the detector again: the marker does not depend on the filter's parameters,
   /// so a tuner evaluating many parameter sets on one series computes it once.
   void preset(std::shared_ptr<const MarkerSeq> m) { preset_ = std::move(m); }
-  void reset() { k_ = 0; }
+  void reset() { k_ = 0, last_ = 0; }
   /// The marker of the next sample (1 intense). Without prepare() (or past the prepared record)
   /// the smooth set is used and missing() reports it.
   int next() {
     const std::size_t k = k_++;
-    if (k < n_) return m_[k];
+    if (k < n_) return last_ = m_[k];
     ++missing_;
-    return 0;
+    return last_ = 0;
   }
-  /// Samples that had no marker since the last prepare (diagnostics).
+  /// Samples that had no marker since the last prepare.
   std::size_t missing() const { return missing_; }
   /// Fraction of the prepared samples marked intense.
   double intense_fraction() const;
+  MarkerInternals internals() const { return {last_, intense_fraction(), missing_}; }
   /// The marker as a filter's shared input (OrientationFilter::shared_inputs): computed once per
   /// series by whoever evaluates many parameter sets on it, then preset here.
   SharedInput shared_input();
@@ -77,11 +95,13 @@ class GatedMarker {
  private:
   MarkerParams p_;
   DetectorFactory detectors_;
+  bool oracle_;  // detector = "oracle": the synthesizer's intensity class
   ParamSet detector_params_;
   std::string key_;
   std::shared_ptr<const MarkerSeq> marker_, preset_;
   const std::uint8_t* m_ = nullptr;  // marker_'s data and size, read per sample
   std::size_t n_ = 0, k_ = 0, missing_ = 0;
+  int last_ = 0;  // the last next()
 };
 
 }  // namespace imubench

@@ -4,14 +4,14 @@ namespace imubench {
 
 const ParamTable<GyroIntegration::Params>& GyroIntegration::param_table() {
   static const ParamTable<Params> t{IMUBENCH_3D_COMMON_FIELDS(Params),
-                                    choice<Params>("init", &Params::init, {"acc", "truth"},
+                                    choice<Params>("init", &Params::init, {{"acc", Params::Init::acc}, {"truth", Params::Init::truth}},
                                                    "initial condition: first acc/mag sample or the given truth")};
   return t;
 }
 
 void GyroIntegration::reset(double /*fs_hz*/, const Quat* initial) {
   started_ = false;
-  have_initial_ = initial != nullptr && p_.init == "truth";
+  have_initial_ = initial != nullptr && p_.init == Params::Init::truth;
   if (have_initial_) initial_ = initial->normalized();
   q_ = Quat::Identity();
   angle_deg_ = 0.0;

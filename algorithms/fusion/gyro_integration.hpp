@@ -11,9 +11,10 @@ namespace imubench {
 class GyroIntegration : public Filter3D {
  public:
   struct Params : Filter3DCommonParams {
+    enum class Init { acc, truth };
     /// "acc": initial attitude/angle from the first accelerometer (and magnetometer) sample (default);
     /// "truth": from the initial attitude passed to reset() (falls back to "acc" when none is given).
-    std::string init = "acc";
+    Init init = Init::acc;
   };
   static const ParamTable<Params>& param_table();
   explicit GyroIntegration(const Params& p) : Filter3D(p), p_(p) {}

@@ -14,13 +14,13 @@ constexpr double kInmedP0 = kRadToDeg * kRadToDeg;
 }  // namespace
 
 void check_kf_scale(const KfCommonParams& p, const char* name, double v) {
-  if (p.form != "inmed2014" && !(v > 0.0))
+  if (p.form != KfCommonParams::Form::inmed2014 && !(v > 0.0))
     throw ParamError(std::string("parameter '") + name + "' = " + param_value_str(v) +
                      " must be > 0 (zero or negative only with form = \"inmed2014\", the author's unconstrained search)");
 }
 
 KfNoise kf_noise(const KfCommonParams& p, double alpha, double beta, const LimbVariances& v) {
-  if (p.form == "absolute") return {p.var_angle, p.var_bias, p.sz};
+  if (p.form == KfCommonParams::Form::absolute) return {p.var_angle, p.var_bias, p.sz};
   return {beta * v.var_w, beta * v.var_z, alpha * v.var_z};
 }
 
@@ -29,12 +29,12 @@ const ParamTable<Kf::Params>& Kf::param_table() {
   return t;
 }
 
-Kf::Kf(const Params& p) : LimbFilter(parse_limb_convention(p.convention)), common_(p) {
-  absolute_ = p.form == "absolute";
-  inmed_ = p.form == "inmed2014";
-  if (inmed_ && p.variance == "causal")
-    throw ParamError("form = \"inmed2014\" uses the record variances: variance = \"causal\" does not apply");
-  var_.configure(p.variance == "causal", p.causal_s, inmed_);
+Kf::Kf(const Params& p) : LimbFilter(p.convention), common_(p) {
+  absolute_ = p.form == KfCommonParams::Form::absolute;
+  inmed_ = p.form == KfCommonParams::Form::inmed2014;
+  const bool causal = p.variance == KfCommonParams::Variance::causal;
+  if (inmed_ && causal) throw ParamError("form = \"inmed2014\" uses the record variances: variance = \"causal\" does not apply");
+  var_.configure(causal, p.causal_s, inmed_);
   if (!absolute_) check_kf_scale(p, "alpha", p.alpha), check_kf_scale(p, "beta", p.beta);
 }
 
@@ -48,7 +48,7 @@ void Kf::start(double z) {
   if (inmed_)
     kf_.init(0.0, kInmedP0);
   else
-    kf_.init(have_initial_ ? initial_deg_ : (common_.init == "zero" ? 0.0 : z));
+    kf_.init(have_initial_ ? initial_deg_ : (common_.init == KfCommonParams::Init::zero ? 0.0 : z));
   started_ = true;
 }
 
@@ -135,7 +135,5 @@ void Kf::step(double w, double z, double dt, double alpha, double beta) {
   kf_.step(w, z, dt, n.q_th, n.q_b, n.r, common_.joseph);
   angle_deg_ = kf_.th;
 }
-
-Diagnostics Kf::diagnostics() const { return {{"gain", kf_.k0}, {"bias_dps", kf_.b}, {"p_angle", kf_.p00}}; }
 
 }  // namespace imubench

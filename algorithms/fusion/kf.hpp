@@ -25,9 +25,12 @@ namespace imubench {
 
 /// Options shared by every kf-family filter.
 struct KfCommonParams {
+  enum class Form { scaled, absolute, inmed2014 };
+  enum class Init { first, zero };
+  enum class Variance { record, causal };
   /// "scaled" (R = α var(z), Q = β diag(var ω, var z); INMED 2014 / 2013 code), "absolute" (MST 2011)
   /// or "inmed2014" (the author's scripts exactly; see the file comment).
-  std::string form = "scaled";
+  Form form = Form::scaled;
   /// Scaled form: measurement-noise scale α (dimensionless, > 0; any real in form inmed2014), default
   /// 50; thesis: tuned, β = 1.
   double alpha = 50.0;
@@ -41,21 +44,24 @@ struct KfCommonParams {
   /// Absolute form: bias process variance q_b ((deg/s)²), default 0.005 (MST grid 0.005:0.005:0.02).
   double var_bias = 0.005;
   /// "first": θ0 = z(1), b0 = 0 (default); "zero": x0 = 0 (the 2015 code). P0 = I either way.
-  std::string init = "first";
+  Init init = Init::first;
   /// Joseph-form covariance update (numerically safer); default false (P⁻ − K S Kᵀ).
   bool joseph = false;
   /// "record": population variances over the whole input record (prepare; as the authors did);
   /// "causal": the first causal_s seconds, online (prepare is then a no-op).
-  std::string variance = "record";
+  Variance variance = Variance::record;
   /// Causal variance window (s), default 2.
   double causal_s = 2.0;
   /// Angle convention: "pitch" (thesis projection, default) or "rig" (Wagyromag, 90° − pitch).
-  std::string convention = "pitch";
+  LimbConvention convention = LimbConvention::pitch;
 };
 
 /// The ParamTable fields of KfCommonParams, for a Params struct P deriving from it.
 #define IMUBENCH_KF_COMMON_FIELDS(P)                                                                                             \
-  choice<P>("form", &P::form, {"scaled", "absolute", "inmed2014"},                                                               \
+  choice<P>("form", &P::form,                                                                                                    \
+            {{"scaled", KfCommonParams::Form::scaled},                                                                           \
+             {"absolute", KfCommonParams::Form::absolute},                                                                       \
+             {"inmed2014", KfCommonParams::Form::inmed2014}},                                                                    \
             "noise parameterisation: scaled, absolute (MST 2011) or inmed2014 (the author's scripts)"),                          \
       real<P>("alpha", &P::alpha, -1e15, 1e15, "", "scaled form: R = alpha var(z), > 0 (any in inmed2014); default 50"),         \
       real<P>("beta", &P::beta, -1e15, 1e15, "", "scaled form: Q = beta diag(var w, var z), > 0 (any in inmed2014); default 1"), \
@@ -64,12 +70,14 @@ struct KfCommonParams {
       real<P>("var_bias", &P::var_bias, 0.0, 1e12, "dps^2", "absolute form: bias process variance; 0.005"), IMUBENCH_KF_RUN_FIELDS(P)
 
 /// The fields of KfCommonParams that are not noise parameters (the gated variants bring their own sets).
-#define IMUBENCH_KF_RUN_FIELDS(P)                                                                                \
-  choice<P>("init", &P::init, {"first", "zero"}, "first: theta0 = z(1); zero: x0 = 0 (2015 code)"),           \
-      boolean<P>("joseph", &P::joseph, "Joseph-form covariance update"),                                         \
-      choice<P>("variance", &P::variance, {"record", "causal"}, "record (whole record, non-causal) or causal"),   \
-      real<P>("causal_s", &P::causal_s, 0.0, 1e6, "s", "causal variance window; default 2"),                     \
-      choice<P>("convention", &P::convention, limb_convention_choices(), "angle convention: pitch or rig")
+#define IMUBENCH_KF_RUN_FIELDS(P)                                                                                                       \
+  choice<P>("init", &P::init, {{"first", KfCommonParams::Init::first}, {"zero", KfCommonParams::Init::zero}},                           \
+            "first: theta0 = z(1); zero: x0 = 0 (2015 code)"),                                                                          \
+      boolean<P>("joseph", &P::joseph, "Joseph-form covariance update"),                                                                \
+      choice<P>("variance", &P::variance, {{"record", KfCommonParams::Variance::record}, {"causal", KfCommonParams::Variance::causal}}, \
+                "record (whole record, non-causal) or causal"),                                                                         \
+      real<P>("causal_s", &P::causal_s, 0.0, 1e6, "s", "causal variance window; default 2"),                                            \
+      choice<P>("convention", &P::convention, limb_convention_names(), "angle convention: pitch or rig")
 
 /// Noise terms of one parameter set of the kf family.
 struct KfNoise {
@@ -91,7 +99,19 @@ class Kf : public LimbFilter {
   void prepare(const ImuSeries& series) override;
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
-  Diagnostics diagnostics() const override;
+
+  /// The filter's state after the last sample, in the units it computes in.
+  struct Internals {
+    double gain = 0.0;      ///< Kalman gain of the angle K₀ (dimensionless)
+    double bias_dps = 0.0;  ///< gyro bias estimate b (deg/s)
+    double p_angle = 0.0;   ///< angle variance P₀₀ (deg²)
+    template <class F>
+    void each(F&& f) const {
+      f("gain", gain), f("bias_dps", bias_dps), f("p_angle", p_angle);
+    }
+  };
+  Internals internals() const { return {kf_.k0, kf_.b, kf_.p00}; }
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
 
  protected:
   /// The measured angle z (deg); kf_quest overrides it with the QUEST angle.
@@ -117,8 +137,8 @@ class Kf : public LimbFilter {
   virtual bool same_lane_model(const Kf& o) const;
 
   KfCommonParams common_;
-  bool absolute_ = false;  // form == "absolute", decided once rather than by a string compare per sample
-  bool inmed_ = false;     // form == "inmed2014"
+  bool absolute_ = false;  // form absolute
+  bool inmed_ = false;     // form inmed2014
   LimbVarianceSource var_;
   AngleKalman kf_;
   bool started_ = false;

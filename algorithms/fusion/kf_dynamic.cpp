@@ -13,13 +13,13 @@ Kf::Params kf_part(const KfCommonParams& c) {
   Kf::Params k;
   static_cast<KfCommonParams&>(k) = c;
   // the two sets are scaled-form (α, β); the absolute form has no gated variant
-  if (k.form != "inmed2014") k.form = "scaled";
+  if (k.form != KfCommonParams::Form::inmed2014) k.form = KfCommonParams::Form::scaled;
   return k;
 }
 }  // namespace
 
 KfDynamic::KfDynamic(const Params& p, const DetectorFactory& detectors)
-    : Kf(kf_part(p)), sets_(p), marker_(p, detectors), rq_(p.switching == "RQ") {
+    : Kf(kf_part(p)), sets_(p), marker_(p, detectors), rq_(p.switching == KfGatedSets::Switching::RQ) {
   check_kf_scale(common_, "alpha1", p.alpha1), check_kf_scale(common_, "alpha2", p.alpha2);
   if (rq_) check_kf_scale(common_, "beta1", p.beta1), check_kf_scale(common_, "beta2", p.beta2);
 }
@@ -37,10 +37,7 @@ std::vector<std::pair<double, double>> KfDynamic::noise_sets() const {
 
 std::vector<std::uint8_t> KfDynamic::noise_set_sequence(std::size_t n) {
   std::vector<std::uint8_t> set(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    last_marker_ = marker_.next();
-    set[k] = last_marker_ != 0 ? 1 : 0;
-  }
+  for (std::size_t k = 0; k < n; ++k) set[k] = marker_.next() != 0 ? 1 : 0;
   return set;
 }
 
@@ -75,7 +72,6 @@ void KfDynamic::run_recursion(const LimbInputs& in, std::vector<double>& angle_d
 void KfDynamic::reset(double fs_hz, const Quat* initial) {
   Kf::reset(fs_hz, initial);
   marker_.reset();
-  last_marker_ = 0;
 }
 
 void KfDynamic::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
@@ -83,19 +79,10 @@ void KfDynamic::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, 
 }
 
 void KfDynamic::gated_step(double w, double z, double dt) {
-  last_marker_ = marker_.next();
-  const bool intense = last_marker_ != 0;
+  const bool intense = marker_.next() != 0;
   const double alpha = intense ? sets_.alpha2 : sets_.alpha1;
   const double beta = rq_ ? (intense ? sets_.beta2 : sets_.beta1) : 1.0;
   step(w, z, dt, alpha, beta);
-}
-
-Diagnostics KfDynamic::diagnostics() const {
-  Diagnostics d = Kf::diagnostics();
-  d.emplace_back("marker", last_marker_);
-  d.emplace_back("intense_fraction", marker_.intense_fraction());
-  d.emplace_back("marker_missing", static_cast<double>(marker_.missing()));
-  return d;
 }
 
 }  // namespace imubench

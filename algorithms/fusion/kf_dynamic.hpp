@@ -12,8 +12,6 @@
 // and deg/s like kf; inputs/outputs SI.
 #pragma once
 
-#include <string>
-
 #include "algorithms/fusion/gated_marker.hpp"
 #include "algorithms/fusion/kf.hpp"
 
@@ -21,8 +19,9 @@ namespace imubench {
 
 /// The two scaled-form parameter sets of the gated kf variants (set 1 smooth, set 2 intense).
 struct KfGatedSets {
+  enum class Switching { R, RQ };
   /// "R" (thesis, default): α1/α2 switch, β = 1; "RQ" (INMED 2014): (α1, β1) / (α2, β2) switch.
-  std::string switching = "R";
+  Switching switching = Switching::R;
   /// Smooth-motion measurement-noise scale α1 (dimensionless), default 1 (trust the accelerometer).
   double alpha1 = 1.0;
   /// Intense-motion measurement-noise scale α2 (dimensionless), default 100.
@@ -34,8 +33,10 @@ struct KfGatedSets {
 };
 
 #define IMUBENCH_KF_GATED_FIELDS(P)                                                                                            \
-  choice<P>("switch", &P::switching, {"R", "RQ"}, "R: alpha1/alpha2 with beta = 1 (thesis); RQ: (alpha, beta) pairs (INMED)"), \
-      choice<P>("form", &P::form, {"scaled", "inmed2014"}, "noise form: scaled, or inmed2014 (the author's scripts; see kf)"), \
+  choice<P>("switch", &P::switching, {{"R", KfGatedSets::Switching::R}, {"RQ", KfGatedSets::Switching::RQ}},                   \
+            "R: alpha1/alpha2 with beta = 1 (thesis); RQ: (alpha, beta) pairs (INMED)"),                                       \
+      choice<P>("form", &P::form, {{"scaled", KfCommonParams::Form::scaled}, {"inmed2014", KfCommonParams::Form::inmed2014}},  \
+                "noise form: scaled, or inmed2014 (the author's scripts; see kf)"),                                            \
       real<P>("alpha1", &P::alpha1, -1e15, 1e15, "", "smooth-motion R = alpha1 var(z), > 0 (any in inmed2014); default 1"),    \
       real<P>("alpha2", &P::alpha2, -1e15, 1e15, "", "intense-motion R = alpha2 var(z), > 0 (any in inmed2014); default 100"), \
       real<P>("beta1", &P::beta1, -1e15, 1e15, "", "smooth-motion Q scale (switch RQ), > 0 (any in inmed2014); default 1"),    \
@@ -52,8 +53,18 @@ class KfDynamic : public Kf {
   void prepare(const ImuSeries& series) override;
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
-  Diagnostics diagnostics() const override;
   std::vector<SharedInput> shared_inputs() override;
+
+  /// kf's state and the marker's.
+  struct Internals : Kf::Internals {
+    MarkerInternals marker;
+    template <class F>
+    void each(F&& f) const {
+      Kf::Internals::each(f), marker.each(f);
+    }
+  };
+  Internals internals() const { return {Kf::internals(), marker_.internals()}; }
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
 
  protected:
   /// One step on the measured angle z (deg) with the set the next marker sample selects.
@@ -66,8 +77,7 @@ class KfDynamic : public Kf {
 
   KfGatedSets sets_;
   GatedMarker marker_;
-  int last_marker_ = 0;
-  bool rq_ = false;  // switching == "RQ", decided once
+  bool rq_ = false;  // switch RQ
 };
 
 }  // namespace imubench

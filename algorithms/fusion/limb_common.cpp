@@ -9,12 +9,6 @@
 
 namespace imubench {
 
-LimbConvention parse_limb_convention(const std::string& s) {
-  if (s == "pitch") return LimbConvention::pitch;
-  if (s == "rig") return LimbConvention::rig;
-  throw std::invalid_argument("unknown limb-angle convention '" + s + "' (pitch, rig)");
-}
-
 double limb_projection_deg(const Vec3& u, LimbConvention c) {
   const double h = std::sqrt(u.y() * u.y() + u.z() * u.z());
   return rad2deg(c == LimbConvention::rig ? std::atan2(h, -u.x()) : std::atan2(-u.x(), h));
@@ -52,7 +46,7 @@ FilterOutput LimbFilter::run_batch(const ImuSeries& s, bool with_q, bool with_an
 
 std::vector<SharedInput> LimbFilter::shared_inputs() {
   if (!takes_limb_inputs()) return {};
-  return {{std::string(conv_ == LimbConvention::rig ? "limb|rig|" : "limb|pitch|") + limb_inputs_key(),
+  return {{"limb|" + choice_text(limb_convention_names(), conv_) + "|" + limb_inputs_key(),
            [this](const ImuSeries& s) -> std::shared_ptr<const void> { return std::make_shared<const LimbInputs>(make_inputs(s)); },
            [this](std::shared_ptr<const void> in) { preset_inputs_ = std::static_pointer_cast<const LimbInputs>(std::move(in)); }}};
 }

@@ -14,6 +14,7 @@
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/filter.hpp"
+#include "algorithms/core/params.hpp"
 #include "algorithms/core/types.hpp"
 
 namespace imubench {
@@ -23,10 +24,10 @@ namespace imubench {
 ///        preprocessing makes gyro y equal dθ_ref/dt, so the rate is gyro y there too
 ///        (docs/studies/orientation.md#preprocessing).
 enum class LimbConvention { pitch, rig };
-LimbConvention parse_limb_convention(const std::string& s);
-inline const std::vector<std::string>& limb_convention_choices() {
-  static const std::vector<std::string> c{"pitch", "rig"};
-  return c;
+/// The texts of the `convention` parameter.
+inline const ChoiceNames<LimbConvention>& limb_convention_names() {
+  static const ChoiceNames<LimbConvention> n{{"pitch", LimbConvention::pitch}, {"rig", LimbConvention::rig}};
+  return n;
 }
 
 /// Projection angle (deg) of a body-frame "up" vector (the accelerometer at rest, or R(q)ᵀe_z).

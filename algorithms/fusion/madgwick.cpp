@@ -191,18 +191,17 @@ Descriptor Madgwick::describe() {
 const ParamTable<Madgwick::Params>& Madgwick::param_table() {
   static const ParamTable<Params> t{
       IMUBENCH_XIO_COMMON_FIELDS(Params), real<Params>("beta", &Params::beta, 0.0, 100.0, "rad/s", "gradient step beta; default 0.1"),
-      choice<Params>("mag_ref", &Params::mag_ref, {"correct", "xio2011"},
+      choice<Params>("mag_ref", &Params::mag_ref, {{"correct", Params::MagRef::correct}, {"xio2011", Params::MagRef::xio2011}},
                      "correct (default) or xio2011: the C code's half-size field reference (BROAD regression)")};
   return t;
 }
 
 Madgwick::Madgwick(const Params& p)
-    : Filter3D(p), p_(p), b_scale_(p.mag_ref == "xio2011" ? 0.5 : 1.0), f32_(p.precision == "float32"), st_(p.init) {}
-
-NativeAttitude::NativeAttitude(const std::string& init_choice)
-    : init(init_choice == "broad_example" ? XioInit::broad_example
-           : init_choice == "identity"    ? XioInit::identity
-                                          : XioInit::triad) {}
+    : Filter3D(p),
+      p_(p),
+      b_scale_(p.mag_ref == Params::MagRef::xio2011 ? 0.5 : 1.0),
+      f32_(p.precision == Params::Precision::float32),
+      st_(p.init) {}
 
 void NativeAttitude::set_native(const Quat& q) {
   d[0] = q.w(), d[1] = q.x(), d[2] = q.y(), d[3] = q.z();

@@ -30,17 +30,21 @@ enum class XioInit { triad, broad_example, identity };
 
 /// Options the x-io-style filters share.
 struct XioFilterParams : Filter3DCommonParams {
-  /// "double" (default) or "float32": single precision throughout in the C code's order (the BROAD
-  /// regression's compatibility mode).
-  std::string precision = "double";
+  enum class Precision { float64, float32 };
+  /// "double" (float64, default) or "float32": single precision throughout in the C code's order (the
+  /// BROAD regression's compatibility mode).
+  Precision precision = Precision::float64;
   /// Start when reset() gives no attitude: "triad" (default), "broad_example" or "identity" (see XioInit).
-  std::string init = "triad";
+  XioInit init = XioInit::triad;
 };
 
-#define IMUBENCH_XIO_COMMON_FIELDS(P)                                                                                 \
-  IMUBENCH_3D_COMMON_FIELDS(P), choice<P>("precision", &P::precision, {"double", "float32"}, "arithmetic precision"), \
-      choice<P>("init", &P::init, {"triad", "broad_example", "identity"},                                             \
-                "start without a given attitude: first-sample TRIAD (default), BROAD example "                        \
+#define IMUBENCH_XIO_COMMON_FIELDS(P)                                                                                                      \
+  IMUBENCH_3D_COMMON_FIELDS(P),                                                                                                            \
+      choice<P>("precision", &P::precision,                                                                                                \
+                {{"double", XioFilterParams::Precision::float64}, {"float32", XioFilterParams::Precision::float32}},                       \
+                "arithmetic precision"),                                                                                                   \
+      choice<P>("init", &P::init, {{"triad", XioInit::triad}, {"broad_example", XioInit::broad_example}, {"identity", XioInit::identity}}, \
+                "start without a given attitude: first-sample TRIAD (default), BROAD example "                                             \
                 "code's (transposed) start, or the native identity")
 
 /// The state the x-io-style filters share: the native-frame quaternion in both precisions (one is
@@ -50,7 +54,7 @@ struct NativeAttitude {
   float f[4] = {1, 0, 0, 0};
   bool started = false;
   XioInit init = XioInit::triad;
-  explicit NativeAttitude(const std::string& init_choice);
+  explicit NativeAttitude(XioInit how) : init(how) {}
   /// reset(): the given ENU attitude (normalised) or, without one, the identity (init = identity)
   /// or wait for the first sample.
   void reset(const Quat* initial_enu);
@@ -76,8 +80,9 @@ class Madgwick : public Filter3D {
   struct Params : XioFilterParams {
     /// Gradient step β (rad/s), default 0.1 (BROAD TAGP 0.12).
     double beta = 0.1;
+    enum class MagRef { correct, xio2011 };
     /// "correct" (default) or "xio2011" (half-size field reference of the C code; BROAD regression only).
-    std::string mag_ref = "correct";
+    MagRef mag_ref = MagRef::correct;
   };
   static const ParamTable<Params>& param_table();
   explicit Madgwick(const Params& p);
@@ -87,7 +92,16 @@ class Madgwick : public Filter3D {
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
   Quat q_eb() const override;
-  Diagnostics diagnostics() const override { return {{"beta", p_.beta}}; }
+  /// The gradient step, constant (the filter has no adaptive gain).
+  struct Internals {
+    double beta = 0.0;  ///< β (rad/s)
+    template <class F>
+    void each(F&& f) const {
+      f("beta", beta);
+    }
+  };
+  Internals internals() const { return {p_.beta}; }
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
 
   /// The gradient Jᵀf (unnormalised) at q for unit a, m (MARG; m == nullptr: IMU), native frame.
   /// Exposed for the Jacobian test; b_scale = 1 (correct) or 0.5 (xio2011).

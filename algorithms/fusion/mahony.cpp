@@ -285,9 +285,9 @@ std::vector<FilterOutput> Mahony::run_lanes(const std::vector<OrientationFilter*
 
 Quat Mahony::q_eb() const { return st_.enu(f32_); }
 
-Diagnostics Mahony::diagnostics() const {
-  if (f32_) return {{"bias_x", if_[0]}, {"bias_y", if_[1]}, {"bias_z", if_[2]}};
-  return {{"bias_x", i_[0]}, {"bias_y", i_[1]}, {"bias_z", i_[2]}};
+Mahony::Internals Mahony::internals() const {
+  if (f32_) return {Vec3(double(if_[0]), double(if_[1]), double(if_[2]))};
+  return {Vec3(i_[0], i_[1], i_[2])};
 }
 
 }  // namespace imubench

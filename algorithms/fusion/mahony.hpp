@@ -24,13 +24,22 @@ class Mahony : public Filter3D {
     double ki = 0.1;
   };
   static const ParamTable<Params>& param_table();
-  explicit Mahony(const Params& p) : Filter3D(p), p_(p), f32_(p.precision == "float32"), st_(p.init) {}
+  explicit Mahony(const Params& p) : Filter3D(p), p_(p), f32_(p.precision == Params::Precision::float32), st_(p.init) {}
   static Descriptor describe();
 
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
   Quat q_eb() const override;
-  Diagnostics diagnostics() const override;
+  /// The integral feedback after the last sample: the filter's estimate of minus the gyro bias.
+  struct Internals {
+    Vec3 integral = Vec3::Zero();  ///< I (rad/s, body axes; float32: the single-precision state)
+    template <class F>
+    void each(F&& f) const {
+      f("bias_x", integral.x()), f("bias_y", integral.y()), f("bias_z", integral.z());
+    }
+  };
+  Internals internals() const;
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
   /// Parameter lanes over kp and ki (double precision; float32 runs each lane alone).
   std::vector<FilterOutput> run_lanes(const std::vector<OrientationFilter*>& lanes, const ImuSeries& series, bool with_q,
                                       bool with_angle) override;

@@ -41,7 +41,7 @@ double inmed2014_quest_pitch_deg(const Vec3& acc_b, const Vec3& mag_b, double a1
   return -rad2deg(std::asin(std::clamp(2.0 * (y.x() * y.z() - y.y()) / n2, -1.0, 1.0)));
 }
 
-Quest::Quest(const Params& p) : Filter3D(p), p_(p), inmed_(p.form == "inmed2014") {
+Quest::Quest(const Params& p) : Filter3D(p), p_(p), inmed_(p.form == QuestForm::inmed2014) {
   if (inmed_ && !mag_) throw ParamError("quest: form = \"inmed2014\" needs the magnetometer (mode = \"9d\")");
   // Davenport's weights are weights; the author's search leaves his anywhere on the real line.
   if (!inmed_ && !(p.a1 >= 0.0 && p.a2 >= 0.0))
@@ -51,7 +51,7 @@ Quest::Quest(const Params& p) : Filter3D(p), p_(p), inmed_(p.form == "inmed2014"
 const ParamTable<Quest::Params>& Quest::param_table() {
   static const ParamTable<Params> t{
       IMUBENCH_3D_COMMON_FIELDS(Params),
-      choice<Params>("form", &Params::form, {"davenport", "inmed2014"},
+      choice<Params>("form", &Params::form, quest_form_names(),
                      "davenport (Shuster & Oh) or inmed2014 (the author's closed form, rig recordings only)"),
       real<Params>("a1", &Params::a1, -1e6, 1e6, "", "accelerometer weight, >= 0 (any in form inmed2014); default 0.3"),
       real<Params>("a2", &Params::a2, -1e6, 1e6, "", "magnetometer weight, >= 0 (any in form inmed2014); default 0.9"),

@@ -26,11 +26,18 @@ Quat quest_attitude(const Vec3& acc_b, const Vec3& mag_b, const Vec3& g_e, const
 /// The INMED 2014 author's QUEST pitch (deg; the Wagyromag rig angle) from acc (m/s²) and mag (µT).
 double inmed2014_quest_pitch_deg(const Vec3& acc_b, const Vec3& mag_b, double a1, double a2);
 
+/// quest's `form`: "davenport" (Shuster & Oh's QUEST) or "inmed2014" (the author's closed form).
+enum class QuestForm { davenport, inmed2014 };
+inline const ChoiceNames<QuestForm>& quest_form_names() {
+  static const ChoiceNames<QuestForm> n{{"davenport", QuestForm::davenport}, {"inmed2014", QuestForm::inmed2014}};
+  return n;
+}
+
 class Quest : public Filter3D {
  public:
   struct Params : Filter3DCommonParams {
     /// "davenport" (default: Shuster & Oh's QUEST) or "inmed2014" (the author's closed form; see above).
-    std::string form = "davenport";
+    QuestForm form = QuestForm::davenport;
     /// Accelerometer weight a1, default 0.3 (INMED 2014 start).
     double a1 = 0.3;
     /// Magnetometer weight a2, default 0.9 (INMED 2014 start).

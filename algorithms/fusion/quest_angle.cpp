@@ -41,8 +41,9 @@ LimbInputs QuestAngle::inputs(const ImuSeries& s) const {
 }
 
 std::string QuestAngle::key() const {
-  return "quest mode=" + qp_.mode + " form=" + qp_.form + " a1=" + param_value_str(qp_.a1) + " a2=" + param_value_str(qp_.a2) +
-         " dip_deg=" + param_value_str(qp_.dip_deg) + " dip_window_s=" + param_value_str(qp_.dip_window_s);
+  return "quest mode=" + choice_text(sensor_mode_names(), qp_.mode) + " form=" + choice_text(quest_form_names(), qp_.form) +
+         " a1=" + param_value_str(qp_.a1) + " a2=" + param_value_str(qp_.a2) + " dip_deg=" + param_value_str(qp_.dip_deg) +
+         " dip_window_s=" + param_value_str(qp_.dip_window_s);
 }
 
 }  // namespace imubench

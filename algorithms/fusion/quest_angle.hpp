@@ -14,9 +14,9 @@ namespace imubench {
 
 struct QuestAngleParams {
   /// "9d" (default: QUEST on acc + mag) or "6d" (no magnetometer: the accelerometer tilt, i.e. kf).
-  std::string mode = "9d";
+  SensorMode mode = SensorMode::nine_d;
   /// The quest filter's form: "davenport" (default) or "inmed2014" (the INMED 2014 author's closed form).
-  std::string quest_form = "davenport";
+  QuestForm quest_form = QuestForm::davenport;
   /// QUEST accelerometer weight a1, default 0.3 (INMED 2014 start).
   double a1 = 0.3;
   /// QUEST magnetometer weight a2, default 0.9 (INMED 2014 start).
@@ -27,8 +27,8 @@ struct QuestAngleParams {
 };
 
 #define IMUBENCH_QUEST_ANGLE_FIELDS(P)                                                                                     \
-  choice<P>("mode", &P::mode, {"6d", "9d"}, "9d: QUEST on acc + mag (default); 6d: accelerometer only"),                   \
-      choice<P>("quest_form", &P::quest_form, {"davenport", "inmed2014"},                                                  \
+  choice<P>("mode", &P::mode, sensor_mode_names(), "9d: QUEST on acc + mag (default); 6d: accelerometer only"),            \
+      choice<P>("quest_form", &P::quest_form, quest_form_names(),                                                          \
                 "QUEST form: davenport, or inmed2014 (the author's closed form, rig recordings only)"),                    \
       real<P>("a1", &P::a1, -1e6, 1e6, "", "QUEST accelerometer weight, >= 0 (any in quest_form inmed2014); default 0.3"), \
       real<P>("a2", &P::a2, -1e6, 1e6, "", "QUEST magnetometer weight, >= 0 (any in quest_form inmed2014); default 0.9"),  \

@@ -42,7 +42,8 @@ class Ukf : public Filter3D {
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
   Quat q_eb() const override { return q_; }
-  Diagnostics diagnostics() const override { return {{"p_trace", P_.trace()}}; }
+  EkfInternals internals() const { return {P_.trace()}; }
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
 
   /// Unscented cross-covariance Pxz and measurement covariance Pzz (without R) of h around q with
   /// error covariance P; m_e == nullptr for the acc-only (6d) model. Exposed so tests can compare

@@ -50,7 +50,7 @@ VqfCoefficients VqfCoefficients::make(const VqfParams& p, double ts) {
   c.bias_p0 = s0 * s0;
   // The process noise raises the variance from 0 to (0.1 °/s)² in bias_forgetting_time (authors);
   // the early_rejection form raised it to (0.1·bias_sigma_init)² instead.
-  const double v_sd = p.form == "early_rejection" ? 0.1 * s0 : deg2rad(0.1);
+  const double v_sd = p.form == VqfParams::Form::early_rejection ? 0.1 * s0 : deg2rad(0.1);
   c.bias_v = v_sd * v_sd * ts / p.bias_forgetting_time;
   const double pm = std::pow(deg2rad(p.bias_sigma_motion), 2);
   c.bias_motion_w = pm * pm / c.bias_v + pm;
@@ -66,7 +66,7 @@ VqfCoefficients VqfCoefficients::make(const VqfParams& p, double ts) {
   c.rest_th_acc = p.rest_th_acc;
   c.mag_dip_th = deg2rad(p.mag_dip_th);
   c.mag_new_min_gyr = deg2rad(p.mag_new_min_gyr);
-  c.mag_reject_t0 = p.form == "early_rejection" ? 0.0 : p.mag_max_rejection_time;
+  c.mag_reject_t0 = p.form == VqfParams::Form::early_rejection ? 0.0 : p.mag_max_rejection_time;
   return c;
 }
 
@@ -119,7 +119,7 @@ const ParamTable<Vqf::Params>& Vqf::param_table() {
                    "longest full rejection of a disturbed field; default 60"),
       real<Params>("mag_rejection_factor", &Params::mag_rejection_factor, 1.0, 1e6, "",
                    "gain divisor after the maximum rejection time; default 2"),
-      choice<Params>("form", &Params::form, {"authors", "early_rejection"},
+      choice<Params>("form", &Params::form, {{"authors", Params::Form::authors}, {"early_rejection", Params::Form::early_rejection}},
                      "authors: the authors' library; early_rejection: rejection timer from 0 and 4x smaller bias "
                      "process noise (docs/orientation-references.md)")};
   return t;
@@ -436,14 +436,6 @@ double Vqf::bias_sigma() const {
   const Mat3& p = state_.bias_p;
   const double row_max = p.cwiseAbs().rowwise().sum().maxCoeff();
   return std::sqrt(std::min(row_max, c_.bias_p0));
-}
-
-Diagnostics Vqf::diagnostics() const {
-  const VqfState& s = state_;
-  return {{"bias_x_dps", rad2deg(s.bias.x())},     {"bias_y_dps", rad2deg(s.bias.y())},
-          {"bias_z_dps", rad2deg(s.bias.z())},     {"bias_sigma_dps", rad2deg(bias_sigma())},
-          {"rest", s.rest_detected ? 1.0 : 0.0},   {"mag_disturbed", s.mag_dist_detected ? 1.0 : 0.0},
-          {"heading_offset_deg", rad2deg(s.delta)}};
 }
 
 }  // namespace imubench

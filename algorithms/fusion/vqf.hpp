@@ -133,8 +133,9 @@ struct VqfParams : Filter3DCommonParams {
   double mag_max_rejection_time = 60.0;
   /// Gain divisor after mag_max_rejection_time; also the recovery rate of the rejection timer, default 2.
   double mag_rejection_factor = 2.0;
+  enum class Form { authors, early_rejection };
   /// "authors" (default: the library) or "early_rejection" (the earlier form; see the file comment).
-  std::string form = "authors";
+  Form form = Form::authors;
 };
 
 /// Coefficients derived once from the params and the sample time (SI; the authors' VQFCoefficients).
@@ -205,7 +206,24 @@ class Vqf : public Filter3D {
   void reset(double fs_hz, const Quat* initial) override;
   void update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) override;
   Quat q_eb() const override { return out_; }
-  Diagnostics diagnostics() const override;
+
+  /// The authors' observable state after the last sample (SI; the name/value view in deg and deg/s).
+  struct Internals {
+    Vec3 bias = Vec3::Zero();     ///< gyro bias estimate b̂ (rad/s, body axes)
+    double bias_sigma = 0.0;      ///< its standard deviation (rad/s; see bias_sigma())
+    bool rest = false;            ///< rest detected
+    bool mag_disturbed = false;   ///< magnetic disturbance detected
+    double heading_offset = 0.0;  ///< heading offset δ (rad)
+    bool operator==(const Internals&) const = default;
+    template <class F>
+    void each(F&& f) const {
+      f("bias_x_dps", rad2deg(bias.x())), f("bias_y_dps", rad2deg(bias.y())), f("bias_z_dps", rad2deg(bias.z()));
+      f("bias_sigma_dps", rad2deg(bias_sigma)), f("rest", rest), f("mag_disturbed", mag_disturbed);
+      f("heading_offset_deg", rad2deg(heading_offset));
+    }
+  };
+  Internals internals() const { return {bias(), bias_sigma(), rest_detected(), mag_disturbed(), heading_offset()}; }
+  Diagnostics diagnostics() const override { return diagnostics_of(internals()); }
   /// 9D: the inclination pass (VqfInclinationPass), keyed by every parameter but the heading ones.
   std::vector<SharedInput> shared_inputs() override;
 

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "algorithms/fusion/adaptive_filter.hpp"
 #include "algorithms/registry.hpp"
 #include "fusion/fusion_test_signals.hpp"
+#include "fusion/internals_check.hpp"
 
 using namespace imubench;
 using namespace imubench::test;
@@ -73,4 +75,27 @@ TEST(Adaptive, NlmsBeatsGyroAloneAndStaysWithin5DegRmse) {
 TEST(Adaptive, LambdaAboveOneNeedsTheSwitch) {
   EXPECT_THROW(make_filter("rls", {{"lambda", 1.01}}), ParamError);
   EXPECT_NO_THROW(make_filter("rls", {{"lambda", 1.01}, {"allow_lambda_gt1", true}}));
+}
+
+// The adaptive family's typed internals are what diagnostics() lists, and they hold the scheme's
+// state: θg is the gyro integral (gyro_integration's angle), c the offset its rule gives (record_min
+// never below offset_deg), no divergence on a well-posed input.
+TEST(Adaptive, TypedInternalsAgreeWithTheNameValueView) {
+  const ImuSeries s = mixed_signal();
+  const double gyro_deg = rad2deg(make_filter("gyro_integration", {{"mode", std::string("6d")}})->run(s).angle_rad.back());
+  for (const char* name : {"nlms", "rls", "rls_r"}) {
+    for (const char* rule : {"fixed", "record_min"}) {
+      auto f = make_filter(name, {{"offset_deg", 300.0}, {"offset_rule", std::string(rule)}});
+      f->run(s);
+      const AdaptiveLimbFilter::Internals in = dynamic_cast<const AdaptiveLimbFilter&>(*f).internals();
+      EXPECT_NEAR(in.theta_g_deg, gyro_deg, 1e-9) << name << " " << rule;
+      if (std::string(rule) == "fixed") {
+        EXPECT_EQ(in.offset_deg, 300.0) << name;
+      }
+      EXPECT_GE(in.offset_deg, 300.0) << name << " " << rule;
+      EXPECT_FALSE(in.diverged) << name << " " << rule;
+      EXPECT_TRUE(std::isfinite(in.w0)) << name << " " << rule;
+      expect_diagnostics(*f, {{"w0", in.w0}, {"theta_g_deg", in.theta_g_deg}, {"offset_deg", in.offset_deg}, {"diverged", in.diverged}});
+    }
+  }
 }

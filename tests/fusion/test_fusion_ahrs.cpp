@@ -10,18 +10,12 @@
 #include "algorithms/fusion/fusion_ahrs.hpp"
 #include "algorithms/registry.hpp"
 #include "fusion/fusion_test_signals.hpp"
+#include "fusion/internals_check.hpp"
 
 using namespace imubench;
 using namespace imubench::test;
 
 namespace {
-double diag(const FusionAhrs& f, const std::string& key) {
-  for (const auto& [k, v] : f.diagnostics())
-    if (k == key) return v;
-  ADD_FAILURE() << "no diagnostic " << key;
-  return 0.0;
-}
-
 SignalOptions quiet(double fs) {
   SignalOptions o;
   o.fs_hz = fs;
@@ -37,7 +31,7 @@ TEST(FusionAhrs, IsRegisteredWithTheLibraryDefaults) {
   EXPECT_EQ(p.acceleration_rejection, 90.0);
   EXPECT_EQ(p.magnetic_rejection, 90.0);
   EXPECT_EQ(p.recovery_trigger_period, 0.0);
-  EXPECT_EQ(p.inverse_sqrt, "approximate");
+  EXPECT_EQ(p.inverse_sqrt, FusionAhrs::Params::InverseSqrt::approximate);
 }
 
 // The library's start-up: the gain falls linearly from 10 to `gain` in 3 s; q_eb() stays a unit quaternion.
@@ -50,12 +44,12 @@ TEST(FusionAhrs, StartUpGainRampsLinearlyFrom10ToTheGainOver3s) {
     f.update(s.gyr_b[k], s.acc_b[k], &s.mag_b[k], s.dt(k));
     const double t = static_cast<double>(k + 1) / fs;
     if (t < 2.99) {
-      EXPECT_NEAR(diag(f, "ramped_gain"), 10.0 - 9.5 / 3.0 * t, 1e-4) << "t=" << t;
-      EXPECT_EQ(diag(f, "startup"), 1.0);
+      EXPECT_NEAR(f.internals().ramped_gain, 10.0 - 9.5 / 3.0 * t, 1e-4) << "t=" << t;
+      EXPECT_TRUE(f.internals().startup);
     }
     if (t > 3.01) {
-      EXPECT_EQ(diag(f, "ramped_gain"), 0.5);
-      EXPECT_EQ(diag(f, "startup"), 0.0);
+      EXPECT_EQ(f.internals().ramped_gain, 0.5);
+      EXPECT_FALSE(f.internals().startup);
     }
     ASSERT_NEAR(f.q_eb().norm(), 1.0, 1e-12);
   }
@@ -81,7 +75,7 @@ TEST(FusionAhrs, ApproximateAndExactInverseSqrtAgreeOnAStaticAttitude) {
   EXPECT_LT(worst, 6.6e-4);
   const ImuSeries s = make_static_series(0.3, -0.2, 1.0, quiet(100.0));
   FusionAhrs::Params exact;
-  exact.inverse_sqrt = "exact";
+  exact.inverse_sqrt = FusionAhrs::Params::InverseSqrt::exact;
   const Quat a = FusionAhrs({}).run(s).q_eb.back(), b = FusionAhrs(exact).run(s).q_eb.back();
   EXPECT_LT(rad2deg(quat_angle_between(a, b)), 0.1);
   EXPECT_LT(rad2deg(quat_angle_between(b, s.truth->q_eb.back())), 0.1);
@@ -108,17 +102,17 @@ TEST(FusionAhrs, AccelerationRejectionIgnoresTheAccelerometerThenRecoversAfterTh
     off.update(s.gyr_b[k], s.acc_b[k], &s.mag_b[k], s.dt(k));
     const double t = s.t_s[k];
     if (t > 10.05 && t < 14.9) {
-      EXPECT_EQ(diag(f, "accelerometer_ignored"), 1.0) << "t=" << t;
+      EXPECT_TRUE(f.internals().accelerometer_ignored) << "t=" << t;
       held_err = std::max(held_err, rad2deg(attitude_error(f.q_eb(), s.truth->q_eb[k]).inclination_rad));
       off_err = std::max(off_err, rad2deg(attitude_error(off.q_eb(), s.truth->q_eb[k]).inclination_rad));
     }
     if (t > 15.005 && t < 15.2) {
-      EXPECT_EQ(diag(f, "acceleration_recovery"), 1.0) << "t=" << t;
+      EXPECT_TRUE(f.internals().acceleration_recovery) << "t=" << t;
     }
     if (t > 15.005 && t < 24.9) {
-      EXPECT_EQ(diag(f, "accelerometer_ignored"), 0.0) << "t=" << t;
+      EXPECT_FALSE(f.internals().accelerometer_ignored) << "t=" << t;
     }
-    EXPECT_EQ(diag(off, "accelerometer_ignored"), 0.0);
+    EXPECT_FALSE(off.internals().accelerometer_ignored);
   }
   std::printf("inclination error in the first 5 s of the disturbance: %.3f deg rejected, %.3f deg without\n", held_err, off_err);
   EXPECT_LT(held_err, 0.1);
@@ -134,9 +128,9 @@ TEST(FusionAhrs, GyroscopeRangeExceededRestartsTheStartUpRamp) {
   FusionAhrs f(p);
   f.reset(fs, nullptr);
   for (std::size_t k = 0; k <= 1000; ++k) f.update(s.gyr_b[k], s.acc_b[k], &s.mag_b[k], s.dt(k));
-  EXPECT_EQ(diag(f, "startup"), 1.0);
-  EXPECT_EQ(diag(f, "angular_rate_recovery"), 1.0);
-  EXPECT_NEAR(diag(f, "ramped_gain"), 10.0 - 9.5 / 3.0 / fs, 1e-5);
+  EXPECT_TRUE(f.internals().startup);
+  EXPECT_TRUE(f.internals().angular_rate_recovery);
+  EXPECT_NEAR(f.internals().ramped_gain, 10.0 - 9.5 / 3.0 / fs, 1e-5);
 }
 
 // Without a magnetometer the heading is held at zero in the native NWU frame during start-up:
@@ -145,7 +139,7 @@ TEST(FusionAhrs, Imu6dHoldsTheHeadingAtZeroDuringStartUp) {
   const double fs = 100.0;
   const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.3, -0.2, 1.0), Vec3(0.2, -0.1, 0.3), quiet(fs));
   FusionAhrs::Params p;
-  p.mode = "6d";
+  p.mode = SensorMode::six_d;
   FusionAhrs f(p);
   f.reset(fs, nullptr);
   for (std::size_t k = 0; k < 250; ++k) {
@@ -153,5 +147,30 @@ TEST(FusionAhrs, Imu6dHoldsTheHeadingAtZeroDuringStartUp) {
     const Quat q = f.q_eb();
     const double yaw = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
     EXPECT_NEAR(rad2deg(yaw), 90.0, 1e-3) << "sample " << k;
+  }
+}
+
+// The typed internals are what diagnostics() lists (flags as 1 or 0), during start-up and after it.
+TEST(FusionAhrs, TypedInternalsAgreeWithTheNameValueView) {
+  const double fs = 100.0;
+  const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.3, -0.2, 1.0), Vec3(0.2, -0.1, 0.3), quiet(fs));
+  FusionAhrs f({});
+  f.reset(fs, nullptr);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    f.update(s.gyr_b[k], s.acc_b[k], &s.mag_b[k], s.dt(k));
+    if (k != 100 && k + 1 != s.size()) continue;
+    const FusionAhrs::Internals in = f.internals();
+    EXPECT_EQ(in.startup, k == 100) << "sample " << k;
+    EXPECT_LT(in.acceleration_error_deg, 1.0) << "sample " << k;
+    EXPECT_LT(in.magnetic_error_deg, 1.0) << "sample " << k;
+    expect_diagnostics(f, {{"ramped_gain", in.ramped_gain},
+                           {"startup", in.startup},
+                           {"angular_rate_recovery", in.angular_rate_recovery},
+                           {"acceleration_error_deg", in.acceleration_error_deg},
+                           {"accelerometer_ignored", in.accelerometer_ignored},
+                           {"acceleration_recovery", in.acceleration_recovery},
+                           {"magnetic_error_deg", in.magnetic_error_deg},
+                           {"magnetometer_ignored", in.magnetometer_ignored},
+                           {"magnetic_recovery", in.magnetic_recovery}});
   }
 }

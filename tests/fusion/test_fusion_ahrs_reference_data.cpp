@@ -39,7 +39,7 @@ TEST(FusionAhrsReferenceData, ExactInverseSqrtDepartsFurtherFromTheLibrary) {
   const auto rec = ds->load(id);
   const auto ref = reference_quats("fusion", id, "quat");
   FusionAhrs::Params exact;
-  exact.inverse_sqrt = "exact";
+  exact.inverse_sqrt = FusionAhrs::Params::InverseSqrt::exact;
   const Deviation a = deviation(FusionAhrs({}).run(rec.series, true, false).q_eb, ref);
   const Deviation e = deviation(FusionAhrs(exact).run(rec.series, true, false).q_eb, ref);
   std::printf("fusion_ahrs %s: approximate max %.3g mean %.3g, exact max %.3g mean %.3g deg\n", id.c_str(), a.max_deg, a.mean_deg,

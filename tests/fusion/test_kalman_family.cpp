@@ -8,9 +8,15 @@
 
 #include "algorithms/core/orientation_metrics.hpp"
 #include "algorithms/core/quaternion.hpp"
+#include "algorithms/fusion/ekf.hpp"
 #include "algorithms/fusion/ekf_common.hpp"
+#include "algorithms/fusion/ekf_gated_common.hpp"
+#include "algorithms/fusion/ekf_quest.hpp"
+#include "algorithms/fusion/kf_dynamic.hpp"
+#include "algorithms/fusion/ukf.hpp"
 #include "algorithms/registry.hpp"
 #include "fusion/fusion_test_signals.hpp"
+#include "fusion/internals_check.hpp"
 #include "synth/synth.hpp"
 
 using namespace imubench;
@@ -91,15 +97,13 @@ TEST(KfDynamic, FsdMarkerDefaultMarksSomeIntenseAndOracleNeedsTruth) {
   const auto s = mixed_limb_signals(1).front();
   auto f = make_filter("kf_dynamic");
   f->run(s);
-  double frac = -1.0, missing = -1.0;
-  for (const auto& [k, v] : f->diagnostics()) {
-    if (k == "intense_fraction") frac = v;
-    if (k == "marker_missing") missing = v;
-  }
+  const MarkerInternals marker = dynamic_cast<const KfDynamic&>(*f).internals().marker;
+  const double frac = marker.intense_fraction;
+  const std::size_t missing = marker.marker_missing;
   std::printf("[ kf_dynamic ] fsd (6 dB, authors) intense fraction %.3f\n", frac);
   EXPECT_GT(frac, 0.02);
   EXPECT_LT(frac, 0.98);
-  EXPECT_EQ(missing, 0.0);
+  EXPECT_EQ(missing, 0u);
   SignalOptions o;
   o.duration_s = 2.0;
   const ImuSeries plain = make_static_series(0.0, 0.3, 0.0, o);
@@ -191,5 +195,41 @@ TEST(Ekf, TracksSlowRotationWithin0p5DegTotal) {
     const double inc6 = incl_rms_deg(out6, s, 1000);
     std::printf("[ %s ] slow rotation 6d inclination %.3f deg\n", name, inc6);
     EXPECT_LT(inc6, 0.5) << name << " 6d";
+  }
+}
+
+// The EKF family's and ukf's typed internals are what diagnostics() lists, and the covariance trace
+// shrinks from P0 = p0 I as the measurements come in (ekf: 4 p0, ukf: 3 p0).
+TEST(Ekf, TypedInternalsAgreeWithTheNameValueView) {
+  SignalOptions o;
+  o.duration_s = 20.0;
+  o.acc_noise_m_s2 = 0.05;
+  o.mag_noise_ut = 0.3;
+  o.gyr_noise_rad_s = deg2rad(0.2);
+  const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.2, -0.3, 1.0), Vec3(0.3, -0.2, 0.25), o);
+  auto ekf = make_filter("ekf"), quest = make_filter("ekf_quest"), ukf = make_filter("ukf");
+  for (auto* f : {ekf.get(), quest.get(), ukf.get()}) f->run(s);
+  const EkfInternals e = dynamic_cast<const Ekf&>(*ekf).internals(), q = dynamic_cast<const EkfQuest&>(*quest).internals(),
+                     u = dynamic_cast<const Ukf&>(*ukf).internals();
+  EXPECT_GT(e.p_trace, 0.0);
+  EXPECT_LT(e.p_trace, 4 * 0.1);
+  EXPECT_GT(q.p_trace, 0.0);
+  EXPECT_LT(q.p_trace, 4 * 0.1);
+  EXPECT_GT(u.p_trace, 0.0);
+  EXPECT_LT(u.p_trace, 3 * 0.1);
+  expect_diagnostics(*ekf, {{"p_trace", e.p_trace}});
+  expect_diagnostics(*quest, {{"p_trace", q.p_trace}});
+  expect_diagnostics(*ukf, {{"p_trace", u.p_trace}});
+  for (const char* name : {"ekf_gated", "ekf_quest_gated"}) {
+    auto f = make_filter(name);
+    f->run(s);
+    const EkfGatedBase::Internals g = dynamic_cast<const EkfGatedBase&>(*f).internals();
+    EXPECT_GT(g.p_trace, 0.0) << name;
+    EXPECT_LT(g.p_trace, 4 * 0.1) << name;
+    EXPECT_EQ(g.marker.marker_missing, 0u) << name;
+    expect_diagnostics(*f, {{"p_trace", g.p_trace},
+                            {"marker", g.marker.marker},
+                            {"intense_fraction", g.marker.intense_fraction},
+                            {"marker_missing", static_cast<double>(g.marker.marker_missing)}});
   }
 }

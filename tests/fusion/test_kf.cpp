@@ -2,8 +2,11 @@
 
 #include <cmath>
 
+#include "algorithms/fusion/kf.hpp"
+#include "algorithms/fusion/kf_dynamic.hpp"
 #include "algorithms/registry.hpp"
 #include "fusion/fusion_test_signals.hpp"
+#include "fusion/internals_check.hpp"
 
 using namespace imubench;
 using namespace imubench::test;
@@ -32,8 +35,7 @@ TEST(Kf, StaticAngleWithBiasConvergesWithin0p5Deg) {
     ASSERT_TRUE(f->is_limb_angle());
     const FilterOutput out = f->run(s);
     EXPECT_LT(rmse_deg_after(out, s, 800), 0.5) << form;
-    const auto d = f->diagnostics();
-    EXPECT_NEAR(d[1].second, 0.5, 0.2) << form << ": bias estimate (deg/s)";
+    EXPECT_NEAR(dynamic_cast<const Kf&>(*f).internals().bias_dps, 0.5, 0.2) << form << ": bias estimate (deg/s)";
   }
 }
 
@@ -60,4 +62,37 @@ TEST(Kf, RigConventionIsNinetyMinusPitchTo1e9) {
   auto f = make_filter("kf", {{"convention", std::string("rig")}});
   const FilterOutput out = f->run(s);
   EXPECT_NEAR(rad2deg(out.angle_rad.back()), 65.0, 1e-9);
+}
+
+// The kf family's typed internals are what diagnostics() lists, and they hold the filter's state:
+// a gain in (0, 1), a positive angle variance, and (kf_dynamic) every sample marked.
+TEST(Kf, TypedInternalsAgreeWithTheNameValueView) {
+  SignalOptions o;
+  o.fs_hz = 40.0;
+  o.duration_s = 20.0;
+  o.acc_noise_m_s2 = 0.3;
+  o.gyr_noise_rad_s = deg2rad(0.3);
+  const ImuSeries s = make_pitch_series(deg2rad(40.0), 0.5, deg2rad(10.0), o);
+  auto kf = make_filter("kf");
+  kf->run(s);
+  const Kf::Internals k = dynamic_cast<const Kf&>(*kf).internals();
+  EXPECT_GT(k.gain, 0.0);
+  EXPECT_LT(k.gain, 1.0);
+  EXPECT_GT(k.p_angle, 0.0);
+  expect_diagnostics(*kf, {{"gain", k.gain}, {"bias_dps", k.bias_dps}, {"p_angle", k.p_angle}});
+
+  auto dyn = make_filter("kf_dynamic");
+  dyn->run(s);
+  const KfDynamic::Internals d = dynamic_cast<const KfDynamic&>(*dyn).internals();
+  EXPECT_EQ(d.marker.marker_missing, 0u);
+  EXPECT_GE(d.marker.intense_fraction, 0.0);
+  EXPECT_LE(d.marker.intense_fraction, 1.0);
+  expect_diagnostics(*dyn, {{"gain", d.gain},
+                            {"bias_dps", d.bias_dps},
+                            {"p_angle", d.p_angle},
+                            {"marker", d.marker.marker},
+                            {"intense_fraction", d.marker.intense_fraction},
+                            {"marker_missing", static_cast<double>(d.marker.marker_missing)}});
+  dyn->reset(s.fs_hz, nullptr);  // no sample since: no marker
+  EXPECT_EQ(dynamic_cast<const KfDynamic&>(*dyn).internals().marker.marker, 0);
 }

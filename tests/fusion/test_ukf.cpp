@@ -59,7 +59,7 @@ TEST(Ukf, PredictionKeepsTheMeanTo1e12AndAddsQExactly) {
   for (int k = 0; k < 100; ++k) f.update(Vec3::Zero(), Vec3::Zero(), nullptr, dt);  // |a| = 0: no measurement
   EXPECT_LT(quat_angle_between(f.q_eb(), q0), 1e-12);
   const double expected = 3 * 0.1 + 100 * 3 * std::pow(0.05 * dt, 2);
-  EXPECT_NEAR(f.diagnostics()[0].second, expected, 1e-9 * expected);
+  EXPECT_NEAR(f.internals().p_trace, expected, 1e-9 * expected);
 }
 
 TEST(Ukf, GyroOnlyPropagationIsStrapdownTo1e9) {

@@ -9,6 +9,7 @@
 #include "algorithms/fusion/vqf.hpp"
 #include "algorithms/registry.hpp"
 #include "fusion/fusion_test_signals.hpp"
+#include "fusion/internals_check.hpp"
 
 using namespace imubench;
 using namespace imubench::test;
@@ -138,8 +139,7 @@ TEST(Vqf, SlowRotationInclinationWithin1DegAndTotalWithin2DegAfter10s) {
   o.duration_s = 60.0;
   const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.2, -0.3, 1.0), Vec3(0.3, -0.2, 0.25), o);
   for (const char* mode : {"6d", "9d"}) {
-    Vqf::Params p;
-    p.mode = mode;
+    const Vqf::Params p = Vqf::param_table().parse({{"mode", std::string(mode)}}, "vqf");
     const Errors e = errors(run_vqf(p, s), s, 1000);
     EXPECT_LT(e.incl_rms_deg, 1.0) << mode;
     if (std::string(mode) == "9d") {
@@ -162,9 +162,8 @@ TEST(Vqf, MagneticDisturbanceRejectionKeepsHeadingWithin2Deg) {
   for (std::size_t k = 0; k < s.size(); ++k)
     if (s.t_s[k] >= 40.0 && s.t_s[k] < 60.0) s.mag_b[k] += Vec3(30.0, 0.0, 0.0);
   auto heading_max_after_30s = [&](bool rejection, const std::string& form) {
-    Vqf::Params p;
+    Vqf::Params p = Vqf::param_table().parse({{"form", form}}, "vqf");
     p.mag_rejection = rejection;
-    p.form = form;
     const FilterOutput out = run_vqf(p, s);
     double m = 0.0;
     for (std::size_t k = 3000; k < s.size(); ++k)
@@ -182,7 +181,7 @@ TEST(Vqf, MagneticDisturbanceRejectionKeepsHeadingWithin2Deg) {
 // The two forms differ in exactly two coefficients (the file comment of vqf.hpp, docs/orientation-references.md).
 TEST(Vqf, EarlyRejectionFormDiffersInTheRejectionTimerStartAndAFourTimesSmallerBiasProcessNoise) {
   Vqf::Params early;
-  early.form = "early_rejection";
+  early.form = Vqf::Params::Form::early_rejection;
   const VqfCoefficients a = VqfCoefficients::make(Vqf::Params{}, 0.01), e = VqfCoefficients::make(early, 0.01);
   EXPECT_EQ(a.mag_reject_t0, 60.0);
   EXPECT_EQ(e.mag_reject_t0, 0.0);
@@ -231,8 +230,8 @@ TEST(Vqf, RunFromASharedInclinationPassEqualsThePlainRunBitwise) {
   std::size_t shared = 0;
   for (const char* form : {"authors", "early_rejection"})
     for (const double tau_acc : {0.5, 3.0}) {
-      Vqf::Params base;
-      base.form = form, base.tau_acc = tau_acc;
+      Vqf::Params base = Vqf::param_table().parse({{"form", std::string(form)}}, "vqf");
+      base.tau_acc = tau_acc;
       const ImuSeries& in = s;
       Vqf first(base);
       const auto inputs = first.shared_inputs();
@@ -251,7 +250,7 @@ TEST(Vqf, RunFromASharedInclinationPassEqualsThePlainRunBitwise) {
           for (std::size_t k = 0; k < a.q_eb.size(); ++k)
             ASSERT_EQ(a.q_eb[k].coeffs(), b.q_eb[k].coeffs()) << form << " tau_mag " << tau_mag << " sample " << k;
           EXPECT_EQ(a.angle_rad, b.angle_rad);
-          EXPECT_EQ(plain.diagnostics(), from_pass.diagnostics());
+          EXPECT_EQ(plain.internals(), from_pass.internals());
           EXPECT_EQ(plain.state().bias_p, from_pass.state().bias_p);
           EXPECT_EQ(plain.state().mag_candidate_t, from_pass.state().mag_candidate_t);
           ++shared;
@@ -262,6 +261,30 @@ TEST(Vqf, RunFromASharedInclinationPassEqualsThePlainRunBitwise) {
   other.tau_acc = 0.5;
   EXPECT_NE(Vqf(other).shared_inputs().front().key, Vqf({}).shared_inputs().front().key);
   other = {};
-  other.mode = "6d";
+  other.mode = SensorMode::six_d;
   EXPECT_TRUE(Vqf(other).shared_inputs().empty());  // nothing to share without a heading step
+}
+
+// The typed internals are the authors' getters, and what diagnostics() lists (in deg and deg/s).
+TEST(Vqf, TypedInternalsAgreeWithTheNameValueView) {
+  SignalOptions o = noisy(100.0);
+  o.gyr_bias_rad_s = Vec3(deg2rad(0.8), deg2rad(-0.4), deg2rad(0.6));
+  o.duration_s = 30.0;
+  const ImuSeries s = make_static_series(0.2, -0.1, 0.5, o);
+  Vqf f({});
+  f.run(s);
+  const Vqf::Internals in = f.internals();
+  EXPECT_LT(rad2deg((in.bias - o.gyr_bias_rad_s).cwiseAbs().maxCoeff()), 0.05);
+  EXPECT_EQ(in.bias, f.state().bias);
+  EXPECT_EQ(in.bias_sigma, f.bias_sigma());
+  EXPECT_TRUE(in.rest);  // 30 s at rest
+  EXPECT_EQ(in.mag_disturbed, f.state().mag_dist_detected);
+  EXPECT_EQ(in.heading_offset, f.state().delta);
+  expect_diagnostics(f, {{"bias_x_dps", rad2deg(in.bias.x())},
+                         {"bias_y_dps", rad2deg(in.bias.y())},
+                         {"bias_z_dps", rad2deg(in.bias.z())},
+                         {"bias_sigma_dps", rad2deg(in.bias_sigma)},
+                         {"rest", in.rest},
+                         {"mag_disturbed", in.mag_disturbed},
+                         {"heading_offset_deg", rad2deg(in.heading_offset)}});
 }

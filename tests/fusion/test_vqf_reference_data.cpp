@@ -17,9 +17,7 @@ void check_against_authors(const std::string& mode, const std::string& var) {
   int n = 0;
   for (const auto& id : ds->recordings()) {
     const auto rec = ds->load(id);
-    Vqf::Params p;
-    p.mode = mode;
-    Vqf f(p);
+    Vqf f(Vqf::param_table().parse({{"mode", mode}}, "vqf"));
     const FilterOutput out = f.run(rec.series, true, false);
     const Deviation d = deviation(out.q_eb, reference_quats("vqf", id, var));
     std::printf("vqf %s %s: max %.3g deg (sample %zu), mean %.3g deg over %zu samples\n", mode.c_str(), id.c_str(), d.max_deg,

@@ -1,14 +1,17 @@
 // The x-io-style filters' starts (madgwick, mahony: init = triad | broad_example | identity) and
 // their NWU frame: each start equals the run reset to that attitude, bit for bit; the BROAD example
 // code's start is the transpose of the first sample's TRIAD attitude taken in a south-east-up frame.
+// Their typed internals: madgwick's step β, mahony's integral feedback (minus the gyro bias).
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "algorithms/core/quaternion.hpp"
 #include "algorithms/fusion/madgwick.hpp"
+#include "algorithms/fusion/mahony.hpp"
 #include "algorithms/registry.hpp"
 #include "fusion/fusion_test_signals.hpp"
+#include "fusion/internals_check.hpp"
 
 using namespace imubench;
 using namespace imubench::test;
@@ -78,4 +81,25 @@ TEST(XioStarts, BroadExampleStartIsTheTransposedTriadInSouthEastUpAxes) {
   EXPECT_LT((r - (to_seu * triad).transpose()).cwiseAbs().maxCoeff(), 1e-12);
   // ... and that is far from the attitude itself (the truth here).
   EXPECT_GT(rad2deg(quat_angle_between(nwu_to_enu(Quat(r)), s.truth->q_eb[0])), 10.0);
+}
+
+// The typed internals are what diagnostics() lists; at rest mahony's integral term settles at minus
+// the gyro bias (the corrected rate ω + I is then zero), in both precisions.
+TEST(XioFilters, TypedInternalsAgreeWithTheNameValueView) {
+  SignalOptions o;
+  o.duration_s = 60.0;
+  o.gyr_bias_rad_s = Vec3(deg2rad(0.5), deg2rad(0.5), deg2rad(-0.5));
+  const ImuSeries s = make_static_series(0.3, -0.2, 1.0, o);
+  for (const char* precision : {"double", "float32"}) {
+    auto f = make_filter("mahony", {{"precision", std::string(precision)}});
+    f->run(s);
+    const Mahony::Internals in = dynamic_cast<const Mahony&>(*f).internals();
+    EXPECT_LT(rad2deg((in.integral + o.gyr_bias_rad_s).cwiseAbs().maxCoeff()), 0.01) << precision;
+    expect_diagnostics(*f, {{"bias_x", in.integral.x()}, {"bias_y", in.integral.y()}, {"bias_z", in.integral.z()}});
+  }
+  auto m = make_filter("madgwick", {{"beta", 0.2}});
+  m->run(s);
+  const Madgwick::Internals in = dynamic_cast<const Madgwick&>(*m).internals();
+  EXPECT_EQ(in.beta, 0.2);
+  expect_diagnostics(*m, {{"beta", in.beta}});
 }
