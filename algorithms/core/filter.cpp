@@ -20,7 +20,7 @@ FilterOutput OrientationFilter::begin_run(const ImuSeries& s, bool with_q, bool 
 }
 
 FilterOutput OrientationFilter::run_streaming(const ImuSeries& s, bool with_q, bool with_angle) {
-  with_angle = with_angle || is_limb_angle();  // a 1-D filter's angle is its output
+  with_angle = with_angle || angle_is_output();
   FilterOutput out = begin_run(s, with_q, with_angle);
   const bool mag = uses_mag() && s.has_mag;
   for (std::size_t k = 0; k < s.size(); ++k) {

@@ -57,8 +57,6 @@ class OrientationFilter {
   virtual Quat q_eb() const = 0;
   /// 1-D limb angle (rad). Default: limb_angle_of(q_eb()); the 1-D filters return their own state.
   virtual double angle() const { return limb_angle_of(q_eb()); }
-  /// True for the 1-D limb-angle filters (kf, lms, ...), which estimate only the pitch angle.
-  virtual bool is_limb_angle() const { return false; }
   /// True when update() uses the magnetometer (9D mode) — the caller passes mag_b only then.
   virtual bool uses_mag() const { return false; }
   /// The name/value view of the filter's typed internals (diagnostics_of); none by default.
@@ -83,6 +81,10 @@ class OrientationFilter {
                                               bool with_angle);
 
  protected:
+  /// True for the 1-D limb-angle filters (kf, lms, ...), whose angle() is their output: run_streaming
+  /// records it even with with_angle = false. Callers tell the two kinds apart by the descriptor
+  /// (AlgorithmKind::limb_angle_filter).
+  virtual bool angle_is_output() const { return false; }
   /// The start of a run: the SI check, prepare(series), reset(fs, nullptr), and the outputs the
   /// flags ask for reserved.
   FilterOutput begin_run(const ImuSeries& series, bool with_q, bool with_angle);

@@ -20,7 +20,7 @@ inline const ChoiceNames<SensorMode>& sensor_mode_names() {
 }
 
 struct Filter3DCommonParams {
-  /// "9d" (default: MARG, uses the magnetometer whenever the series has one) or "6d" (IMU only).
+  /// "9d" (default) or "6d" (SensorMode).
   SensorMode mode = SensorMode::nine_d;
   /// Convention of angle(): "pitch" (thesis projection, default) or "rig" (Wagyromag).
   LimbConvention convention = LimbConvention::pitch;

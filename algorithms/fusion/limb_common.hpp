@@ -137,7 +137,6 @@ class LimbFilter : public OrientationFilter {
   }
   Quat q_eb() const override { return limb_quat(angle_deg_, conv_); }
   double angle() const override { return deg2rad(angle_deg_); }
-  bool is_limb_angle() const override { return true; }
   double angle_deg() const { return angle_deg_; }
   LimbConvention convention() const { return conv_; }
   /// False for a filter without a batch path: its run() stays the streaming loop and run_limb()
@@ -162,6 +161,7 @@ class LimbFilter : public OrientationFilter {
                                       bool with_angle) override;
 
  protected:
+  bool angle_is_output() const override { return true; }
   FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) override;
   /// prepare() with the record statistics taken from the inputs.
   virtual void prepare_limb(const ImuSeries& series, const LimbInputs& in) = 0;

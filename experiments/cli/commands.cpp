@@ -140,7 +140,8 @@ int cmd_apply(const ApplyArgs& a) {
     auto f = make_filter(a.algorithm, a.params);
     const FilterOutput out = f->run(s);
     // A dataset recording with a reference angle gets the angle the studies score, for 3-D filters too.
-    const bool angle = (f->is_limb_angle() || !ref.names.empty()) && out.angle_rad.size() == s.size();
+    const bool angle =
+        (info->descriptor.kind == AlgorithmKind::limb_angle_filter || !ref.names.empty()) && out.angle_rad.size() == s.size();
     const datasets::EarthFrame frame = datasets::parse_earth_frame(a.frame);
     std::string text = std::string(angle ? "t,qw,qx,qy,qz,angle_deg" : "t,qw,qx,qy,qz") + (a.euler ? ",roll_deg,pitch_deg,yaw_deg" : "") +
                        ref_header() + "\n";

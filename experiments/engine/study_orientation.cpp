@@ -77,7 +77,7 @@ class OrientationStudy final : public Study {
       return ev;
     }
     auto filter = make_filter(e.name, params);
-    return score(item, *filter, run_filter(*filter, item, metric_ != "rmse_deg", metric_ == "rmse_deg"));
+    return score(item, e, *filter, run_filter(*filter, item, metric_ != "rmse_deg", metric_ == "rmse_deg"));
   }
 
   // One filter per grid point, run together in the filter's parameter lanes, each scored as evaluate() scores it.
@@ -92,13 +92,14 @@ class OrientationStudy final : public Study {
     }
     const std::vector<FilterOutput> outs = lanes.front()->run_lanes(lanes, item.sets.front(), metric_ != "rmse_deg", metric_ == "rmse_deg");
     std::vector<Evaluation> evs;
-    for (std::size_t i = 0; i < lanes.size(); ++i) evs.push_back(score(item, *lanes[i], outs[i]));
+    for (std::size_t i = 0; i < lanes.size(); ++i) evs.push_back(score(item, e, *lanes[i], outs[i]));
     return evs;
   }
 
  private:
-  /// The metrics of one filter's output on the item (its truth checked present by the caller).
-  Evaluation score(const SourceItem& item, const OrientationFilter& filter, const FilterOutput& out) const {
+  /// The metrics of the output of `filter` (a filter of entry e) on the item (its truth checked
+  /// present by the caller).
+  Evaluation score(const SourceItem& item, const AlgorithmEntry& e, const OrientationFilter& filter, const FilterOutput& out) const {
     Evaluation ev;
     const ImuSeries& s = item.sets.front();
     const Truth& tr = *s.truth;
@@ -147,7 +148,8 @@ class OrientationStudy final : public Study {
     // 6D filters have no heading reference: remove the circular-mean heading offset over the scored
     // samples first (docs/studies/orientation.md#broad, "total (offset removed)"); 9D filters are scored as they are.
     Quat offset = Quat::Identity();
-    if (!filter.uses_mag() && !filter.is_limb_angle()) {
+    const bool limb_angle = find_algorithm(e.name)->descriptor.kind == AlgorithmKind::limb_angle_filter;
+    if (!filter.uses_mag() && !limb_angle) {
       double sc = 0, ss = 0;
       for (std::size_t k = 0; k < s.size(); ++k) {
         const Quat& q = tr.q_eb[k];

@@ -134,9 +134,8 @@ TEST(FilterRegistry, SlowRotationInclinationWithin2DegAfter10s) {
   const Vec3 w = Vec3(0.3, -0.2, 0.25);  // rad/s: a slow tumble through many attitudes
   const ImuSeries s = make_constant_rate_series(quat_from_euler_zyx(0.2, -0.3, 1.0), w, o);
   for (const auto& name : filter_names()) {
-    auto f = make_filter(name);
-    if (f->is_limb_angle()) continue;  // 1-D filters model a rotation about body y only
-    const FilterOutput out = f->run(s);
+    if (find_algorithm(name)->descriptor.kind == AlgorithmKind::limb_angle_filter) continue;  // 1-D: a rotation about body y only
+    const FilterOutput out = make_filter(name)->run(s);
     EXPECT_LT(max_incl_err_deg(out, s, 1000), 2.0) << name;
   }
 }

@@ -24,6 +24,7 @@ double rmse_deg_after(const FilterOutput& out, const ImuSeries& s, std::size_t n
 }  // namespace
 
 TEST(Kf, StaticAngleWithBiasConvergesWithin0p5Deg) {
+  ASSERT_EQ(find_algorithm("kf")->descriptor.kind, AlgorithmKind::limb_angle_filter);
   SignalOptions o;
   o.fs_hz = 40.0;
   o.acc_noise_m_s2 = 0.05;
@@ -32,7 +33,6 @@ TEST(Kf, StaticAngleWithBiasConvergesWithin0p5Deg) {
   const ImuSeries s = make_static_series(0.0, deg2rad(30.0), 0.0, o);
   for (const char* form : {"scaled", "absolute"}) {
     auto f = make_filter("kf", {{"form", std::string(form)}});
-    ASSERT_TRUE(f->is_limb_angle());
     const FilterOutput out = f->run(s);
     EXPECT_LT(rmse_deg_after(out, s, 800), 0.5) << form;
     EXPECT_NEAR(dynamic_cast<const Kf&>(*f).internals().bias_dps, 0.5, 0.2) << form << ": bias estimate (deg/s)";
@@ -95,4 +95,16 @@ TEST(Kf, TypedInternalsAgreeWithTheNameValueView) {
                             {"marker_missing", static_cast<double>(d.marker.marker_missing)}});
   dyn->reset(s.fs_hz, nullptr);  // no sample since: no marker
   EXPECT_EQ(dynamic_cast<const KfDynamic&>(*dyn).internals().marker.marker, 0);
+}
+
+// The engine shares precomputed inputs by key text: the choices, held as enums, still spell their
+// texts there (the marker's detector settings, the convention, QUEST's mode and form).
+TEST(Kf, SharedInputKeysSpellTheChoiceTexts) {
+  auto f = make_filter("kf_quest_dynamic", {{"convention", std::string("rig")}, {"mode", std::string("6d")}});
+  const std::vector<SharedInput> in = f->shared_inputs();
+  ASSERT_EQ(in.size(), 2u);
+  EXPECT_EQ(in[0].key, "marker|fsd align=authors threshold=6");
+  EXPECT_EQ(in[1].key, "limb|rig|quest mode=6d form=davenport a1=0.3 a2=0.9 dip_deg=nan dip_window_s=1");
+  EXPECT_EQ(make_filter("kf_dynamic", {{"align", std::string("centre")}})->shared_inputs().front().key,
+            "marker|fsd align=centre threshold=6");
 }
