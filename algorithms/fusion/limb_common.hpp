@@ -14,6 +14,7 @@
 #include "algorithms/core/conventions.hpp"
 #include "algorithms/core/descriptor.hpp"
 #include "algorithms/core/filter.hpp"
+#include "algorithms/core/params.hpp"
 #include "algorithms/core/types.hpp"
 
 namespace imubench {
@@ -23,10 +24,10 @@ namespace imubench {
 ///        preprocessing makes gyro y equal dθ_ref/dt, so the rate is gyro y there too
 ///        (docs/studies/orientation.md#preprocessing).
 enum class LimbConvention { pitch, rig };
-LimbConvention parse_limb_convention(const std::string& s);
-inline const std::vector<std::string>& limb_convention_choices() {
-  static const std::vector<std::string> c{"pitch", "rig"};
-  return c;
+/// The texts of the `convention` parameter.
+inline const ChoiceNames<LimbConvention>& limb_convention_names() {
+  static const ChoiceNames<LimbConvention> n{{"pitch", LimbConvention::pitch}, {"rig", LimbConvention::rig}};
+  return n;
 }
 
 /// Projection angle (deg) of a body-frame "up" vector (the accelerometer at rest, or R(q)ᵀe_z).
@@ -136,7 +137,6 @@ class LimbFilter : public OrientationFilter {
   }
   Quat q_eb() const override { return limb_quat(angle_deg_, conv_); }
   double angle() const override { return deg2rad(angle_deg_); }
-  bool is_limb_angle() const override { return true; }
   double angle_deg() const { return angle_deg_; }
   LimbConvention convention() const { return conv_; }
   /// False for a filter without a batch path: its run() stays the streaming loop and run_limb()
@@ -161,6 +161,7 @@ class LimbFilter : public OrientationFilter {
                                       bool with_angle) override;
 
  protected:
+  bool angle_is_output() const override { return true; }
   FilterOutput run_batch(const ImuSeries& series, bool with_q, bool with_angle) override;
   /// prepare() with the record statistics taken from the inputs.
   virtual void prepare_limb(const ImuSeries& series, const LimbInputs& in) = 0;
