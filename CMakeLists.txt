@@ -22,7 +22,7 @@ if(IMUBENCH_WERROR)
   add_compile_options(-Werror)
 endif()
 if(IMUBENCH_SANITIZE)
-  # GCC's `undefined` leaves out float-cast-overflow (a double out of an integer's range cast to it).
+  # float-cast-overflow (a double out of an integer's range cast to it) named: GCC's `undefined` leaves it out.
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined,float-cast-overflow)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
@@ -57,17 +57,9 @@ target_link_libraries(imubench_core PUBLIC Eigen3::Eigen fmt::fmt)
 set(IMUBENCH_FAMILY_DEPS_calibration Ceres::ceres NLopt::nlopt)
 set(IMUBENCH_FAMILY_DEPS_detection)
 set(IMUBENCH_FAMILY_DEPS_fusion)
-# IMUBENCH_FAMILIES_FROM=BUILD_DIR links the three families' archives of another build (the release
-# build) instead of compiling them: scripts/test.sh's asan pass, where the whole sanitized build of
-# the families (about 600 CPU-s) does not fit CI's 15 minutes; everything above them is sanitized.
-set(IMUBENCH_FAMILIES_FROM "" CACHE PATH "Link the algorithm families' archives from this build tree")
 foreach(family calibration detection fusion)
   file(GLOB family_sources CONFIGURE_DEPENDS algorithms/${family}/*.cpp)
-  if(family_sources AND IMUBENCH_FAMILIES_FROM)
-    add_library(imubench_${family} STATIC IMPORTED GLOBAL)
-    set_target_properties(imubench_${family} PROPERTIES IMPORTED_LOCATION ${IMUBENCH_FAMILIES_FROM}/libimubench_${family}.a)
-    set(kw INTERFACE)
-  elseif(family_sources)
+  if(family_sources)
     add_library(imubench_${family} STATIC ${family_sources})
     set(kw PUBLIC)
   else()  # a family with no algorithm yet
@@ -193,8 +185,8 @@ if(IMUBENCH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(python)
-# What the release pass of scripts/test.sh builds: everything but the unit-test executables, which
-# CI builds and runs under the sanitizers only (the asan preset's `unit_tests`).
+# What the release pass of scripts/test.sh builds beside a few unit-test executables (every one of
+# them is built and run under the sanitizers: the asan preset's `unit_tests`).
 add_custom_target(release_checks DEPENDS imubench imubench_extra data_tests cli_test_tools)
 foreach(t imubench_bench imubench_bench_extra imubench_python)
   if(TARGET ${t})

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git clang libclang-rt-dev
   libeigen3-dev libceres-dev libnlopt-dev libnlopt-cxx-dev libomp-dev
   libbenchmark-dev libgtest-dev libgmock-dev
   libboost-dev libfmt-dev libtomlplusplus-dev libcli11-dev libmatio-dev libhdf5-dev nlohmann-json3-dev

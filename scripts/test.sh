@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
-# Set-up; the release pass; the sanitizer pass (AddressSanitizer + UBSan + float-cast-overflow).
+# Set-up; the release pass; the sanitizer pass.
 #   scripts/test.sh [--no-asan]
 #   TEST_SH_ALONGSIDE=CMD scripts/test.sh: CMD runs after the release tests while the sanitizer
 #                 pass builds in the background (.ci/run's checks: they use the release binary and
 #                 leave cores idle that the build takes); a failing CMD fails the script
-#   ASAN_ENGINE=1 scripts/test.sh: the engine, test_engine and fuzz_config sanitized too, the
-#                 algorithm families linked from the release build (IMUBENCH_FAMILIES_FROM)
-#   ASAN_ALL=1 scripts/test.sh: every unit test sanitized, the algorithm families too
-# Each unit-test executable is built once, in one of the two passes. The sanitizer pass takes what
-# fits CI's 15 minutes on 2 cores, in order of what a memory error there would cost: the readers and
-# their fuzz targets (test_datasets, fuzz_csv/mat/model), the core math (test_core), the synthesizer
-# (test_synth). The engine's tests and the config parser's fuzz target (fuzz_config) run in the
-# release pass (a crash or hang is still found there, an invalid read only under ASAN_ENGINE); the
-# families' unit tests too. Measured on a fresh clone (docs/status.md): ASAN_ENGINE adds about
-# 4 minutes, ASAN_ALL more than 13.
+#   ASAN_ALL=1 scripts/test.sh: every unit-test executable in the sanitizer pass (over CI's 15
+#                 minutes: docs/status.md)
+# The release pass is GCC -O3, the compiler and flags of the published numbers; the sanitizer pass
+# is Clang (AddressSanitizer + UBSan with float-cast-overflow, -O1), which compiles it in about 0.8
+# of GCC's time, and a second compiler finds what one accepts (docs/architecture.md#two-compilers).
+# Each unit-test executable runs in one of the two passes. The sanitizer pass takes what fits CI's
+# 15 minutes on 2 cores, in order of what a memory error there would cost: the readers and their
+# fuzz targets (test_datasets, fuzz_csv/mat/model), the core math (test_core), the synthesizer
+# (test_synth). The release pass runs the engine's tests, the config parser's fuzz target
+# (fuzz_config) and the families' unit tests, whose bit-equality checks (parameter lanes, ISA
+# levels, batch = streaming) are about the code that writes the tables.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 asan=1
@@ -21,15 +22,12 @@ asan=1
 "$here/scripts/setup.sh"
 asan_targets="test_datasets fuzz_csv fuzz_mat fuzz_model test_core test_synth"
 release_unit="test_calibration test_detection test_fusion test_engine fuzz_config"
-families_from=(-DIMUBENCH_FAMILIES_FROM=)
-if [ "${ASAN_ENGINE:-0}" = 1 ]; then
-  asan_targets="$asan_targets test_engine fuzz_config" release_unit="test_calibration test_detection test_fusion"
-  families_from=(-DIMUBENCH_FAMILIES_FROM="$here/build/release")
-fi
-if [ "${ASAN_ALL:-0}" = 1 ]; then
-  asan_targets="unit_tests" release_unit="" families_from=(-DIMUBENCH_FAMILIES_FROM=)
-fi
+[ "${ASAN_ALL:-0}" = 1 ] && { asan_targets="unit_tests" release_unit=""; }
 [ "$asan" = 1 ] || { release_unit="unit_tests"; asan_targets=""; }
+# A build tree of the sanitizer pass configured with another compiler starts afresh.
+if [ -f "$here/build/asan/CMakeCache.txt" ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang' "$here/build/asan/CMakeCache.txt"; then
+  rm -rf "$here/build/asan"
+fi
 # the fuzz targets each pass builds: each pass's ctest leaves out the other pass's (labels unit;fuzz)
 fuzz_in() {
   for t in fuzz_csv fuzz_mat fuzz_model fuzz_config; do
@@ -53,7 +51,6 @@ echo "test.sh: release build took $((t1 - t0)) s"
 # the two cores idle); its log is shown when it is done.
 asan_pid=""
 if [ -n "$asan_targets" ]; then
-  cmake --preset asan -S "$here" "${families_from[@]}" > /dev/null
   # shellcheck disable=SC2086
   "$here/scripts/build.sh" asan $asan_targets > "$here/build/asan-build.log" 2>&1 &
   asan_pid=$!
