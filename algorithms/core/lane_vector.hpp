@@ -24,13 +24,18 @@ inline constexpr std::size_t W = kParamLanes;
 // double: GCC caps a vector type's alignment at the widest register of the level a function is
 // built for, so memory the baseline code allocates would not give the AVX-512 code the 64 bytes
 // aligned loads assume. Clang lays the type out once per file (64 bytes, whatever the level) and
-// drops an alignment attribute in template arguments, so there it keeps its own alignment and every
-// V lives in V-typed storage.
+// drops an alignment attribute in template arguments, so there it keeps its own alignment. Both
+// drop the attributes of V as a template argument: containers hold LaneSlot instead.
 #if defined(__clang__)
 typedef double V __attribute__((vector_size(W * sizeof(double)), may_alias));
 #else
 typedef double V __attribute__((vector_size(W * sizeof(double)), aligned(alignof(double)), may_alias));
 #endif
+/// Storage of one V in a container: 64-byte aligned, so a V read through it is aligned under both.
+struct alignas(64) LaneSlot {
+  double lane[W];
+};
+static_assert(sizeof(LaneSlot) == sizeof(V));
 typedef std::int64_t LaneMask __attribute__((vector_size(W * sizeof(double))));
 static_assert(sizeof(V) == W * sizeof(double));
 

@@ -17,8 +17,8 @@ constexpr std::size_t W = lanes::W;
 
 // The lanes' state: entry i of every lane in one V, the V's in one array.
 struct Lanes {
-  Lanes(AdaptiveKind k, std::size_t n) : kind(k), L(n), buf(5 + 5 * n + n * n, splat(0.0)), u(n, 0.0), v(n, 0.0) {
-    V* b = buf.data();
+  Lanes(AdaptiveKind k, std::size_t n) : kind(k), L(n), buf(5 + 5 * n + n * n, lanes::LaneSlot{}), u(n, 0.0), v(n, 0.0) {
+    V* b = reinterpret_cast<V*>(buf.data());
     mu = b, eps = b + 1, rho = b + 2, sl = b + 3, sigma2 = b + 4;
     w = b + 5, p = w + n, a = p + n, x = a + n, M = x + n;
   }
@@ -27,7 +27,7 @@ struct Lanes {
   AdaptiveKind kind;
   std::size_t L;
   bool first = true;  // mnlms: σ² starts from the first u₀²
-  std::vector<V> buf;
+  std::vector<lanes::LaneSlot> buf;
   V *mu, *eps, *rho, *sl, *sigma2;  // one each
   V *w, *p, *a, *x, *M;             // L each (a, x: scratch of hrls, qrdrls), M: L × L (row-major)
   const double* dct = nullptr;      // C (rls family at L > 1), shared by the lanes
