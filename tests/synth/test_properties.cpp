@@ -571,7 +571,8 @@ TEST(SynthDeterminism, GenerateIntoReusedBuffersGivesFreshBytes) {
       "[source]\nscenario = \"calib_six_position\"\npreset = \"calib_thesis\"\n[synth.calib_six_position]\nsets = 2\n",
       "[source]\nscenario = \"daily_activity\"\npreset = \"wagyromag\"\nduration_s = 90.0\n",
       "[source]\nscenario = \"limb_pitch\"\npreset = \"thesis_white\"\nduration_s = 30.0\n",
-      "[source]\nscenario = \"daily_activity\"\npreset = \"mems16\"\n[synth.timing]\ndrop_prob = 0.02\njitter_s = 0.003\njitter_mode = \"timestamp\"\n",
+      ("[source]\nscenario = \"daily_activity\"\npreset = \"mems16\"\n[synth.timing]\ndrop_prob = 0.02\njitter_s = 0.003\n"
+       "jitter_mode = \"timestamp\"\n"),  // one literal in two pieces (parenthesised: not a missing comma)
       "[source]\nscenario = \"calib_sphere\"\npreset = \"ideal\"\n[synth.calib_sphere]\nsets = 1\nrandom_holes = 3\n"};
   SynthResult reused;
   for (int round = 0; round < 2; ++round)
