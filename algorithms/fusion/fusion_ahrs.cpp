@@ -62,7 +62,7 @@ const ParamTable<FusionAhrs::Params>& FusionAhrs::param_table() {
   return t;
 }
 
-FusionAhrs::FusionAhrs(const Params& p) : Filter3D(p), p_(p), approx_(p.inverse_sqrt == Params::InverseSqrt::approximate) {
+FusionAhrs::FusionAhrs(const Params& p) : Filter3D(p), p_(p) {
   c_.gain = static_cast<float>(p.gain);
   c_.gyr_range_dps = p.gyroscope_range == 0.0 ? FLT_MAX : 0.98f * static_cast<float>(p.gyroscope_range);
   c_.ramp_step = (kStartupGain - c_.gain) / kStartupPeriod;
@@ -223,7 +223,7 @@ template <bool Approx>
 
 void FusionAhrs::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double dt) {
   const Vec3* m = mag_or_null(mag_b);
-  if (approx_)
+  if (p_.inverse_sqrt == Params::InverseSqrt::approximate)
     step<true>(s_, c_, !mag_, gyr_b, acc_b, m, dt);
   else
     step<false>(s_, c_, !mag_, gyr_b, acc_b, m, dt);
@@ -272,7 +272,7 @@ struct FusionAhrsLoops {
 FilterOutput FusionAhrs::run_batch(const ImuSeries& s, bool with_q, bool with_angle) {
   FilterOutput out = begin_run(s, with_q, with_angle);
   static const FusionAhrsLoops::Loop approx = FusionAhrsLoops::pick(true), exact = FusionAhrsLoops::pick(false);
-  (approx_ ? approx : exact)(*this, s, uses_mag() && s.has_mag, with_q, with_angle, out);
+  (p_.inverse_sqrt == Params::InverseSqrt::approximate ? approx : exact)(*this, s, uses_mag() && s.has_mag, with_q, with_angle, out);
   return out;
 }
 

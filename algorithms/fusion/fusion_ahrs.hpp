@@ -113,7 +113,6 @@ class FusionAhrs : public Filter3D {
   friend struct FusionAhrsLoops;  // run_loop built for each x86-64 level (fusion_ahrs.cpp)
 
   Params p_;
-  bool approx_;
   Settings c_;
   State s_;
 };

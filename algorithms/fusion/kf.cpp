@@ -30,12 +30,11 @@ const ParamTable<Kf::Params>& Kf::param_table() {
 }
 
 Kf::Kf(const Params& p) : LimbFilter(p.convention), common_(p) {
-  absolute_ = p.form == KfCommonParams::Form::absolute;
-  inmed_ = p.form == KfCommonParams::Form::inmed2014;
+  const bool inmed = p.form == KfCommonParams::Form::inmed2014;
   const bool causal = p.variance == KfCommonParams::Variance::causal;
-  if (inmed_ && causal) throw ParamError("form = \"inmed2014\" uses the record variances: variance = \"causal\" does not apply");
-  var_.configure(causal, p.causal_s, inmed_);
-  if (!absolute_) check_kf_scale(p, "alpha", p.alpha), check_kf_scale(p, "beta", p.beta);
+  if (inmed && causal) throw ParamError("form = \"inmed2014\" uses the record variances: variance = \"causal\" does not apply");
+  var_.configure(causal, p.causal_s, inmed);
+  if (p.form != KfCommonParams::Form::absolute) check_kf_scale(p, "alpha", p.alpha), check_kf_scale(p, "beta", p.beta);
 }
 
 Descriptor Kf::describe() {
@@ -45,7 +44,7 @@ Descriptor Kf::describe() {
 }
 
 void Kf::start(double z) {
-  if (inmed_)
+  if (common_.form == KfCommonParams::Form::inmed2014)
     kf_.init(0.0, kInmedP0);
   else
     kf_.init(have_initial_ ? initial_deg_ : (common_.init == KfCommonParams::Init::zero ? 0.0 : z));
@@ -59,8 +58,9 @@ void Kf::prepare_limb(const ImuSeries& /*series*/, const LimbInputs& in) { var_.
 void Kf::run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) {
   LimbVariances v;
   if (in.size() > 0 && var_.constant(v)) {  // step() with its per-sample constants hoisted
-    const KfNoise n = absolute_ ? KfNoise{common_.var_angle, common_.var_bias, common_.sz}
-                                : KfNoise{common_.beta * v.var_w, common_.beta * v.var_z, common_.alpha * v.var_z};
+    const KfNoise n = common_.form == KfCommonParams::Form::absolute
+                          ? KfNoise{common_.var_angle, common_.var_bias, common_.sz}
+                          : KfNoise{common_.beta * v.var_w, common_.beta * v.var_z, common_.alpha * v.var_z};
     start(in.z_deg[0]);
     const std::size_t base = angle_deg.size();
     angle_deg.resize(base + in.size());
@@ -76,7 +76,7 @@ void Kf::run_recursion(const LimbInputs& in, std::vector<double>& angle_deg) {
 }
 
 bool Kf::same_lane_model(const Kf& o) const {
-  return o.absolute_ == absolute_ && o.inmed_ == inmed_ && o.common_.joseph == common_.joseph && o.common_.init == common_.init &&
+  return o.common_.form == common_.form && o.common_.joseph == common_.joseph && o.common_.init == common_.init &&
          o.have_initial_ == have_initial_ && o.started_ == started_;
 }
 
@@ -88,7 +88,8 @@ void Kf::run_recursion_lanes(const std::vector<LimbFilter*>& lanes, const LimbIn
     LimbVariances vo;
     return o->var_.constant(vo) && vo.var_z == v.var_z && vo.var_w == v.var_w && f.front()->same_lane_model(*o);
   };
-  if (in.size() == 0 || f.front()->absolute_ || !f.front()->var_.constant(v) || !std::all_of(f.begin(), f.end(), constant_as_first))
+  if (in.size() == 0 || f.front()->common_.form == KfCommonParams::Form::absolute || !f.front()->var_.constant(v) ||
+      !std::all_of(f.begin(), f.end(), constant_as_first))
     return LimbFilter::run_recursion_lanes(lanes, in, angle_deg);
   const std::size_t n = in.size();
   const std::vector<std::uint8_t> sets = f.front()->noise_set_sequence(n);
@@ -130,8 +131,9 @@ void Kf::update(const Vec3& gyr_b, const Vec3& acc_b, const Vec3* mag_b, double 
 void Kf::step(double w, double z, double dt, double alpha, double beta) {
   const LimbVariances v = var_.update(z, w, dt);
   if (!started_) start(z);
-  const KfNoise n = absolute_ ? KfNoise{common_.var_angle, common_.var_bias, common_.sz}
-                              : KfNoise{beta * v.var_w, beta * v.var_z, alpha * v.var_z};  // = kf_noise
+  const KfNoise n = common_.form == KfCommonParams::Form::absolute
+                        ? KfNoise{common_.var_angle, common_.var_bias, common_.sz}
+                        : KfNoise{beta * v.var_w, beta * v.var_z, alpha * v.var_z};  // = kf_noise
   kf_.step(w, z, dt, n.q_th, n.q_b, n.r, common_.joseph);
   angle_deg_ = kf_.th;
 }

@@ -137,8 +137,6 @@ class Kf : public LimbFilter {
   virtual bool same_lane_model(const Kf& o) const;
 
   KfCommonParams common_;
-  bool absolute_ = false;  // form absolute
-  bool inmed_ = false;     // form inmed2014
   LimbVarianceSource var_;
   AngleKalman kf_;
   bool started_ = false;
